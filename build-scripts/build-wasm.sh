@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# Builds the WebAssembly module of the core (src/wasm) into web/wasm/ with Debian's Emscripten.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+# Debian's emcc runs its JS tools with the system Node and finds acorn and friends only there.
+export NODE_PATH=/usr/share/nodejs
+
+# Emscripten's toolchain file hides host packages from find_package. Eigen's config only names
+# /usr/include/eigen3, so it can be used as it is. nlohmann_json's config would put all of
+# /usr/include on the include path, where glibc's headers shadow Emscripten's libc; it gets a config
+# of its own here that exposes nothing but the nlohmann/ headers.
+deps=build/wasm-deps
+mkdir -p "$deps/nlohmann_json/include"
+ln -sfn /usr/include/nlohmann "$deps/nlohmann_json/include/nlohmann"
+cat > "$deps/nlohmann_json/nlohmann_jsonConfig.cmake" <<'CONFIG'
+if(NOT TARGET nlohmann_json::nlohmann_json)
+  add_library(nlohmann_json::nlohmann_json INTERFACE IMPORTED)
+  set_target_properties(nlohmann_json::nlohmann_json PROPERTIES
+    INTERFACE_INCLUDE_DIRECTORIES "${CMAKE_CURRENT_LIST_DIR}/include")
+endif()
+CONFIG
+cat > "$deps/nlohmann_json/nlohmann_jsonConfigVersion.cmake" <<'CONFIG'
+set(PACKAGE_VERSION 3.11.2)
+set(PACKAGE_VERSION_COMPATIBLE TRUE)
+CONFIG
+
+emcmake cmake -S . -B build/wasm -DCMAKE_BUILD_TYPE=Release \
+  -DEigen3_DIR=/usr/share/eigen3/cmake \
+  -Dnlohmann_json_DIR="$PWD/$deps/nlohmann_json" \
+  -Ddoctest_DIR=/usr/lib/cmake/doctest
+cmake --build build/wasm --target samba_wasm -j"$(nproc)"

@@ -1,0 +1,94 @@
+// samba.js: the pleasant face of the WebAssembly solver (web/wasm/samba-core.js, built from
+// src/wasm/bindings.cpp). Works in a page, in a Web Worker and in Node (there, pass the .wasm file's
+// bytes as wasmBinary: this Emscripten's loader would otherwise try to fetch a file path).
+//
+//   const solver = await createSolver();
+//   const { choreography } = solver.validate(text);   // throws SambaError with the core's message
+//   const result = solver.solve(choreography);         // {frames: [[[x, y], ...], ...], passes, error, history}
+
+// Untrusted text (a file, a link) larger than this is refused before it is parsed.
+export const MAX_TEXT_BYTES = 1024 * 1024;
+
+export class SambaError extends Error {
+  constructor(message) {
+    super(message);
+    this.name = 'SambaError';
+  }
+}
+
+export async function createSolver({ wasmBinary } = {}) {
+  const { default: createSambaModule } = await import('./wasm/samba-core.js');
+  const module = await createSambaModule(wasmBinary ? { wasmBinary } : {});
+  return new Solver(module);
+}
+
+function flatPoints(points) {
+  const flat = new Float64Array(points.length * 2);
+  points.forEach(([x, y], i) => {
+    flat[2 * i] = x;
+    flat[2 * i + 1] = y;
+  });
+  return flat;
+}
+
+// The flat (f + 2) * n * 2 frames as f + 2 arrays of n [x, y] points.
+export function framesToPoints(frames, n) {
+  const count = n === 0 ? 0 : frames.length / (2 * n);
+  const out = [];
+  for (let k = 0; k < count; ++k) {
+    const frame = [];
+    for (let i = 0; i < n; ++i) frame.push([frames[2 * (k * n + i)], frames[2 * (k * n + i) + 1]]);
+    out.push(frame);
+  }
+  return out;
+}
+
+class Solver {
+  constructor(module) {
+    this.module = module;
+  }
+
+  // Parses and checks a choreography file's text with the core's validator. Returns
+  // {choreography}: the normalized choreography (every default filled in) as a plain object.
+  validate(text) {
+    if (typeof text !== 'string') throw new SambaError('a choreography must be given as JSON text');
+    if (new TextEncoder().encode(text).length > MAX_TEXT_BYTES)
+      throw new SambaError(`the choreography is larger than ${MAX_TEXT_BYTES / 1024 / 1024} MiB`);
+    const answer = this.module._validate(text);
+    if (answer.message) throw new SambaError(answer.message);
+    return { choreography: JSON.parse(answer.json) };
+  }
+
+  // The choreography's frames with flat typed arrays: {n, frames: Float64Array, passes, error,
+  // history: Float64Array}. Throws SambaError when the core rejects the input or (never expected) a
+  // coordinate comes out non-finite, so no NaN reaches a drawing.
+  solveFlat(choreography) {
+    const n = choreography.start.length;
+    const pins = choreography.pins ?? [];
+    const formations = choreography.formations ?? [];
+    const pinValues = new Float64Array(pins.length * 4);
+    pins.forEach((pin, p) => pinValues.set([pin.dancer, pin.t, pin.at[0], pin.at[1]], 4 * p));
+    const formationPoints = new Float64Array(formations.length * n * 2);
+    formations.forEach((formation, k) => formationPoints.set(flatPoints(formation.at), k * n * 2));
+    const answer = this.module._solve(
+      flatPoints(choreography.start),
+      flatPoints(choreography.end),
+      pinValues,
+      Float64Array.from(formations, (formation) => formation.t),
+      formationPoints,
+      choreography.settings ?? {},
+    );
+    if (answer.message) throw new SambaError(answer.message);
+    if (!answer.frames.every(Number.isFinite)) throw new SambaError('the solver produced a non-finite coordinate');
+    return { n, frames: answer.frames, passes: answer.passes, error: answer.error, history: answer.history };
+  }
+
+  // The result in the file format's result shape: frames as f + 2 arrays of n [x, y] points.
+  solve(choreography) {
+    return toResultFormat(this.solveFlat(choreography));
+  }
+}
+
+export function toResultFormat({ n, frames, passes, error, history }) {
+  return { frames: framesToPoints(frames, n), passes, error, history: Array.from(history) };
+}

@@ -1,0 +1,99 @@
+// examples.js: the paper's configurations (Rossignac, Luffel, Vinacua 2012), in stage units like the
+// paper's pixels on a stage of 800 x 500, radius 150. The paper prints no coordinates, so these are
+// re-creations of what its figures show.
+import { withDefaults } from './state.js';
+
+function ring(count, center, radius, firstAngle = 0) {
+  return Array.from({ length: count }, (_, i) => {
+    const angle = firstAngle + (2 * Math.PI * i) / count;
+    return [center[0] + radius * Math.cos(angle), center[1] + radius * Math.sin(angle)];
+  });
+}
+
+function chain(count) {
+  return Array.from({ length: count - 1 }, (_, i) => [i, i + 1]);
+}
+
+function lineToCircle() {
+  const count = 12;
+  const start = Array.from({ length: count }, (_, i) => [100 + (600 * i) / (count - 1), 400]);
+  return withDefaults({ start, end: ring(count, [400, 220], 160, Math.PI), links: [...chain(count), [count - 1, 0]] });
+}
+
+// Figure 4: a group given only its start (left) and end (right) formations: a block of four rows
+// becomes a wedge, each dancer holding hands with its row neighbours.
+function figure4() {
+  const rows = 4;
+  const columns = 5;
+  const start = [];
+  const end = [];
+  const links = [];
+  for (let r = 0; r < rows; ++r) {
+    for (let c = 0; c < columns; ++c) {
+      const i = r * columns + c;
+      start.push([90 + 45 * c, 130 + 70 * r]);
+      end.push([500 + 50 * c + 15 * r, 60 + 55 * r + 22 * c + (r > 1 ? 60 : 0)]);
+      if (c > 0) links.push([i - 1, i]);
+      if (r > 0) links.push([i - columns, i]);
+    }
+  }
+  return withDefaults({ start, end, links });
+}
+
+// Figure 7: two disjoint clusters that swap sides; the first pass lets them interpenetrate,
+// later passes resolve it.
+function figure7() {
+  const left = ring(6, [190, 250], 55).concat([[190, 250]]);
+  const right = ring(6, [610, 270], 55).concat([[610, 270]]);
+  const shift = (points, dx) => points.map(([x, y]) => [x + dx, y]);
+  const start = left.concat(right);
+  const end = shift(left, 400).concat(shift(right, -400));
+  const clusterLinks = (first) => [...ring(6, [0, 0], 1).map((_, i) => [first + i, first + ((i + 1) % 6)]), [first, first + 6]];
+  return withDefaults({ start, end, links: [...clusterLinks(0), ...clusterLinks(7)] });
+}
+
+export const EXAMPLES = [
+  { id: 'figure-4', title: 'Figure 4: a group', make: figure4 },
+  { id: 'line-to-circle', title: 'A line to a circle', make: lineToCircle },
+  {
+    id: 'figure-1a',
+    title: 'Figure 1a: one dancer',
+    make: () => withDefaults({ start: [[150, 300]], end: [[650, 200]] }),
+  },
+  {
+    id: 'figure-1b',
+    title: 'Figure 1b: two dancers, constant distance',
+    make: () => withDefaults({ start: [[200, 300], [320, 300]], end: [[560, 140], [560, 260]], settings: { motion: 'spiral' } }),
+  },
+  {
+    id: 'figure-1c',
+    title: 'Figure 1c: two dancers, distance changes',
+    make: () => withDefaults({ start: [[180, 320], [260, 320]], end: [[520, 120], [660, 260]], settings: { motion: 'spiral' } }),
+  },
+  {
+    id: 'figure-1d',
+    title: 'Figure 1d: three dancers (SAM)',
+    make: () =>
+      withDefaults({
+        start: [[120, 380], [260, 380], [150, 260]],
+        end: [[560, 120], [640, 250], [480, 220]],
+        links: [[0, 1], [1, 2], [2, 0]],
+        settings: { motion: 'sam' },
+      }),
+  },
+  {
+    id: 'figure-2',
+    title: 'Figure 2: two dancers compared',
+    make: () => withDefaults({ start: [[150, 330], [260, 230]], end: [[580, 160], [660, 360]], settings: { motion: 'linear' } }),
+  },
+  {
+    id: 'figure-3',
+    title: 'Figure 3: one dancer stays in place',
+    make: () => withDefaults({ start: [[400, 260], [200, 300]], end: [[400, 260], [560, 120]], settings: { motion: 'linear' } }),
+  },
+  { id: 'figure-7', title: 'Figure 7: two clusters', make: figure7 },
+];
+
+export function example(id) {
+  return (EXAMPLES.find((entry) => entry.id === id) ?? EXAMPLES[0]).make();
+}

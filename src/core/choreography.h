@@ -1,0 +1,70 @@
+// choreography.h: the plain data of a choreography and of a computed result.
+//
+// A choreography gives n dancers' start and end positions on the stage (stage units, y down as on a
+// screen, though nothing here depends on the orientation), optional names, colours, hand-holding
+// links, pins (a dancer at a place at a time), key formations (every dancer at a place at a time) and
+// the solver settings. Times run from 0 (start) to 1 (end).
+//
+// A result holds f + 2 frames of n points: frame 0 is `start` and frame f + 1 is `end`, exactly; frame
+// k is at time k / (f + 1). `history[p]` is the steadiness error after pass p + 1, `error` the last
+// entry (or the error of the frames when no pass ran), `passes` the number of passes run.
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <string>
+#include <vector>
+
+namespace samba {
+
+using Point = Eigen::Vector2d;
+using Formation = std::vector<Point>;
+
+enum class Motion { Linear, Dynamic, Spiral, Sam, Lisama, Samba };
+enum class Schedule { Halving, Fixed };
+
+struct Settings {
+  Motion motion = Motion::Samba;
+  int frames = 30;            // f, the number of intermediate frames, 1..2000
+  double radius = 150;        // r of the kernel (eq. 3), > 0
+  int spread = 8;             // starting spread d of Algorithm 1, >= 1
+  Schedule schedule = Schedule::Halving;
+  double step = 0.5;          // fraction of the way towards the LISAMA prediction, in (0, 1]
+  int maxPasses = 1000;       // pass cap, 0..100000 (the first pass counts)
+  double tolerance = 1e-6;    // stop when a pass moves no dancer by more than tolerance * stage size
+};
+
+struct Dancer {
+  std::string name;
+  std::string color;
+};
+
+struct Pin {
+  int dancer = 0;
+  double t = 0.5;  // in (0, 1)
+  Point at = Point::Zero();
+};
+
+struct KeyFormation {
+  double t = 0.5;  // in (0, 1), strictly increasing along the list
+  Formation at;    // n points
+};
+
+struct Choreography {
+  Formation start;
+  Formation end;
+  std::vector<Dancer> dancers;               // empty or n entries
+  std::vector<std::array<int, 2>> links;     // pairs of dancer indices
+  std::vector<Pin> pins;
+  std::vector<KeyFormation> formations;
+  Settings settings;
+};
+
+struct Result {
+  std::vector<Formation> frames;  // f + 2 formations of n points
+  int passes = 0;
+  double error = 0;
+  std::vector<double> history;    // steadiness error after each pass
+};
+
+}  // namespace samba

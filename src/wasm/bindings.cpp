@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/bench_cases.h"
 #include "choreography.h"
 #include "choreography_json.h"
 #include "samba.h"
@@ -138,9 +139,23 @@ val validate(const std::string& text) {
   }
 }
 
+// The cases `samba-choreo bench` times (src/cli/bench_cases.h), built by the same code, so the
+// WebAssembly timings are of bit-identical inputs. Returns [{name, json}] with json a choreography file.
+val benchCases() {
+  val out = val::array();
+  for (const samba::BenchCase& benchCase : samba::benchCases()) {
+    val entry = val::object();
+    entry.set("name", benchCase.name);
+    entry.set("json", samba::writeChoreography(benchCase.choreography));
+    out.call<void>("push", entry);
+  }
+  return out;
+}
+
 }  // namespace
 
 EMSCRIPTEN_BINDINGS(samba) {
   emscripten::function("_solve", &solve);
   emscripten::function("_validate", &validate);
+  emscripten::function("_benchCases", &benchCases);
 }

@@ -1,0 +1,165 @@
+// The WebAssembly solver through the same wrapper the page uses (web/samba.js): it must compute the
+// very bits of the native samba-choreo, report bad input as a SambaError with the core's message,
+// and never hand out a non-finite coordinate.
+//
+// Needs build-scripts/build-wasm.sh (web/wasm/) and the native build (build/native/samba-choreo).
+import assert from 'node:assert/strict';
+import { execFileSync } from 'node:child_process';
+import { mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { after, before, describe, test } from 'node:test';
+import { fileURLToPath } from 'node:url';
+
+import { MAX_TEXT_BYTES, SambaError, createSolver } from '../../web/samba.js';
+
+const root = fileURLToPath(new URL('../../', import.meta.url));
+const nativeTool = join(root, 'build/native/samba-choreo');
+const wasmBinary = readFileSync(join(root, 'web/wasm/samba-core.wasm'));
+
+let solver;
+let scratch;
+before(async () => {
+  solver = await createSolver({ wasmBinary });
+  scratch = mkdtempSync(join(tmpdir(), 'samba-wasm-test-'));
+});
+after(() => rmSync(scratch, { recursive: true, force: true }));
+
+function nativeSteady(choreography, name) {
+  const file = join(scratch, `${name}.json`);
+  writeFileSync(file, JSON.stringify(choreography));
+  return JSON.parse(execFileSync(nativeTool, ['steady', file], { encoding: 'utf8', maxBuffer: 64 << 20 }));
+}
+
+// The bits of every number, so that -0 against 0 or a last-bit difference fails the comparison.
+function bits(numbers) {
+  return Array.from(new BigUint64Array(Float64Array.from(numbers).buffer), (word) => word.toString(16));
+}
+
+const ring = (count, cx, cy, radius, phase = 0) =>
+  Array.from({ length: count }, (_, i) => [cx + radius * Math.cos(phase + (2 * Math.PI * i) / count), cy + radius * Math.sin(phase + (2 * Math.PI * i) / count)]);
+
+// A fixed pseudo-random sequence (a linear congruential generator), the same in every run.
+function randomPoints(count, seed) {
+  let state = seed;
+  const next = () => {
+    state = (state * 1103515245 + 12345) % 2147483648;
+    return (800 * state) / 2147483648;
+  };
+  return Array.from({ length: count }, () => [next(), next() * 0.6]);
+}
+
+const agreementCases = {
+  'two dancers, spiral': { start: [[200, 300], [320, 300]], end: [[560, 140], [560, 260]], settings: { motion: 'spiral' } },
+  'two dancers, dynamic': { start: [[150, 330], [260, 230]], end: [[580, 160], [660, 360]], settings: { motion: 'dynamic' } },
+  'three dancers, sam': { start: [[120, 380], [260, 380], [150, 260]], end: [[560, 120], [640, 250], [480, 220]], settings: { motion: 'sam' } },
+  'line to circle, samba': {
+    start: Array.from({ length: 12 }, (_, i) => [100 + 50 * i, 400]),
+    end: ring(12, 400, 220, 160, Math.PI),
+  },
+  'random group, lisama': { start: randomPoints(20, 7), end: randomPoints(20, 11), settings: { motion: 'lisama' } },
+  'random group, samba fixed spread, pinned': {
+    start: randomPoints(15, 3),
+    end: randomPoints(15, 5),
+    pins: [{ dancer: 2, t: 0.5, at: [400, 250] }],
+    settings: { schedule: 'fixed', maxPasses: 200 },
+  },
+};
+
+describe('native and WebAssembly agree bit for bit', () => {
+  for (const [name, choreography] of Object.entries(agreementCases)) {
+    test(name, () => {
+      const native = nativeSteady(choreography, name.replace(/[^a-z]+/g, '-'));
+      const wasm = solver.solve(choreography);
+      assert.equal(wasm.passes, native.passes);
+      assert.deepEqual(bits(wasm.history), bits(native.history));
+      assert.deepEqual(bits([wasm.error]), bits([native.error]));
+      assert.deepEqual(bits(wasm.frames.flat(2)), bits(native.frames.flat(2)));
+    });
+  }
+});
+
+describe('results', () => {
+  test('frame 0 is start and frame f + 1 is end, exactly', () => {
+    const choreography = agreementCases['line to circle, samba'];
+    const { frames } = solver.solve(choreography);
+    assert.equal(frames.length, 32);
+    assert.deepEqual(frames[0], choreography.start);
+    assert.deepEqual(frames[31], choreography.end);
+  });
+
+  test('the error history falls on a group (the solver ran passes)', () => {
+    const { passes, history, error } = solver.solve(agreementCases['line to circle, samba']);
+    assert.ok(passes > 1);
+    assert.equal(history.length, passes);
+    assert.equal(error, history.at(-1));
+    assert.ok(history.at(-1) < history[0]);
+  });
+
+  const degenerate = {
+    'every dancer on one spot': { start: [[400, 250], [400, 250], [400, 250], [400, 250]], end: [[100, 100], [100, 100], [100, 100], [100, 100]] },
+    'nobody moves': { start: ring(8, 400, 250, 100), end: ring(8, 400, 250, 100) },
+    'a line to the same line reversed': {
+      start: Array.from({ length: 10 }, (_, i) => [100 + 60 * i, 250]),
+      end: Array.from({ length: 10 }, (_, i) => [640 - 60 * i, 250]),
+    },
+    'coordinates at the limit': { start: [[-1e7, -1e7], [1e7, 1e7], [0, 0]], end: [[1e7, -1e7], [-1e7, 1e7], [1, 1]] },
+    'a tiny radius': { start: randomPoints(10, 13), end: randomPoints(10, 17), settings: { radius: 1e-6 } },
+    'a huge radius': { start: randomPoints(10, 19), end: randomPoints(10, 23), settings: { radius: 1e8 } },
+    'two dancers swap places, spiral': { start: [[100, 100], [200, 100]], end: [[200, 100], [100, 100]], settings: { motion: 'spiral' } },
+    'three collinear dancers, sam': { start: [[0, 0], [1, 0], [2, 0]], end: [[0, 5], [1, 5], [2, 5]], settings: { motion: 'sam' } },
+  };
+  for (const [name, choreography] of Object.entries(degenerate)) {
+    test(`no NaN comes out: ${name}`, () => {
+      let result;
+      try {
+        result = solver.solveFlat(choreography);
+      } catch (error) {
+        // Refusing an input is allowed, but only as a SambaError with a message.
+        assert.ok(error instanceof SambaError, `threw ${error}`);
+        assert.ok(error.message.length > 0);
+        return;
+      }
+      assert.ok(result.frames.every(Number.isFinite));
+      assert.ok(Array.from(result.history).every(Number.isFinite));
+      assert.ok(Number.isFinite(result.error));
+    });
+  }
+});
+
+describe('errors cross as SambaError with the core message', () => {
+  const rejects = (run, pattern) => {
+    assert.throws(run, (error) => {
+      assert.ok(error instanceof SambaError, `not a SambaError: ${error}`);
+      assert.ok(error instanceof Error);
+      assert.match(error.message, pattern);
+      return true;
+    });
+  };
+
+  test('malformed JSON', () => rejects(() => solver.validate('{"start": [[1, 2]'), /malformed JSON/));
+  test('a field the format does not have', () =>
+    rejects(() => solver.validate('{"start": [[1, 2]], "end": [[3, 4]], "colour": 1}'), /unknown field "colour"/));
+  test('start and end of different sizes', () => rejects(() => solver.validate('{"start": [[1, 2], [3, 4]], "end": [[3, 4]]}'), /end/));
+  test('a huge coordinate', () => rejects(() => solver.validate('{"start": [[1e300, 2]], "end": [[3, 4]]}'), /start\[0\]\[0\]/));
+  test('too many dancers', () => {
+    const points = JSON.stringify(Array.from({ length: 10001 }, () => [1, 2]));
+    rejects(() => solver.validate(`{"start": ${points}, "end": ${points}}`), /10,?000|dancers/);
+  });
+  test('text over 1 MiB is refused before parsing', () =>
+    rejects(() => solver.validate(`{"start": [[1, 2]], "end": [[3, 4]]}${' '.repeat(MAX_TEXT_BYTES)}`), /larger than 1 MiB/));
+  test('NaN handed to solve', () => rejects(() => solver.solve({ start: [[NaN, 0]], end: [[0, 0]] }), /start\[0\]\[0\]: not a finite number/));
+  test('a motion for another group size', () =>
+    rejects(() => solver.solve({ start: [[0, 0], [1, 0], [2, 2]], end: [[0, 0], [1, 0], [2, 2]], settings: { motion: 'spiral' } }), /settings\.motion/));
+  test('an unknown motion', () => rejects(() => solver.solve({ start: [[0, 0]], end: [[1, 1]], settings: { motion: 'tango' } }), /unknown motion "tango"/));
+});
+
+test('validate returns the normalized choreography with the same number bits', () => {
+  const tricky = [[0.1 + 0.2, 1 / 3], [Math.PI * 100, -2.5e-17], [5e-324, 123456.789e-3], [1e7, -9999999.999999998]];
+  const { choreography } = solver.validate(JSON.stringify({ start: tricky, end: tricky.map(([x, y]) => [y, x]) }));
+  assert.deepEqual(bits(choreography.start.flat()), bits(tricky.flat()));
+  assert.deepEqual(bits(choreography.end.flat()), bits(tricky.map(([x, y]) => [y, x]).flat()));
+  assert.deepEqual(choreography.links, [[0, 1], [1, 2], [2, 3]]);
+  assert.equal(choreography.settings.radius, 150);
+  assert.equal(choreography.dancers.length, 4);
+});

@@ -1,0 +1,47 @@
+// validation.h: checks that a choreography (or a list of frames) is one the solver can take.
+//
+// checkChoreography(c) returns "" when c is valid, else one message that names the field, as a JSON
+// path of the file format (choreography_json.h), and what is wrong with it, e.g.
+//   start[3][1]: not a finite number        end has 4 points, start has 5
+//   settings.frames: must be 1..2000        pins[1].dancer: no dancer 9
+// The first problem found is reported, in the order of the file format's fields. The solver
+// (samba.h) assumes its input passed this check; every limit here exists so that it cannot overflow,
+// run out of memory or produce NaN:
+//   1..10,000 dancers; coordinates finite with |x| <= 1e7; dancers empty or one entry per dancer,
+//   colours empty or "#" and 3, 4, 6 or 8 hex digits; at most 100,000 links between two different
+//   existing dancers; at most 10,000 pins, each of an existing dancer at a time strictly inside (0, 1),
+//   no two pins placing one dancer at one time in different places; at most 100 key formations of n
+//   points at strictly increasing times strictly inside (0, 1), agreeing with every pin at their time;
+//   frames 1..2000; radius in [1e-6, 1e8]; spread 1..2000; step in (0, 1]; maxPasses 0..100,000;
+//   tolerance finite and >= 0; DYNAMIC and SPIRAL need exactly 2 dancers, SAM exactly 3.
+//
+// checkFrames(frames, radius) checks the input of a steadiness measurement (steadiness.h) the same
+// way: 2..2002 frames of 1..10,000 points each, all the same size, coordinates as above, radius as
+// above. Paths are frames[k][i][j] and settings.radius.
+//
+// Both functions throw no exception (the WebAssembly build calls them at its boundary).
+#pragma once
+
+#include "choreography.h"
+
+#include <string>
+#include <vector>
+
+namespace samba {
+
+constexpr int kMaxDancers = 10000;
+constexpr double kMaxCoordinate = 1e7;
+constexpr int kMaxIntermediateFrames = 2000;
+constexpr int kMaxFormations = 100;
+constexpr int kMaxPins = 10000;
+constexpr int kMaxLinks = 100000;
+constexpr int kMaxSpread = 2000;
+constexpr int kMaxPassCap = 100000;
+constexpr double kMinRadius = 1e-6;
+constexpr double kMaxRadius = 1e8;
+
+std::string checkChoreography(const Choreography& choreography);
+
+std::string checkFrames(const std::vector<Formation>& frames, double radius);
+
+}  // namespace samba

@@ -1,0 +1,3 @@
+// main.cpp: the doctest main of the native test suites (samba_tests and samba_cli_tests).
+#define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN
+#include <doctest/doctest.h>

@@ -1,0 +1,408 @@
+#include "choreography_json.h"
+
+#include "validation.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace samba {
+namespace {
+
+using nlohmann::json;
+using nlohmann::ordered_json;
+
+// A problem with the input; its message is the one-line error returned to the caller.
+struct InputError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// Legitimate files nest 6 levels deep and hold a few million values at most (100 key formations of
+// 10,000 points); the caps keep a hostile 64 MiB file from building a far larger tree in memory.
+constexpr int kMaxDepth = 16;
+constexpr long kMaxValues = 8000000;
+
+// Follows the parser's events to know the JSON path of the value being read. nlohmann refuses a
+// number too big for a double (1e400) with no path; with this it is reported like any other
+// non-finite coordinate, e.g. `start[0][1]: not a finite number`.
+class PathTracker {
+ public:
+  void onEvent(json::parse_event_t event, const json& parsed) {
+    switch (event) {
+      case json::parse_event_t::object_start: levels_.push_back({false, 0, ""}); break;
+      case json::parse_event_t::array_start: levels_.push_back({true, 0, ""}); break;
+      case json::parse_event_t::key: levels_.back().key = parsed.get<std::string>(); break;
+      case json::parse_event_t::object_end:
+      case json::parse_event_t::array_end:
+        levels_.pop_back();
+        countElement();
+        break;
+      case json::parse_event_t::value: countElement(); break;
+    }
+  }
+
+  std::string path() const {
+    std::string path;
+    for (const Level& level : levels_) {
+      if (level.isArray) path += "[" + std::to_string(level.elements) + "]";
+      else path += (path.empty() ? "" : ".") + level.key;
+    }
+    return path.empty() ? "input" : path;
+  }
+
+ private:
+  struct Level {
+    bool isArray;
+    size_t elements;  // elements of an array read so far
+    std::string key;  // key of the object's member being read
+  };
+
+  void countElement() {
+    if (!levels_.empty() && levels_.back().isArray) ++levels_.back().elements;
+  }
+
+  std::vector<Level> levels_;
+};
+
+json parseText(const std::string& text) {
+  if (text.size() > kMaxInputBytes) throw InputError("input is over 64 MiB");
+  long values = 0;
+  PathTracker tracker;
+  auto limit = [&values, &tracker](int depth, json::parse_event_t event, json& parsed) {
+    if (depth > kMaxDepth) throw InputError("input nests deeper than 16 levels");
+    if (event == json::parse_event_t::value || event == json::parse_event_t::object_start ||
+        event == json::parse_event_t::array_start) {
+      if (++values > kMaxValues) throw InputError("input holds more than 8000000 values");
+    }
+    tracker.onEvent(event, parsed);
+    return true;
+  };
+  try {
+    return json::parse(text, limit);
+  } catch (const json::out_of_range& e) {
+    if (e.id == 406) throw InputError(tracker.path() + ": not a finite number");
+    throw InputError(std::string("malformed JSON: ") + e.what());
+  } catch (const json::parse_error& e) {
+    // nlohmann's text reads "[json.exception.parse_error.101] parse error at line 1, column 5: what";
+    // keep the "what" and give the byte position it reports.
+    std::string what = e.what();
+    const std::string marker = "parse error";
+    size_t at = what.find(marker);
+    size_t colon = at == std::string::npos ? std::string::npos : what.find(": ", at);
+    if (colon != std::string::npos) what = what.substr(colon + 2);
+    throw InputError("malformed JSON at byte " + std::to_string(e.byte) + ": " + what);
+  }
+}
+
+std::string at(const std::string& path, size_t i) { return path + "[" + std::to_string(i) + "]"; }
+
+// A quoted, shortened copy of a name the user wrote, safe to put in a one-line message.
+std::string quotedName(const std::string& name) {
+  constexpr size_t kLongest = 40;
+  std::string text = json(name.substr(0, kLongest)).dump(-1, ' ', false,
+                                                         json::error_handler_t::replace);
+  return name.size() > kLongest ? text + "..." : text;
+}
+
+void requireObject(const json& j, const std::string& path, const std::vector<std::string>& known,
+                   const std::vector<std::string>& ignored = {}) {
+  if (!j.is_object()) throw InputError((path.empty() ? "input" : path) + ": must be an object");
+  for (auto item = j.begin(); item != j.end(); ++item) {
+    const std::string& key = item.key();
+    bool listed = false;
+    for (const std::string& name : known) listed = listed || key == name;
+    for (const std::string& name : ignored) listed = listed || key == name;
+    if (!listed) throw InputError((path.empty() ? "input" : path) + ": unknown field " + quotedName(key));
+  }
+}
+
+double readNumber(const json& j, const std::string& path) {
+  if (!j.is_number()) throw InputError(path + ": must be a number");
+  return j.get<double>();
+}
+
+// Integers may arrive as floats (3e1, 30.0); values beyond int are clamped, which the range checks
+// of validation.h then refuse.
+int readInteger(const json& j, const std::string& path) {
+  if (j.is_number_integer()) {
+    if (j.is_number_unsigned()) {
+      auto value = j.get<std::uint64_t>();
+      return value > static_cast<std::uint64_t>(std::numeric_limits<int>::max())
+                 ? std::numeric_limits<int>::max()
+                 : static_cast<int>(value);
+    }
+    auto value = j.get<std::int64_t>();
+    if (value > std::numeric_limits<int>::max()) return std::numeric_limits<int>::max();
+    if (value < std::numeric_limits<int>::min()) return std::numeric_limits<int>::min();
+    return static_cast<int>(value);
+  }
+  if (j.is_number_float()) {
+    double value = j.get<double>();
+    if (std::isfinite(value) && value == std::floor(value)) {
+      if (value > std::numeric_limits<int>::max()) return std::numeric_limits<int>::max();
+      if (value < std::numeric_limits<int>::min()) return std::numeric_limits<int>::min();
+      return static_cast<int>(value);
+    }
+  }
+  throw InputError(path + ": must be an integer");
+}
+
+std::string readString(const json& j, const std::string& path) {
+  if (!j.is_string()) throw InputError(path + ": must be a string");
+  return j.get<std::string>();
+}
+
+const json& requireArray(const json& j, const std::string& path, const char* ofWhat) {
+  if (!j.is_array()) throw InputError(path + ": must be an array of " + ofWhat);
+  return j;
+}
+
+Point readPoint(const json& j, const std::string& path) {
+  if (!j.is_array() || j.size() != 2) throw InputError(path + ": must be [x, y]");
+  return Point(readNumber(j[0], at(path, 0)), readNumber(j[1], at(path, 1)));
+}
+
+Formation readFormation(const json& j, const std::string& path) {
+  requireArray(j, path, "[x, y] points");
+  Formation formation;
+  formation.reserve(j.size());
+  for (size_t i = 0; i < j.size(); ++i) formation.push_back(readPoint(j[i], at(path, i)));
+  return formation;
+}
+
+Motion readMotion(const json& j, const std::string& path) {
+  std::string name = readString(j, path);
+  if (name == "linear") return Motion::Linear;
+  if (name == "dynamic") return Motion::Dynamic;
+  if (name == "spiral") return Motion::Spiral;
+  if (name == "sam") return Motion::Sam;
+  if (name == "lisama") return Motion::Lisama;
+  if (name == "samba") return Motion::Samba;
+  throw InputError(path + ": unknown motion " + quotedName(name) +
+                   " (linear, dynamic, spiral, sam, lisama or samba)");
+}
+
+Schedule readSchedule(const json& j, const std::string& path) {
+  std::string name = readString(j, path);
+  if (name == "halving") return Schedule::Halving;
+  if (name == "fixed") return Schedule::Fixed;
+  throw InputError(path + ": unknown schedule " + quotedName(name) + " (halving or fixed)");
+}
+
+Settings readSettings(const json& j) {
+  const std::string path = "settings";
+  requireObject(j, path, {"motion", "frames", "radius", "spread", "schedule", "step", "maxPasses",
+                          "tolerance"});
+  Settings s;
+  if (j.contains("motion")) s.motion = readMotion(j["motion"], path + ".motion");
+  if (j.contains("frames")) s.frames = readInteger(j["frames"], path + ".frames");
+  if (j.contains("radius")) s.radius = readNumber(j["radius"], path + ".radius");
+  if (j.contains("spread")) s.spread = readInteger(j["spread"], path + ".spread");
+  if (j.contains("schedule")) s.schedule = readSchedule(j["schedule"], path + ".schedule");
+  if (j.contains("step")) s.step = readNumber(j["step"], path + ".step");
+  if (j.contains("maxPasses")) s.maxPasses = readInteger(j["maxPasses"], path + ".maxPasses");
+  if (j.contains("tolerance")) s.tolerance = readNumber(j["tolerance"], path + ".tolerance");
+  return s;
+}
+
+std::vector<Dancer> readDancers(const json& j) {
+  requireArray(j, "dancers", "{\"name\", \"color\"} objects");
+  std::vector<Dancer> dancers;
+  for (size_t i = 0; i < j.size(); ++i) {
+    const std::string path = at("dancers", i);
+    requireObject(j[i], path, {"name", "color"});
+    Dancer dancer;
+    if (j[i].contains("name")) dancer.name = readString(j[i]["name"], path + ".name");
+    if (j[i].contains("color")) dancer.color = readString(j[i]["color"], path + ".color");
+    dancers.push_back(dancer);
+  }
+  return dancers;
+}
+
+std::vector<std::array<int, 2>> readLinks(const json& j) {
+  requireArray(j, "links", "[i, j] pairs");
+  std::vector<std::array<int, 2>> links;
+  for (size_t k = 0; k < j.size(); ++k) {
+    const std::string path = at("links", k);
+    if (!j[k].is_array() || j[k].size() != 2) throw InputError(path + ": must be [i, j]");
+    links.push_back({readInteger(j[k][0], at(path, 0)), readInteger(j[k][1], at(path, 1))});
+  }
+  return links;
+}
+
+std::vector<Pin> readPins(const json& j) {
+  requireArray(j, "pins", "{\"dancer\", \"t\", \"at\"} objects");
+  std::vector<Pin> pins;
+  for (size_t k = 0; k < j.size(); ++k) {
+    const std::string path = at("pins", k);
+    requireObject(j[k], path, {"dancer", "t", "at"});
+    for (const char* key : {"dancer", "t", "at"})
+      if (!j[k].contains(key)) throw InputError(path + "." + key + ": missing");
+    Pin pin;
+    pin.dancer = readInteger(j[k]["dancer"], path + ".dancer");
+    pin.t = readNumber(j[k]["t"], path + ".t");
+    pin.at = readPoint(j[k]["at"], path + ".at");
+    pins.push_back(pin);
+  }
+  return pins;
+}
+
+std::vector<KeyFormation> readFormations(const json& j) {
+  requireArray(j, "formations", "{\"t\", \"at\"} objects");
+  std::vector<KeyFormation> formations;
+  for (size_t k = 0; k < j.size(); ++k) {
+    const std::string path = at("formations", k);
+    requireObject(j[k], path, {"t", "at"});
+    for (const char* key : {"t", "at"})
+      if (!j[k].contains(key)) throw InputError(path + "." + key + ": missing");
+    KeyFormation formation;
+    formation.t = readNumber(j[k]["t"], path + ".t");
+    formation.at = readFormation(j[k]["at"], path + ".at");
+    formations.push_back(formation);
+  }
+  return formations;
+}
+
+Choreography readChoreography(const json& j) {
+  requireObject(j, "",
+                {"format", "version", "start", "end", "dancers", "links", "pins", "formations",
+                 "settings"},
+                {"frames", "passes", "error", "history"});
+  if (j.contains("format") && j["format"] != "samba") throw InputError("format: must be \"samba\"");
+  if (j.contains("version")) {
+    int version = readInteger(j["version"], "version");
+    if (version != 1) throw InputError("version: unsupported version " + std::to_string(version));
+  }
+  for (const char* key : {"start", "end"})
+    if (!j.contains(key)) throw InputError(std::string(key) + ": missing (it is required)");
+  Choreography c;
+  c.start = readFormation(j["start"], "start");
+  c.end = readFormation(j["end"], "end");
+  if (j.contains("dancers")) c.dancers = readDancers(j["dancers"]);
+  if (j.contains("links")) {
+    c.links = readLinks(j["links"]);
+  } else {
+    for (size_t i = 1; i < c.start.size(); ++i)
+      c.links.push_back({static_cast<int>(i - 1), static_cast<int>(i)});
+  }
+  if (j.contains("pins")) c.pins = readPins(j["pins"]);
+  if (j.contains("formations")) c.formations = readFormations(j["formations"]);
+  if (j.contains("settings")) c.settings = readSettings(j["settings"]);
+  return c;
+}
+
+ordered_json pointJson(const Point& p) { return ordered_json::array({p.x(), p.y()}); }
+
+ordered_json formationJson(const Formation& formation) {
+  ordered_json points = ordered_json::array();
+  for (const Point& p : formation) points.push_back(pointJson(p));
+  return points;
+}
+
+const char* motionName(Motion motion) {
+  switch (motion) {
+    case Motion::Linear: return "linear";
+    case Motion::Dynamic: return "dynamic";
+    case Motion::Spiral: return "spiral";
+    case Motion::Sam: return "sam";
+    case Motion::Lisama: return "lisama";
+    case Motion::Samba: return "samba";
+  }
+  return "samba";
+}
+
+ordered_json choreographyJson(const Choreography& c) {
+  ordered_json j;
+  j["format"] = "samba";
+  j["version"] = 1;
+  j["start"] = formationJson(c.start);
+  j["end"] = formationJson(c.end);
+  ordered_json dancers = ordered_json::array();
+  for (size_t i = 0; i < c.start.size(); ++i) {
+    const Dancer dancer = i < c.dancers.size() ? c.dancers[i] : Dancer{};
+    dancers.push_back({{"name", dancer.name}, {"color", dancer.color}});
+  }
+  j["dancers"] = dancers;
+  ordered_json links = ordered_json::array();
+  for (const auto& link : c.links) links.push_back({link[0], link[1]});
+  j["links"] = links;
+  ordered_json pins = ordered_json::array();
+  for (const Pin& pin : c.pins)
+    pins.push_back({{"dancer", pin.dancer}, {"t", pin.t}, {"at", pointJson(pin.at)}});
+  j["pins"] = pins;
+  ordered_json formations = ordered_json::array();
+  for (const KeyFormation& formation : c.formations)
+    formations.push_back({{"t", formation.t}, {"at", formationJson(formation.at)}});
+  j["formations"] = formations;
+  const Settings& s = c.settings;
+  j["settings"] = {{"motion", motionName(s.motion)},
+                   {"frames", s.frames},
+                   {"radius", s.radius},
+                   {"spread", s.spread},
+                   {"schedule", s.schedule == Schedule::Fixed ? "fixed" : "halving"},
+                   {"step", s.step},
+                   {"maxPasses", s.maxPasses},
+                   {"tolerance", s.tolerance}};
+  return j;
+}
+
+// Names and colours are user text; invalid UTF-8 in them is replaced rather than thrown on.
+std::string dump(const ordered_json& j) {
+  return j.dump(-1, ' ', false, ordered_json::error_handler_t::replace);
+}
+
+}  // namespace
+
+ParsedChoreography parseChoreography(const std::string& text) {
+  ParsedChoreography parsed;
+  try {
+    parsed.value = readChoreography(parseText(text));
+    parsed.error = checkChoreography(parsed.value);
+  } catch (const InputError& e) {
+    parsed.error = e.what();
+  }
+  return parsed;
+}
+
+ParsedFrames parseFrames(const std::string& text) {
+  ParsedFrames parsed;
+  try {
+    json j = parseText(text);
+    if (!j.is_object()) throw InputError("input: must be an object");
+    if (!j.contains("frames")) throw InputError("frames: missing (it is required)");
+    const json& frames = requireArray(j["frames"], "frames", "formations");
+    for (size_t k = 0; k < frames.size(); ++k)
+      parsed.frames.push_back(readFormation(frames[k], at("frames", k)));
+    if (j.contains("settings")) {
+      const json& settings = j["settings"];
+      if (!settings.is_object()) throw InputError("settings: must be an object");
+      if (settings.contains("radius"))
+        parsed.radius = readNumber(settings["radius"], "settings.radius");
+    }
+    parsed.error = checkFrames(parsed.frames, parsed.radius);
+  } catch (const InputError& e) {
+    parsed.error = e.what();
+  }
+  return parsed;
+}
+
+std::string writeChoreography(const Choreography& choreography) {
+  return dump(choreographyJson(choreography));
+}
+
+std::string writeResult(const Choreography& choreography, const Result& result) {
+  ordered_json j = choreographyJson(choreography);
+  ordered_json frames = ordered_json::array();
+  for (const Formation& frame : result.frames) frames.push_back(formationJson(frame));
+  j["frames"] = frames;
+  j["passes"] = result.passes;
+  j["error"] = result.error;
+  j["history"] = result.history;
+  return dump(j);
+}
+
+}  // namespace samba

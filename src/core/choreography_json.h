@@ -1,0 +1,64 @@
+// choreography_json.h: reads and writes the SAMBA file format (JSON text, in memory, no I/O).
+//
+// parseChoreography(text) reads a choreography:
+//   { "format": "samba", "version": 1,
+//     "start": [[x, y], ...], "end": [[x, y], ...],
+//     "dancers": [{"name": "Ana", "color": "#d33"}, ...],
+//     "links": [[0, 1], [1, 2]],
+//     "pins": [{"dancer": 0, "t": 0.5, "at": [x, y]}],
+//     "formations": [{"t": 0.4, "at": [[x, y], ...]}],
+//     "settings": {"motion": "samba", "frames": 30, "radius": 150, "spread": 8,
+//                  "schedule": "halving", "step": 0.5, "maxPasses": 1000, "tolerance": 1e-6} }
+// Only `start` and `end` are required. Defaults: no dancer names or colours (`dancers` stays empty),
+// links a chain in dancer order (0-1, 1-2, ...; written out explicitly into `value.links`), no pins,
+// no key formations, the Settings defaults of choreography.h. motion is one of linear, dynamic,
+// spiral, sam, lisama, samba; schedule one of halving, fixed. Integers may be written as integral
+// numbers (30 or 30.0 or 3e1). The fields a result adds (frames, passes, error, history) are ignored,
+// so a result reads back as its choreography; any other unknown field is refused, to catch typos.
+// On success `error` is ""; otherwise `value` is unspecified and `error` is one line naming the JSON
+// path and the problem: `input is over 64 MiB`, `malformed JSON at byte 12: ...` (nlohmann's
+// position and message), `settings.frames: must be an integer`, `start[2]: must be [x, y]`,
+// `format: must be "samba"`, `version: unsupported version 3`, `settings.motion: unknown motion
+// "fast" ...`, or a message of checkChoreography (validation.h), which every parsed value passes.
+//
+// parseFrames(text) reads the input of a steadiness measurement: {"frames": [formation, ...],
+// "settings": {"radius": r}} with settings and radius optional (radius 150); other fields, and other
+// settings, are ignored so that a result file can be measured as it is. Checked with checkFrames.
+//
+// writeChoreography(c) writes every field of the format (dancers written as n entries, empty names
+// and colours when c.dancers is empty). writeResult(c, r) writes c's fields followed by `frames`
+// (f + 2 arrays of n [x, y]), `passes`, `error` and `history`. Numbers are written as the shortest
+// text that reads back to the same double, so write-then-parse gives the same bits. The writers do not
+// check their input: a non-finite number would be written as null, and is a bug of the caller.
+#pragma once
+
+#include "choreography.h"
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace samba {
+
+constexpr std::size_t kMaxInputBytes = std::size_t{64} << 20;
+
+struct ParsedChoreography {
+  Choreography value;
+  std::string error;  // "" on success
+};
+
+struct ParsedFrames {
+  std::vector<Formation> frames;
+  double radius = 150;
+  std::string error;  // "" on success
+};
+
+ParsedChoreography parseChoreography(const std::string& text);
+
+ParsedFrames parseFrames(const std::string& text);
+
+std::string writeChoreography(const Choreography& choreography);
+
+std::string writeResult(const Choreography& choreography, const Result& result);
+
+}  // namespace samba

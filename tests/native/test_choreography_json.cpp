@@ -1,0 +1,388 @@
+// test_choreography_json.cpp: the file format's reader and writers: defaults, every field, exact
+// round trips, and a one-line message naming the JSON path for every kind of bad input.
+#include "core/choreography_json.h"
+
+#include <doctest/doctest.h>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <random>
+#include <string>
+
+using namespace samba;
+
+namespace {
+
+std::uint64_t bitsOf(double x) {
+  std::uint64_t bits;
+  std::memcpy(&bits, &x, sizeof bits);
+  return bits;
+}
+
+void checkSameBits(const Formation& a, const Formation& b) {
+  REQUIRE(a.size() == b.size());
+  for (size_t i = 0; i < a.size(); ++i)
+    for (int j = 0; j < 2; ++j) CHECK(bitsOf(a[i][j]) == bitsOf(b[i][j]));
+}
+
+std::string errorOf(const std::string& text) { return parseChoreography(text).error; }
+
+// A valid file with n dancers on a line, as text, with `extra` spliced in as further top-level fields.
+std::string lineFile(int n, const std::string& extra = "") {
+  std::string start, end;
+  for (int i = 0; i < n; ++i) {
+    start += (i ? "," : "") + std::string("[") + std::to_string(i) + ",0]";
+    end += (i ? "," : "") + std::string("[") + std::to_string(i) + ",10]";
+  }
+  return "{\"start\":[" + start + "],\"end\":[" + end + "]" + extra + "}";
+}
+
+// Every field away from its default, with numbers whose shortest decimal text is long.
+Choreography everyField() {
+  Choreography c;
+  c.start = {Point(0.1, 1.0 / 3), Point(-0.0, 1e7), Point(5e-324, -2.0 / 7),
+             Point(std::acos(-1.0), 1e-300)};
+  c.end = {Point(1, 2), Point(3.0000000000000004, 4), Point(-1e7, 0.7), Point(123.456, 9.99e-5)};
+  c.dancers = {{"Ana", "#d33"}, {"Bea \"B\" \xc3\xa9", ""}, {"", "#112233"}, {"Dee", "#abcd"}};
+  c.links = {{0, 2}, {3, 1}};
+  c.pins = {{1, 0.1, Point(0.3, -0.6)}, {3, 0.7, Point(2.0 / 3, 1e-7)}};
+  c.formations = {{0.25, {Point(1, 1), Point(2, 2), Point(3, 3), Point(0.1, 0.2)}},
+                  {0.75, {Point(4, 4), Point(5, 5), Point(6, 6), Point(0.3, 0.4)}}};
+  c.settings.motion = Motion::Lisama;
+  c.settings.frames = 17;
+  c.settings.radius = 0.1 + 0.2;
+  c.settings.spread = 3;
+  c.settings.schedule = Schedule::Fixed;
+  c.settings.step = 1.0 / 3;
+  c.settings.maxPasses = 12;
+  c.settings.tolerance = 1e-9;
+  return c;
+}
+
+void checkSameChoreography(const Choreography& a, const Choreography& b) {
+  checkSameBits(a.start, b.start);
+  checkSameBits(a.end, b.end);
+  REQUIRE(a.dancers.size() == b.dancers.size());
+  for (size_t i = 0; i < a.dancers.size(); ++i) {
+    CHECK(a.dancers[i].name == b.dancers[i].name);
+    CHECK(a.dancers[i].color == b.dancers[i].color);
+  }
+  CHECK(a.links == b.links);
+  REQUIRE(a.pins.size() == b.pins.size());
+  for (size_t k = 0; k < a.pins.size(); ++k) {
+    CHECK(a.pins[k].dancer == b.pins[k].dancer);
+    CHECK(bitsOf(a.pins[k].t) == bitsOf(b.pins[k].t));
+    checkSameBits({a.pins[k].at}, {b.pins[k].at});
+  }
+  REQUIRE(a.formations.size() == b.formations.size());
+  for (size_t k = 0; k < a.formations.size(); ++k) {
+    CHECK(bitsOf(a.formations[k].t) == bitsOf(b.formations[k].t));
+    checkSameBits(a.formations[k].at, b.formations[k].at);
+  }
+  CHECK(a.settings.motion == b.settings.motion);
+  CHECK(a.settings.frames == b.settings.frames);
+  CHECK(bitsOf(a.settings.radius) == bitsOf(b.settings.radius));
+  CHECK(a.settings.spread == b.settings.spread);
+  CHECK(a.settings.schedule == b.settings.schedule);
+  CHECK(bitsOf(a.settings.step) == bitsOf(b.settings.step));
+  CHECK(a.settings.maxPasses == b.settings.maxPasses);
+  CHECK(bitsOf(a.settings.tolerance) == bitsOf(b.settings.tolerance));
+}
+
+}  // namespace
+
+TEST_CASE("only start and end are required; the rest takes the brief's defaults") {
+  ParsedChoreography parsed = parseChoreography(lineFile(4));
+  REQUIRE(parsed.error == "");
+  const Choreography& c = parsed.value;
+  CHECK(c.start.size() == 4);
+  CHECK(c.end[3] == Point(3, 10));
+  CHECK(c.dancers.empty());
+  CHECK(c.links == std::vector<std::array<int, 2>>{{0, 1}, {1, 2}, {2, 3}});
+  CHECK(c.pins.empty());
+  CHECK(c.formations.empty());
+  const Settings defaults;
+  CHECK(c.settings.motion == Motion::Samba);
+  CHECK(c.settings.frames == 30);
+  CHECK(c.settings.radius == 150);
+  CHECK(c.settings.spread == 8);
+  CHECK(c.settings.schedule == Schedule::Halving);
+  CHECK(c.settings.step == 0.5);
+  CHECK(c.settings.maxPasses == 1000);
+  CHECK(c.settings.tolerance == 1e-6);
+  CHECK(c.settings.tolerance == defaults.tolerance);
+
+  CHECK(parseChoreography(lineFile(1)).value.links.empty());
+  CHECK(parseChoreography(lineFile(3, ",\"links\":[]")).value.links.empty());
+  CHECK(parseChoreography(lineFile(3, ",\"settings\":{}")).value.settings.frames == 30);
+}
+
+TEST_CASE("every field is read") {
+  const std::string text = R"({"format": "samba", "version": 1,
+    "start": [[0, 0], [10, 0], [20, 0]], "end": [[0, 5], [10, 5], [20, 5.5]],
+    "dancers": [{"name": "Ana", "color": "#d33"}, {"name": "Bo"}, {}],
+    "links": [[0, 2]],
+    "pins": [{"dancer": 2, "t": 0.25, "at": [1.5, -2]}],
+    "formations": [{"t": 0.4, "at": [[1, 1], [2, 2], [3, 3]]}],
+    "settings": {"motion": "sam", "frames": 12, "radius": 75.5, "spread": 4,
+                 "schedule": "fixed", "step": 0.25, "maxPasses": 9, "tolerance": 0}})";
+  ParsedChoreography parsed = parseChoreography(text);
+  REQUIRE(parsed.error == "");
+  const Choreography& c = parsed.value;
+  CHECK(c.end[2] == Point(20, 5.5));
+  REQUIRE(c.dancers.size() == 3);
+  CHECK(c.dancers[0].name == "Ana");
+  CHECK(c.dancers[0].color == "#d33");
+  CHECK(c.dancers[1].name == "Bo");
+  CHECK(c.dancers[1].color == "");
+  CHECK(c.dancers[2].name == "");
+  CHECK(c.links == std::vector<std::array<int, 2>>{{0, 2}});
+  REQUIRE(c.pins.size() == 1);
+  CHECK(c.pins[0].dancer == 2);
+  CHECK(c.pins[0].t == 0.25);
+  CHECK(c.pins[0].at == Point(1.5, -2));
+  REQUIRE(c.formations.size() == 1);
+  CHECK(c.formations[0].t == 0.4);
+  CHECK(c.formations[0].at[2] == Point(3, 3));
+  CHECK(c.settings.motion == Motion::Sam);
+  CHECK(c.settings.frames == 12);
+  CHECK(c.settings.radius == 75.5);
+  CHECK(c.settings.spread == 4);
+  CHECK(c.settings.schedule == Schedule::Fixed);
+  CHECK(c.settings.step == 0.25);
+  CHECK(c.settings.maxPasses == 9);
+  CHECK(c.settings.tolerance == 0);
+}
+
+TEST_CASE("motion and schedule names") {
+  const std::pair<const char*, Motion> motions[] = {
+      {"linear", Motion::Linear}, {"lisama", Motion::Lisama}, {"samba", Motion::Samba}};
+  for (const auto& [name, motion] : motions) {
+    ParsedChoreography parsed =
+        parseChoreography(lineFile(4, ",\"settings\":{\"motion\":\"" + std::string(name) + "\"}"));
+    REQUIRE(parsed.error == "");
+    CHECK(parsed.value.settings.motion == motion);
+  }
+  CHECK(parseChoreography(lineFile(2, R"(,"settings":{"motion":"dynamic"})")).value.settings.motion ==
+        Motion::Dynamic);
+  CHECK(parseChoreography(lineFile(2, R"(,"settings":{"motion":"spiral"})")).value.settings.motion ==
+        Motion::Spiral);
+  CHECK(errorOf(lineFile(4, R"(,"settings":{"motion":"fast"})")) ==
+        "settings.motion: unknown motion \"fast\" (linear, dynamic, spiral, sam, lisama or samba)");
+  CHECK(errorOf(lineFile(4, R"(,"settings":{"motion":"Samba"})")).find("unknown motion") !=
+        std::string::npos);
+  CHECK(errorOf(lineFile(4, R"(,"settings":{"schedule":"linear"})")) ==
+        "settings.schedule: unknown schedule \"linear\" (halving or fixed)");
+  CHECK(errorOf(lineFile(4, R"(,"settings":{"motion":"spiral"})")) ==
+        "settings.motion: spiral needs exactly 2 dancers");
+}
+
+TEST_CASE("integers may be written as integral numbers") {
+  CHECK(parseChoreography(lineFile(3, R"(,"settings":{"frames":3e1})")).value.settings.frames == 30);
+  CHECK(parseChoreography(lineFile(3, R"(,"settings":{"frames":12.0})")).value.settings.frames == 12);
+  CHECK(errorOf(lineFile(3, R"(,"settings":{"frames":12.5})")) == "settings.frames: must be an integer");
+  CHECK(errorOf(lineFile(3, R"(,"settings":{"frames":1e30})")) == "settings.frames: must be 1..2000");
+  CHECK(errorOf(lineFile(3, R"(,"settings":{"frames":-99999999999})")) ==
+        "settings.frames: must be 1..2000");
+  CHECK(errorOf(lineFile(3, R"(,"settings":{"maxPasses":18446744073709551615})")) ==
+        "settings.maxPasses: must be 0..100000");
+}
+
+TEST_CASE("write then parse gives the same bits") {
+  const Choreography original = everyField();
+  const std::string text = writeChoreography(original);
+  ParsedChoreography parsed = parseChoreography(text);
+  REQUIRE(parsed.error == "");
+  checkSameChoreography(original, parsed.value);
+  CHECK(writeChoreography(parsed.value) == text);
+
+  // Random doubles of every magnitude the format allows.
+  std::mt19937_64 bits(7);
+  Choreography random;
+  for (int i = 0; i < 500; ++i) {
+    auto draw = [&bits] {
+      double mantissa = static_cast<double>(bits() >> 11) * 0x1.0p-53;
+      int exponent = static_cast<int>(bits() % 1100) - 1074 + 23;
+      double x = std::ldexp(mantissa, std::min(exponent, 23));
+      return bits() % 2 ? x : -x;
+    };
+    double x = draw();
+    random.start.emplace_back(x, draw());
+    x = draw();
+    random.end.emplace_back(x, draw());
+  }
+  ParsedChoreography back = parseChoreography(writeChoreography(random));
+  REQUIRE(back.error == "");
+  checkSameBits(random.start, back.value.start);
+  checkSameBits(random.end, back.value.end);
+}
+
+TEST_CASE("the writer fills default dancers and writes every field") {
+  Choreography c = parseChoreography(lineFile(3)).value;
+  nlohmann::json j = nlohmann::json::parse(writeChoreography(c));
+  CHECK(j["format"] == "samba");
+  CHECK(j["version"] == 1);
+  CHECK(j["dancers"] == nlohmann::json::parse(
+                            R"([{"name":"","color":""},{"name":"","color":""},{"name":"","color":""}])"));
+  CHECK(j["links"] == nlohmann::json::parse("[[0,1],[1,2]]"));
+  CHECK(j["pins"] == nlohmann::json::array());
+  CHECK(j["formations"] == nlohmann::json::array());
+  CHECK(j["settings"] == nlohmann::json::parse(R"({"motion":"samba","frames":30,"radius":150,"spread":8,
+      "schedule":"halving","step":0.5,"maxPasses":1000,"tolerance":1e-6})"));
+  ParsedChoreography back = parseChoreography(j.dump());
+  REQUIRE(back.error == "");
+  CHECK(back.value.dancers.size() == 3);
+}
+
+TEST_CASE("a result is the choreography plus frames, passes, error and history, and reads back") {
+  const Choreography c = everyField();
+  Result result;
+  for (int k = 0; k < c.settings.frames + 2; ++k) {
+    Formation frame = c.start;
+    for (Point& p : frame) p += Point(k / 3.0, -k / 7.0);
+    result.frames.push_back(frame);
+  }
+  result.passes = 3;
+  result.history = {0.3, 0.1 / 3, 1e-17};
+  result.error = result.history.back();
+
+  const std::string text = writeResult(c, result);
+  CHECK(text.find("null") == std::string::npos);
+  nlohmann::json j = nlohmann::json::parse(text);
+  REQUIRE(j["frames"].size() == result.frames.size());
+  for (size_t k = 0; k < result.frames.size(); ++k) {
+    REQUIRE(j["frames"][k].size() == c.start.size());
+    for (size_t i = 0; i < c.start.size(); ++i)
+      for (int d = 0; d < 2; ++d)
+        CHECK(bitsOf(j["frames"][k][i][d].get<double>()) == bitsOf(result.frames[k][i][d]));
+  }
+  CHECK(j["passes"] == 3);
+  CHECK(bitsOf(j["error"].get<double>()) == bitsOf(result.error));
+  CHECK(j["history"].get<std::vector<double>>() == result.history);
+
+  ParsedChoreography back = parseChoreography(text);
+  REQUIRE(back.error == "");
+  checkSameChoreography(c, back.value);
+
+  ParsedFrames frames = parseFrames(text);
+  REQUIRE(frames.error == "");
+  CHECK(bitsOf(frames.radius) == bitsOf(c.settings.radius));
+  REQUIRE(frames.frames.size() == result.frames.size());
+  for (size_t k = 0; k < result.frames.size(); ++k) checkSameBits(frames.frames[k], result.frames[k]);
+}
+
+TEST_CASE("malformed JSON gives nlohmann's byte position") {
+  CHECK(errorOf("{\"start\": NaN}").rfind("malformed JSON at byte 11: ", 0) == 0);
+  CHECK(errorOf("{\"start\": [[0, 0]], \"end\": [[1, Infinity]]}").rfind("malformed JSON at byte ", 0) ==
+        0);
+  CHECK(errorOf("").rfind("malformed JSON at byte 1: ", 0) == 0);
+  CHECK(errorOf("{\"start\": [[0, 0]]").rfind("malformed JSON at byte ", 0) == 0);
+  CHECK(errorOf(lineFile(2) + " x").rfind("malformed JSON at byte ", 0) == 0);
+  for (const std::string& text : {std::string("{\"start\": NaN}"), std::string("[1, 2,]"),
+                                  std::string("{\"a\": \"\n\"}")})
+    CHECK(errorOf(text).find('\n') == std::string::npos);
+}
+
+TEST_CASE("wrong types name the JSON path") {
+  CHECK(errorOf("[]") == "input: must be an object");
+  CHECK(errorOf("{\"end\": [[0, 0]]}") == "start: missing (it is required)");
+  CHECK(errorOf("{\"start\": [[0, 0]]}") == "end: missing (it is required)");
+  CHECK(errorOf(R"({"start": {}, "end": []})") == "start: must be an array of [x, y] points");
+  CHECK(errorOf(R"({"start": [[0, 0], [1, 1], [2]], "end": []})") == "start[2]: must be [x, y]");
+  CHECK(errorOf(R"({"start": [[0, 0], [1, 1], [2, 3, 4]], "end": []})") == "start[2]: must be [x, y]");
+  CHECK(errorOf(R"({"start": [[0, 0], [1, 1], 5], "end": []})") == "start[2]: must be [x, y]");
+  CHECK(errorOf(R"({"start": [[0, 0]], "end": [[0, "1"]]})") == "end[0][1]: must be a number");
+  CHECK(errorOf(R"({"start": [[0, null]], "end": [[0, 1]]})") == "start[0][1]: must be a number");
+  CHECK(errorOf(lineFile(3, R"(,"format":"other")")) == "format: must be \"samba\"");
+  CHECK(errorOf(lineFile(3, R"(,"format":1)")) == "format: must be \"samba\"");
+  CHECK(errorOf(lineFile(3, R"(,"version":3)")) == "version: unsupported version 3");
+  CHECK(errorOf(lineFile(3, R"(,"version":"1")")) == "version: must be an integer");
+  CHECK(errorOf(lineFile(3, R"(,"settings":{"frames":"30"})")) == "settings.frames: must be an integer");
+  CHECK(errorOf(lineFile(3, R"(,"settings":{"radius":"big"})")) == "settings.radius: must be a number");
+  CHECK(errorOf(lineFile(3, R"(,"settings":{"motion":3})")) == "settings.motion: must be a string");
+  CHECK(errorOf(lineFile(3, R"(,"settings":[])")) == "settings: must be an object");
+  CHECK(errorOf(lineFile(3, R"(,"settings":{"frame":30})")) == "settings: unknown field \"frame\"");
+  CHECK(errorOf(lineFile(3, R"(,"title":"x")")) == "input: unknown field \"title\"");
+  CHECK(errorOf(lineFile(3, R"(,"dancers":{})")) ==
+        "dancers: must be an array of {\"name\", \"color\"} objects");
+  CHECK(errorOf(lineFile(3, R"(,"dancers":[{}, {"name": 5}, {}])")) == "dancers[1].name: must be a string");
+  CHECK(errorOf(lineFile(3, R"(,"links":[[0, 1], [1]])")) == "links[1]: must be [i, j]");
+  CHECK(errorOf(lineFile(3, R"(,"links":[[0, 1], [1, 1.5]])")) == "links[1][1]: must be an integer");
+  CHECK(errorOf(lineFile(3, R"(,"links":[[0, 1], [1, 7]])")) == "links[1][1]: no dancer 7");
+  CHECK(errorOf(lineFile(3, R"(,"pins":[{"dancer": 0, "t": 0.5}])")) == "pins[0].at: missing");
+  CHECK(errorOf(lineFile(3, R"(,"pins":[{"dancer": 0, "t": 0.5, "at": [1, 2], "x": 1}])")) ==
+        "pins[0]: unknown field \"x\"");
+  CHECK(errorOf(lineFile(3, R"(,"pins":[{"dancer": "0", "t": 0.5, "at": [1, 2]}])")) ==
+        "pins[0].dancer: must be an integer");
+  CHECK(errorOf(lineFile(3, R"(,"pins":[{"dancer": 9, "t": 0.5, "at": [1, 2]}])")) ==
+        "pins[0].dancer: no dancer 9");
+  CHECK(errorOf(lineFile(3, R"(,"pins":[{"dancer": 1, "t": 1, "at": [1, 2]}])")) ==
+        "pins[0].t: must be in (0, 1)");
+  CHECK(errorOf(lineFile(3, R"(,"pins":[{"dancer": 1, "t": 0.5, "at": [1]}])")) ==
+        "pins[0].at: must be [x, y]");
+  CHECK(errorOf(lineFile(3, R"(,"formations":[{"t": 0.5, "at": [[1, 1]]}])")) ==
+        "formations[0].at has 1 points, start has 3");
+  CHECK(errorOf(lineFile(3, R"(,"formations":[{"at": [[1, 1]]}])")) == "formations[0].t: missing");
+  CHECK(errorOf(lineFile(3, R"(,"formations":[{"t": 0.5, "at": [[0,0],[1,1],[2,2]]},
+                                               {"t": 0.5, "at": [[0,0],[1,1],[2,2]]}])")) ==
+        "formations[1].t: must be after formations[0].t");
+}
+
+TEST_CASE("non-finite, huge and out-of-range numbers") {
+  // JSON has no NaN or infinity; a number too big for a double reads as infinity.
+  CHECK(errorOf(R"({"start": [[0, 1e400]], "end": [[0, 0]]})") == "start[0][1]: not a finite number");
+  CHECK(errorOf(R"({"start": [[0, 0]], "end": [[-1e400, 0]]})") == "end[0][0]: not a finite number");
+  CHECK(errorOf(R"({"start": [[1e308, 0]], "end": [[0, 0]]})") ==
+        "start[0][0]: out of range (|x| <= 1e7)");
+  CHECK(errorOf(R"({"start": [[10000001, 0]], "end": [[0, 0]]})") ==
+        "start[0][0]: out of range (|x| <= 1e7)");
+  CHECK(errorOf(lineFile(3, R"(,"settings":{"radius":1e400})")) == "settings.radius: not a finite number");
+  CHECK(errorOf(lineFile(3, R"(,"settings":{"radius":0})")) == "settings.radius: must be > 0");
+  CHECK(errorOf(lineFile(3, R"(,"settings":{"radius":-5})")) == "settings.radius: must be > 0");
+  CHECK(errorOf(lineFile(3, R"(,"settings":{"tolerance":1e999})")) ==
+        "settings.tolerance: not a finite number");
+  CHECK(errorOf(R"({"start": [[0, 0], [1, 1]], "end": [[0, 0]]})") == "end has 1 points, start has 2");
+}
+
+TEST_CASE("size limits") {
+  CHECK(errorOf(lineFile(10000)) == "");
+  CHECK(errorOf(lineFile(10001)) == "start: at most 10000 dancers (has 10001)");
+  CHECK(errorOf(lineFile(3, R"(,"settings":{"frames":2000})")) == "");
+  CHECK(errorOf(lineFile(3, R"(,"settings":{"frames":2001})")) == "settings.frames: must be 1..2000");
+
+  std::string padded = lineFile(3);
+  padded.append(kMaxInputBytes - padded.size(), ' ');
+  CHECK(errorOf(padded) == "");
+  padded.push_back(' ');
+  CHECK(errorOf(padded) == "input is over 64 MiB");
+
+  CHECK(errorOf(std::string(100, '[') + std::string(100, ']')) == "input nests deeper than 16 levels");
+  std::string manyValues = "[0";
+  for (int i = 0; i < 8000000; ++i) manyValues += ",0";
+  manyValues += "]";
+  CHECK(errorOf(manyValues) == "input holds more than 8000000 values");
+}
+
+TEST_CASE("parseFrames: the input of a steadiness measurement") {
+  ParsedFrames parsed = parseFrames(R"({"frames": [[[0, 0], [1, 0]], [[0, 1], [1, 1]]]})");
+  REQUIRE(parsed.error == "");
+  CHECK(parsed.frames.size() == 2);
+  CHECK(parsed.frames[1][1] == Point(1, 1));
+  CHECK(parsed.radius == 150);
+  CHECK(parseFrames(R"({"frames": [[[0, 0]], [[0, 1]]], "settings": {"radius": 20, "frames": 3}})")
+            .radius == 20);
+  CHECK(parseFrames("{}").error == "frames: missing (it is required)");
+  CHECK(parseFrames("[]").error == "input: must be an object");
+  CHECK(parseFrames(R"({"frames": [[[0, 0]]]})").error == "frames: needs at least 2 frames");
+  CHECK(parseFrames(R"({"frames": [[[0, 0]], [[0, 0], [1, 1]]]})").error ==
+        "frames[1] has 2 points, frames[0] has 1");
+  CHECK(parseFrames(R"({"frames": [[[0, 0]], [[0, 1e400]]]})").error ==
+        "frames[1][0][1]: not a finite number");
+  CHECK(parseFrames(R"({"frames": [[[0, 0]], [[0, "a"]]]})").error == "frames[1][0][1]: must be a number");
+  CHECK(parseFrames(R"({"frames": [[[0, 0]], [[0, 1]]], "settings": {"radius": -1}})").error ==
+        "settings.radius: must be > 0");
+  CHECK(parseFrames(R"({"frames": 5})").error == "frames: must be an array of formations");
+  CHECK(parseFrames("{\"frames\": NaN}").error.rfind("malformed JSON at byte ", 0) == 0);
+}

@@ -1,0 +1,56 @@
+# SAMBA Studio: the C++17 core (static library samba_core), and natively the samba-choreo tool and
+# the test suites; under Emscripten the WebAssembly module of src/wasm instead.
+cmake_minimum_required(VERSION 3.16)
+project(samba_studio LANGUAGES CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG")
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+
+# No fused multiply-add: native and WebAssembly builds must round every + - * / the same way, so that
+# they compute the same bits.
+add_compile_options(-ffp-contract=off)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3 REQUIRED)
+
+file(GLOB SAMBA_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/core/*.cpp)
+add_library(samba_core STATIC ${SAMBA_CORE_SOURCES})
+target_include_directories(samba_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src
+                                             ${CMAKE_CURRENT_SOURCE_DIR}/src/core)
+target_link_libraries(samba_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
+target_compile_options(samba_core PRIVATE -Wall -Wextra)
+
+if(EMSCRIPTEN)
+  add_subdirectory(src/wasm)
+else()
+  find_package(doctest REQUIRED)
+  enable_testing()
+
+  add_library(samba_bench_cases STATIC src/cli/bench_cases.cpp)
+  target_link_libraries(samba_bench_cases PUBLIC samba_core)
+
+  add_executable(samba-choreo src/cli/main.cpp src/cli/read_input.cpp)
+  target_link_libraries(samba-choreo PRIVATE samba_core samba_bench_cases)
+  target_compile_options(samba-choreo PRIVATE -Wall -Wextra)
+
+  file(GLOB SAMBA_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/native/*.cpp)
+  add_executable(samba_tests ${SAMBA_TEST_SOURCES})
+  target_link_libraries(samba_tests PRIVATE samba_core samba_bench_cases doctest::doctest)
+  target_compile_options(samba_tests PRIVATE -Wall -Wextra)
+  add_test(NAME samba_tests COMMAND samba_tests)
+
+  # The command-line tests run the built samba-choreo (exit codes, messages, files, pipes).
+  add_executable(samba_cli_tests tests/cli/test_cli.cpp tests/native/main.cpp)
+  target_link_libraries(samba_cli_tests PRIVATE samba_core doctest::doctest)
+  target_compile_options(samba_cli_tests PRIVATE -Wall -Wextra)
+  target_compile_definitions(samba_cli_tests PRIVATE
+                             SAMBA_CHOREO_PATH="$<TARGET_FILE:samba-choreo>")
+  add_dependencies(samba_cli_tests samba-choreo)
+  add_test(NAME samba_cli_tests COMMAND samba_cli_tests)
+endif()

@@ -1,0 +1,310 @@
+// test_cli.cpp: runs the built samba-choreo (path SAMBA_CHOREO_PATH, set by CMake) as a user would:
+// exit codes, the one-line messages on standard error, files, standard input, and degenerate but
+// valid choreographies solved to finite frames that start and end exactly where they must.
+#include "core/choreography_json.h"
+
+#include <doctest/doctest.h>
+#include <nlohmann/json.hpp>
+
+#include <sys/wait.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+struct Run {
+  int exitCode = -1;
+  std::string out;
+  std::string err;
+};
+
+const fs::path& scratchDirectory() {
+  static const fs::path directory = [] {
+    fs::path path = fs::temp_directory_path() / ("samba_cli_tests_" + std::to_string(getpid()));
+    fs::create_directories(path);
+    return path;
+  }();
+  return directory;
+}
+
+std::string quotedForShell(const std::string& text) {
+  std::string quoted = "'";
+  for (char c : text) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return quoted + "'";
+}
+
+std::string readWhole(const fs::path& path) {
+  std::ifstream stream(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(stream), std::istreambuf_iterator<char>());
+}
+
+fs::path writeFile(const std::string& name, const std::string& text) {
+  fs::path path = scratchDirectory() / name;
+  std::ofstream(path, std::ios::binary) << text;
+  return path;
+}
+
+// Runs samba-choreo with `arguments` (already quoted for the shell) and standard input from `input`.
+Run runTool(const std::string& arguments, const std::string& input = "/dev/null") {
+  const fs::path out = scratchDirectory() / "stdout";
+  const fs::path err = scratchDirectory() / "stderr";
+  std::string command = quotedForShell(SAMBA_CHOREO_PATH) + " " + arguments + " < " +
+                        quotedForShell(input) + " > " + quotedForShell(out.string()) + " 2> " +
+                        quotedForShell(err.string());
+  int status = std::system(command.c_str());
+  Run run;
+  run.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  run.out = readWhole(out);
+  run.err = readWhole(err);
+  return run;
+}
+
+Run steadyText(const std::string& text) {
+  return runTool("steady " + quotedForShell(writeFile("input.json", text).string()));
+}
+
+// Bad input: exit 2, nothing on standard output, and exactly one line on standard error that starts
+// "samba-choreo: " and contains `expected`.
+void checkRefused(const Run& run, const std::string& expected) {
+  CHECK(run.exitCode == 2);
+  CHECK(run.out == "");
+  CHECK(run.err.rfind("samba-choreo: ", 0) == 0);
+  REQUIRE(!run.err.empty());
+  CHECK(run.err.back() == '\n');
+  CHECK(run.err.find('\n') == run.err.size() - 1);
+  CHECK_MESSAGE(run.err.find(expected) != std::string::npos, run.err);
+}
+
+std::string points(const std::vector<std::pair<double, double>>& list) {
+  json array = json::array();
+  for (const auto& [x, y] : list) array.push_back({x, y});
+  return array.dump();
+}
+
+// Solves `text` through the tool and checks the result: exit 0, finite numbers only, f + 2 frames of
+// n points with the first equal to start and the last equal to end bit for bit.
+json solvedFinite(const std::string& text) {
+  Run run = steadyText(text);
+  REQUIRE_MESSAGE(run.exitCode == 0, run.err);
+  CHECK(run.err == "");
+  CHECK(run.out.find("null") == std::string::npos);
+  json input = json::parse(text);
+  json result = json::parse(run.out);
+  const size_t n = input["start"].size();
+  const size_t f = result["settings"]["frames"].get<size_t>();
+  REQUIRE(result["frames"].size() == f + 2);
+  for (const json& frame : result["frames"]) {
+    REQUIRE(frame.size() == n);
+    for (const json& p : frame) {
+      REQUIRE(p.size() == 2);
+      CHECK(p[0].is_number());
+      CHECK(p[1].is_number());
+      CHECK(std::isfinite(p[0].get<double>()));
+      CHECK(std::isfinite(p[1].get<double>()));
+    }
+  }
+  CHECK(result["frames"][0] == input["start"]);
+  CHECK(result["frames"][f + 1] == input["end"]);
+  CHECK(result["error"].is_number());
+  CHECK(std::isfinite(result["error"].get<double>()));
+  CHECK(result["passes"].get<int>() == static_cast<int>(result["history"].size()));
+  for (const json& e : result["history"]) CHECK(std::isfinite(e.get<double>()));
+  return result;
+}
+
+}  // namespace
+
+TEST_CASE("help") {
+  for (const char* arguments : {"--help", "-h", ""}) {
+    Run run = runTool(arguments);
+    CHECK(run.exitCode == 0);
+    CHECK(run.err == "");
+    for (const char* word : {"steady [FILE]", "steadiness [FILE]", "bench", "\"start\"", "\"settings\"",
+                             "\"pins\"", "\"formations\"", "history"})
+      CHECK_MESSAGE(run.out.find(word) != std::string::npos, word);
+  }
+}
+
+TEST_CASE("bad usage exits 2 with one line") {
+  checkRefused(runTool("dance"), "unknown command \"dance\"");
+  checkRefused(runTool("steady a.json b.json"), "steady takes at most one FILE");
+  checkRefused(runTool("steadiness a.json b.json"), "steadiness takes at most one FILE");
+  checkRefused(runTool("bench 10"), "bench takes no arguments");
+}
+
+TEST_CASE("unreadable files") {
+  const std::string missing = (scratchDirectory() / "missing.json").string();
+  checkRefused(runTool("steady " + quotedForShell(missing)),
+               "samba-choreo: cannot read " + missing + ": No such file or directory");
+  checkRefused(runTool("steady " + quotedForShell(scratchDirectory().string())),
+               "samba-choreo: cannot read " + scratchDirectory().string() + ": Is a directory");
+  checkRefused(runTool("steadiness " + quotedForShell(missing)), "cannot read " + missing);
+}
+
+TEST_CASE("a file, standard input and - give the same result") {
+  const std::string text = "{\"start\": [[0, 0], [100, 0], [200, 0]], "
+                           "\"end\": [[0, 100], [100, 150], [200, 100]], \"settings\": {\"frames\": 8}}";
+  const fs::path file = writeFile("three.json", text);
+  Run fromFile = runTool("steady " + quotedForShell(file.string()));
+  REQUIRE_MESSAGE(fromFile.exitCode == 0, fromFile.err);
+  CHECK(fromFile.out.back() == '\n');
+  Run fromStandardInput = runTool("steady", file.string());
+  Run fromDash = runTool("steady -", file.string());
+  CHECK(fromStandardInput.exitCode == 0);
+  CHECK(fromDash.exitCode == 0);
+  CHECK(fromStandardInput.out == fromFile.out);
+  CHECK(fromDash.out == fromFile.out);
+}
+
+TEST_CASE("bad choreographies exit 2 naming the file and the field") {
+  const fs::path file = writeFile("nan.json", "{\"start\": [[0, NaN]], \"end\": [[0, 0]]}");
+  checkRefused(runTool("steady " + quotedForShell(file.string())),
+               "samba-choreo: " + file.string() + ": malformed JSON at byte ");
+  checkRefused(runTool("steady", file.string()), "samba-choreo: standard input: malformed JSON at byte ");
+
+  checkRefused(steadyText("{\"start\": [[0, 0]], \"end\": [[0, 0]"), "malformed JSON at byte ");
+  checkRefused(steadyText("{\"start\": [[0, Infinity]], \"end\": [[0, 0]]}"), "malformed JSON");
+  checkRefused(steadyText("{\"start\": [[0, 1e400]], \"end\": [[0, 0]]}"),
+               "start[0][1]: not a finite number");
+  checkRefused(steadyText("{\"start\": [[0, 0]], \"end\": [[-1e400, 0]]}"),
+               "end[0][0]: not a finite number");
+  checkRefused(steadyText("{\"start\": [[1e308, 0]], \"end\": [[0, 0]]}"),
+               "start[0][0]: out of range (|x| <= 1e7)");
+  checkRefused(steadyText("{\"start\": [[0, 0], [1, 1]], \"end\": [[0, 0]]}"),
+               "end has 1 points, start has 2");
+  checkRefused(steadyText("{\"start\": [[0, 0]], \"end\": [[0, 0]], \"settings\": {\"radius\": 0}}"),
+               "settings.radius: must be > 0");
+  checkRefused(steadyText("{\"start\": [[0, 0]], \"end\": [[0, 0]], \"settings\": {\"radius\": -2}}"),
+               "settings.radius: must be > 0");
+  checkRefused(steadyText("{\"start\": [[0, 0]], \"end\": [[0, 0]], \"settings\": {\"frames\": 2001}}"),
+               "settings.frames: must be 1..2000");
+  checkRefused(steadyText("{\"start\": [[0, 0]], \"end\": [[0, 0]], \"settings\": {\"frames\": \"9\"}}"),
+               "settings.frames: must be an integer");
+  checkRefused(steadyText("{\"start\": [[0, 0]], \"end\": [[0, 0]], \"settings\": {\"motion\": \"sam\"}}"),
+               "settings.motion: sam needs exactly 3 dancers");
+  checkRefused(steadyText("{\"start\": [[0, 0], [1, 1]], \"end\": [[0, 0], [2, 2]], "
+                          "\"links\": [[0, 7]]}"),
+               "links[0][1]: no dancer 7");
+  checkRefused(steadyText("{\"format\": \"samba\", \"version\": 3, \"start\": [[0, 0]], \"end\": [[0, 0]]}"),
+               "version: unsupported version 3");
+  checkRefused(steadyText("{\"start\": [[0, 0], [1, 1], 2], \"end\": []}"), "start[2]: must be [x, y]");
+  checkRefused(steadyText("{\"start\": [[0, 0]], \"end\": [[0, 0]], "
+                          "\"dancers\": [{\"name\": \"a\\nb\", \"colour\": \"#fff\"}]}"),
+               "dancers[0]: unknown field \"colour\"");
+
+  std::vector<std::pair<double, double>> many(10001, {1.0, 2.0});
+  checkRefused(steadyText("{\"start\": " + points(many) + ", \"end\": " + points(many) + "}"),
+               "start: at most 10000 dancers (has 10001)");
+}
+
+TEST_CASE("input over 64 MiB is refused without reading an unbounded stream") {
+  std::string big = "{\"start\": [[0, 0]], \"end\": [[0, 0]]}";
+  big.append(samba::kMaxInputBytes + 1 - big.size(), ' ');
+  const fs::path file = writeFile("big.json", big);
+  checkRefused(runTool("steady " + quotedForShell(file.string())), "input is over 64 MiB");
+  fs::remove(file);
+  checkRefused(runTool("steady", "/dev/zero"), "samba-choreo: standard input: input is over 64 MiB");
+  checkRefused(runTool("steady /dev/zero"), "samba-choreo: /dev/zero: input is over 64 MiB");
+  checkRefused(runTool("steadiness", "/dev/zero"), "input is over 64 MiB");
+}
+
+TEST_CASE("steadiness measures frames, and agrees with the error steady reports") {
+  Run measured =
+      runTool("steadiness", writeFile("frames.json",
+                                      "{\"frames\": [[[0, 0], [10, 0]], [[5, 5], [15, 5]], "
+                                      "[[10, 0], [20, 0]]], \"settings\": {\"radius\": 50}}")
+                                .string());
+  REQUIRE_MESSAGE(measured.exitCode == 0, measured.err);
+  json error = json::parse(measured.out);
+  REQUIRE(error.size() == 1);
+  REQUIRE(error["error"].is_number());
+  CHECK(error["error"].get<double>() >= 0);
+
+  Run solved = steadyText("{\"start\": [[0, 0], [100, 0], [200, 0], [300, 0]], "
+                          "\"end\": [[150, 100], [250, 150], [150, 200], [50, 150]], "
+                          "\"settings\": {\"frames\": 10}}");
+  REQUIRE_MESSAGE(solved.exitCode == 0, solved.err);
+  Run remeasured = runTool("steadiness", writeFile("result.json", solved.out).string());
+  REQUIRE_MESSAGE(remeasured.exitCode == 0, remeasured.err);
+  CHECK(json::parse(remeasured.out)["error"] == json::parse(solved.out)["error"]);
+}
+
+TEST_CASE("steadiness refuses bad frames") {
+  auto steadiness = [](const std::string& text) {
+    return runTool("steadiness " + quotedForShell(writeFile("frames.json", text).string()));
+  };
+  checkRefused(steadiness("{\"frames\": [[[0, 0]]]}"), "frames: needs at least 2 frames");
+  checkRefused(steadiness("{\"frames\": [[[0, 0]], [[0, 0], [1, 1]]]}"),
+               "frames[1] has 2 points, frames[0] has 1");
+  checkRefused(steadiness("{\"frames\": [[[0, 0]], [[0, 1e400]]]}"), "frames[1][0][1]: not a finite number");
+  checkRefused(steadiness("{\"frames\": [[[0, 0]], [[0, 0]]], \"settings\": {\"radius\": 0}}"),
+               "settings.radius: must be > 0");
+  checkRefused(steadiness("{\"frames\": [[[0, 0]], [[0, NaN]]]}"), "malformed JSON at byte ");
+  std::string tooMany = "{\"frames\": [[[0, 0]]";
+  for (int k = 1; k < 2003; ++k) tooMany += ", [[0, 0]]";
+  checkRefused(steadiness(tooMany + "]}"), "frames: at most 2002 frames");
+}
+
+TEST_CASE("degenerate but valid choreographies are solved to finite frames") {
+  const std::string settings = ", \"settings\": {\"frames\": 12}";
+  SUBCASE("one dancer") {
+    solvedFinite("{\"start\": [[10, 20]], \"end\": [[300, 40]]" + settings + "}");
+  }
+  SUBCASE("coincident dancers") {
+    solvedFinite("{\"start\": [[50, 50], [50, 50], [50, 50]], "
+                 "\"end\": [[50, 50], [50, 50], [50, 50]]" + settings + "}");
+    solvedFinite("{\"start\": [[50, 50], [50, 50], [50, 50], [10, 10]], "
+                 "\"end\": [[0, 0], [100, 0], [0, 100], [10, 10]]" + settings + "}");
+  }
+  SUBCASE("dancers that do not move stay put") {
+    const std::string formation = "[[0, 0], [100, 0], [50, 80], [20, 200]]";
+    json result = solvedFinite("{\"start\": " + formation + ", \"end\": " + formation + settings + "}");
+    for (const json& frame : result["frames"])
+      for (size_t i = 0; i < frame.size(); ++i)
+        for (int d = 0; d < 2; ++d)
+          CHECK(std::fabs(frame[i][d].get<double>() - result["start"][i][d].get<double>()) < 1e-6);
+  }
+  SUBCASE("all dancers end on one spot") {
+    solvedFinite("{\"start\": [[0, 0], [100, 0], [200, 50], [0, 300]], "
+                 "\"end\": [[150, 150], [150, 150], [150, 150], [150, 150]]" + settings + "}");
+  }
+  SUBCASE("a line of dancers") {
+    std::vector<std::pair<double, double>> line, circle, shifted;
+    for (int i = 0; i < 12; ++i) {
+      line.push_back({40.0 + 30 * i, 200.0});
+      shifted.push_back({40.0 + 30 * i, 260.0});
+      circle.push_back({200 + 150 * std::cos(i * 0.5235987755982988),
+                        200 + 150 * std::sin(i * 0.5235987755982988)});
+    }
+    solvedFinite("{\"start\": " + points(line) + ", \"end\": " + points(circle) + settings + "}");
+    solvedFinite("{\"start\": " + points(line) + ", \"end\": " + points(shifted) + settings + "}");
+    solvedFinite("{\"start\": " + points(circle) + ", \"end\": " + points(line) + settings + "}");
+  }
+  SUBCASE("every motion on a small case") {
+    const std::string two = "\"start\": [[0, 0], [100, 0]], \"end\": [[100, 100], [0, 100]]";
+    const std::string three = "\"start\": [[0, 0], [100, 0], [0, 100]], "
+                              "\"end\": [[100, 100], [0, 100], [50, 0]]";
+    for (const char* motion : {"linear", "dynamic", "spiral", "lisama", "samba"})
+      solvedFinite("{" + two + ", \"settings\": {\"frames\": 9, \"motion\": \"" + motion + "\"}}");
+    for (const char* motion : {"linear", "sam", "lisama", "samba"})
+      solvedFinite("{" + three + ", \"settings\": {\"frames\": 9, \"motion\": \"" + motion + "\"}}");
+  }
+}
+
+TEST_CASE("a pin on a frame's time holds its dancer there") {
+  // With 9 intermediate frames, frame 5 is at t = 0.5.
+  json result = solvedFinite(
+      "{\"start\": [[0, 0], [100, 0], [200, 0]], \"end\": [[0, 100], [100, 100], [200, 100]], "
+      "\"pins\": [{\"dancer\": 1, \"t\": 0.5, \"at\": [160, 20]}], \"settings\": {\"frames\": 9}}");
+  CHECK(std::fabs(result["frames"][5][1][0].get<double>() - 160) < 1e-9);
+  CHECK(std::fabs(result["frames"][5][1][1].get<double>() - 20) < 1e-9);
+}

@@ -1,0 +1,71 @@
+// test_bench_cases.cpp: the benchmark's choreographies are the documented shapes, valid, and built
+// from + - * / alone (the portable sine and cosine match the library's to rounding).
+#include "cli/bench_cases.h"
+#include "core/validation.h"
+
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <random>
+
+using namespace samba;
+
+TEST_CASE("portable sine and cosine") {
+  for (int k = -64; k <= 64; ++k) {
+    double angle = k * 0.0981747704246810387;  // 2 pi / 64
+    CHECK(std::fabs(portableSin(angle) - std::sin(angle)) < 1e-15);
+    CHECK(std::fabs(portableCos(angle) - std::cos(angle)) < 1e-15);
+  }
+}
+
+TEST_CASE("unit interval mapping uses the top 53 bits") {
+  CHECK(unitInterval(0) == 0);
+  CHECK(unitInterval(~std::uint64_t{0}) == 1 - 0x1.0p-53);
+  CHECK(unitInterval(std::uint64_t{1} << 63) == 0.5);
+  CHECK(unitInterval((std::uint64_t{1} << 11) - 1) == 0);
+}
+
+TEST_CASE("the cases: sizes, settings, order") {
+  std::vector<BenchCase> cases = benchCases();
+  REQUIRE(cases.size() == 8);
+  const int sizes[] = {10, 30, 100, 300};
+  for (size_t k = 0; k < cases.size(); ++k) {
+    const Choreography& c = cases[k].choreography;
+    CHECK(cases[k].name == (k % 2 ? "random" : "line-circle"));
+    CHECK(c.start.size() == static_cast<size_t>(sizes[k / 2]));
+    CHECK(c.settings.frames == 30);
+    CHECK(c.settings.radius == 150);
+    CHECK(c.settings.motion == Motion::Samba);
+    CHECK(c.links.size() == c.start.size() - 1);
+    CHECK(checkChoreography(c) == "");
+  }
+}
+
+TEST_CASE("line-circle: evenly on the line y = 200, evenly on the circle") {
+  Choreography c = lineToCircle(30);
+  for (int i = 0; i < 30; ++i) {
+    CHECK(c.start[i].y() == 200);
+    CHECK(c.start[i].x() == doctest::Approx(40 + 320.0 * i / 29));
+    CHECK((c.end[i] - Point(200, 200)).norm() == doctest::Approx(150).epsilon(1e-12));
+    double angle = std::atan2(c.end[i].y() - 200, c.end[i].x() - 200);
+    double expected = 2 * M_PI * i / 30;
+    CHECK(std::fabs(std::remainder(angle - expected, 2 * M_PI)) < 1e-12);
+  }
+  CHECK(lineToCircle(1).start[0] == Point(200, 200));
+}
+
+TEST_CASE("random: the seeded draws on the stage, reproducible") {
+  Choreography c = randomPair(100, kBenchSeed);
+  std::mt19937_64 bits(kBenchSeed);
+  CHECK(c.start[0].x() == 400 * unitInterval(bits()));
+  CHECK(c.start[0].y() == 400 * unitInterval(bits()));
+  for (const Formation* formation : {&c.start, &c.end})
+    for (const Point& p : *formation) {
+      CHECK(p.x() >= 0);
+      CHECK(p.x() < 400);
+      CHECK(p.y() >= 0);
+      CHECK(p.y() < 400);
+    }
+  CHECK(randomPair(100, kBenchSeed).end == c.end);
+  CHECK(randomPair(100, kBenchSeed + 1).end != c.end);
+}

@@ -1,0 +1,78 @@
+// harness.mjs: what the browser tests share: the static server on a free port, Debian's Chromium
+// driven by playwright-core, and a page of the app that records every page error, console error and
+// non-finite number handed to the canvas (so a test can assert that none happened).
+import { chromium } from 'playwright-core';
+
+import { startServer } from '../../build-scripts/serve.mjs';
+
+const CHROMIUM_ARGS = ['--no-sandbox', '--disable-gpu', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run'];
+
+export async function launch() {
+  const { server, url } = await startServer({ port: 0 });
+  const browser = await chromium.launch({ executablePath: process.env.CHROMIUM ?? '/usr/bin/chromium', args: CHROMIUM_ARGS });
+  return {
+    url,
+    browser,
+    close: async () => {
+      await browser.close();
+      await new Promise((resolve) => server.close(resolve));
+    },
+  };
+}
+
+// Reports (as a console error) any drawing call given a non-finite number: no NaN may reach a drawing.
+function guardCanvas() {
+  const prototype = CanvasRenderingContext2D.prototype;
+  for (const name of ['moveTo', 'lineTo', 'arc', 'fillRect', 'strokeRect', 'fillText']) {
+    const original = prototype[name];
+    prototype[name] = function guarded(...args) {
+      if (args.some((arg) => typeof arg === 'number' && !Number.isFinite(arg))) console.error(`non-finite argument to ${name}: ${args.join(', ')}`);
+      return original.apply(this, args);
+    };
+  }
+}
+
+// Opens the app (optionally with a fragment) in a fresh browser context and waits until its first
+// choreography is computed and drawn. Returns {page, context, problems}: problems lists page errors
+// and console errors.
+export async function openApp(session, { fragment = '', contextOptions = {}, waitReady = true } = {}) {
+  const context = await session.browser.newContext({ viewport: { width: 1200, height: 800 }, ...contextOptions });
+  const page = await context.newPage();
+  const problems = [];
+  page.on('pageerror', (error) => problems.push(`page error: ${error.message}`));
+  page.on('console', (message) => {
+    if (message.type() === 'error') problems.push(`console error: ${message.text()}`);
+  });
+  await page.addInitScript(guardCanvas);
+  await page.goto(session.url + fragment);
+  if (waitReady) await settle(page);
+  return { page, context, problems };
+}
+
+export async function settle(page) {
+  await page.waitForFunction(() => window.sambaApp !== undefined);
+  await page.evaluate(() => window.sambaApp.ready);
+  await page.evaluate(() => window.sambaApp.settled());
+}
+
+export const state = (page) => page.evaluate(() => window.sambaApp.state());
+export const result = (page) => page.evaluate(() => window.sambaApp.result());
+export const toScreen = (page, point) => page.evaluate((p) => window.sambaApp.toScreen(p), point);
+export const statusText = (page) => page.locator('#status').textContent();
+
+export async function loadExample(page, id) {
+  await page.selectOption('#example', id);
+  await settle(page);
+}
+
+// Drags with the mouse from one stage point to another in `steps` pointer moves.
+export async function mouseDrag(page, from, to, { steps = 10, whileDragging } = {}) {
+  const [x0, y0] = await toScreen(page, from);
+  const [x1, y1] = await toScreen(page, to);
+  await page.mouse.move(x0, y0);
+  await page.mouse.down();
+  await page.mouse.move(x1, y1, { steps });
+  if (whileDragging) await whileDragging();
+  await page.mouse.up();
+  await settle(page);
+}

@@ -11,3 +11,6 @@ cmake --build build/native -j2
 ctest --test-dir build/native --output-on-failure
 
 # --- WebAssembly and browser tests (added by the web front end) go below this line. ---
+bash build-scripts/build-wasm.sh
+# The wasm tests compare against build/native/samba-choreo, built above.
+node --test tests/wasm/ tests/web/

@@ -1,0 +1,123 @@
+// Untrusted input: links and files that are truncated, not valid, too large, carry NaN or huge
+// coordinates or too many dancers show a message in the status line and leave the last good
+// choreography in place, with nothing thrown into the console; names are shown as text only.
+import assert from 'node:assert/strict';
+import { deflateRawSync } from 'node:zlib';
+import { after, before, test } from 'node:test';
+
+import { fragmentOf } from './fragments.mjs';
+import { launch, mouseDrag, openApp, settle, state, statusText } from './harness.mjs';
+
+let session;
+before(async () => {
+  session = await launch();
+});
+after(() => session.close());
+
+const MIB = 1024 * 1024;
+const points = (count) => JSON.stringify(Array.from({ length: count }, (_, i) => [i % 800, (i * 7) % 500]));
+const good = JSON.stringify({ start: [[100, 100], [200, 120]], end: [[600, 300], [650, 380]] });
+
+const badTexts = {
+  'not JSON': { text: '{"start": [[1, 2]], "end": [[3, ', message: /malformed JSON/ },
+  'NaN coordinates': { text: '{"start": [[NaN, 2]], "end": [[3, 4]]}', message: /malformed JSON/ },
+  'huge coordinates': { text: '{"start": [[1e300, 2]], "end": [[3, 4]]}', message: /start\[0\]\[0\]: out of range/ },
+  'an infinite coordinate': { text: '{"start": [[1, 2]], "end": [[3, 1e999]]}', message: /1e999|end\[0\]\[1\]/ },
+  'more dancers than the limit': { text: `{"start": ${points(10001)}, "end": ${points(10001)}}`, message: /10,?000|dancers/ },
+  'not a choreography': { text: '[1, 2, 3]', message: /./ },
+  'over 1 MiB': { text: `{"start": [[1, 2]], "end": [[3, 4]]}${' '.repeat(MIB + 10)}`, message: /larger than 1 MiB/ },
+};
+
+const validFragment = fragmentOf(good);
+const badFragments = {
+  truncated: { fragment: validFragment.slice(0, Math.floor(validFragment.length / 2)), message: /damaged or truncated/ },
+  'not base64url': { fragment: '#c=<<not base64>>', message: /not base64url/ },
+  'not deflate data': { fragment: '#c=' + Buffer.from('these bytes are not deflate data at all, no').toString('base64url'), message: /damaged or truncated/ },
+  'decompressing past 1 MiB': { fragment: '#c=' + deflateRawSync(Buffer.alloc(3 * MIB, 32)).toString('base64url'), message: /larger than 1 MiB/ },
+  ...Object.fromEntries(
+    Object.entries(badTexts)
+      .filter(([name]) => name !== 'over 1 MiB')
+      .map(([name, { text, message }]) => [name, { fragment: fragmentOf(text), message }]),
+  ),
+};
+
+async function expectProblem(page, message) {
+  await page.waitForFunction(() => document.getElementById('status').classList.contains('problem'));
+  assert.match(await statusText(page), message);
+}
+
+async function clearStatus(page) {
+  await page.evaluate(() => {
+    const status = document.getElementById('status');
+    status.textContent = '';
+    status.classList.remove('problem');
+  });
+}
+
+// The last good choreography: an example edited by a drag, so that "kept" cannot mean "reset".
+async function editedApp() {
+  const app = await openApp(session);
+  const first = await state(app.page);
+  await mouseDrag(app.page, first.end[0], [first.end[0][0] - 40, first.end[0][1] + 30]);
+  return { ...app, good: await state(app.page), goodHash: await app.page.evaluate(() => location.hash) };
+}
+
+test('a bad link opened in a running page is refused and the last good choreography kept', async () => {
+  const { page, context, problems, good: kept, goodHash } = await editedApp();
+  for (const [name, { fragment, message }] of Object.entries(badFragments)) {
+    await clearStatus(page);
+    await page.evaluate((hash) => {
+      location.hash = hash;
+    }, fragment);
+    await expectProblem(page, message);
+    await settle(page);
+    assert.deepEqual(await state(page), kept, name);
+    // The address is restored to the kept choreography, so a reload keeps it too.
+    assert.equal(await page.evaluate(() => location.hash), goodHash, name);
+  }
+  assert.doesNotMatch(JSON.stringify(await state(page)), /null/);
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('a bad link opened in a new page shows the message and an example', async () => {
+  for (const name of ['truncated', 'huge coordinates', 'more dancers than the limit']) {
+    const { page, context, problems } = await openApp(session, { fragment: badFragments[name].fragment });
+    await expectProblem(page, badFragments[name].message);
+    const shown = await state(page);
+    assert.ok(shown.start.length > 0 && shown.start.length < 100, name);
+    assert.equal((await page.evaluate(() => window.sambaApp.result())).frames[0].length, shown.start.length);
+    assert.deepEqual(problems, [], name);
+    await context.close();
+  }
+});
+
+test('a bad file is refused and the choreography kept', async () => {
+  const { page, context, problems, good: kept } = await editedApp();
+  for (const [name, { text, message }] of Object.entries(badTexts)) {
+    await clearStatus(page);
+    await page.setInputFiles('#open-file', { name: 'bad.json', mimeType: 'application/json', buffer: Buffer.from(text) });
+    await expectProblem(page, message);
+    assert.match(await statusText(page), /cannot be opened/, name);
+    await settle(page);
+    assert.deepEqual(await state(page), kept, name);
+  }
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('names are shown as text, never as HTML', async () => {
+  const name = '<img src=x onerror="window.__injected = true">';
+  const file = JSON.stringify({ start: [[300, 200], [400, 260]], end: [[500, 300], [560, 200]], dancers: [{ name, color: '' }, { name: '<b>bold</b>', color: '' }] });
+  const { page, context, problems } = await openApp(session, { fragment: fragmentOf(file) });
+  const [x, y] = await page.evaluate(() => window.sambaApp.toScreen(window.sambaApp.state().start[0]));
+  await page.mouse.click(x, y);
+  assert.equal(await page.inputValue('#dancer-name'), name);
+  await page.keyboard.press('Delete');
+  await settle(page);
+  assert.equal(await statusText(page), `Deleted ${name}.`);
+  assert.equal(await page.locator('img, b').count(), 0);
+  assert.equal(await page.evaluate(() => window.__injected), undefined);
+  assert.deepEqual(problems, []);
+  await context.close();
+});

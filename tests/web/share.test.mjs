@@ -1,0 +1,115 @@
+// Sharing and keeping work: "Copy link" carries the whole choreography bit for bit to another
+// browser, the address follows every edit (reload keeps it, back and forward step through edits),
+// and the JSON file can be saved and opened again.
+import assert from 'node:assert/strict';
+import { readFile } from 'node:fs/promises';
+import { after, before, test } from 'node:test';
+
+import { fragmentOf } from './fragments.mjs';
+import { launch, mouseDrag, openApp, settle, state } from './harness.mjs';
+
+let session;
+before(async () => {
+  session = await launch();
+});
+after(() => session.close());
+
+async function withApp(options, body) {
+  const app = await openApp(session, options);
+  try {
+    await body(app);
+    assert.deepEqual(app.problems, []);
+  } finally {
+    await app.context.close();
+  }
+}
+
+test('Copy link puts the whole choreography in the address; another browser opens it bit for bit', async () => {
+  let shared;
+  let original;
+  await withApp({ contextOptions: { permissions: ['clipboard-read', 'clipboard-write'] } }, async ({ page }) => {
+    // Positions from a drag are arbitrary doubles; names and a link are part of the choreography.
+    const first = await state(page);
+    await mouseDrag(page, first.end[2], [first.end[2][0] + 33.3, first.end[2][1] - 17.7]);
+    const [x, y] = await page.evaluate((p) => window.sambaApp.toScreen(p), (await state(page)).start[0]);
+    await page.mouse.click(x, y);
+    await page.fill('#dancer-name', 'Ana “the first” ✓');
+    await page.press('#dancer-name', 'Enter');
+    await page.locator('#radius').fill('173');
+    await settle(page);
+    await page.click('#share');
+    await page.waitForFunction(() => /copied/.test(document.getElementById('status').textContent));
+    shared = await page.evaluate(() => navigator.clipboard.readText());
+    original = await state(page);
+    assert.equal(original.dancers[0].name, 'Ana “the first” ✓');
+    assert.equal(original.settings.radius, 173);
+  });
+  const fragment = new URL(shared).hash;
+  assert.match(fragment, /^#c=[A-Za-z0-9_-]+$/);
+  await withApp({ fragment }, async ({ page }) => {
+    const opened = await state(page);
+    assert.deepEqual(opened, original);
+    // deepEqual compares numbers with Object.is; the text form shows the bits survived as well.
+    assert.equal(JSON.stringify(opened), JSON.stringify(original));
+  });
+});
+
+test('numbers that need all 17 digits survive a link exactly', () => {
+  const start = [[0.1 + 0.2, 1 / 3], [Math.PI * 100, 2 ** -40], [799.9999999999999, 123.45678901234567]];
+  const end = start.map(([x, y]) => [y * 2, x / 7]);
+  return withApp({ fragment: fragmentOf(JSON.stringify({ start, end, dancers: [{ name: 'a', color: '#abc' }, { name: 'b', color: '' }, { name: 'c', color: '' }] })) }, async ({ page }) => {
+    const opened = await state(page);
+    assert.deepEqual(opened.start, start);
+    assert.deepEqual(opened.end, end);
+    assert.equal(opened.dancers[0].color, '#abc');
+    assert.deepEqual(opened.links, [[0, 1], [1, 2]], 'the default chain of links');
+  });
+});
+
+test('the address follows every edit: reload keeps the work, back and forward step through edits', () =>
+  withApp({}, async ({ page }) => {
+    const states = [await state(page)];
+    for (const frames of ['20', '25']) {
+      await page.locator('#frames').fill(frames);
+      await page.locator('#frames').dispatchEvent('change');
+      await settle(page);
+      states.push(await state(page));
+    }
+    const first = states[0];
+    await mouseDrag(page, first.start[5], [first.start[5][0] + 20, first.start[5][1] + 25]);
+    states.push(await state(page));
+
+    await page.reload();
+    await settle(page);
+    assert.deepEqual(await state(page), states[3], 'reload keeps the last edit');
+
+    for (const expected of [states[2], states[1], states[0]]) {
+      await page.goBack();
+      await page.waitForFunction((frames) => window.sambaApp.state().settings.frames === frames, expected.settings.frames);
+      await settle(page);
+      assert.deepEqual(await state(page), expected);
+    }
+    await page.goForward();
+    await settle(page);
+    assert.deepEqual(await state(page), states[1]);
+  }));
+
+test('save downloads the JSON file; open reads it back', () =>
+  withApp({}, async ({ page }) => {
+    await page.locator('#frames').fill('17');
+    await page.locator('#frames').dispatchEvent('change');
+    await settle(page);
+    const saved = await state(page);
+    const [download] = await Promise.all([page.waitForEvent('download'), page.click('#save')]);
+    assert.match(download.suggestedFilename(), /\.json$/);
+    const text = await readFile(await download.path(), 'utf8');
+    assert.deepEqual(JSON.parse(text), saved);
+
+    await page.selectOption('#example', 'figure-7');
+    await settle(page);
+    assert.notDeepEqual(await state(page), saved);
+    await page.setInputFiles('#open-file', { name: 'mine.json', mimeType: 'application/json', buffer: Buffer.from(text) });
+    await page.waitForFunction(() => /Opened mine\.json/.test(document.getElementById('status').textContent));
+    await settle(page);
+    assert.deepEqual(await state(page), saved);
+  }));

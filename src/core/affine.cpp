@@ -179,6 +179,28 @@ std::optional<PowerFactors> steadyPowerFactors(const Matrix2d& L, double t) {
   return result;
 }
 
+std::optional<Matrix2d> halfwayTranslationFactor(const Matrix2d& L) {
+  const double det = L(0, 0) * L(1, 1) - L(0, 1) * L(1, 0);
+  if (!(det > 0) || !L.allFinite()) return std::nullopt;
+  const double s = std::sqrt(det);
+  const double tau = L(0, 0) + L(1, 1) + 2 * s;
+  // tau = 0 for -c I (a half turn, handled by the general formula) and for a negative Jordan block;
+  // tau < 0 for two distinct negative eigenvalues.
+  if (!(tau > 0)) {
+    const auto factors = steadyPowerFactors(L, 0.5);
+    if (!factors) return std::nullopt;
+    return factors->translation;
+  }
+  const double r = std::sqrt(tau);
+  // sqrt(L) + I = (L + (s + r) I) / r; its inverse is r adj(L + (s + r) I) / det(L + (s + r) I).
+  const double a = L(0, 0) + s + r, b = L(0, 1), c = L(1, 0), d = L(1, 1) + s + r;
+  const double scale = r / (a * d - b * c);
+  Matrix2d result;
+  result << d * scale, -b * scale, -c * scale, a * scale;
+  if (!result.allFinite()) return std::nullopt;
+  return result;
+}
+
 std::optional<Affine> steadyPower(const Affine& a, double t) {
   const auto factors = steadyPowerFactors(a.linear, t);
   if (!factors) return std::nullopt;

@@ -47,6 +47,11 @@ struct PowerFactors {
 };
 std::optional<PowerFactors> steadyPowerFactors(const Eigen::Matrix2d& L, double t);
 
+// G_(1/2)(L) = (sqrt(L) + I)^(-1), the factor of the halfway point, with the principal square root
+// sqrt(L) = (L + sqrt(det L) I) / sqrt(tr L + 2 sqrt(det L)): square roots only, so it is exact to
+// rounding and fast. Nothing when no real steady power exists.
+std::optional<Eigen::Matrix2d> halfwayTranslationFactor(const Eigen::Matrix2d& L);
+
 // A^t, or nothing when no real steady power exists.
 std::optional<Affine> steadyPower(const Affine& a, double t);
 

@@ -212,3 +212,23 @@ TEST_CASE("a half turn -I is taken as a turn by +pi") {
   const Affine twice = samba::compose(*half, *half);
   CHECK((homogeneous(twice) - homogeneous(halfTurn)).norm() < 1e-13);
 }
+
+TEST_CASE("the halfway factor (sqrt(L) + I)^-1 equals G_1/2 of the general formula") {
+  std::mt19937_64 rng(11);
+  int compared = 0;
+  for (int trial = 0; trial < 5000; ++trial) {
+    Matrix2d l;
+    l << uniform(rng, -2, 2), uniform(rng, -2, 2), uniform(rng, -2, 2), uniform(rng, -2, 2);
+    const auto general = samba::steadyPowerFactors(l, 0.5);
+    const auto halfway = samba::halfwayTranslationFactor(l);
+    REQUIRE(general.has_value() == halfway.has_value());
+    if (!general) continue;
+    CHECK((general->translation - *halfway).norm() <= 1e-12 * general->translation.norm());
+    ++compared;
+  }
+  CHECK(compared > 2000);
+  const auto halfTurn = samba::halfwayTranslationFactor(-3 * Matrix2d::Identity());
+  const auto general = samba::steadyPowerFactors(-3 * Matrix2d::Identity(), 0.5);
+  REQUIRE((halfTurn && general));
+  CHECK((*halfTurn - general->translation).norm() < 1e-15);
+}

@@ -1,0 +1,40 @@
+// lisama.h: LISAMA, the Local Instantaneous Steady Affine Motion Approximation (paper, section 4).
+//
+// For dancer i and two frames a and c (formations of n points, same dancer order), fitLocal computes
+// the 2x2 matrix L minimising sum_k w_k |(cP_k - cP_i) - L (aP_k - aP_i)|^2 (eq. 4, solved by eq. 7),
+// with kernel weights w_k = (1 - (|bP_k - bP_i| / r)^2)^3 inside the radius r and 0 outside (eq. 3;
+// their normalisation does not change L), taken from a third formation b (or averaged over a and c,
+// as in SAMBA's first pass). The affinity of LISAMA maps aP_i to cP_i with linear part L, and predict
+// evaluates its steady power at time u in [0, 1]: Q = aP_i + G_u(L) (cP_i - aP_i) (affine.h).
+//
+// Where the paper is fragile we deviate, measured in tests/native/test_samba.cpp: when the
+// neighbours are close to collinear (N = sum_k w_k aV_k aV_k^T near singular, eq. 7 ill-posed), L is
+// pulled towards the weighted similarity fit S by a Tikhonov term lambda |L - S|^2 with lambda up to
+// 5% of tr N, fading to 0 once the shape measure 4 det N / tr(N)^2 reaches 1/4; well-spread
+// neighbourhoods (three dancers in a fair triangle, any exact affinity) keep the exact eq. 7 fit.
+// Where L has no real steady power we use S (paper, section 4), and where neither has one, or the
+// dancer has no neighbour, linear motion.
+#pragma once
+
+#include "choreography.h"
+
+#include <Eigen/Core>
+
+namespace samba {
+
+struct LocalFit {
+  bool hasNeighbours = false;                             // a weighted neighbour apart at frame a
+  Eigen::Matrix2d affine = Eigen::Matrix2d::Identity();  // L of eq. 7, regularised as above
+  Eigen::Matrix2d similarity = Eigen::Matrix2d::Identity();
+};
+
+// Weights from formation b.
+LocalFit fitLocal(const Formation& a, const Formation& b, const Formation& c, int dancer,
+                  double radius);
+// Weights averaged over formations a and c.
+LocalFit fitLocalAveraged(const Formation& a, const Formation& c, int dancer, double radius);
+
+// The position at time u of the dancer that is at pa in frame a and at pc in frame c.
+Point predict(const LocalFit& fit, const Point& pa, const Point& pc, double u);
+
+}  // namespace samba

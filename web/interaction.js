@@ -10,7 +10,7 @@ function reach(pointerType) {
 }
 
 // handlers: {hitTest(canvasPoint, reach) -> {dancer, which} | null, select(dancer, {toggleLink}),
-//   clearSelection(), dragMove(hit, stagePoint), dragEnd(hit), addDancerAt(stagePoint),
+//   clearSelection(), dragMove(hit, stagePoint, eventTime), dragEnd(hit), addDancerAt(stagePoint),
 //   hover(hit | null), deleteSelected(), undo(), redo(), togglePlay()}
 export function attachInteraction(canvas, view, handlers) {
   let drag = null;
@@ -49,7 +49,7 @@ export function attachInteraction(canvas, view, handlers) {
   canvas.addEventListener('pointermove', (event) => {
     const point = canvasPoint(event);
     if (drag && event.pointerId === drag.pointerId) {
-      handlers.dragMove(drag.hit, view.toStage(point));
+      handlers.dragMove(drag.hit, view.toStage(point), event.timeStamp);
       return;
     }
     if (event.pointerType !== 'touch') handlers.hover(handlers.hitTest(point, reach(event.pointerType)));

@@ -136,13 +136,12 @@ function answered(answer) {
   // this one.
   if (answer.n !== edits.present.start.length) return resolveSettledIfIdle();
   if (shown && answer.id < shown.id) return resolveSettledIfIdle();
+  // Drawn even when superseded (a drag in progress): it is the newest computed choreography.
   shown = answer;
-  if (answer.current) {
-    latencyToRecord = answer.context.editTime;
-    drawConvergence(elements.convergence, answer.history);
-    elements.stats.textContent =
-      `${answer.passes} passes · error ${answer.error.toPrecision(3)} · ${answer.milliseconds.toFixed(1)} ms`;
-  }
+  latencyToRecord = answer.context.editTime;
+  drawConvergence(elements.convergence, answer.history);
+  elements.stats.textContent =
+    `${answer.passes} passes · error ${answer.error.toPrecision(3)} · ${answer.milliseconds.toFixed(1)} ms`;
   requestDraw();
 }
 
@@ -443,7 +442,8 @@ function wireControls() {
     hitTest,
     select,
     clearSelection,
-    dragMove: ({ dancer, which }, point) => previewEdit(moveDancer(edits.present, dancer, which, point), performance.now()),
+    // The event's own time stamp (performance.now()'s clock) also counts the wait before handling.
+    dragMove: ({ dancer, which }, point, eventTime) => previewEdit(moveDancer(edits.present, dancer, which, point), eventTime),
     dragEnd: () => {
       stopPreview();
       writeFragment('replace');

@@ -1,0 +1,67 @@
+// bench-wasm.mjs: times the WebAssembly solver on the cases of `samba-choreo bench` (the same
+// generator, src/cli/bench_cases.cpp, is built into the module) and compares with the native tool.
+//
+//   node build-scripts/bench-wasm.mjs [path/to/samba-choreo]   (default build/native/samba-choreo)
+//
+// Each case is timed like the native bench: the median wall time of one _solve call, to
+// convergence, over at least 5 runs and about 0.5 s. Prints one JSON line per case, then a
+// Markdown table with the WebAssembly-to-native ratio when the native tool is there.
+import { execFileSync } from 'node:child_process';
+import { existsSync, readFileSync } from 'node:fs';
+import { fileURLToPath } from 'node:url';
+
+import { createSolver } from '../web/samba.js';
+
+const MIN_RUNS = 5;
+const MIN_MILLISECONDS_PER_CASE = 500;
+
+const root = fileURLToPath(new URL('../', import.meta.url));
+const nativeTool = process.argv[2] ?? `${root}build/native/samba-choreo`;
+const solver = await createSolver({ wasmBinary: readFileSync(`${root}web/wasm/samba-core.wasm`) });
+
+const flat = (points) => Float64Array.from(points.flat());
+const median = (values) => {
+  const sorted = [...values].sort((a, b) => a - b);
+  const middle = Math.floor(sorted.length / 2);
+  return sorted.length % 2 ? sorted[middle] : (sorted[middle - 1] + sorted[middle]) / 2;
+};
+
+const wasmLines = [];
+for (const { name, json } of solver.module._benchCases()) {
+  const { choreography } = solver.validate(json);
+  const args = [flat(choreography.start), flat(choreography.end), new Float64Array(), new Float64Array(), new Float64Array(), choreography.settings];
+  const milliseconds = [];
+  let answer;
+  while (milliseconds.length < MIN_RUNS || milliseconds.reduce((a, b) => a + b, 0) < MIN_MILLISECONDS_PER_CASE) {
+    const began = performance.now();
+    answer = solver.module._solve(...args);
+    milliseconds.push(performance.now() - began);
+  }
+  if (answer.message) throw new Error(`${name}: ${answer.message}`);
+  const ms = median(milliseconds);
+  const line = {
+    case: name,
+    dancers: choreography.start.length,
+    frames: choreography.settings.frames,
+    passes: answer.passes,
+    error: answer.error,
+    ms: Number(ms.toFixed(3)),
+    msPerPass: Number((ms / Math.max(answer.passes, 1)).toFixed(5)),
+    runs: milliseconds.length,
+  };
+  wasmLines.push(line);
+  console.log(JSON.stringify(line));
+}
+
+if (existsSync(nativeTool)) {
+  const nativeLines = execFileSync(nativeTool, ['bench'], { encoding: 'utf8' }).trim().split('\n').map((text) => JSON.parse(text));
+  console.log('\n| case | dancers | passes (wasm / native) | native ms | wasm ms | wasm / native |');
+  console.log('| --- | ---: | ---: | ---: | ---: | ---: |');
+  wasmLines.forEach((wasm, k) => {
+    const native = nativeLines[k];
+    const passes = wasm.passes === native.passes ? `${wasm.passes}` : `${wasm.passes} / ${native.passes}`;
+    console.log(`| ${wasm.case} | ${wasm.dancers} | ${passes} | ${native.ms.toFixed(2)} | ${wasm.ms.toFixed(2)} | ${(wasm.ms / native.ms).toFixed(2)} |`);
+  });
+} else {
+  console.log(`(no native tool at ${nativeTool}: build it to print the ratio)`);
+}

@@ -106,7 +106,9 @@ int runSteadiness(const std::string& file) {
   return writeOutput(nlohmann::json{{"error", error}}.dump());
 }
 
-double roundTo(double value, double unit) { return std::round(value / unit) * unit; }
+// Rounds to 1 / scale (scale a power of ten). Dividing the integer by the exact scale gives the double
+// nearest to the decimal, which the JSON writer then prints short (58419 * 1e-5 would not be).
+double rounded(double value, double scale) { return std::round(value * scale) / scale; }
 
 // Median wall time to convergence over repeated runs: at least 5 runs and about 0.5 s per case.
 int runBench() {
@@ -134,8 +136,8 @@ int runBench() {
         {"frames", benchCase.choreography.settings.frames},
         {"passes", result.passes},
         {"error", result.error},
-        {"ms", roundTo(median, 1e-3)},
-        {"msPerPass", roundTo(median / std::max(result.passes, 1), 1e-5)},
+        {"ms", rounded(median, 1e3)},
+        {"msPerPass", rounded(median / std::max(result.passes, 1), 1e5)},
         {"runs", milliseconds.size()}};
     int written = writeOutput(line.dump());
     if (written != 0) return written;

@@ -49,12 +49,11 @@ LocalFit fitWithWeights(const Formation& a, const Formation& c, int i, Weight we
   const double gate = shape >= kShapeGate ? 0 : (1 - shape / kShapeGate) * (1 - shape / kShapeGate);
   const double lambda = kPull * traceN * gate;
   const Matrix2d regularisedN = N + lambda * Matrix2d::Identity();
-  const Matrix2d regularisedM = M + lambda * fit.similarity;
   const double det = regularisedN(0, 0) * regularisedN(1, 1) - regularisedN(0, 1) * regularisedN(1, 0);
   Matrix2d inverseN;
   inverseN << regularisedN(1, 1) / det, -regularisedN(0, 1) / det, -regularisedN(1, 0) / det,
       regularisedN(0, 0) / det;
-  fit.affine = regularisedM * inverseN;
+  fit.affine = (M + lambda * fit.similarity) * inverseN;
   return fit;
 }
 

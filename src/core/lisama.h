@@ -12,6 +12,8 @@
 // pulled towards the weighted similarity fit S by a Tikhonov term lambda |L - S|^2 with lambda up to
 // 5% of tr N, fading to 0 once the shape measure 4 det N / tr(N)^2 reaches 1/4; well-spread
 // neighbourhoods (three dancers in a fair triangle, any exact affinity) keep the exact eq. 7 fit.
+// Thin neighbourhoods keep the pull even where an affinity explains them exactly: without it a line
+// to a V diverged (rounding in the thin direction is amplified pass after pass).
 // Where L has no real steady power we use S (paper, section 4), and where neither has one, or the
 // dancer has no neighbour, linear motion.
 #pragma once

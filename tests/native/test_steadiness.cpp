@@ -1,0 +1,27 @@
+// The steadiness error (paper, section 2): zero on steady motions, the mean squared deviation from
+// the LISAMA prediction otherwise.
+#include "formations.h"
+#include "motions.h"
+#include "steadiness.h"
+
+#include <doctest/doctest.h>
+
+using namespace samba;
+
+TEST_CASE("a steady motion has no steadiness error") {
+  const Formation start{Point(0, 0), Point(100, 10), Point(30, 90)};
+  const Formation end{Point(300, 40), Point(380, 120), Point(260, 150)};
+  CHECK(steadinessError(samMotion(start, end, 30, 150), 150) < 1e-18);
+  CHECK(steadinessError(linearMotion({Point(0, 0)}, {Point(50, 80)}, 30), 150) < 1e-20);
+}
+
+TEST_CASE("a lone dancer's error is its mean squared distance from the midpoints") {
+  std::vector<Formation> frames{{Point(0, 0)}, {Point(3, 4)}, {Point(10, 0)}, {Point(12, 2)}};
+  // Frame 1 is 3 off its midpoint (5, 0) in x and 4 in y; frame 2 is (10, 0) against (7.5, 3).
+  const double expected = ((5.0 - 3) * (5 - 3) + 4 * 4 + 2.5 * 2.5 + 3 * 3) / 2;
+  CHECK(steadinessError(frames, 150) == doctest::Approx(expected));
+}
+
+TEST_CASE("fewer than three frames have no intermediate frame") {
+  CHECK(steadinessError({{Point(0, 0)}, {Point(1, 1)}}, 150) == 0);
+}

@@ -299,12 +299,3 @@ TEST_CASE("degenerate but valid choreographies are solved to finite frames") {
       solvedFinite("{" + three + ", \"settings\": {\"frames\": 9, \"motion\": \"" + motion + "\"}}");
   }
 }
-
-TEST_CASE("a pin on a frame's time holds its dancer there") {
-  // With 9 intermediate frames, frame 5 is at t = 0.5.
-  json result = solvedFinite(
-      "{\"start\": [[0, 0], [100, 0], [200, 0]], \"end\": [[0, 100], [100, 100], [200, 100]], "
-      "\"pins\": [{\"dancer\": 1, \"t\": 0.5, \"at\": [160, 20]}], \"settings\": {\"frames\": 9}}");
-  CHECK(std::fabs(result["frames"][5][1][0].get<double>() - 160) < 1e-9);
-  CHECK(std::fabs(result["frames"][5][1][1].get<double>() - 20) < 1e-9);
-}

@@ -141,6 +141,7 @@ describe('errors cross as SambaError with the core message', () => {
   test('a field the format does not have', () =>
     rejects(() => solver.validate('{"start": [[1, 2]], "end": [[3, 4]], "colour": 1}'), /unknown field "colour"/));
   test('start and end of different sizes', () => rejects(() => solver.validate('{"start": [[1, 2], [3, 4]], "end": [[3, 4]]}'), /end/));
+  test('an overflowing number', () => rejects(() => solver.validate('{"start": [[1, 2]], "end": [[3, 1e999]]}'), /end\[0\]\[1\]: not a finite number/));
   test('a huge coordinate', () => rejects(() => solver.validate('{"start": [[1e300, 2]], "end": [[3, 4]]}'), /start\[0\]\[0\]/));
   test('too many dancers', () => {
     const points = JSON.stringify(Array.from({ length: 10001 }, () => [1, 2]));

@@ -22,7 +22,7 @@ const badTexts = {
   'not JSON': { text: '{"start": [[1, 2]], "end": [[3, ', message: /malformed JSON/ },
   'NaN coordinates': { text: '{"start": [[NaN, 2]], "end": [[3, 4]]}', message: /malformed JSON/ },
   'huge coordinates': { text: '{"start": [[1e300, 2]], "end": [[3, 4]]}', message: /start\[0\]\[0\]: out of range/ },
-  'an infinite coordinate': { text: '{"start": [[1, 2]], "end": [[3, 1e999]]}', message: /1e999|end\[0\]\[1\]/ },
+  'an infinite coordinate': { text: '{"start": [[1, 2]], "end": [[3, 1e999]]}', message: /end\[0\]\[1\]: not a finite number/ },
   'more dancers than the limit': { text: `{"start": ${points(10001)}, "end": ${points(10001)}}`, message: /10,?000|dancers/ },
   'not a choreography': { text: '[1, 2, 3]', message: /./ },
   'over 1 MiB': { text: `{"start": [[1, 2]], "end": [[3, 4]]}${' '.repeat(MIB + 10)}`, message: /larger than 1 MiB/ },

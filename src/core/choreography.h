@@ -6,8 +6,9 @@
 // the solver settings. Times run from 0 (start) to 1 (end).
 //
 // A result holds f + 2 frames of n points: frame 0 is `start` and frame f + 1 is `end`, exactly; frame
-// k is at time k / (f + 1). `history[p]` is the steadiness error after pass p + 1, `error` the last
-// entry (or the error of the frames when no pass ran), `passes` the number of passes run.
+// k is at time k / (f + 1). `history[p]` is the steadiness error after pass p + 1, `error` that of
+// the frames returned (for SAMBA the best the passes reached, the least entry of `history`; the
+// error of the frames when no pass ran), `passes` the number of passes run.
 #pragma once
 
 #include <Eigen/Core>

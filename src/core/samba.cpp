@@ -16,6 +16,8 @@ namespace {
 // the interval stays inside it for turns up to about 120 degrees between frames a and c).
 constexpr double kDeviation = 0.29;
 
+constexpr double kGrowth = 4;
+
 // The larger side of the bounding box of start and end: the scale of the stopping tolerance.
 double stageSize(const Formation& start, const Formation& end) {
   Point lo = start[0], hi = start[0];
@@ -69,19 +71,34 @@ Result sambaMotion(const Choreography& choreography) {
   result.frames = firstPassMotion(choreography.start, choreography.end, s.frames, s.radius);
   result.passes = 1;
   result.history.push_back(steadinessError(result.frames, s.radius));
+  result.error = result.history.back();
   if (s.motion == Motion::Samba) {
     const double tolerance = s.tolerance * stageSize(choreography.start, choreography.end);
+    // A safeguard the paper lacks: a pass that leaves the error above kGrowth times the best seen is
+    // undone and the step halved, and the result is the best choreography seen, so no setting can
+    // make SAMBA diverge (step 1 on a line to a circle reached 1e22 without it).
+    std::vector<Formation> best = result.frames;
+    double step = s.step;
     int spread = s.spread;
     while (result.passes < s.maxPasses) {
-      const double largestMove = steadyingPass(result.frames, spread, s.radius, s.step);
+      const double largestMove = steadyingPass(result.frames, spread, s.radius, step);
       ++result.passes;
-      result.history.push_back(steadinessError(result.frames, s.radius));
+      double error = steadinessError(result.frames, s.radius);
+      if (error <= result.error) {
+        best = result.frames;
+        result.error = error;
+      } else if (!(error <= kGrowth * result.error)) {
+        result.frames = best;
+        error = result.error;
+        step /= 2;
+      }
+      result.history.push_back(error);
       const bool spreadSettled = s.schedule == Schedule::Fixed || spread == 1;
       if (spreadSettled && largestMove <= tolerance) break;
       if (s.schedule == Schedule::Halving) spread = std::max(1, spread / 2);
     }
+    result.frames = std::move(best);
   }
-  result.error = result.history.back();
   return result;
 }
 

@@ -6,6 +6,7 @@
 #include <doctest/doctest.h>
 #include <unsupported/Eigen/MatrixFunctions>
 
+#include <algorithm>
 #include <cstring>
 
 using namespace samba;
@@ -118,7 +119,8 @@ TEST_CASE("passes, history and the schedule") {
   const Result capped = steady(c);
   CHECK(capped.passes == 7);
   CHECK(capped.history.size() == 7);
-  CHECK(capped.error == capped.history.back());
+  // The result is the best choreography the passes reached.
+  CHECK(capped.error == *std::min_element(capped.history.begin(), capped.history.end()));
   c.settings.motion = Motion::Lisama;
   const Result lisama = steady(c);
   CHECK(lisama.passes == 1);

@@ -16,7 +16,9 @@ namespace {
 // the interval stays inside it for turns up to about 120 degrees between frames a and c).
 constexpr double kDeviation = 0.29;
 
-constexpr double kGrowth = 4;
+// Normal passes raise the error for a while (fourfold undid them, measured: the error stalled 3 to
+// 30 times higher); divergence raises it by orders of magnitude.
+constexpr double kGrowth = 100;
 
 // The larger side of the bounding box of start and end: the scale of the stopping tolerance.
 double stageSize(const Formation& start, const Formation& end) {

@@ -6,7 +6,7 @@
 // runs the first pass and then Algorithm 1 of the paper (section 5) until no dancer moves by more than
 // tolerance * stage size in a pass, or maxPasses passes have run, and returns the best (least
 // steadiness error) choreography its passes reached; a pass that raises the error more than
-// fourfold is undone and the step halved (samba.cpp).
+// hundredfold is undone and the step halved (samba.cpp).
 #pragma once
 
 #include "choreography.h"

@@ -30,23 +30,64 @@ export function catmullRom(p0, p1, p2, p3, s) {
   return lerp(b1, b2, t1, t2, t);
 }
 
-// Dancer i's position at time t in [0, 1] from flat frames ((f + 2) formations of n (x, y) pairs).
-// Past the first and last frames the curve continues by reflection, so it ends with the speed the
-// samples have there.
-export function positionAt(frames, n, i, t) {
+// The time of each frame: `times` when the solver gives them (it inserts frames at the times of pins
+// and key formations, so frames are not evenly spaced then), else frame k of f + 2 at k / (f + 1).
+export function frameTimes(frameCount, times = null) {
+  if (times && times.length === frameCount) return times;
+  return Float64Array.from({ length: frameCount }, (_, k) => k / (frameCount - 1));
+}
+
+// The segment holding time t: the largest k < last with times[k] <= t (binary search).
+function segmentAt(times, t) {
+  let low = 0;
+  let high = times.length - 2;
+  while (low < high) {
+    const middle = (low + high + 1) >> 1;
+    if (times[middle] <= t) low = middle;
+    else high = middle - 1;
+  }
+  return low;
+}
+
+// Dancer i's position at time t in [0, 1] from flat frames ((f + 2) formations of n (x, y) pairs),
+// with frame k at times[k] (see frameTimes) when `times` is given. The knot at frame k has time
+// times[k], so the curve passes through each frame exactly at its time (a pin or key formation
+// between evenly spaced frames is met at its own time). Past the first and last frames the curve
+// continues by reflection, so it ends with the speed the samples have there.
+export function positionAt(frames, n, i, t, times = null) {
   const last = frames.length / (2 * n) - 1;
   const point = (k) => [frames[2 * (k * n + i)], frames[2 * (k * n + i) + 1]];
   const reflect = (k, toward) => {
     const [p, q] = [point(k), point(toward)];
     return [2 * p[0] - q[0], 2 * p[1] - q[1]];
   };
-  const u = Math.min(Math.max(t, 0), 1) * last;
-  const k = Math.min(Math.floor(u), last - 1);
-  const s = u - k;
-  if (s === 0) return point(k);
-  if (s === 1) return point(k + 1);
+  const clamped = Math.min(Math.max(t, 0), 1);
+  let k;
+  let s;
+  if (times && times.length === last + 1) {
+    k = segmentAt(times, clamped);
+    s = (clamped - times[k]) / (times[k + 1] - times[k]);
+  } else {
+    const u = clamped * last;
+    k = Math.min(Math.floor(u), last - 1);
+    s = u - k;
+  }
+  if (s <= 0) return point(k);
+  if (s >= 1) return point(k + 1);
   if (last === 1) return lerp(point(0), point(1), 0, 1, s);
   const p0 = k === 0 ? reflect(0, 1) : point(k - 1);
   const p3 = k + 1 === last ? reflect(last, last - 1) : point(k + 2);
   return catmullRom(p0, point(k), point(k + 1), p3, s);
+}
+
+// The times at which a trajectory is drawn (and hit-tested): every frame's time and `steps` - 1
+// evenly spaced times inside each segment, so the drawn polyline passes through every frame.
+export function sampleTimes(frameCount, times = null, steps = 4) {
+  const knots = frameTimes(frameCount, times);
+  const out = [knots[0]];
+  for (let k = 0; k + 1 < knots.length; ++k) {
+    for (let s = 1; s < steps; ++s) out.push(knots[k] + ((knots[k + 1] - knots[k]) * s) / steps);
+    out.push(knots[k + 1]);
+  }
+  return out;
 }

@@ -4,7 +4,7 @@
 //
 //   const solver = await createSolver();
 //   const { choreography } = solver.validate(text);   // throws SambaError with the core's message
-//   const result = solver.solve(choreography);         // {frames: [[[x, y], ...], ...], passes, error, history}
+//   const result = solver.solve(choreography);         // {frames: [[[x, y], ...], ...], times?, passes, error, history}
 
 // Untrusted text (a file, a link) larger than this is refused before it is parsed.
 export const MAX_TEXT_BYTES = 1024 * 1024;
@@ -60,7 +60,7 @@ class Solver {
   }
 
   // The choreography's frames with flat typed arrays: {n, frames: Float64Array, passes, error,
-  // history: Float64Array}. Throws SambaError when the core rejects the input or (never expected) a
+  // history: Float64Array, times?: Float64Array (each frame's time, when the solver gives them)}. Throws SambaError when the core rejects the input or (never expected) a
   // coordinate comes out non-finite, so no NaN reaches a drawing.
   solveFlat(choreography) {
     const n = choreography.start.length;
@@ -80,7 +80,18 @@ class Solver {
     );
     if (answer.message) throw new SambaError(answer.message);
     if (!answer.frames.every(Number.isFinite)) throw new SambaError('the solver produced a non-finite coordinate');
-    return { n, frames: answer.frames, passes: answer.passes, error: answer.error, history: answer.history };
+    const out = { n, frames: answer.frames, passes: answer.passes, error: answer.error, history: answer.history };
+    // The solver gives each frame's time when pins or key formations fall between evenly spaced
+    // frames; without `times` frame k is at k / (f + 1).
+    if (answer.times !== undefined && answer.times !== null) {
+      const times = Float64Array.from(answer.times);
+      const frameCount = n === 0 ? 0 : answer.frames.length / (2 * n);
+      const increasing = times.every((time, k) => Number.isFinite(time) && (k === 0 ? time === 0 : time > times[k - 1]));
+      if (times.length !== frameCount || !increasing || times.at(-1) !== 1)
+        throw new SambaError('the solver produced frame times that do not increase from 0 to 1');
+      out.times = times;
+    }
+    return out;
   }
 
   // The result in the file format's result shape: frames as f + 2 arrays of n [x, y] points.
@@ -89,6 +100,6 @@ class Solver {
   }
 }
 
-export function toResultFormat({ n, frames, passes, error, history }) {
-  return { frames: framesToPoints(frames, n), passes, error, history: Array.from(history) };
+export function toResultFormat({ n, frames, passes, error, history, times }) {
+  return { frames: framesToPoints(frames, n), ...(times ? { times: Array.from(times) } : {}), passes, error, history: Array.from(history) };
 }

@@ -92,8 +92,9 @@ describe('results', () => {
     const { passes, history, error } = solver.solve(agreementCases['line to circle, samba']);
     assert.ok(passes > 1);
     assert.equal(history.length, passes);
-    assert.equal(error, history.at(-1));
-    assert.ok(history.at(-1) < history[0]);
+    // The result is the best choreography the passes reached.
+    assert.equal(error, Math.min(...history));
+    assert.ok(error < history[0]);
   });
 
   const degenerate = {

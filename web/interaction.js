@@ -9,9 +9,12 @@ function reach(pointerType) {
   return pointerType === 'touch' ? 22 : 12;
 }
 
-// handlers: {hitTest(canvasPoint, reach) -> {dancer, which} | null, select(dancer, {toggleLink}),
-//   clearSelection(), dragMove(hit, stagePoint, eventTime), dragEnd(hit), addDancerAt(stagePoint),
-//   hover(hit | null), deleteSelected(), undo(), redo(), togglePlay()}
+// handlers: {hitTest(canvasPoint, reach) -> hit | null (a start or end handle, a pin, a key
+//   formation's place or a point of a trajectory), press(hit, {toggleLink}) -> whether the hit is
+//   then dragged, clearSelection(), dragMove(hit, stagePoint, eventTime), dragEnd(hit),
+//   addDancerAt(stagePoint), hover(hit | null), deleteSelected(), undo(), redo(), togglePlay()}
+// A hit of kind 'trajectory' is a point of a drawn curve: dragging it makes a pin (dragMove turns
+// the hit into one), while a tap on it counts as a tap on the empty stage (double tap adds a dancer).
 export function attachInteraction(canvas, view, handlers) {
   let drag = null;
   let lastEmptyTap = null;
@@ -25,18 +28,17 @@ export function attachInteraction(canvas, view, handlers) {
     if (!event.isPrimary || event.button > 0) return;
     const point = canvasPoint(event);
     const hit = handlers.hitTest(point, reach(event.pointerType));
-    if (hit) {
-      lastEmptyTap = null;
-      handlers.select(hit.dancer, { toggleLink: event.shiftKey });
-      if (event.shiftKey) return;
-      canvas.setPointerCapture(event.pointerId);
-      drag = { pointerId: event.pointerId, hit };
-      return;
-    }
     const isDoubleTap =
       lastEmptyTap &&
       event.timeStamp - lastEmptyTap.time < DOUBLE_TAP_MS &&
       Math.hypot(point[0] - lastEmptyTap.point[0], point[1] - lastEmptyTap.point[1]) < DOUBLE_TAP_DISTANCE;
+    if (hit && !(hit.kind === 'trajectory' && isDoubleTap)) {
+      lastEmptyTap = hit.kind === 'trajectory' ? { time: event.timeStamp, point } : null;
+      if (!handlers.press(hit, { toggleLink: event.shiftKey })) return;
+      canvas.setPointerCapture(event.pointerId);
+      drag = { pointerId: event.pointerId, hit };
+      return;
+    }
     if (isDoubleTap) {
       lastEmptyTap = null;
       handlers.addDancerAt(view.toStage(point));
@@ -59,7 +61,8 @@ export function attachInteraction(canvas, view, handlers) {
     if (!drag || event.pointerId !== drag.pointerId) return;
     const { hit } = drag;
     drag = null;
-    handlers.dragEnd(hit);
+    if (hit.kind === 'trajectory') handlers.clearSelection(); // a tap on a curve, not a drag
+    else handlers.dragEnd(hit);
   };
   canvas.addEventListener('pointerup', finish);
   canvas.addEventListener('pointercancel', finish);

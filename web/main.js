@@ -4,18 +4,27 @@ import { createSolver, SambaError, toResultFormat } from './samba.js';
 import { SolverClient } from './solver-client.js';
 import { StageView, drawConvergence } from './render.js';
 import { attachInteraction } from './interaction.js';
+import { positionAt } from './curves.js';
 import {
+  FORMATION_TIME_STEP,
   History,
   MOTIONS,
   STAGE,
   addDancer,
+  addFormation,
+  addPin,
   changeSettings,
   dancerName,
   deleteDancer,
+  deleteFormation,
+  deletePin,
   hasLink,
   motionProblem,
   moveDancer,
+  moveFormationPoint,
+  movePin,
   renameDancer,
+  retimeFormation,
   toggleLink,
   withDefaults,
 } from './state.js';
@@ -27,6 +36,8 @@ const DEFAULT_EXAMPLE = 'figure-4';
 const PLAY_MILLISECONDS = 4000;
 const NEW_DANCER_TRAVEL = 120; // stage units between a new dancer's start and end
 const LATENCY_SAMPLES_KEPT = 500;
+const KEYFRAME_DRAG_THRESHOLD = 3; // CSS pixels a keyframe moves before a press becomes a retime
+const KEYFRAME_ARROW_STEP = 0.01; // the time an arrow key moves a focused keyframe
 
 const $ = (id) => document.getElementById(id);
 const elements = {
@@ -43,6 +54,10 @@ const elements = {
   play: $('play'),
   time: $('time'),
   timeLabel: $('time-label'),
+  keyframes: $('keyframes'),
+  playhead: $('playhead'),
+  addFormation: $('add-formation'),
+  deleteFormation: $('delete-formation'),
   status: $('status'),
   motion: $('motion'),
   motionNote: $('motion-note'),
@@ -66,6 +81,8 @@ let previewing = false; // a drag or slider move is in progress: one history ent
 let shown = null; // the drawn answer: {id, n, frames, passes, error, history, milliseconds}
 let selected = null;
 let previousSelected = null;
+let selectedPin = null; // the index of the selected pin, or null
+let formation = null; // the index of the key formation being edited, or null
 let hovered = null;
 let time = null; // the time shown by playback or the slider, null before either is used
 let playing = false;
@@ -99,7 +116,7 @@ function requestDraw() {
 
 function draw() {
   drawRequested = false;
-  view.draw({ choreography: edits.present, result: shown, time, selected, hovered });
+  view.draw({ choreography: edits.present, result: shown, time, selected, hovered, selectedPin, formation });
   if (latencyToRecord !== null) {
     latencies.push(performance.now() - latencyToRecord);
     if (latencies.length > LATENCY_SAMPLES_KEPT) latencies.shift();
@@ -213,28 +230,45 @@ function stopPreview() {
   updateControls();
 }
 
-function undo() {
+// Undo and redo keep the key formation being edited when it still exists.
+function stepHistory(step) {
   stopPreview();
-  if (!edits.undo()) return;
+  if (!step()) return;
+  const editing = formation;
   clearSelection();
+  if (editing !== null && editing < (edits.present.formations?.length ?? 0)) formation = editing;
   afterChange();
   writeFragment('push');
 }
 
-function redo() {
-  stopPreview();
-  if (!edits.redo()) return;
-  clearSelection();
-  afterChange();
-  writeFragment('push');
-}
+const undo = () => stepHistory(() => edits.undo());
+const redo = () => stepHistory(() => edits.redo());
 
 function clearSelection() {
   selected = null;
   previousSelected = null;
+  selectedPin = null;
+  formation = null;
   hovered = null;
   updateControls();
   requestDraw();
+}
+
+// A press on the stage: handles and key formation places select their dancer, a pin selects
+// itself, a trajectory point selects nothing until it is dragged (which makes a pin). Returns
+// whether the press starts a drag.
+function press(hit, { toggleLink: linkToggle }) {
+  if (hit.kind === 'pin') {
+    selectedPin = hit.pin;
+    selected = null;
+    updateControls();
+    requestDraw();
+    return !linkToggle;
+  }
+  if (hit.kind === 'trajectory') return !linkToggle;
+  selectedPin = null;
+  select(hit.dancer, { toggleLink: linkToggle });
+  return !linkToggle;
 }
 
 function select(dancer, { toggleLink: linkToggle }) {
@@ -254,7 +288,11 @@ function select(dancer, { toggleLink: linkToggle }) {
 }
 
 function deleteSelected() {
-  if (selected === null) return;
+  if (selectedPin !== null) return deleteSelectedPin();
+  if (selected === null) {
+    if (formation !== null) deleteEditedFormation();
+    return;
+  }
   if (edits.present.start.length === 1) {
     showProblem('A choreography keeps at least one dancer.');
     return;
@@ -264,6 +302,44 @@ function deleteSelected() {
   clearSelection();
   commitEdit(next);
   showStatus(`Deleted ${name}.`);
+}
+
+function pinLabel(choreography, pin) {
+  return `${dancerName(choreography, pin.dancer)} at t = ${pin.t.toFixed(2)}`;
+}
+
+function deleteSelectedPin() {
+  const pin = edits.present.pins[selectedPin];
+  if (!pin) return;
+  const label = pinLabel(edits.present, pin);
+  const next = deletePin(edits.present, selectedPin);
+  selectedPin = null;
+  commitEdit(next);
+  showStatus(`Removed the pin of ${label}.`);
+}
+
+// Dragging a trajectory point makes a pin there (its dancer, its time) and moves it with the
+// pointer; the first move creates it, so a drag that makes a pin is one undo step.
+function dragMove(hit, point, eventTime) {
+  const choreography = edits.present;
+  if (hit.kind === 'handle') {
+    if (hit.dancer < choreography.start.length) previewEdit(moveDancer(choreography, hit.dancer, hit.which, point), eventTime);
+  } else if (hit.kind === 'formation') {
+    if (choreography.formations?.[hit.formation] && hit.dancer < choreography.start.length)
+      previewEdit(moveFormationPoint(choreography, hit.formation, hit.dancer, point), eventTime);
+  } else if (hit.kind === 'pin') {
+    if (choreography.pins[hit.pin]) previewEdit(movePin(choreography, hit.pin, point), eventTime);
+  } else if (hit.kind === 'trajectory') {
+    if (hit.dancer >= choreography.start.length) return;
+    // The drag keeps this hit: from now on it drags the new pin.
+    hit.kind = 'pin';
+    hit.pin = choreography.pins.length;
+    previewEdit(addPin(choreography, hit.dancer, hit.t, point), eventTime);
+    selectedPin = hit.pin;
+    selected = null;
+    updateControls();
+    showStatus(`Pinned ${pinLabel(edits.present, edits.present.pins[hit.pin])}: drag the diamond to move it, Delete removes it.`);
+  }
 }
 
 function addDancerAt([x, y]) {
@@ -280,17 +356,178 @@ function hitTest([px, py], reach) {
   const choreography = edits.present;
   let best = null;
   let bestDistance = reach;
+  const consider = (point, hit) => {
+    const [x, y] = view.toCanvas(point);
+    const distance = Math.hypot(px - x, py - y);
+    if (distance < bestDistance) {
+      best = hit;
+      bestDistance = distance;
+    }
+  };
+  // The key formation being edited comes first, then pins, then start and end handles, then the
+  // trajectories.
+  const editing = formation !== null ? choreography.formations?.[formation] : null;
+  if (editing) editing.at.forEach((point, i) => consider(point, { kind: 'formation', formation, dancer: i }));
+  if (best) return best;
+  choreography.pins.forEach((pin, p) => consider(pin.at, { kind: 'pin', pin: p, dancer: pin.dancer }));
+  if (best) return best;
   for (let i = choreography.start.length - 1; i >= 0; --i) {
     for (const which of ['end', 'start']) {
       const [x, y] = view.toCanvas(choreography[which][i]);
       const distance = Math.hypot(px - x, py - y);
       if (distance < bestDistance) {
-        best = { dancer: i, which };
+        best = { kind: 'handle', dancer: i, which };
         bestDistance = distance;
       }
     }
   }
-  return best;
+  if (best) return best;
+  const trajectory = shown && shown.n === choreography.start.length ? view.nearestOnTrajectory(shown, [px, py], reach) : null;
+  return trajectory ? { kind: 'trajectory', ...trajectory } : null;
+}
+
+// ---- key formations and the timeline ----
+
+// Every dancer's place at time t on the drawn choreography (straight from start to end when none
+// is drawn yet).
+function placesAt(t) {
+  const choreography = edits.present;
+  const n = choreography.start.length;
+  if (shown && shown.n === n) return Array.from({ length: n }, (_, i) => positionAt(shown.frames, n, i, t, shown.times));
+  return choreography.start.map(([x, y], i) => [x + (choreography.end[i][0] - x) * t, y + (choreography.end[i][1] - y) * t]);
+}
+
+// Times on the timeline's grid, as short decimals (0.35, not 0.35000000000000003).
+const roundTime = (t) => Math.round(t / FORMATION_TIME_STEP) / Math.round(1 / FORMATION_TIME_STEP);
+
+function editFormation(k) {
+  if (playing) togglePlay();
+  formation = k;
+  selectedPin = null;
+  setTime(edits.present.formations[k].t);
+  updateControls();
+}
+
+function addFormationNow() {
+  const t = Math.min(Math.max(roundTime(time ?? 0.5), FORMATION_TIME_STEP), 1 - FORMATION_TIME_STEP);
+  const existing = (edits.present.formations ?? []).findIndex((keyFormation) => keyFormation.t === t);
+  if (existing !== -1) {
+    editFormation(existing);
+    showStatus(`There is already a key formation at t = ${t.toFixed(3)}: it is selected.`);
+    return;
+  }
+  const added = addFormation(edits.present, t, placesAt(t));
+  if (!added) return;
+  commitEdit(added.choreography);
+  editFormation(added.index);
+  showStatus(`Added a key formation at t = ${t.toFixed(2)}: drag its squares to change it, drag its keyframe to retime it.`);
+}
+
+function deleteEditedFormation() {
+  if (formation === null || !edits.present.formations?.[formation]) return;
+  const { t } = edits.present.formations[formation];
+  const next = deleteFormation(edits.present, formation);
+  formation = null;
+  commitEdit(next);
+  showStatus(`Deleted the key formation at t = ${t.toFixed(2)}.`);
+}
+
+// The keyframes: one button per key formation, placed at its time along the track.
+function renderTimeline() {
+  const formations = edits.present.formations ?? [];
+  const track = elements.keyframes;
+  const buttons = [...track.querySelectorAll('.keyframe')];
+  for (let k = buttons.length; k < formations.length; ++k) {
+    const button = document.createElement('button');
+    button.type = 'button';
+    button.className = 'keyframe';
+    track.append(button);
+    buttons.push(button);
+  }
+  buttons.slice(formations.length).forEach((button) => button.remove());
+  formations.forEach(({ t }, k) => {
+    const button = buttons[k];
+    button.dataset.index = String(k);
+    button.style.left = `${t * 100}%`;
+    button.title = `Key formation at t = ${t.toFixed(3)}: click to edit, drag to retime, Delete removes it`;
+    button.setAttribute('aria-label', `Key formation ${k + 1} at t = ${t.toFixed(3)}`);
+    button.setAttribute('aria-pressed', String(k === formation));
+    button.classList.toggle('selected', k === formation);
+  });
+  elements.deleteFormation.disabled = formation === null;
+}
+
+// The time under a pointer on the track: keyframes are placed in its padding box (inside its
+// border), start at the left edge, end at the right.
+function trackTime(clientX) {
+  const track = elements.keyframes;
+  const left = track.getBoundingClientRect().left + track.clientLeft;
+  return Math.min(Math.max((clientX - left) / track.clientWidth, 0), 1);
+}
+
+function wireTimeline() {
+  const track = elements.keyframes;
+  let keyDrag = null;
+  track.addEventListener('pointerdown', (event) => {
+    if (!event.isPrimary || event.button > 0) return;
+    const button = event.target.closest('.keyframe');
+    if (!button) {
+      // The empty track scrubs, like the time slider.
+      if (playing) togglePlay();
+      formation = null;
+      setTime(trackTime(event.clientX));
+      updateControls();
+      return;
+    }
+    const k = Number(button.dataset.index);
+    editFormation(k);
+    track.setPointerCapture(event.pointerId);
+    keyDrag = { pointerId: event.pointerId, k, x: event.clientX, moved: false };
+  });
+  track.addEventListener('pointermove', (event) => {
+    if (!keyDrag || event.pointerId !== keyDrag.pointerId) return;
+    if (!keyDrag.moved && Math.abs(event.clientX - keyDrag.x) < KEYFRAME_DRAG_THRESHOLD) return;
+    keyDrag.moved = true;
+    previewEdit(retimeFormation(edits.present, keyDrag.k, roundTime(trackTime(event.clientX))), event.timeStamp);
+    setTime(edits.present.formations[keyDrag.k].t);
+    renderTimeline();
+  });
+  const finish = (event) => {
+    if (!keyDrag || event.pointerId !== keyDrag.pointerId) return;
+    const { moved } = keyDrag;
+    keyDrag = null;
+    if (!moved) return;
+    stopPreview();
+    writeFragment('replace');
+    showStatus(`The key formation is now at t = ${edits.present.formations[formation].t.toFixed(3)}.`);
+  };
+  track.addEventListener('pointerup', finish);
+  track.addEventListener('pointercancel', finish);
+  // Keyboard: Enter or Space selects a focused keyframe, arrows retime it, Delete removes it.
+  track.addEventListener('click', (event) => {
+    const button = event.target.closest('.keyframe');
+    if (button && event.detail === 0) editFormation(Number(button.dataset.index));
+  });
+  track.addEventListener('keydown', (event) => {
+    const button = event.target.closest('.keyframe');
+    if (!button) return;
+    const k = Number(button.dataset.index);
+    if (event.key === 'Delete' || event.key === 'Backspace') {
+      event.preventDefault();
+      event.stopPropagation();
+      formation = k;
+      deleteEditedFormation();
+    } else if (event.key === 'ArrowLeft' || event.key === 'ArrowRight') {
+      event.preventDefault();
+      event.stopPropagation();
+      const t = edits.present.formations[k].t + (event.key === 'ArrowLeft' ? -KEYFRAME_ARROW_STEP : KEYFRAME_ARROW_STEP);
+      commitEdit(retimeFormation(edits.present, k, roundTime(t)));
+      editFormation(k);
+      track.querySelectorAll('.keyframe')[k]?.focus();
+    }
+  });
+  elements.addFormation.addEventListener('click', addFormationNow);
+  elements.deleteFormation.addEventListener('click', deleteEditedFormation);
 }
 
 // ---- playback ----
@@ -301,6 +538,8 @@ function setTime(value) {
   time = value;
   elements.time.value = String(Math.round(value * 1000));
   elements.timeLabel.textContent = `t = ${value.toFixed(2)}`;
+  elements.playhead.style.left = `${value * 100}%`;
+  elements.playhead.hidden = false;
   requestDraw();
 }
 
@@ -308,6 +547,11 @@ function togglePlay() {
   playing = !playing;
   elements.play.textContent = playing ? 'Pause' : 'Play';
   if (playing) {
+    // Playback shows the whole dance moving, not the key formation being edited.
+    if (formation !== null) {
+      formation = null;
+      updateControls();
+    }
     if (time === null || time >= 1) setTime(0);
     playbackClock = performance.now();
     requestDraw();
@@ -349,7 +593,11 @@ function updateControls() {
   elements.frames.value = String(settings.frames);
   elements.spread.value = String(settings.spread);
   elements.schedule.value = settings.schedule;
-  elements.delete.disabled = selected === null;
+  if (formation !== null && formation >= (choreography.formations?.length ?? 0)) formation = null;
+  if (selectedPin !== null && selectedPin >= choreography.pins.length) selectedPin = null;
+  elements.delete.disabled = selected === null && selectedPin === null;
+  elements.delete.textContent = selectedPin !== null ? 'Delete pin' : 'Delete dancer';
+  renderTimeline();
   const pair = selected !== null && previousSelected !== null && selected !== previousSelected;
   elements.link.disabled = !pair;
   elements.link.textContent = pair && hasLink(choreography, selected, previousSelected) ? 'Unlink' : 'Link';
@@ -382,7 +630,9 @@ function wireControls() {
   elements.play.addEventListener('click', togglePlay);
   elements.time.addEventListener('input', () => {
     if (playing) togglePlay();
+    formation = null;
     setTime(Number(elements.time.value) / 1000);
+    updateControls();
   });
   elements.motion.addEventListener('change', () => commitEdit(changeSettings(edits.present, { motion: elements.motion.value })));
   elements.schedule.addEventListener('change', () => commitEdit(changeSettings(edits.present, { schedule: elements.schedule.value })));
@@ -438,20 +688,22 @@ function wireControls() {
     if (shown) drawConvergence(elements.convergence, shown.history);
   }).observe(elements.canvas);
 
+  wireTimeline();
   attachInteraction(elements.canvas, view, {
     hitTest,
-    select,
+    press,
     clearSelection,
     // The event's own time stamp (performance.now()'s clock) also counts the wait before handling.
-    dragMove: ({ dancer, which }, point, eventTime) => previewEdit(moveDancer(edits.present, dancer, which, point), eventTime),
+    dragMove,
     dragEnd: () => {
       stopPreview();
       writeFragment('replace');
     },
     addDancerAt,
     hover: (hit) => {
-      if (hit?.dancer === hovered?.dancer && hit?.which === hovered?.which) return;
+      if (hit?.kind === hovered?.kind && hit?.dancer === hovered?.dancer && hit?.which === hovered?.which && hit?.t === hovered?.t) return;
       hovered = hit;
+      elements.canvas.style.cursor = hit ? (hit.kind === 'trajectory' ? 'crosshair' : 'grab') : '';
       requestDraw();
     },
     deleteSelected,
@@ -494,6 +746,9 @@ window.sambaApp = {
   ready: start(),
   state: () => structuredClone(edits.present),
   result: () => (shown ? toResultFormat(shown) : null),
+  // Dancer i's place at time t on the drawn choreography, as drawn (frame times included).
+  positionAt: (i, t) => (shown ? positionAt(shown.frames, shown.n, i, t, shown.times) : null),
+  selection: () => ({ dancer: selected, pin: selectedPin, formation, time, playing }),
   toScreen: (point) => {
     const box = elements.canvas.getBoundingClientRect();
     const [x, y] = view.toCanvas(point);

@@ -1,13 +1,24 @@
 // render.js: drawing the stage, the dancers and their trajectories on a canvas, sharp at any
 // devicePixelRatio. Stage coordinates (the paper's pixels, y down) map to CSS pixels by a uniform
 // scale that fits the stage in the canvas.
-import { positionAt } from './curves.js';
+import { positionAt, sampleTimes } from './curves.js';
 import { STAGE, dancerColor, dancerName } from './state.js';
 
 const MARGIN = 24; // CSS pixels around the stage
 const HANDLE_RADIUS = 7; // CSS pixels
 const CURVE_STEPS_PER_FRAME = 4;
 const DOTS_PER_TRAJECTORY = 5; // evenly spaced times, as the paper's figure 4 shows
+const PIN_RADIUS = 7; // CSS pixels from a diamond's centre to its corners
+const FORMATION_HALF_SIDE = 6; // CSS pixels: a key formation's places are squares
+
+// The point of segment a-b closest to p, as [squared distance, fraction along the segment].
+function closestOnSegment([px, py], [ax, ay], [bx, by]) {
+  const [dx, dy] = [bx - ax, by - ay];
+  const lengthSquared = dx * dx + dy * dy;
+  const u = lengthSquared > 0 ? Math.min(Math.max(((px - ax) * dx + (py - ay) * dy) / lengthSquared, 0), 1) : 0;
+  const [qx, qy] = [ax + dx * u - px, ay + dy * u - py];
+  return [qx * qx + qy * qy, u];
+}
 
 export class StageView {
   constructor(canvas) {
@@ -42,22 +53,41 @@ export class StageView {
     return HANDLE_RADIUS;
   }
 
+  get pinRadius() {
+    return PIN_RADIUS;
+  }
+
   // scene: {choreography, result (flat, or null), time (0..1, or null when not shown),
-  //         selected (a dancer index or null), hovered ({dancer, which: 'start' | 'end'} or null)}
-  draw({ choreography, result, time, selected, hovered }) {
+  //         selected (a dancer index or null), hovered (a hit: {kind: 'handle', dancer, which:
+  //         'start' | 'end'}, {kind: 'trajectory', dancer, t, at}, ... or null), selectedPin (a pin
+  //         index or null), formation (the index of the key formation being edited, or null)}
+  draw({ choreography, result, time, selected, hovered, selectedPin = null, formation = null }) {
     const g = this.context;
     g.setTransform(this.ratio, 0, 0, this.ratio, 0, 0);
     g.clearRect(0, 0, this.cssSize[0], this.cssSize[1]);
     this.drawStage();
     const n = choreography.start.length;
     const usable = result && result.n === n;
+    const editing = formation !== null && choreography.formations?.[formation] ? choreography.formations[formation] : null;
     if (usable) {
       for (let k = 1; k <= DOTS_PER_TRAJECTORY; ++k) this.drawLinks(choreography, result, k / (DOTS_PER_TRAJECTORY + 1), '#c8c8c8', 1);
+      this.sampleTrajectories(result);
       for (let i = 0; i < n; ++i) this.drawTrajectory(choreography, result, i);
     }
-    if (hovered && hovered.dancer < n) this.drawRadius(choreography, hovered);
+    (choreography.formations ?? []).forEach((keyFormation, k) => {
+      if (k !== formation) this.drawFormation(choreography, keyFormation, false);
+    });
+    if (hovered?.kind === 'handle' && hovered.dancer < n) this.drawRadius(choreography, hovered);
+    if (hovered?.kind === 'trajectory' && hovered.dancer < n) this.drawGrabPoint(choreography, hovered);
+    g.globalAlpha = editing ? 0.4 : 1;
     for (let i = 0; i < n; ++i) this.drawHandles(choreography, i, i === selected);
-    if (usable && time !== null) {
+    g.globalAlpha = 1;
+    choreography.pins.forEach((pin, p) => {
+      if (pin.dancer < n) this.drawPin(choreography, pin, p === selectedPin);
+    });
+    if (editing) {
+      this.drawFormation(choreography, editing, true, selected);
+    } else if (usable && time !== null) {
       this.drawLinks(choreography, result, time, '#777', 2);
       for (let i = 0; i < n; ++i) this.drawDancerAt(choreography, result, i, time);
     }
@@ -74,7 +104,46 @@ export class StageView {
   }
 
   pointAt(result, i, time) {
-    return this.toCanvas(positionAt(result.frames, result.n, i, time));
+    return this.toCanvas(positionAt(result.frames, result.n, i, time, result.times));
+  }
+
+  // Each trajectory sampled at the drawn times, in stage units, kept for hit-testing until the
+  // next result.
+  sampleTrajectories(result) {
+    if (this.samples?.result === result) return;
+    const frameCount = result.frames.length / (2 * result.n);
+    const times = sampleTimes(frameCount, result.times, CURVE_STEPS_PER_FRAME);
+    const points = Array.from({ length: result.n }, (_, i) => {
+      const flat = new Float64Array(2 * times.length);
+      times.forEach((time, s) => flat.set(positionAt(result.frames, result.n, i, time, result.times), 2 * s));
+      return flat;
+    });
+    this.samples = { result, times, points };
+  }
+
+  // The point of a drawn trajectory nearest the canvas point, within reach (CSS pixels):
+  // {dancer, t, at} with t strictly inside (0, 1) read off the drawn polyline, or null.
+  nearestOnTrajectory(result, canvasPoint, reach) {
+    if (!result) return null;
+    this.sampleTrajectories(result);
+    const { times, points } = this.samples;
+    let best = null;
+    let bestSquared = reach * reach;
+    for (let i = points.length - 1; i >= 0; --i) {
+      const flat = points[i];
+      let previous = this.toCanvas([flat[0], flat[1]]);
+      for (let s = 1; s < times.length; ++s) {
+        const here = this.toCanvas([flat[2 * s], flat[2 * s + 1]]);
+        const [squared, u] = closestOnSegment(canvasPoint, previous, here);
+        if (squared < bestSquared) {
+          bestSquared = squared;
+          best = { dancer: i, t: times[s - 1] + (times[s] - times[s - 1]) * u };
+        }
+        previous = here;
+      }
+    }
+    if (!best || !(best.t > 0 && best.t < 1)) return null;
+    return { ...best, at: positionAt(result.frames, result.n, best.dancer, best.t, result.times) };
   }
 
   drawLinks(choreography, result, time, color, width) {
@@ -91,14 +160,13 @@ export class StageView {
 
   drawTrajectory(choreography, result, i) {
     const g = this.context;
-    const frameCount = result.frames.length / (2 * result.n);
-    const steps = (frameCount - 1) * CURVE_STEPS_PER_FRAME;
+    const flat = this.samples.points[i];
     g.strokeStyle = dancerColor(choreography, i);
     g.globalAlpha = 0.75;
     g.lineWidth = 1.5;
     g.beginPath();
-    g.moveTo(...this.pointAt(result, i, 0));
-    for (let s = 1; s <= steps; ++s) g.lineTo(...this.pointAt(result, i, s / steps));
+    g.moveTo(...this.toCanvas([flat[0], flat[1]]));
+    for (let s = 2; s < flat.length; s += 2) g.lineTo(...this.toCanvas([flat[s], flat[s + 1]]));
     g.stroke();
     g.globalAlpha = 1;
     g.fillStyle = '#222';
@@ -156,6 +224,74 @@ export class StageView {
       g.font = '12px system-ui, sans-serif';
       g.fillText(dancerName(choreography, i), sx + HANDLE_RADIUS + 3, sy - HANDLE_RADIUS);
     }
+  }
+
+  // Where pressing would grab the hovered trajectory to pin it.
+  drawGrabPoint(choreography, { dancer, at }) {
+    const g = this.context;
+    const [x, y] = this.toCanvas(at);
+    g.strokeStyle = dancerColor(choreography, dancer);
+    g.lineWidth = 2;
+    g.beginPath();
+    g.arc(x, y, 5, 0, 2 * Math.PI);
+    g.stroke();
+  }
+
+  // A pin as a diamond at its place, in its dancer's colour.
+  drawPin(choreography, pin, isSelected) {
+    const g = this.context;
+    const [x, y] = this.toCanvas(pin.at);
+    const diamond = (r) => {
+      g.beginPath();
+      g.moveTo(x, y - r);
+      g.lineTo(x + r, y);
+      g.lineTo(x, y + r);
+      g.lineTo(x - r, y);
+      g.closePath();
+    };
+    if (isSelected) {
+      g.strokeStyle = '#111';
+      g.lineWidth = 1;
+      diamond(PIN_RADIUS + 5);
+      g.stroke();
+    }
+    g.fillStyle = dancerColor(choreography, pin.dancer);
+    g.strokeStyle = '#111';
+    g.lineWidth = 1.5;
+    diamond(PIN_RADIUS);
+    g.fill();
+    g.stroke();
+  }
+
+  // A key formation's places as squares: strong (with its links) while it is being edited, faint
+  // otherwise.
+  drawFormation(choreography, formation, editing, selected = null) {
+    const g = this.context;
+    const points = formation.at.map((point) => this.toCanvas(point));
+    if (editing) {
+      g.strokeStyle = '#555';
+      g.lineWidth = 2;
+      g.beginPath();
+      for (const [a, b] of choreography.links) {
+        if (!points[a] || !points[b]) continue;
+        g.moveTo(...points[a]);
+        g.lineTo(...points[b]);
+      }
+      g.stroke();
+    }
+    const h = editing ? FORMATION_HALF_SIDE : FORMATION_HALF_SIDE - 2;
+    g.globalAlpha = editing ? 1 : 0.35;
+    points.forEach(([x, y], i) => {
+      g.fillStyle = dancerColor(choreography, i);
+      g.fillRect(x - h, y - h, 2 * h, 2 * h);
+      if (editing) {
+        g.strokeStyle = '#111';
+        g.lineWidth = 1.5;
+        g.strokeRect(x - h, y - h, 2 * h, 2 * h);
+        if (i === selected) g.strokeRect(x - h - 4, y - h - 4, 2 * h + 8, 2 * h + 8);
+      }
+    });
+    g.globalAlpha = 1;
   }
 
   drawDancerAt(choreography, result, i, time) {

@@ -59,12 +59,14 @@ export function moveDancer(choreography, dancer, which, point) {
   return next;
 }
 
+// A new dancer has no computed motion yet: in each key formation it stands where a straight walk
+// from its start to its end would be at that formation's time.
 export function addDancer(choreography, start, end) {
   const next = structuredClone(choreography);
   next.start.push([start[0], start[1]]);
   next.end.push([end[0], end[1]]);
   next.dancers.push({ name: '', color: '' });
-  next.formations?.forEach((formation) => formation.at.push([start[0], start[1]]));
+  next.formations?.forEach(({ t, at }) => at.push([start[0] + (end[0] - start[0]) * t, start[1] + (end[1] - start[1]) * t]));
   return keepMotionValid(next);
 }
 
@@ -78,6 +80,115 @@ export function deleteDancer(choreography, dancer) {
   next.pins = next.pins.filter((pin) => pin.dancer !== dancer).map((pin) => ({ ...pin, dancer: renumber(pin.dancer) }));
   next.formations?.forEach((formation) => formation.at.splice(dancer, 1));
   return keepMotionValid(next);
+}
+
+// ---- pins: {dancer, t, at}, this dancer is at this place at this time ----
+
+// A pin at the exact time of a key formation must agree with it (the validator refuses a pin that
+// does not), so a pin and a formation at one time move together.
+function agreeAtFormations(choreography, dancer, t, at) {
+  choreography.formations?.forEach((formation) => {
+    if (formation.t === t) formation.at[dancer] = [at[0], at[1]];
+  });
+}
+
+function agreeWithPins(choreography, dancer, t, at) {
+  choreography.pins.forEach((pin) => {
+    if (pin.dancer === dancer && pin.t === t) pin.at = [at[0], at[1]];
+  });
+}
+
+export function addPin(choreography, dancer, t, at) {
+  const next = structuredClone(choreography);
+  next.pins.push({ dancer, t, at: [at[0], at[1]] });
+  agreeWithPins(next, dancer, t, at);
+  agreeAtFormations(next, dancer, t, at);
+  return next;
+}
+
+export function movePin(choreography, pin, at) {
+  const next = structuredClone(choreography);
+  const { dancer, t } = next.pins[pin];
+  agreeWithPins(next, dancer, t, at);
+  agreeAtFormations(next, dancer, t, at);
+  return next;
+}
+
+export function deletePin(choreography, pin) {
+  const next = structuredClone(choreography);
+  next.pins.splice(pin, 1);
+  return next;
+}
+
+// ---- key formations: {t, at: one point per dancer}, strictly between start (0) and end (1) ----
+
+// The closest times two key formations may have (the timeline's resolution).
+export const FORMATION_TIME_STEP = 0.001;
+
+// Where a key formation at time t goes in the (increasing) list, or -1 when one is already there.
+function formationSlot(choreography, t) {
+  const formations = choreography.formations ?? [];
+  if (formations.some((formation) => formation.t === t)) return -1;
+  const after = formations.findIndex((formation) => formation.t > t);
+  return after === -1 ? formations.length : after;
+}
+
+// Adds a key formation at t with the given places (pins at that very time keep their places).
+// Returns {choreography, index} or null when t is not strictly inside (0, 1) or is taken.
+export function addFormation(choreography, t, places) {
+  if (!(t > 0 && t < 1)) return null;
+  const index = formationSlot(choreography, t);
+  if (index === -1) return null;
+  const next = structuredClone(choreography);
+  const at = places.map(([x, y]) => [x, y]);
+  next.pins.forEach((pin) => {
+    if (pin.t === t) at[pin.dancer] = [pin.at[0], pin.at[1]];
+  });
+  // The first key formation goes where withDefaults puts the field (before `settings`), so a
+  // choreography reads the same whether it was edited here or opened from its link.
+  const { settings, ...rest } = next;
+  const withFormations = { ...rest, formations: next.formations ?? [], settings };
+  withFormations.formations.splice(index, 0, { t, at });
+  return { choreography: withFormations, index };
+}
+
+export function moveFormationPoint(choreography, formation, dancer, at) {
+  const next = structuredClone(choreography);
+  next.formations[formation].at[dancer] = [at[0], at[1]];
+  agreeWithPins(next, dancer, next.formations[formation].t, at);
+  return next;
+}
+
+// The times formation k may take: strictly after the one before, before the one after, inside (0, 1).
+export function formationTimeRange(choreography, k) {
+  const formations = choreography.formations;
+  const low = k > 0 ? formations[k - 1].t + FORMATION_TIME_STEP : FORMATION_TIME_STEP;
+  const high = k + 1 < formations.length ? formations[k + 1].t - FORMATION_TIME_STEP : 1 - FORMATION_TIME_STEP;
+  return [low, high];
+}
+
+// Formation k at time t, kept strictly in order and inside (0, 1). Returns the choreography
+// unchanged when no time is left or the time is that of a pin placing a dancer elsewhere.
+export function retimeFormation(choreography, k, t) {
+  const [low, high] = formationTimeRange(choreography, k);
+  if (!(low <= high)) return choreography;
+  const time = Math.min(Math.max(t, low), high);
+  const formation = choreography.formations[k];
+  const clash = choreography.pins.some(
+    (pin) => pin.t === time && (pin.at[0] !== formation.at[pin.dancer][0] || pin.at[1] !== formation.at[pin.dancer][1]),
+  );
+  if (clash || time === formation.t) return choreography;
+  const next = structuredClone(choreography);
+  next.formations[k].t = time;
+  return next;
+}
+
+// Without key formations a choreography has no `formations` field, as in files that predate them.
+export function deleteFormation(choreography, k) {
+  const next = structuredClone(choreography);
+  next.formations.splice(k, 1);
+  if (next.formations.length === 0) delete next.formations;
+  return next;
 }
 
 export function hasLink(choreography, a, b) {

@@ -52,6 +52,23 @@ function figure7() {
   return withDefaults({ start, end, links: [...clusterLinks(0), ...clusterLinks(7)] });
 }
 
+// Three formations: a line becomes a circle at half time (a key formation), then a V at the end.
+function lineCircleV() {
+  const count = 9;
+  const start = Array.from({ length: count }, (_, i) => [120 + (560 * i) / (count - 1), 420]);
+  // Around the circle in line order: the middle dancer lowest, the outer ones meeting at the top.
+  const circle = Array.from({ length: count }, (_, i) => {
+    const angle = Math.PI / 2 - (2 * Math.PI * (i - (count - 1) / 2)) / count;
+    return [400 + 130 * Math.cos(angle), 250 + 130 * Math.sin(angle)];
+  });
+  // The V opens upward: its point (the middle dancer) is lowest.
+  const end = Array.from({ length: count }, (_, i) => {
+    const arm = i - (count - 1) / 2;
+    return [400 + 65 * arm, 380 - 55 * Math.abs(arm)];
+  });
+  return withDefaults({ start, end, formations: [{ t: 0.5, at: circle }] });
+}
+
 export const EXAMPLES = [
   { id: 'figure-4', title: 'Figure 4: a group', make: figure4 },
   { id: 'line-to-circle', title: 'A line to a circle', make: lineToCircle },
@@ -92,6 +109,7 @@ export const EXAMPLES = [
     make: () => withDefaults({ start: [[400, 260], [200, 300]], end: [[400, 260], [560, 120]], settings: { motion: 'linear' } }),
   },
   { id: 'figure-7', title: 'Figure 7: two clusters', make: figure7 },
+  { id: 'line-circle-v', title: 'Three formations: a line, a circle, a V', make: lineCircleV },
 ];
 
 export function example(id) {

@@ -277,13 +277,15 @@ test('the convergence plot shows the error per pass, the passes and the time', (
 test('every example loads and is computed', () =>
   withApp({}, async ({ page }) => {
     const ids = await page.locator('#example option').evaluateAll((options) => options.map((option) => option.value));
-    for (const id of ['figure-1a', 'figure-1b', 'figure-1c', 'figure-1d', 'figure-2', 'figure-3', 'figure-4', 'figure-7', 'line-to-circle'])
+    for (const id of ['figure-1a', 'figure-1b', 'figure-1c', 'figure-1d', 'figure-2', 'figure-3', 'figure-4', 'figure-7', 'line-to-circle', 'line-circle-v'])
       assert.ok(ids.includes(id), `example ${id}`);
     for (const id of ids) {
       await loadExample(page, id);
       const choreography = await state(page);
       const computed = await result(page);
-      assert.equal(computed.frames.length, choreography.settings.frames + 2, id);
+      // The solver adds a frame at the time of a key formation between evenly spaced frames, and
+      // then gives every frame's time.
+      assert.equal(computed.frames.length, computed.times?.length ?? choreography.settings.frames + 2, id);
       assert.equal(computed.frames[0].length, choreography.start.length, id);
       assert.ok(computed.frames.flat(2).every(Number.isFinite), id);
       assert.doesNotMatch(await page.locator('#status').getAttribute('class') ?? '', /problem/, id);

@@ -1,0 +1,344 @@
+// Key formations: the timeline under the stage shows them as keyframes; a formation is added at the
+// current time (a copy of the dancers' places there), selected to edit its places on the stage,
+// retimed by dragging its keyframe (strictly in order, inside (0, 1)) and deleted. Playback runs
+// through the whole dance and meets each formation at its time. Files and links without
+// formations open as before.
+import assert from 'node:assert/strict';
+import { readFile } from 'node:fs/promises';
+import { after, before, test } from 'node:test';
+
+import { fragmentOf } from './fragments.mjs';
+import { launch, loadExample, mouseDrag, openApp, result, settle, state, statusText, toScreen } from './harness.mjs';
+
+let session;
+before(async () => {
+  session = await launch();
+});
+after(() => session.close());
+
+const close = (a, b, tolerance = 0.75) => Math.abs(a - b) <= tolerance;
+const near = (p, q, tolerance = 0.75) => close(p[0], q[0], tolerance) && close(p[1], q[1], tolerance);
+
+async function withApp(options, body) {
+  const app = await openApp(session, options);
+  try {
+    await body(app);
+    assert.deepEqual(app.problems, []);
+  } finally {
+    await app.context.close();
+  }
+}
+
+const placeAt = (page, i, t) => page.evaluate(([dancer, time]) => window.sambaApp.positionAt(dancer, time), [i, t]);
+const placesAt = (page, t) =>
+  page.evaluate((time) => window.sambaApp.state().start.map((_, i) => window.sambaApp.positionAt(i, time)), t);
+const selection = (page) => page.evaluate(() => window.sambaApp.selection());
+
+async function setTime(page, t) {
+  await page.locator('#time').fill(String(Math.round(t * 1000)));
+  await settle(page);
+}
+
+// The page point of time t on the keyframe track.
+async function trackPoint(page, t) {
+  return page.evaluate((time) => {
+    const track = document.getElementById('keyframes');
+    const box = track.getBoundingClientRect();
+    return [box.left + track.clientLeft + time * track.clientWidth, box.top + box.height / 2];
+  }, t);
+}
+
+async function dragKeyframe(page, k, toTime) {
+  const box = await page.locator('.keyframe').nth(k).boundingBox();
+  const [x, y] = await trackPoint(page, toTime);
+  await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+  await page.mouse.down();
+  await page.mouse.move(x, y, { steps: 8 });
+  await page.mouse.up();
+  await settle(page);
+}
+
+async function addFormationAt(page, t) {
+  await setTime(page, t);
+  await page.click('#add-formation');
+  await settle(page);
+}
+
+async function pixelAt(page, [x, y]) {
+  return page.evaluate(([px, py]) => {
+    const canvas = document.getElementById('stage');
+    const box = canvas.getBoundingClientRect();
+    const ratio = canvas.width / box.width;
+    const data = canvas.getContext('2d').getImageData(Math.round((px - box.left) * ratio), Math.round((py - box.top) * ratio), 1, 1).data;
+    return [data[0], data[1], data[2]];
+  }, [x, y]);
+}
+
+test('add a key formation at the current time: a copy of the dancers’ places there, shown as a keyframe', () =>
+  withApp({}, async ({ page }) => {
+    const before = await state(page);
+    assert.equal(before.formations, undefined);
+    assert.equal(await page.locator('.keyframe').count(), 0);
+    await setTime(page, 0.4);
+    const places = await placesAt(page, 0.4);
+    await page.click('#add-formation');
+    await settle(page);
+    const { formations, start, end } = await state(page);
+    assert.equal(formations.length, 1);
+    assert.equal(formations[0].t, 0.4);
+    assert.equal(formations[0].at.length, start.length);
+    formations[0].at.forEach((point, i) => assert.ok(near(point, places[i], 1e-9), `dancer ${i}: ${point} vs ${places[i]}`));
+    assert.deepEqual([start, end], [before.start, before.end]);
+    assert.equal(await page.locator('.keyframe').count(), 1);
+    assert.equal(await page.locator('.keyframe').first().getAttribute('aria-pressed'), 'true');
+    assert.equal((await selection(page)).formation, 0, 'the new formation is being edited');
+    assert.match(await statusText(page), /Added a key formation at t = 0\.40/);
+    // The keyframe sits at its time along the track.
+    const box = await page.locator('.keyframe').first().boundingBox();
+    const [x] = await trackPoint(page, 0.4);
+    assert.ok(close(box.x + box.width / 2, x, 1), `keyframe at ${box.x + box.width / 2}, t = 0.4 at ${x}`);
+    // Adding again at the same time selects the one there instead.
+    await page.click('#add-formation');
+    await settle(page);
+    assert.equal((await state(page)).formations.length, 1);
+    assert.match(await statusText(page), /already a key formation/);
+    // Undo removes it, and the choreography is the old one again, with no `formations` field.
+    await page.keyboard.press('Control+z');
+    await settle(page);
+    assert.deepEqual(await state(page), before);
+    assert.equal(await page.locator('.keyframe').count(), 0);
+  }));
+
+test('a selected key formation shows its places on the stage; dragging one moves it there', () =>
+  withApp({}, async ({ page }) => {
+    await addFormationAt(page, 0.5);
+    const added = await state(page);
+    const from = added.formations[0].at[6];
+    const to = [from[0] + 35, from[1] - 45];
+    await mouseDrag(page, from, to);
+    const edited = await state(page);
+    assert.ok(near(edited.formations[0].at[6], to), `moved to ${edited.formations[0].at[6]}`);
+    edited.formations[0].at.forEach((point, i) => {
+      if (i !== 6) assert.deepEqual(point, added.formations[0].at[i]);
+    });
+    assert.deepEqual([edited.start, edited.end, edited.pins], [added.start, added.end, added.pins], 'only the formation moved');
+    // The edited place is drawn as a square of the dancer's colour.
+    assert.deepEqual(await pixelAt(page, await toScreen(page, to)), [0xe0, 0x7a, 0x5f]);
+
+    // An empty click leaves the formation; clicking its keyframe edits it again at its time.
+    const [ex, ey] = await toScreen(page, [20, 20]);
+    await page.mouse.click(ex, ey);
+    assert.equal((await selection(page)).formation, null);
+    await setTime(page, 0.1);
+    await page.locator('.keyframe').first().click();
+    await settle(page);
+    assert.equal((await selection(page)).formation, 0);
+    assert.equal(await page.textContent('#time-label'), 't = 0.50');
+    // One drag, one undo step.
+    await page.keyboard.press('Control+z');
+    await settle(page);
+    assert.deepEqual(await state(page), added);
+    assert.equal((await selection(page)).formation, 0, 'undo keeps the formation being edited');
+  }));
+
+test('retime a key formation by dragging its keyframe, kept strictly in order and inside (0, 1)', () =>
+  withApp({}, async ({ page }) => {
+    await addFormationAt(page, 0.3);
+    await addFormationAt(page, 0.6);
+    const two = await state(page);
+    assert.deepEqual(two.formations.map(({ t }) => t), [0.3, 0.6]);
+
+    await dragKeyframe(page, 0, 0.45);
+    let times = (await state(page)).formations.map(({ t }) => t);
+    assert.ok(close(times[0], 0.45, 0.006), `retimed to ${times[0]}`);
+    assert.equal(times[1], 0.6);
+    assert.deepEqual((await state(page)).formations[0].at, two.formations[0].at, 'retiming keeps the places');
+    assert.equal(await page.textContent('#time-label'), `t = ${times[0].toFixed(2)}`);
+
+    // Past its neighbour it stops just before it; past the end it stops just inside.
+    await dragKeyframe(page, 0, 0.9);
+    times = (await state(page)).formations.map(({ t }) => t);
+    assert.ok(times[0] < times[1] && close(times[0], 0.599, 1e-9), `stopped at ${times[0]}`);
+    await dragKeyframe(page, 1, 1.2);
+    times = (await state(page)).formations.map(({ t }) => t);
+    assert.ok(times[1] < 1 && close(times[1], 0.999, 1e-9), `stopped at ${times[1]}`);
+    await dragKeyframe(page, 0, -0.3);
+    times = (await state(page)).formations.map(({ t }) => t);
+    assert.ok(times[0] > 0 && close(times[0], 0.001, 1e-9), `stopped at ${times[0]}`);
+    assert.doesNotMatch((await page.locator('#status').getAttribute('class')) ?? '', /problem/);
+
+    // Each drag is one undo step.
+    await page.keyboard.press('Control+z');
+    await settle(page);
+    assert.ok(close((await state(page)).formations[1].t, 0.999, 1e-9));
+    assert.ok(close((await state(page)).formations[0].t, 0.599, 1e-9));
+  }));
+
+test('delete a key formation with the button and with the Delete key on its keyframe', () =>
+  withApp({}, async ({ page }) => {
+    const before = await state(page);
+    await addFormationAt(page, 0.25);
+    await addFormationAt(page, 0.75);
+    await page.click('#delete-formation');
+    await settle(page);
+    assert.deepEqual((await state(page)).formations.map(({ t }) => t), [0.25]);
+    assert.equal(await page.locator('.keyframe').count(), 1);
+    assert.match(await statusText(page), /Deleted the key formation at t = 0\.75/);
+    assert.equal(await page.isDisabled('#delete-formation'), true);
+
+    await page.locator('.keyframe').first().focus();
+    await page.keyboard.press('Delete');
+    await settle(page);
+    const after = await state(page);
+    assert.equal(after.formations, undefined, 'no formations left: no field, as before');
+    assert.equal(after.start.length, before.start.length, 'Delete on a keyframe deletes no dancer');
+    assert.deepEqual(after, before);
+  }));
+
+test('deleting a dancer deletes its place in every formation; adding one adds its place', () =>
+  withApp({}, async ({ page }) => {
+    await loadExample(page, 'figure-1d');
+    await addFormationAt(page, 0.3);
+    await addFormationAt(page, 0.7);
+    const three = await state(page);
+    const [sx, sy] = await toScreen(page, three.start[1]);
+    await page.mouse.click(sx, sy);
+    await page.click('#delete');
+    await settle(page);
+    const two = await state(page);
+    assert.equal(two.start.length, 2);
+    two.formations.forEach((formation, k) => assert.deepEqual(formation.at, [three.formations[k].at[0], three.formations[k].at[2]]));
+
+    const [x, y] = await toScreen(page, [400, 450]);
+    await page.mouse.dblclick(x, y);
+    await settle(page);
+    const again = await state(page);
+    assert.equal(again.start.length, 3);
+    again.formations.forEach((formation, k) => {
+      assert.equal(formation.at.length, 3);
+      assert.deepEqual(formation.at.slice(0, 2), two.formations[k].at);
+      // The new dancer stands where a straight walk from its start to its end is at that time.
+      const [[x0, y0], [x1, y1]] = [again.start[2], again.end[2]];
+      assert.ok(near(formation.at[2], [x0 + (x1 - x0) * formation.t, y0 + (y1 - y0) * formation.t], 1e-9));
+    });
+  }));
+
+test('playback runs through the whole dance and meets each key formation at its time', () =>
+  withApp({}, async ({ page }) => {
+    await loadExample(page, 'line-circle-v');
+    const choreography = await state(page);
+    assert.equal(choreography.formations.length, 1);
+    const [{ t, at }] = choreography.formations;
+    assert.equal(t, 0.5);
+    assert.equal(await page.locator('.keyframe').count(), 1);
+
+    // Playback goes from 0 to 1, through the formation's time, and stops at the end.
+    const times = [];
+    await page.click('#play');
+    for (;;) {
+      const { time, playing } = await selection(page);
+      times.push(time);
+      if (!playing) break;
+      await page.waitForTimeout(50);
+    }
+    assert.ok(times.some((time) => time > 0 && time < t) && times.some((time) => time > t && time < 1), `times ${times}`);
+    assert.equal(times.at(-1), 1);
+
+    // At the formation's time every dancer is at its place there, to drawing precision.
+    const unit = await page.evaluate(() => window.sambaApp.toScreen([1, 0])[0] - window.sambaApp.toScreen([0, 0])[0]);
+    const places = await placesAt(page, t);
+    places.forEach((place, i) => assert.ok(near(place, at[i], 0.5 / unit), `dancer ${i} at ${place}, formation places it at ${at[i]}`));
+    await setTime(page, t);
+    const colours = ['#d1495b', '#00798c', '#edae49', '#30638e', '#6a4c93', '#66a182', '#e07a5f', '#3d405b'];
+    for (let i = 0; i < at.length; ++i) {
+      const expected = colours[i % colours.length].match(/[0-9a-f]{2}/g).map((hex) => parseInt(hex, 16));
+      assert.deepEqual(await pixelAt(page, await toScreen(page, at[i])), expected, `dancer ${i} drawn at its formation place`);
+    }
+  }));
+
+test('the formation is met at its time when it falls between frames, to 1e-9', () =>
+  withApp({}, async ({ page }) => {
+    await addFormationAt(page, 0.4);
+    const from = (await state(page)).formations[0].at[3];
+    await mouseDrag(page, from, [from[0] + 40, from[1] + 30]);
+    const { formations, settings } = await state(page);
+    assert.ok(!Number.isInteger(0.4 * (settings.frames + 1)), 't = 0.4 is between evenly spaced frames');
+    const places = await placesAt(page, 0.4);
+    places.forEach((place, i) => assert.ok(near(place, formations[0].at[i], 1e-9), `dancer ${i} at ${place}, formation at ${formations[0].at[i]}`));
+    const computed = await result(page);
+    if (computed.times) assert.equal(computed.times.length, computed.frames.length);
+  }));
+
+test('formations travel in the share link and in the saved file', async () => {
+  let saved;
+  let fragment;
+  let text;
+  await withApp({}, async ({ page }) => {
+    await addFormationAt(page, 0.35);
+    const from = (await state(page)).formations[0].at[0];
+    await mouseDrag(page, from, [from[0] - 20.5, from[1] + 11.25]);
+    saved = await state(page);
+    fragment = await page.evaluate(() => location.hash);
+    const [download] = await Promise.all([page.waitForEvent('download'), page.click('#save')]);
+    text = await readFile(await download.path(), 'utf8');
+    assert.deepEqual(JSON.parse(text).formations, saved.formations);
+  });
+  await withApp({ fragment }, async ({ page }) => {
+    assert.equal(JSON.stringify(await state(page)), JSON.stringify(saved));
+    assert.equal(await page.locator('.keyframe').count(), 1);
+  });
+  await withApp({}, async ({ page }) => {
+    await page.setInputFiles('#open-file', { name: 'keyed.json', mimeType: 'application/json', buffer: Buffer.from(text) });
+    await page.waitForFunction(() => /Opened keyed\.json/.test(document.getElementById('status').textContent));
+    await settle(page);
+    assert.equal(JSON.stringify(await state(page)), JSON.stringify(saved));
+  });
+});
+
+test('old links and files without formations (or pins) open unchanged', async () => {
+  // What the app wrote before formations existed: every field but `formations`.
+  const old = {
+    format: 'samba',
+    version: 1,
+    start: [[120, 300], [220, 260], [320, 330]],
+    end: [[520, 160], [610, 250], [700, 170]],
+    dancers: [{ name: 'Ana', color: '' }, { name: '', color: '#123456' }, { name: '', color: '' }],
+    links: [[0, 1], [1, 2]],
+    pins: [],
+    settings: { motion: 'samba', frames: 30, radius: 150, spread: 8, schedule: 'halving', step: 0.5, maxPasses: 1000, tolerance: 1e-6 },
+  };
+  const minimal = { start: old.start, end: old.end };
+  for (const text of [JSON.stringify(old), JSON.stringify(minimal)]) {
+    await withApp({ fragment: fragmentOf(text) }, async ({ page }) => {
+      const opened = await state(page);
+      assert.equal('formations' in opened, false);
+      assert.deepEqual(opened.pins, []);
+      assert.deepEqual([opened.start, opened.end], [old.start, old.end]);
+      if (text.includes('Ana')) assert.deepEqual(opened, old);
+      const computed = await result(page);
+      assert.equal(computed.frames.length, opened.settings.frames + 2, 'frames evenly spaced as before');
+      assert.equal(computed.times, undefined);
+      assert.equal(await page.locator('.keyframe').count(), 0);
+    });
+  }
+  await withApp({}, async ({ page }) => {
+    await page.setInputFiles('#open-file', { name: 'old.json', mimeType: 'application/json', buffer: Buffer.from(JSON.stringify(old)) });
+    await page.waitForFunction(() => /Opened old\.json/.test(document.getElementById('status').textContent));
+    await settle(page);
+    assert.deepEqual(await state(page), old);
+  });
+});
+
+test('the example of three formations: a line, a circle at t = 0.5, a V', () =>
+  withApp({}, async ({ page }) => {
+    await loadExample(page, 'line-circle-v');
+    const { start, end, formations } = await state(page);
+    const n = start.length;
+    assert.ok(start.every(([, y]) => y === start[0][1]), 'a line');
+    const center = formations[0].at.reduce(([sx, sy], [x, y]) => [sx + x / n, sy + y / n], [0, 0]);
+    const radii = formations[0].at.map(([x, y]) => Math.hypot(x - center[0], y - center[1]));
+    assert.ok(radii.every((r) => close(r, radii[0], 1e-9)), 'a circle');
+    const apex = end[(n - 1) / 2];
+    assert.ok(end.every(([, y]) => y <= apex[1]), 'a V with its point lowest');
+    assert.ok(await placeAt(page, 0, 0.25));
+  }));

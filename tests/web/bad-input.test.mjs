@@ -121,3 +121,90 @@ test('names are shown as text, never as HTML', async () => {
   assert.deepEqual(problems, []);
   await context.close();
 });
+
+// Pins and key formations the validator refuses, each with a message naming the field.
+const twoDancers = { start: [[100, 100], [200, 120]], end: [[600, 300], [650, 380]] };
+const keyed = (t, at = [[300, 200], [400, 220]]) => ({ t, at });
+const badPinsAndFormations = {
+  'a pin on a dancer that does not exist': { extra: { pins: [{ dancer: 2, t: 0.5, at: [300, 200] }] }, message: /pins\[0\]\.dancer: no dancer 2/ },
+  'a pin on a negative dancer': { extra: { pins: [{ dancer: -1, t: 0.5, at: [300, 200] }] }, message: /pins\[0\]\.dancer: no dancer -1/ },
+  'a pin after the end': { extra: { pins: [{ dancer: 0, t: 1.5, at: [300, 200] }] }, message: /pins\[0\]\.t: must be in \(0, 1\)/ },
+  'a pin at the start': { extra: { pins: [{ dancer: 1, t: 0, at: [300, 200] }] }, message: /pins\[0\]\.t: must be in \(0, 1\)/ },
+  'a pin at a key formation’s time with another place': {
+    extra: { formations: [keyed(0.5)], pins: [{ dancer: 1, t: 0.5, at: [410, 230] }] },
+    message: /pins\[0\]: dancer 1 is pinned at t = 0\.5 where formations\[0\] places it elsewhere/,
+  },
+  'key formations out of order': { extra: { formations: [keyed(0.6), keyed(0.3)] }, message: /formations\[1\]\.t: must be after formations\[0\]\.t/ },
+  'two key formations at one time': { extra: { formations: [keyed(0.4), keyed(0.4)] }, message: /formations\[1\]\.t: must be after formations\[0\]\.t/ },
+  'a key formation with too few points': { extra: { formations: [keyed(0.5, [[300, 200]])] }, message: /formations\[0\]\.at has 1 points, start has 2/ },
+  'a key formation with too many points': {
+    extra: { formations: [keyed(0.5, [[300, 200], [1, 2], [3, 4]])] },
+    message: /formations\[0\]\.at has 3 points, start has 2/,
+  },
+  'a key formation at the end': { extra: { formations: [keyed(1)] }, message: /formations\[0\]\.t: must be in \(0, 1\)/ },
+};
+const badKeyedTexts = Object.fromEntries(
+  Object.entries(badPinsAndFormations).map(([name, { extra, message }]) => [name, { text: JSON.stringify({ ...twoDancers, ...extra }), message }]),
+);
+
+// The last good choreography has a pin and a key formation of its own, so "kept" keeps them too.
+async function keyedApp() {
+  const app = await openApp(session);
+  const { page } = app;
+  await page.selectOption('#example', 'figure-1b');
+  await settle(page);
+  await page.locator('#time').fill('400');
+  await page.click('#add-formation');
+  await settle(page);
+  const from = await page.evaluate(() => window.sambaApp.positionAt(1, 0.7));
+  await mouseDrag(page, from, [from[0] + 30, from[1] - 25]);
+  const good = await state(page);
+  assert.equal(good.pins.length, 1);
+  assert.equal(good.formations.length, 1);
+  return { ...app, good, goodHash: await page.evaluate(() => location.hash) };
+}
+
+test('a link with bad pins or key formations is refused, naming the field; the last good choreography kept', async () => {
+  const { page, context, problems, good: kept, goodHash } = await keyedApp();
+  for (const [name, { text, message }] of Object.entries(badKeyedTexts)) {
+    await clearStatus(page);
+    await page.evaluate((hash) => {
+      location.hash = hash;
+    }, fragmentOf(text));
+    await expectProblem(page, message);
+    assert.match(await statusText(page), /This link cannot be opened/, name);
+    await settle(page);
+    assert.deepEqual(await state(page), kept, name);
+    assert.equal(await page.evaluate(() => location.hash), goodHash, name);
+    assert.equal(await page.locator('.keyframe').count(), 1, name);
+  }
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('a file with bad pins or key formations is refused, naming the field; the choreography kept', async () => {
+  const { page, context, problems, good: kept } = await keyedApp();
+  for (const [name, { text, message }] of Object.entries(badKeyedTexts)) {
+    await clearStatus(page);
+    await page.setInputFiles('#open-file', { name: 'bad.json', mimeType: 'application/json', buffer: Buffer.from(text) });
+    await expectProblem(page, message);
+    assert.match(await statusText(page), /This file cannot be opened/, name);
+    await settle(page);
+    assert.deepEqual(await state(page), kept, name);
+  }
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('a new page opened on a link with bad pins or key formations shows the message and an example', async () => {
+  for (const name of ['a pin on a dancer that does not exist', 'key formations out of order', 'a key formation with too few points']) {
+    const { text, message } = badKeyedTexts[name];
+    const { page, context, problems } = await openApp(session, { fragment: fragmentOf(text) });
+    await expectProblem(page, message);
+    const shown = await state(page);
+    assert.ok(shown.start.length > 0, name);
+    assert.equal((await page.evaluate(() => window.sambaApp.result())).frames[0].length, shown.start.length, name);
+    assert.deepEqual(problems, [], name);
+    await context.close();
+  }
+});

@@ -316,8 +316,10 @@ test('old links and files without formations (or pins) open unchanged', async ()
       assert.deepEqual([opened.start, opened.end], [old.start, old.end]);
       if (text.includes('Ana')) assert.deepEqual(opened, old);
       const computed = await result(page);
-      assert.equal(computed.frames.length, opened.settings.frames + 2, 'frames evenly spaced as before');
-      assert.equal(computed.times, undefined);
+      assert.equal(computed.frames.length, opened.settings.frames + 2, 'f + 2 frames as before');
+      // Without pins or formations the frames stay evenly spaced (when the result gives times at all).
+      const f = opened.settings.frames;
+      if (computed.times) computed.times.forEach((t, k) => assert.ok(close(t, k / (f + 1), 1e-15), `frame ${k} at ${t}`));
       assert.equal(await page.locator('.keyframe').count(), 0);
     });
   }

@@ -6,7 +6,8 @@
 // the solver settings. Times run from 0 (start) to 1 (end).
 //
 // A result holds f + 2 frames of n points: frame 0 is `start` and frame f + 1 is `end`, exactly; frame
-// k is at time k / (f + 1). `history[p]` is the steadiness error after pass p + 1, `error` that of
+// k is at time times[k], k / (f + 1) unless a pin or key formation between frames moved a frame to
+// its time or added one there (timeline.h). `history[p]` is the steadiness error after pass p + 1, `error` that of
 // the frames returned (for SAMBA the best the passes reached, the least entry of `history`; the
 // error of the frames when no pass ran), `passes` the number of passes run.
 #pragma once
@@ -62,7 +63,8 @@ struct Choreography {
 };
 
 struct Result {
-  std::vector<Formation> frames;  // f + 2 formations of n points
+  std::vector<Formation> frames;  // f + 2 formations of n points (more with pins, see timeline.h)
+  std::vector<double> times;      // the time of each frame: k / (f + 1) unless pins move it
   int passes = 0;
   double error = 0;
   std::vector<double> history;    // steadiness error after each pass

@@ -271,7 +271,7 @@ Choreography readChoreography(const json& j) {
   requireObject(j, "",
                 {"format", "version", "start", "end", "dancers", "links", "pins", "formations",
                  "settings"},
-                {"frames", "passes", "error", "history"});
+                {"frames", "times", "passes", "error", "history"});
   if (j.contains("format") && j["format"] != "samba") throw InputError("format: must be \"samba\"");
   if (j.contains("version")) {
     int version = readInteger(j["version"], "version");
@@ -399,6 +399,7 @@ std::string writeResult(const Choreography& choreography, const Result& result) 
   ordered_json frames = ordered_json::array();
   for (const Formation& frame : result.frames) frames.push_back(formationJson(frame));
   j["frames"] = frames;
+  j["times"] = result.times;
   j["passes"] = result.passes;
   j["error"] = result.error;
   j["history"] = result.history;

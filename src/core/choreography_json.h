@@ -13,7 +13,7 @@
 // links a chain in dancer order (0-1, 1-2, ...; written out explicitly into `value.links`), no pins,
 // no key formations, the Settings defaults of choreography.h. motion is one of linear, dynamic,
 // spiral, sam, lisama, samba; schedule one of halving, fixed. Integers may be written as integral
-// numbers (30 or 30.0 or 3e1). The fields a result adds (frames, passes, error, history) are ignored,
+// numbers (30 or 30.0 or 3e1). The fields a result adds (frames, times, passes, error, history) are ignored,
 // so a result reads back as its choreography; any other unknown field is refused, to catch typos.
 // On success `error` is ""; otherwise `value` is unspecified and `error` is one line naming the JSON
 // path and the problem: `input is over 64 MiB`, `malformed JSON at byte 12: ...` (nlohmann's

@@ -12,24 +12,24 @@ using Eigen::Matrix2d;
 
 namespace {
 
-std::vector<Formation> endpointFrames(const Formation& start, const Formation& end, int frames) {
-  std::vector<Formation> result(frames + 2, Formation(start.size(), Point::Zero()));
+std::vector<Formation> endpointFrames(const Formation& start, const Formation& end,
+                                      const Times& times) {
+  std::vector<Formation> result(times.size(), Formation(start.size(), Point::Zero()));
   result.front() = start;
   result.back() = end;
   return result;
 }
 
-double frameTime(int k, int frames) { return static_cast<double>(k) / (frames + 1); }
+int intermediateFrames(const Times& times) { return static_cast<int>(times.size()) - 2; }
 
 double cross(const Point& a, const Point& b) { return a.x() * b.y() - a.y() * b.x(); }
 
 // Every dancer follows x + G_t(L) (end - x), the steady power of the affinity with linear part L
 // that maps its start to its end (affine.h); false when L has no real steady power.
 bool followSteadyPower(const Matrix2d& L, const Formation& start, const Formation& end,
-                       std::vector<Formation>& result) {
-  const int frames = static_cast<int>(result.size()) - 2;
-  for (int k = 1; k <= frames; ++k) {
-    const auto power = steadyPowerFactors(L, frameTime(k, frames));
+                       const Times& times, std::vector<Formation>& result) {
+  for (int k = 1; k <= intermediateFrames(times); ++k) {
+    const auto power = steadyPowerFactors(L, times[k]);
     if (!power) return false;
     for (size_t i = 0; i < start.size(); ++i)
       result[k][i] = start[i] + power->translation * (end[i] - start[i]);
@@ -39,23 +39,30 @@ bool followSteadyPower(const Matrix2d& L, const Formation& start, const Formatio
 
 }  // namespace
 
-std::vector<Formation> linearMotion(const Formation& start, const Formation& end, int frames) {
-  auto result = endpointFrames(start, end, frames);
-  for (int k = 1; k <= frames; ++k) {
-    const double t = frameTime(k, frames);
+Times uniformTimes(int frames) {
+  Times times(frames + 2);
+  for (int k = 0; k <= frames + 1; ++k) times[k] = static_cast<double>(k) / (frames + 1);
+  return times;
+}
+
+std::vector<Formation> linearMotion(const Formation& start, const Formation& end, const Times& times) {
+  auto result = endpointFrames(start, end, times);
+  for (int k = 1; k <= intermediateFrames(times); ++k) {
+    const double t = times[k];
     for (size_t i = 0; i < start.size(); ++i) result[k][i] = (1 - t) * start[i] + t * end[i];
   }
   return result;
 }
 
-std::vector<Formation> dynamicMotion(const Formation& start, const Formation& end, int frames) {
-  auto result = endpointFrames(start, end, frames);
+std::vector<Formation> dynamicMotion(const Formation& start, const Formation& end,
+                                     const Times& times) {
+  auto result = endpointFrames(start, end, times);
   const Point v0 = start[1] - start[0], v1 = end[1] - end[0];
   const double d0 = v0.norm(), d1 = v1.norm();
   const double angle0 = d0 > 0 ? elementary::atan2(v0.y(), v0.x()) : elementary::atan2(v1.y(), v1.x());
   const double turn = d0 > 0 && d1 > 0 ? elementary::atan2(cross(v0, v1), v0.dot(v1)) : 0;
-  for (int k = 1; k <= frames; ++k) {
-    const double t = frameTime(k, frames);
+  for (int k = 1; k <= intermediateFrames(times); ++k) {
+    const double t = times[k];
     const Point center = (1 - t) * (start[0] + start[1]) / 2 + t * (end[0] + end[1]) / 2;
     const double distance = (1 - t) * d0 + t * d1;
     // Constant angular momentum: the angle rate is K / d(t)^2, whose integral gives the fraction
@@ -69,9 +76,9 @@ std::vector<Formation> dynamicMotion(const Formation& start, const Formation& en
   return result;
 }
 
-std::vector<Formation> spiralMotion(const Formation& start, const Formation& end, int frames,
+std::vector<Formation> spiralMotion(const Formation& start, const Formation& end, const Times& times,
                                     double radius) {
-  auto result = endpointFrames(start, end, frames);
+  auto result = endpointFrames(start, end, times);
   const Point v0 = start[1] - start[0], v1 = end[1] - end[0];
   const double n0 = v0.squaredNorm();
   if (n0 > 0 && v1.squaredNorm() > 0) {
@@ -79,30 +86,30 @@ std::vector<Formation> spiralMotion(const Formation& start, const Formation& end
     const double p = v0.dot(v1) / n0, q = cross(v0, v1) / n0;
     Matrix2d similarity;
     similarity << p, -q, q, p;
-    if (followSteadyPower(similarity, start, end, result)) return result;
+    if (followSteadyPower(similarity, start, end, times, result)) return result;
   }
-  return firstPassMotion(start, end, frames, radius);
+  return firstPassMotion(start, end, times, radius);
 }
 
-std::vector<Formation> samMotion(const Formation& start, const Formation& end, int frames,
+std::vector<Formation> samMotion(const Formation& start, const Formation& end, const Times& times,
                                  double radius) {
-  auto result = endpointFrames(start, end, frames);
+  auto result = endpointFrames(start, end, times);
   const Affine b = affineFromTriangle(start[0], start[1], start[2]);
   const Affine c = affineFromTriangle(end[0], end[1], end[2]);
   if (const auto bInverse = inverse(b)) {
     const Affine a = compose(c, *bInverse);
-    if (followSteadyPower(a.linear, start, end, result)) return result;
+    if (followSteadyPower(a.linear, start, end, times, result)) return result;
   }
-  return firstPassMotion(start, end, frames, radius);
+  return firstPassMotion(start, end, times, radius);
 }
 
-std::vector<Formation> firstPassMotion(const Formation& start, const Formation& end, int frames,
-                                       double radius) {
-  auto result = endpointFrames(start, end, frames);
+std::vector<Formation> firstPassMotion(const Formation& start, const Formation& end,
+                                       const Times& times, double radius) {
+  auto result = endpointFrames(start, end, times);
   for (size_t i = 0; i < start.size(); ++i) {
     const LocalFit fit = fitLocalAveraged(start, end, static_cast<int>(i), radius);
-    for (int k = 1; k <= frames; ++k)
-      result[k][i] = predict(fit, start[i], end[i], frameTime(k, frames));
+    for (int k = 1; k <= intermediateFrames(times); ++k)
+      result[k][i] = predict(fit, start[i], end[i], times[k]);
   }
   return result;
 }

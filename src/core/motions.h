@@ -1,8 +1,8 @@
 // motions.h: the closed-form motions of the paper's sections 1 and 2.
 //
-// Each takes the start and end formations (n points each) and the number f >= 1 of intermediate
-// frames, and returns f + 2 formations: frame k at time t = k / (f + 1), frame 0 equal to start and
-// frame f + 1 equal to end, bit for bit.
+// Each takes the start and end formations (n points each) and the frame times (increasing, 0 first
+// and 1 last; uniformTimes(f) gives f intermediate frames at k / (f + 1)), and returns one formation
+// per time, the first equal to start and the last equal to end, bit for bit.
 // - linearMotion: every dancer at constant velocity, (1 - t) start + t end (eq. 1); any n.
 // - dynamicMotion: two dancers; the midpoint moves linearly, the distance varies linearly, and the
 //   turn of the pair takes the shortest way with constant angular momentum (angle rate ~ 1 / d^2).
@@ -21,16 +21,21 @@
 
 namespace samba {
 
-std::vector<Formation> linearMotion(const Formation& start, const Formation& end, int frames);
-std::vector<Formation> dynamicMotion(const Formation& start, const Formation& end, int frames);
-std::vector<Formation> spiralMotion(const Formation& start, const Formation& end, int frames,
+using Times = std::vector<double>;
+
+// 0, 1 / (f + 1), ..., 1.
+Times uniformTimes(int frames);
+
+std::vector<Formation> linearMotion(const Formation& start, const Formation& end, const Times& times);
+std::vector<Formation> dynamicMotion(const Formation& start, const Formation& end, const Times& times);
+std::vector<Formation> spiralMotion(const Formation& start, const Formation& end, const Times& times,
                                     double radius);
-std::vector<Formation> samMotion(const Formation& start, const Formation& end, int frames,
+std::vector<Formation> samMotion(const Formation& start, const Formation& end, const Times& times,
                                  double radius);
 
 // SAMBA's first pass (section 5): every dancer follows the LISAMA of its own start and end, with
 // kernel weights averaged over the two.
-std::vector<Formation> firstPassMotion(const Formation& start, const Formation& end, int frames,
-                                       double radius);
+std::vector<Formation> firstPassMotion(const Formation& start, const Formation& end,
+                                       const Times& times, double radius);
 
 }  // namespace samba

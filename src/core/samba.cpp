@@ -2,7 +2,9 @@
 
 #include "lisama.h"
 #include "motions.h"
+#include "pins.h"
 #include "steadiness.h"
+#include "timeline.h"
 
 #include <algorithm>
 #include <cmath>
@@ -32,20 +34,33 @@ double stageSize(const Formation& start, const Formation& end) {
   return (hi - lo).maxCoeff();
 }
 
+// The frames and which of their samples stay where they are: start, end, key formations and pins.
+struct Frames {
+  std::vector<Formation> positions;
+  std::vector<double> times;
+  std::vector<char> held;  // frame-major, one per dancer and frame
+  int dancers = 0;
+
+  bool isHeld(int frame, int dancer) const { return held[frame * dancers + dancer] != 0; }
+};
+
 // One pass of Algorithm 1 with spread d: frames are updated in order, each from its neighbours at
-// distance d (the earlier one already updated in this pass). Returns the largest move of a dancer.
-double steadyingPass(std::vector<Formation>& frames, int spread, double radius, double step) {
-  const int last = static_cast<int>(frames.size()) - 1;
-  const int n = static_cast<int>(frames[0].size());
+// distance d (the earlier one already updated in this pass); held samples stay. Returns the largest
+// move of a dancer.
+double steadyingPass(Frames& frames, int spread, double radius, double step) {
+  std::vector<Formation>& p = frames.positions;
+  const int last = static_cast<int>(p.size()) - 1;
+  const int n = frames.dancers;
   Formation targets(n);
   double largestMove = 0;
   for (int b = 1; b < last; ++b) {
     const int a = std::max(0, b - spread), c = std::min(last, b + spread);
-    const double u = static_cast<double>(b - a) / (c - a);
+    const double u = (frames.times[b] - frames.times[a]) / (frames.times[c] - frames.times[a]);
     for (int i = 0; i < n; ++i) {
-      const LocalFit fit = fitLocal(frames[a], frames[b], frames[c], i, radius);
-      const Point& pa = frames[a][i];
-      const Point& pc = frames[c][i];
+      if (frames.isHeld(b, i)) continue;
+      const LocalFit fit = fitLocal(p[a], p[b], p[c], i, radius);
+      const Point& pa = p[a][i];
+      const Point& pc = p[c][i];
       Point q = predict(fit, pa, pc, u);
       const Point chordPoint = (1 - u) * pa + u * pc;
       const double limit = kDeviation * (pc - pa).norm();
@@ -54,43 +69,106 @@ double steadyingPass(std::vector<Formation>& frames, int spread, double radius, 
       targets[i] = q;
     }
     for (int i = 0; i < n; ++i) {
-      const Point move = step * (targets[i] - frames[b][i]);
-      frames[b][i] += move;
+      if (frames.isHeld(b, i)) continue;
+      const Point move = step * (targets[i] - p[b][i]);
+      p[b][i] += move;
       largestMove = std::max(largestMove, move.norm());
     }
   }
   return largestMove;
 }
 
-Result sambaMotion(const Choreography& choreography) {
-  const Settings& s = choreography.settings;
-  Result result;
-  if (s.maxPasses == 0) {
-    result.frames = linearMotion(choreography.start, choreography.end, s.frames);
-    result.error = steadinessError(result.frames, s.radius);
-    return result;
+// The motion of one transition between held formations, on its own times rescaled to [0, 1].
+std::vector<Formation> transition(Motion motion, const Formation& from, const Formation& to,
+                                  const Times& times, double radius) {
+  switch (motion) {
+    case Motion::Linear: return linearMotion(from, to, times);
+    case Motion::Dynamic: return dynamicMotion(from, to, times);
+    case Motion::Spiral: return spiralMotion(from, to, times, radius);
+    case Motion::Sam: return samMotion(from, to, times, radius);
+    case Motion::Lisama:
+    case Motion::Samba: break;
   }
-  result.frames = firstPassMotion(choreography.start, choreography.end, s.frames, s.radius);
+  return firstPassMotion(from, to, times, radius);
+}
+
+// The frames before any SAMBA pass: each transition between held formations by the motion (SAMBA's
+// first pass for lisama and samba, linear when no pass may run), then every pinned dancer bent
+// through its pins.
+Frames initialFrames(const Choreography& c, Motion motion) {
+  const Timeline timeline = buildTimeline(c);
+  Frames frames;
+  frames.times = timeline.times;
+  frames.dancers = static_cast<int>(c.start.size());
+  const int last = static_cast<int>(frames.times.size()) - 1;
+  frames.positions.assign(last + 1, Formation());
+  frames.held.assign((last + 1) * frames.dancers, 0);
+
+  std::vector<int> heldFrames{0};
+  std::vector<const Formation*> heldFormations{&c.start};
+  for (size_t k = 0; k < c.formations.size(); ++k) {
+    heldFrames.push_back(timeline.formationFrames[k]);
+    heldFormations.push_back(&c.formations[k].at);
+  }
+  heldFrames.push_back(last);
+  heldFormations.push_back(&c.end);
+
+  for (size_t s = 0; s + 1 < heldFrames.size(); ++s) {
+    const int from = heldFrames[s], to = heldFrames[s + 1];
+    const double t0 = frames.times[from], span = frames.times[to] - t0;
+    Times local;
+    for (int k = from; k <= to; ++k) local.push_back(k == to ? 1.0 : (frames.times[k] - t0) / span);
+    const auto segment = transition(motion, *heldFormations[s], *heldFormations[s + 1], local, c.settings.radius);
+    for (int k = from; k <= to; ++k) frames.positions[k] = segment[k - from];
+  }
+  for (int frame : heldFrames)
+    std::fill_n(frames.held.begin() + frame * frames.dancers, frames.dancers, 1);
+
+  std::vector<std::vector<PinnedSample>> pinsOf(frames.dancers);
+  for (size_t k = 0; k < c.pins.size(); ++k) {
+    pinsOf[c.pins[k].dancer].push_back({timeline.pinFrames[k], c.pins[k].at});
+    frames.held[timeline.pinFrames[k] * frames.dancers + c.pins[k].dancer] = 1;
+  }
+  for (int i = 0; i < frames.dancers; ++i)
+    bendThroughPins(frames.positions, frames.times, heldFrames, i, pinsOf[i]);
+  return frames;
+}
+
+Result finish(Frames&& frames, Result result) {
+  result.frames = std::move(frames.positions);
+  result.times = std::move(frames.times);
+  return result;
+}
+
+}  // namespace
+
+Result steady(const Choreography& choreography) {
+  const Settings& s = choreography.settings;
+  const bool passes = s.motion == Motion::Lisama || s.motion == Motion::Samba;
+  Frames frames = initialFrames(choreography, passes && s.maxPasses == 0 ? Motion::Linear : s.motion);
+  Result result;
+  result.error = steadinessError(frames.positions, frames.times, s.radius);
+  if (!passes || s.maxPasses == 0) return finish(std::move(frames), result);
+
   result.passes = 1;
-  result.history.push_back(steadinessError(result.frames, s.radius));
-  result.error = result.history.back();
+  result.history.push_back(result.error);
   if (s.motion == Motion::Samba) {
     const double tolerance = s.tolerance * stageSize(choreography.start, choreography.end);
     // A safeguard the paper lacks: a pass that leaves the error above kGrowth times the best seen is
     // undone and the step halved, and the result is the best choreography seen, so no setting can
     // make SAMBA diverge (step 1 on a line to a circle reached 1e22 without it).
-    std::vector<Formation> best = result.frames;
+    std::vector<Formation> best = frames.positions;
     double step = s.step;
     int spread = s.spread;
     while (result.passes < s.maxPasses) {
-      const double largestMove = steadyingPass(result.frames, spread, s.radius, step);
+      const double largestMove = steadyingPass(frames, spread, s.radius, step);
       ++result.passes;
-      double error = steadinessError(result.frames, s.radius);
+      double error = steadinessError(frames.positions, frames.times, s.radius);
       if (error <= result.error) {
-        best = result.frames;
+        best = frames.positions;
         result.error = error;
       } else if (!(error <= kGrowth * result.error)) {
-        result.frames = best;
+        frames.positions = best;
         error = result.error;
         step /= 2;
       }
@@ -99,28 +177,9 @@ Result sambaMotion(const Choreography& choreography) {
       if (spreadSettled && largestMove <= tolerance) break;
       if (s.schedule == Schedule::Halving) spread = std::max(1, spread / 2);
     }
-    result.frames = std::move(best);
+    frames.positions = std::move(best);
   }
-  return result;
-}
-
-}  // namespace
-
-Result steady(const Choreography& choreography) {
-  const Settings& s = choreography.settings;
-  const Formation& start = choreography.start;
-  const Formation& end = choreography.end;
-  Result result;
-  switch (s.motion) {
-    case Motion::Linear: result.frames = linearMotion(start, end, s.frames); break;
-    case Motion::Dynamic: result.frames = dynamicMotion(start, end, s.frames); break;
-    case Motion::Spiral: result.frames = spiralMotion(start, end, s.frames, s.radius); break;
-    case Motion::Sam: result.frames = samMotion(start, end, s.frames, s.radius); break;
-    case Motion::Lisama:
-    case Motion::Samba: return sambaMotion(choreography);
-  }
-  result.error = steadinessError(result.frames, s.radius);
-  return result;
+  return finish(std::move(frames), result);
 }
 
 }  // namespace samba

@@ -73,8 +73,9 @@ std::string readSettings(const val& object, samba::Settings& settings) {
 }
 
 // start, end: n (x, y) pairs; pins: (dancer, t, x, y) quadruples; formationTimes: k times;
-// formationPoints: k formations of n (x, y) pairs. Returns {message, frames, passes, error, history}
-// with frames flat: (f + 2) formations of n (x, y) pairs.
+// formationPoints: k formations of n (x, y) pairs. Returns {message, frames, times, passes, error,
+// history} with frames flat: one formation of n (x, y) pairs per time (f + 2 of them, more when pins
+// or key formations add frames, see src/core/timeline.h).
 val solve(const val& startArray, const val& endArray, const val& pinArray, const val& formationTimeArray,
           const val& formationPointArray, const val& settingsObject) {
   try {
@@ -114,6 +115,7 @@ val solve(const val& startArray, const val& endArray, const val& pinArray, const
     val out = val::object();
     out.set("message", std::string());
     out.set("frames", float64Array(frames));
+    out.set("times", float64Array(result.times));
     out.set("passes", result.passes);
     out.set("error", result.error);
     out.set("history", float64Array(result.history));

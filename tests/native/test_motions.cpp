@@ -22,10 +22,10 @@ TEST_CASE("every motion starts at start and ends at end, bit for bit") {
   const Formation triangleEnd{Point(300, 40), Point(380, 120), Point(260, 150)};
   for (int frames : {1, 7, 30}) {
     const std::vector<std::vector<Formation>> all{
-        linearMotion(kPairStart, kPairEnd, frames), dynamicMotion(kPairStart, kPairEnd, frames),
-        spiralMotion(kPairStart, kPairEnd, frames, 150),
-        samMotion(triangleStart, triangleEnd, frames, 150),
-        firstPassMotion(triangleStart, triangleEnd, frames, 150)};
+        linearMotion(kPairStart, kPairEnd, uniformTimes(frames)), dynamicMotion(kPairStart, kPairEnd, uniformTimes(frames)),
+        spiralMotion(kPairStart, kPairEnd, uniformTimes(frames), 150),
+        samMotion(triangleStart, triangleEnd, uniformTimes(frames), 150),
+        firstPassMotion(triangleStart, triangleEnd, uniformTimes(frames), 150)};
     for (const auto& motion : all) {
       REQUIRE(motion.size() == static_cast<size_t>(frames + 2));
       const bool pair = motion[0].size() == 2;
@@ -36,7 +36,7 @@ TEST_CASE("every motion starts at start and ends at end, bit for bit") {
 }
 
 TEST_CASE("LINEAR moves every dancer at constant velocity") {
-  const auto frames = linearMotion(kPairStart, kPairEnd, 9);
+  const auto frames = linearMotion(kPairStart, kPairEnd, uniformTimes(9));
   for (int k = 1; k <= 9; ++k)
     for (int i = 0; i < 2; ++i)
       CHECK((frames[k][i] - (kPairStart[i] + k / 10.0 * (kPairEnd[i] - kPairStart[i]))).norm() <
@@ -45,7 +45,7 @@ TEST_CASE("LINEAR moves every dancer at constant velocity") {
 
 TEST_CASE("DYNAMIC: linear centre and distance, conserved angular momentum, shortest turn") {
   const int f = 400;
-  const auto frames = dynamicMotion(kPairStart, kPairEnd, f);
+  const auto frames = dynamicMotion(kPairStart, kPairEnd, uniformTimes(f));
   const double d0 = (kPairStart[1] - kPairStart[0]).norm(), d1 = (kPairEnd[1] - kPairEnd[0]).norm();
   std::vector<double> momentum;
   double totalTurn = 0;
@@ -74,7 +74,7 @@ TEST_CASE("DYNAMIC: linear centre and distance, conserved angular momentum, shor
 
 TEST_CASE("SPIRAL: constant turn rate and exponential distance about a fixed point") {
   const int f = 20;
-  const auto frames = spiralMotion(kPairStart, kPairEnd, f, 150);
+  const auto frames = spiralMotion(kPairStart, kPairEnd, uniformTimes(f), 150);
   const Point v0 = kPairStart[1] - kPairStart[0];
   const double ratio = (kPairEnd[1] - kPairEnd[0]).norm() / v0.norm();
   for (int k = 1; k <= f + 1; ++k) {
@@ -90,7 +90,7 @@ TEST_CASE("SPIRAL: constant turn rate and exponential distance about a fixed poi
   SUBCASE("a dancer whose start is its end stays put, the other circles it") {
     const Formation start{Point(200, 200), Point(300, 200)};
     const Formation end{Point(200, 200), Point(200, 300)};
-    const auto arc = spiralMotion(start, end, f, 150);
+    const auto arc = spiralMotion(start, end, uniformTimes(f), 150);
     for (const Formation& frame : arc) {
       CHECK((frame[0] - start[0]).norm() < 1e-12);
       CHECK((frame[1] - start[0]).norm() == doctest::Approx(100).epsilon(1e-12));
@@ -102,7 +102,7 @@ TEST_CASE("SAM follows A^t B with A = C B^-1, against Eigen's MatrixPower") {
   const Formation start{Point(0, 0), Point(100, 10), Point(30, 90)};
   const Formation end{Point(300, 40), Point(380, 120), Point(260, 150)};
   const int f = 12;
-  const auto frames = samMotion(start, end, f, 150);
+  const auto frames = samMotion(start, end, uniformTimes(f), 150);
   Eigen::Matrix3d b = Eigen::Matrix3d::Identity(), c = Eigen::Matrix3d::Identity();
   b.topLeftCorner<2, 2>() << start[1] - start[0], start[2] - start[0];
   b.topRightCorner<2, 1>() = start[0];
@@ -122,14 +122,14 @@ TEST_CASE("SAM follows A^t B with A = C B^-1, against Eigen's MatrixPower") {
 TEST_CASE("degenerate pairs and triangles still give finite motions") {
   const Formation together{Point(5, 5), Point(5, 5)};
   const Formation apart{Point(0, 0), Point(50, 0)};
-  CHECK(samba::testing::allFinite(spiralMotion(together, apart, 10, 150)));
-  CHECK(samba::testing::allFinite(spiralMotion(apart, together, 10, 150)));
-  CHECK(samba::testing::allFinite(dynamicMotion(together, apart, 10)));
-  CHECK(samba::testing::allFinite(dynamicMotion(apart, together, 10)));
-  CHECK(samba::testing::allFinite(dynamicMotion(together, together, 10)));
+  CHECK(samba::testing::allFinite(spiralMotion(together, apart, uniformTimes(10), 150)));
+  CHECK(samba::testing::allFinite(spiralMotion(apart, together, uniformTimes(10), 150)));
+  CHECK(samba::testing::allFinite(dynamicMotion(together, apart, uniformTimes(10))));
+  CHECK(samba::testing::allFinite(dynamicMotion(apart, together, uniformTimes(10))));
+  CHECK(samba::testing::allFinite(dynamicMotion(together, together, uniformTimes(10))));
   const Formation line{Point(0, 0), Point(50, 0), Point(100, 0)};
   const Formation triangle{Point(0, 0), Point(50, 40), Point(100, 0)};
   const Formation mirrored{Point(0, 0), Point(50, -40), Point(100, 0)};
-  CHECK(samba::testing::allFinite(samMotion(line, triangle, 10, 150)));
-  CHECK(samba::testing::allFinite(samMotion(triangle, mirrored, 10, 150)));
+  CHECK(samba::testing::allFinite(samMotion(line, triangle, uniformTimes(10), 150)));
+  CHECK(samba::testing::allFinite(samMotion(triangle, mirrored, uniformTimes(10), 150)));
 }

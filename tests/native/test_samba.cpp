@@ -25,7 +25,7 @@ TEST_CASE("two dancers: SAMBA gives SPIRAL") {
   const Choreography pair = choreography({Point(100, 200), Point(220, 150)},
                                          {Point(300, 260), Point(280, 380)});
   const Result samba = solve(pair);
-  const auto spiral = spiralMotion(pair.start, pair.end, pair.settings.frames, 150);
+  const auto spiral = spiralMotion(pair.start, pair.end, uniformTimes(pair.settings.frames), 150);
   CHECK(largestDistance(samba.frames, spiral) < 1e-9 * 280);
   CHECK(samba.error < 1e-18);
   SUBCASE("a circular arc when the distance is unchanged") {
@@ -33,7 +33,7 @@ TEST_CASE("two dancers: SAMBA gives SPIRAL") {
                                            {Point(300, 300), Point(300, 400)});
     const Result arc = solve(same);
     for (const Formation& frame : arc.frames) CHECK((frame[1] - frame[0]).norm() == doctest::Approx(100));
-    CHECK(largestDistance(arc.frames, spiralMotion(same.start, same.end, 30, 150)) < 1e-9 * 300);
+    CHECK(largestDistance(arc.frames, spiralMotion(same.start, same.end, uniformTimes(30), 150)) < 1e-9 * 300);
   }
   SUBCASE("a dancer whose start equals its end stays put") {
     const Choreography still = choreography({Point(200, 200), Point(300, 220)},
@@ -46,7 +46,7 @@ TEST_CASE("three dancers within the radius: SAMBA gives SAM") {
   const Choreography trio = choreography({Point(100, 100), Point(200, 110), Point(130, 190)},
                                          {Point(300, 140), Point(380, 220), Point(260, 250)});
   const Result samba = solve(trio);
-  CHECK(largestDistance(samba.frames, samMotion(trio.start, trio.end, 30, 150)) < 1e-9 * 300);
+  CHECK(largestDistance(samba.frames, samMotion(trio.start, trio.end, uniformTimes(30), 150)) < 1e-9 * 300);
 }
 
 TEST_CASE("a group moved by one affinity follows that affinity's steady power") {
@@ -124,7 +124,7 @@ TEST_CASE("passes, history and the schedule") {
   c.settings.motion = Motion::Lisama;
   const Result lisama = steady(c);
   CHECK(lisama.passes == 1);
-  CHECK(largestDistance(lisama.frames, firstPassMotion(c.start, c.end, 30, 150)) == 0);
+  CHECK(largestDistance(lisama.frames, firstPassMotion(c.start, c.end, uniformTimes(30), 150)) == 0);
   c.settings.motion = Motion::Samba;
   c.settings.schedule = Schedule::Fixed;
   c.settings.spread = 1;
@@ -134,7 +134,7 @@ TEST_CASE("passes, history and the schedule") {
   c.settings.maxPasses = 0;
   const Result none = steady(c);
   CHECK(none.passes == 0);
-  CHECK(largestDistance(none.frames, linearMotion(c.start, c.end, 30)) == 0);
+  CHECK(largestDistance(none.frames, linearMotion(c.start, c.end, uniformTimes(30))) == 0);
 }
 
 TEST_CASE("degenerate input is solved with finite output and exact ends") {
@@ -168,4 +168,62 @@ TEST_CASE("the same input gives the same output, bit for bit") {
   for (size_t k = 0; k < a.frames.size(); ++k)
     CHECK(std::memcmp(a.frames[k].data(), b.frames[k].data(), a.frames[k].size() * sizeof(Point)) == 0);
   CHECK(std::memcmp(a.history.data(), b.history.data(), a.history.size() * sizeof(double)) == 0);
+}
+
+TEST_CASE("pins are met exactly, at their own time, and nothing diverges") {
+  Choreography c = randomPair(14, 23);
+  c.pins = {{3, 0.5, Point(200, 200)}, {3, 0.8, Point(250, 120)}, {7, 0.33, Point(60, 300)}};
+  for (Motion motion : {Motion::Linear, Motion::Lisama, Motion::Samba}) {
+    const Result r = solve(c, motion);
+    CHECK(allFinite(r.frames));
+    REQUIRE(r.times.size() == r.frames.size());
+    for (const Pin& pin : c.pins) {
+      const auto k = std::find(r.times.begin(), r.times.end(), pin.t) - r.times.begin();
+      REQUIRE(k < static_cast<long>(r.times.size()));
+      CHECK(r.frames[k][pin.dancer] == pin.at);
+    }
+    CHECK(r.frames.front() == c.start);
+    CHECK(r.frames.back() == c.end);
+    if (motion == Motion::Samba) CHECK(r.error <= r.history.front());
+  }
+}
+
+TEST_CASE("a pair far from a pinned group still spirals") {
+  Choreography c = choreography({Point(0, 0), Point(60, 0), Point(30, 50), Point(1000, 1000),
+                                 Point(1100, 1000)},
+                                {Point(100, 20), Point(160, 60), Point(90, 90), Point(1200, 1100),
+                                 Point(1150, 1200)});
+  c.pins = {{0, 0.41, Point(40, 80)}};
+  const Result r = steady(c);
+  const Formation pairStart{c.start[3], c.start[4]}, pairEnd{c.end[3], c.end[4]};
+  const auto spiral = spiralMotion(pairStart, pairEnd, r.times, 150);
+  for (size_t k = 0; k < r.frames.size(); ++k) {
+    CHECK((r.frames[k][3] - spiral[k][0]).norm() < 1e-9 * 1200);
+    CHECK((r.frames[k][4] - spiral[k][1]).norm() < 1e-9 * 1200);
+  }
+}
+
+TEST_CASE("key formations are met and motion flows through them") {
+  Choreography dance = lineToCircle(10);
+  Formation v;
+  for (int i = 0; i < 10; ++i) v.emplace_back(100 + 60 * i, 150 + std::abs(i - 4.5) * 30);
+  dance.formations = {{0.5, dance.end}};
+  dance.end = v;
+  const Result samba = steady(dance), linear = solve(dance, Motion::Linear);
+  const auto k = std::find(samba.times.begin(), samba.times.end(), 0.5) - samba.times.begin();
+  REQUIRE(k < static_cast<long>(samba.times.size()));
+  CHECK(samba.frames[k] == dance.formations[0].at);
+  CHECK(linear.frames[k] == dance.formations[0].at);
+  CHECK(allFinite(samba.frames));
+  CHECK(samba.error <= samba.history.front());
+  // The turn of each path at the formation, between the frames before and after it.
+  auto turnAt = [&](const Result& r) {
+    double sum = 0;
+    for (int i = 0; i < 10; ++i) {
+      const Point a = r.frames[k][i] - r.frames[k - 1][i], b = r.frames[k + 1][i] - r.frames[k][i];
+      sum += std::acos(std::clamp(a.dot(b) / (a.norm() * b.norm()), -1.0, 1.0));
+    }
+    return sum / 10;
+  };
+  CHECK(turnAt(samba) < turnAt(linear));
 }

@@ -11,8 +11,8 @@ using namespace samba;
 TEST_CASE("a steady motion has no steadiness error") {
   const Formation start{Point(0, 0), Point(100, 10), Point(30, 90)};
   const Formation end{Point(300, 40), Point(380, 120), Point(260, 150)};
-  CHECK(steadinessError(samMotion(start, end, 30, 150), 150) < 1e-18);
-  CHECK(steadinessError(linearMotion({Point(0, 0)}, {Point(50, 80)}, 30), 150) < 1e-20);
+  CHECK(steadinessError(samMotion(start, end, uniformTimes(30), 150), 150) < 1e-18);
+  CHECK(steadinessError(linearMotion({Point(0, 0)}, {Point(50, 80)}, uniformTimes(30)), 150) < 1e-20);
 }
 
 TEST_CASE("a lone dancer's error is its mean squared distance from the midpoints") {

@@ -1,0 +1,25 @@
+// timeline.h: when a choreography's frames are, and where its pins and key formations fall.
+//
+// Frames are uniform in time, k / (f + 1) for k = 0..f + 1, except that every pin or key formation
+// time (strictly inside (0, 1)) gets a frame of its own: the nearest intermediate frame moves to it
+// (by at most half a frame spacing), or, when an earlier time already took that frame, a frame is
+// added there. So a pin between two frames is met at its own time, not at the nearest frame.
+// Output: the increasing frame times (0 first, 1 last), the frame of each key formation and the
+// frame of each pin, in the choreography's order.
+#pragma once
+
+#include "choreography.h"
+
+#include <vector>
+
+namespace samba {
+
+struct Timeline {
+  std::vector<double> times;
+  std::vector<int> formationFrames;
+  std::vector<int> pinFrames;
+};
+
+Timeline buildTimeline(const Choreography& choreography);
+
+}  // namespace samba

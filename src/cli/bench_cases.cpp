@@ -1,5 +1,7 @@
 #include "bench_cases.h"
 
+#include "core/elementary.h"
+
 #include <random>
 
 namespace samba {
@@ -11,26 +13,6 @@ constexpr double kCentre = 200;
 constexpr double kCircleRadius = 150;
 constexpr double kLineLeft = 40;
 constexpr double kLineRight = 360;
-constexpr int kTaylorTerms = 30;  // the 30th term of either series is below 1e-40 for |angle| <= pi
-
-// Brings angle into [-pi, pi], where the Taylor series below converge fast.
-double reduced(double angle) {
-  if (angle > kPi) return angle - 2 * kPi;
-  if (angle < -kPi) return angle + 2 * kPi;
-  return angle;
-}
-
-// Sums the series x^k0/k0! - x^(k0+2)/(k0+2)! + ... (k0 = 1 for sin, 0 for cos), a fixed number
-// of terms so the result is the same everywhere.
-double taylor(double x, int firstPower) {
-  double term = firstPower == 1 ? x : 1.0;
-  double sum = term;
-  for (int k = firstPower + 1; k < firstPower + 2 * kTaylorTerms; k += 2) {
-    term = -term * x * x / (k * (k + 1));
-    sum += term;
-  }
-  return sum;
-}
 
 Choreography benchChoreography(Formation start, Formation end) {
   Choreography c;
@@ -46,11 +28,6 @@ Choreography benchChoreography(Formation start, Formation end) {
 }  // namespace
 
 double unitInterval(std::uint64_t bits) { return static_cast<double>(bits >> 11) * 0x1.0p-53; }
-
-double portableSin(double angle) { return taylor(reduced(angle), 1); }
-
-double portableCos(double angle) { return taylor(reduced(angle), 0); }
-
 Choreography lineToCircle(int dancers) {
   Formation start, end;
   for (int i = 0; i < dancers; ++i) {
@@ -58,8 +35,8 @@ Choreography lineToCircle(int dancers) {
                             : kLineLeft + (kLineRight - kLineLeft) * i / (dancers - 1);
     start.emplace_back(x, kCentre);
     double angle = 2 * kPi * i / dancers;
-    end.emplace_back(kCentre + kCircleRadius * portableCos(angle),
-                     kCentre + kCircleRadius * portableSin(angle));
+    end.emplace_back(kCentre + kCircleRadius * elementary::cos(angle),
+                     kCentre + kCircleRadius * elementary::sin(angle));
   }
   return benchChoreography(start, end);
 }

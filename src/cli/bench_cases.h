@@ -7,9 +7,9 @@
 //                  evenly spaced on the circle of radius 150 about (200, 200), at angle 2 pi i / n.
 //   "random":      start and end drawn uniformly on the stage from std::mt19937_64 seeded with
 //                  kBenchSeed (all n start points, then all n end points, x before y).
-// Only + - * / are used (a Taylor series stands in for sin and cos, whose bits differ between glibc
-// and Emscripten's libm), so the native and the WebAssembly builds time bit-identical inputs. No
-// timing and no I/O here: the caller runs and times the cases.
+// The circle uses the core's own sin and cos (core/elementary.h; glibc's and Emscripten's differ in
+// the last bit), so the native and the WebAssembly builds time bit-identical inputs. No timing and no
+// I/O here: the caller runs and times the cases.
 #pragma once
 
 #include "core/choreography.h"
@@ -31,9 +31,6 @@ struct BenchCase {
 // std::uniform_real_distribution, whose algorithm the standard leaves open).
 double unitInterval(std::uint64_t bits);
 
-// sin and cos of angle (radians, |angle| <= 2 pi) from + - * / alone; within 1e-15 of std::sin/cos.
-double portableSin(double angle);
-double portableCos(double angle);
 
 Choreography lineToCircle(int dancers);
 Choreography randomPair(int dancers, std::uint64_t seed);

@@ -1,5 +1,5 @@
 // test_bench_cases.cpp: the benchmark's choreographies are the documented shapes, valid, and built
-// from + - * / alone (the portable sine and cosine match the library's to rounding).
+// from the core's own elementary functions, so every platform builds the same bits.
 #include "cli/bench_cases.h"
 #include "core/validation.h"
 
@@ -9,14 +9,6 @@
 #include <random>
 
 using namespace samba;
-
-TEST_CASE("portable sine and cosine") {
-  for (int k = -64; k <= 64; ++k) {
-    double angle = k * 0.0981747704246810387;  // 2 pi / 64
-    CHECK(std::fabs(portableSin(angle) - std::sin(angle)) < 1e-15);
-    CHECK(std::fabs(portableCos(angle) - std::cos(angle)) < 1e-15);
-  }
-}
 
 TEST_CASE("unit interval mapping uses the top 53 bits") {
   CHECK(unitInterval(0) == 0);

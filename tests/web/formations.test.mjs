@@ -344,3 +344,22 @@ test('the example of three formations: a line, a circle at t = 0.5, a V', () =>
     assert.ok(end.every(([, y]) => y <= apex[1]), 'a V with its point lowest');
     assert.ok(await placeAt(page, 0, 0.25));
   }));
+
+test('a focused keyframe is retimed with the arrow keys and deleted with Delete', () =>
+  withApp({}, async ({ page }) => {
+    await addFormationAt(page, 0.5);
+    await page.locator('.keyframe').first().focus();
+    await page.keyboard.press('ArrowRight');
+    await page.keyboard.press('ArrowRight');
+    await page.keyboard.press('ArrowLeft');
+    await settle(page);
+    assert.equal((await state(page)).formations[0].t, 0.51);
+    assert.equal(await page.textContent('#time-label'), 't = 0.51');
+    assert.equal(await page.evaluate(() => document.activeElement.classList.contains('keyframe')), true, 'the keyframe keeps the focus');
+    await page.keyboard.press('Delete');
+    await settle(page);
+    assert.equal((await state(page)).formations, undefined);
+    await page.keyboard.press('Control+z');
+    await settle(page);
+    assert.equal((await state(page)).formations[0].t, 0.51);
+  }));

@@ -66,4 +66,28 @@ std::vector<BenchCase> benchCases() {
   return cases;
 }
 
+std::vector<BenchCase> formationDances() {
+  std::vector<BenchCase> dances;
+  for (int n : {10, 30}) {
+    // The line at the bottom of the stage, the circle in the middle, the V at the top: the dancers
+    // travel on, so a steadied path has no reason to turn sharply at the circle.
+    Choreography dance = lineToCircle(n);
+    Formation v;
+    for (int i = 0; i < n; ++i) {
+      const double x = kLineLeft + (kLineRight - kLineLeft) * i / (n - 1);
+      dance.start[i].y() = kStage;
+      v.emplace_back(x, (x > kCentre ? x - kCentre : kCentre - x) * 0.5 - kStage / 2);
+    }
+    dance.formations.push_back({0.5, dance.end});
+    dance.end = v;
+    dances.push_back({"line-circle-v", dance});
+
+    Choreography random = randomPair(n, kBenchSeed + n);
+    for (int k = 1; k <= 3; ++k)
+      random.formations.push_back({0.25 * k, randomPair(n, kBenchSeed + 100 * k + n).start});
+    dances.push_back({"random-3", random});
+  }
+  return dances;
+}
+
 }  // namespace samba

@@ -32,6 +32,12 @@ struct BenchCase {
 double unitInterval(std::uint64_t bits);
 
 
+// Dances through key formations, for the turn measurement of `samba-choreo bench formations`:
+//   "line-circle-v": n dancers from a line (y = 400) to the circle (t = 0.5) to a V above the stage
+//                    (y from -200 to -120), 30 frames.
+//   "random-3":      n dancers through three random key formations (t = 0.25, 0.5, 0.75).
+std::vector<BenchCase> formationDances();
+
 Choreography lineToCircle(int dancers);
 Choreography randomPair(int dancers, std::uint64_t seed);
 

@@ -35,6 +35,8 @@ Usage:
                                    as it is) and print {"error": E}, the paper's steadiness error
   samba-choreo bench               time the solver: one JSON line per case (line-circle and random,
                                    10, 30, 100, 300 dancers, 30 frames, 400 x 400 stage, radius 150)
+  samba-choreo bench formations    the turn of the paths at key formations (degrees between the
+                                   frame before and after), SAMBA against per-transition LINEAR
   samba-choreo --help | -h         this text
 
 Choreography file (JSON; only start and end are required):
@@ -145,6 +147,50 @@ int runBench() {
   return 0;
 }
 
+// Mean and largest turn (degrees) of the dancers' paths at the key formations, between the frame
+// before and the frame after each.
+std::pair<double, double> turnsAtFormations(const samba::Choreography& dance,
+                                            const samba::Result& result) {
+  double sum = 0, largest = 0;
+  int count = 0;
+  for (const samba::KeyFormation& formation : dance.formations) {
+    const size_t k = std::find(result.times.begin(), result.times.end(), formation.t) - result.times.begin();
+    for (size_t i = 0; i < dance.start.size(); ++i) {
+      const samba::Point a = result.frames[k][i] - result.frames[k - 1][i];
+      const samba::Point b = result.frames[k + 1][i] - result.frames[k][i];
+      if (a.norm() == 0 || b.norm() == 0) continue;
+      const double cosine = std::clamp(a.dot(b) / (a.norm() * b.norm()), -1.0, 1.0);
+      const double degrees = std::acos(cosine) * 180 / 3.14159265358979323846;
+      sum += degrees;
+      largest = std::max(largest, degrees);
+      ++count;
+    }
+  }
+  return {count ? sum / count : 0, largest};
+}
+
+int runFormationBench() {
+  for (const samba::BenchCase& dance : samba::formationDances()) {
+    samba::Choreography linear = dance.choreography;
+    linear.settings.motion = samba::Motion::Linear;
+    const samba::Result steadied = samba::steady(dance.choreography);
+    const auto [sambaMean, sambaMax] = turnsAtFormations(dance.choreography, steadied);
+    const auto [linearMean, linearMax] = turnsAtFormations(linear, samba::steady(linear));
+    nlohmann::ordered_json line = {
+        {"case", dance.name},
+        {"dancers", dance.choreography.start.size()},
+        {"formations", dance.choreography.formations.size()},
+        {"passes", steadied.passes},
+        {"sambaMeanTurn", rounded(sambaMean, 10)},
+        {"sambaMaxTurn", rounded(sambaMax, 10)},
+        {"linearMeanTurn", rounded(linearMean, 10)},
+        {"linearMaxTurn", rounded(linearMax, 10)}};
+    int written = writeOutput(line.dump());
+    if (written != 0) return written;
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -161,7 +207,8 @@ int main(int argc, char** argv) {
       return command == "steady" ? runSteady(file) : runSteadiness(file);
     }
     if (command == "bench") {
-      if (args.size() > 1) return fail(kBadInput, "bench takes no arguments");
+      if (args.size() == 2 && args[1] == "formations") return runFormationBench();
+      if (args.size() > 1) return fail(kBadInput, "bench takes no arguments but formations");
       return runBench();
     }
   } catch (const std::exception& e) {

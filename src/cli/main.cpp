@@ -51,8 +51,10 @@ Choreography file (JSON; only start and end are required):
   motion: linear, dynamic (2 dancers), spiral (2), sam (3), lisama (first pass only) or samba;
   schedule: halving or fixed; frames 1..2000; radius > 0; spread 1..2000; step in (0, 1];
   maxPasses 0..100000; tolerance >= 0; at most 10000 dancers; input at most 64 MiB.
-  The result adds "frames" (frames + 2 formations: the first is start, the last end), "passes",
-  "error" (steadiness error at the end) and "history" (the error after each pass).
+  The result adds "frames" (frames + 2 formations: the first is start, the last end; a pin or key
+  formation between frames moves the nearest frame to its time or adds one), "times" (each frame's
+  time), "passes", "error" (steadiness error of the result: for samba the best the passes reached)
+  and "history" (the error after each pass).
 
 Exit status: 0 on success, 2 on bad input or usage (one line on standard error), 1 on failure.
 )";

@@ -55,7 +55,7 @@ double steadyingPass(Frames& frames, int spread, double radius, double step) {
   double largestMove = 0;
   for (int b = 1; b < last; ++b) {
     const int a = std::max(0, b - spread), c = std::min(last, b + spread);
-    const double u = (frames.times[b] - frames.times[a]) / (frames.times[c] - frames.times[a]);
+    const double u = fractionBetween(frames.times, a, b, c);
     for (int i = 0; i < n; ++i) {
       if (frames.isHeld(b, i)) continue;
       const LocalFit fit = fitLocal(p[a], p[b], p[c], i, radius);

@@ -2,6 +2,7 @@
 
 #include "lisama.h"
 #include "motions.h"
+#include "timeline.h"
 
 namespace samba {
 
@@ -12,7 +13,7 @@ double steadinessError(const std::vector<Formation>& frames, const std::vector<d
   const int n = static_cast<int>(frames[0].size());
   double sum = 0;
   for (int b = 1; b < m; ++b) {
-    const double u = (times[b] - times[b - 1]) / (times[b + 1] - times[b - 1]);
+    const double u = fractionBetween(times, b - 1, b, b + 1);
     for (int i = 0; i < n; ++i) {
       const LocalFit fit = fitLocal(frames[b - 1], frames[b], frames[b + 1], i, radius);
       const Point q = predict(fit, frames[b - 1][i], frames[b + 1][i], u);

@@ -47,4 +47,11 @@ Timeline buildTimeline(const Choreography& choreography) {
   return timeline;
 }
 
+double fractionBetween(const std::vector<double>& times, int a, int b, int c) {
+  const double m = static_cast<double>(times.size() - 1);
+  if (times[a] == a / m && times[b] == b / m && times[c] == c / m)
+    return static_cast<double>(b - a) / (c - a);
+  return (times[b] - times[a]) / (times[c] - times[a]);
+}
+
 }  // namespace samba

@@ -22,4 +22,10 @@ struct Timeline {
 
 Timeline buildTimeline(const Choreography& choreography);
 
+// The time of frame b between frames a < b < c, as a fraction of [t_a, t_c]: exactly
+// (b - a) / (c - a) when all three are at their uniform times k / m (m + 1 frames; in floating point
+// the times would give 0.5 only to rounding, and 1/2 has the fast exact power, affine.h), from their
+// times otherwise.
+double fractionBetween(const std::vector<double>& times, int a, int b, int c);
+
 }  // namespace samba

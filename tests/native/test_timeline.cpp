@@ -50,3 +50,13 @@ TEST_CASE("two times nearest one frame get a frame each, in order") {
   CHECK(timeline.times.front() == 0);
   CHECK(timeline.times.back() == 1);
 }
+
+TEST_CASE("the fraction of a frame between two others is exact on uniform frames") {
+  const Timeline uniform = buildTimeline(threeDancers());
+  for (int b = 1; b < 10; ++b) CHECK(fractionBetween(uniform.times, b - 1, b, b + 1) == 0.5);
+  CHECK(fractionBetween(uniform.times, 0, 3, 8) == 3.0 / 8);
+  Choreography c = threeDancers();
+  c.pins.push_back({1, 0.52, Point(160, 20)});
+  const Timeline moved = buildTimeline(c);
+  CHECK(fractionBetween(moved.times, 4, 5, 6) == doctest::Approx(0.6));
+}

@@ -4,7 +4,7 @@
 import assert from 'node:assert/strict';
 import { after, before, test } from 'node:test';
 
-import { launch, loadExample, mouseDrag, openApp, result, settle, state, statusText, toScreen } from './harness.mjs';
+import { launch, loadExample, mouseDrag, result, runApp, settle, state, statusText, toScreen } from './harness.mjs';
 
 let session;
 before(async () => {
@@ -14,16 +14,7 @@ after(() => session.close());
 
 const close = (a, b, tolerance = 0.75) => Math.abs(a - b) <= tolerance;
 
-// Runs body on a fresh page and fails on any page error, console error or non-finite drawing call.
-async function withApp(options, body) {
-  const app = await openApp(session, options);
-  try {
-    await body(app);
-    assert.deepEqual(app.problems, []);
-  } finally {
-    await app.context.close();
-  }
-}
+const withApp = (options, body) => runApp(session, options, body);
 
 // The colour of the canvas pixel under a page point, as [r, g, b].
 async function pixelAt(page, [x, y]) {

@@ -8,7 +8,7 @@ import { readFile } from 'node:fs/promises';
 import { after, before, test } from 'node:test';
 
 import { fragmentOf } from './fragments.mjs';
-import { launch, loadExample, mouseDrag, openApp, result, settle, state, statusText, toScreen } from './harness.mjs';
+import { launch, loadExample, mouseDrag, result, runApp, settle, state, statusText, toScreen } from './harness.mjs';
 
 let session;
 before(async () => {
@@ -19,15 +19,7 @@ after(() => session.close());
 const close = (a, b, tolerance = 0.75) => Math.abs(a - b) <= tolerance;
 const near = (p, q, tolerance = 0.75) => close(p[0], q[0], tolerance) && close(p[1], q[1], tolerance);
 
-async function withApp(options, body) {
-  const app = await openApp(session, options);
-  try {
-    await body(app);
-    assert.deepEqual(app.problems, []);
-  } finally {
-    await app.context.close();
-  }
-}
+const withApp = (options, body) => runApp(session, options, body);
 
 const placeAt = (page, i, t) => page.evaluate(([dancer, time]) => window.sambaApp.positionAt(dancer, time), [i, t]);
 const placesAt = (page, t) =>

@@ -1,6 +1,8 @@
 // harness.mjs: what the browser tests share: the static server on a free port, Debian's Chromium
 // driven by playwright-core, and a page of the app that records every page error, console error and
 // non-finite number handed to the canvas (so a test can assert that none happened).
+import assert from 'node:assert/strict';
+
 import { chromium } from 'playwright-core';
 
 import { startServer } from '../../build-scripts/serve.mjs';
@@ -75,4 +77,16 @@ export async function mouseDrag(page, from, to, { steps = 10, whileDragging } = 
   if (whileDragging) await whileDragging();
   await page.mouse.up();
   await settle(page);
+}
+
+// Runs body on a fresh page of the app and fails on any page error, console error or non-finite
+// drawing call.
+export async function runApp(session, options, body) {
+  const app = await openApp(session, options);
+  try {
+    await body(app);
+    assert.deepEqual(app.problems, []);
+  } finally {
+    await app.context.close();
+  }
 }

@@ -6,7 +6,7 @@ import { readFile } from 'node:fs/promises';
 import { after, before, test } from 'node:test';
 
 import { fragmentOf } from './fragments.mjs';
-import { launch, mouseDrag, openApp, settle, state } from './harness.mjs';
+import { launch, mouseDrag, runApp, settle, state } from './harness.mjs';
 
 let session;
 before(async () => {
@@ -14,15 +14,7 @@ before(async () => {
 });
 after(() => session.close());
 
-async function withApp(options, body) {
-  const app = await openApp(session, options);
-  try {
-    await body(app);
-    assert.deepEqual(app.problems, []);
-  } finally {
-    await app.context.close();
-  }
-}
+const withApp = (options, body) => runApp(session, options, body);
 
 test('Copy link puts the whole choreography in the address; another browser opens it bit for bit', async () => {
   let shared;

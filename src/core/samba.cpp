@@ -57,8 +57,16 @@ double steadyingPass(Frames& frames, int spread, double radius, double step) {
     const int a = std::max(0, b - spread), c = std::min(last, b + spread);
     const double u = fractionBetween(frames.times, a, b, c);
     for (int i = 0; i < n; ++i) {
-      if (frames.isHeld(b, i)) continue;
       const LocalFit fit = fitLocal(p[a], p[b], p[c], i, radius);
+      if (frames.isHeld(b, i)) {
+        // A held sample (pin, key formation) cannot move towards its prediction, so its neighbours
+        // move instead, which shifts the prediction by as much: the path flows through the held
+        // place instead of turning there (measured in docs/benchmarks.md).
+        const Point residual = step * (p[b][i] - predict(fit, p[a][i], p[c][i], u));
+        if (!frames.isHeld(a, i)) p[a][i] += residual;
+        if (!frames.isHeld(c, i)) p[c][i] += residual;
+        continue;
+      }
       const Point& pa = p[a][i];
       const Point& pc = p[c][i];
       Point q = predict(fit, pa, pc, u);

@@ -225,5 +225,5 @@ TEST_CASE("key formations are met and motion flows through them") {
     }
     return sum / 10;
   };
-  CHECK(turnAt(samba) < turnAt(linear));
+  CHECK(turnAt(samba) < 0.5 * turnAt(linear));
 }

@@ -14,6 +14,11 @@ namespace {
 // fit is pulled towards the similarity fit, fully at 0.
 constexpr double kShapeGate = 0.25;
 constexpr double kPull = 0.05;
+// Below this power margin (see powerMargin) the prediction blends from the fit's steady power to the
+// similarity's, reaching it where the fit has no real power: the paper's hard switch made continuous
+// (it happened at some dancer every pass on random formations and kept them from settling; blended,
+// their final steadiness error fell 2 to 10 times on most of six random 30-dancer cases).
+constexpr double kPowerMargin = 0.2;
 
 double kernelWeight(const Point& center, const Point& other, double radiusSquared) {
   const double d2 = (other - center).squaredNorm();
@@ -82,14 +87,31 @@ std::optional<Matrix2d> translationFactor(const Matrix2d& L, double u) {
   return factors->translation;
 }
 
+// How far L is from the matrices without a real steady power, in [0, 1]: the lesser of
+// det L / (|L|^2 / 2) (0 where L collapses or flips orientation) and
+// (tr L + 2 sqrt(det L)) / (2 |L| / sqrt(2) + |tr L|) (0 where an eigenvalue turns negative: for a
+// turn by theta it is (1 + cos theta) / (1 + |cos theta|)); 1 for any turn up to a quarter turn.
+double powerMargin(const Matrix2d& L) {
+  const double det = L(0, 0) * L(1, 1) - L(0, 1) * L(1, 0);
+  const double size = L.squaredNorm() / 2;
+  if (!(det > 0) || !(size > 0)) return 0;
+  const double trace = L.trace();
+  return std::min(det / size, (trace + 2 * std::sqrt(det)) / (2 * std::sqrt(size) + std::fabs(trace)));
+}
+
+double smoothStep(double x) { return x <= 0 ? 0 : x >= 1 ? 1 : x * x * (3 - 2 * x); }
+
 }  // namespace
 
 Point predict(const LocalFit& fit, const Point& pa, const Point& pc, double u) {
-  if (fit.hasNeighbours) {
-    if (const auto g = translationFactor(fit.affine, u)) return pa + *g * (pc - pa);
-    if (const auto g = translationFactor(fit.similarity, u)) return pa + *g * (pc - pa);
-  }
-  return pa + u * (pc - pa);
+  if (!fit.hasNeighbours) return pa + u * (pc - pa);
+  const double affineShare = smoothStep(powerMargin(fit.affine) / kPowerMargin);
+  const auto affine = affineShare > 0 ? translationFactor(fit.affine, u) : std::nullopt;
+  if (affine && affineShare == 1) return pa + *affine * (pc - pa);
+  const auto similar = translationFactor(fit.similarity, u);
+  const Matrix2d fallback = similar ? *similar : u * Matrix2d::Identity();
+  if (!affine) return pa + fallback * (pc - pa);
+  return pa + (affineShare * *affine + (1 - affineShare) * fallback) * (pc - pa);
 }
 
 }  // namespace samba

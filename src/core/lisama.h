@@ -15,7 +15,9 @@
 // Thin neighbourhoods keep the pull even where an affinity explains them exactly: without it a line
 // to a V diverged (rounding in the thin direction is amplified pass after pass).
 // Where L has no real steady power we use S (paper, section 4), and where neither has one, or the
-// dancer has no neighbour, linear motion.
+// dancer has no neighbour, linear motion; as L nears the matrices without a real power (a collapse,
+// a flip of orientation, a half turn) the prediction blends continuously from L's towards S's, where
+// the paper switches abruptly (lisama.cpp).
 #pragma once
 
 #include "choreography.h"

@@ -93,7 +93,9 @@ std::optional<Matrix2d> translationFactor(const Matrix2d& L, double u) {
 // turn by theta it is (1 + cos theta) / (1 + |cos theta|)); 1 for any turn up to a quarter turn.
 double powerMargin(const Matrix2d& L) {
   const double det = L(0, 0) * L(1, 1) - L(0, 1) * L(1, 0);
-  const double size = L.squaredNorm() / 2;
+  // Summed in a fixed order: Eigen's own reduction order differs between vectorised (native) and
+  // WebAssembly builds, and so would the bits.
+  const double size = (L(0, 0) * L(0, 0) + L(0, 1) * L(0, 1) + (L(1, 0) * L(1, 0) + L(1, 1) * L(1, 1))) / 2;
   if (!(det > 0) || !(size > 0)) return 0;
   const double trace = L.trace();
   return std::min(det / size, (trace + 2 * std::sqrt(det)) / (2 * std::sqrt(size) + std::fabs(trace)));

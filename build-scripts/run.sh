@@ -4,10 +4,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 port="${1:-${PORT:-8080}}"
 
-# Install the toolchain on a fresh machine (setup.sh installs the Debian packages and npm ci).
-if ! command -v emcc > /dev/null || ! command -v node > /dev/null || [ ! -d /usr/include/eigen3 ]; then
-  build-scripts/setup.sh
-fi
+# Installs whatever is missing (the Debian packages, npm ci); quick when nothing is.
+build-scripts/setup.sh
 
 build-scripts/build-wasm.sh
 echo "Ctrl+C stops the server."

@@ -126,7 +126,8 @@ Frames initialFrames(const Choreography& c, Motion motion) {
     const double t0 = frames.times[from], span = frames.times[to] - t0;
     Times local;
     for (int k = from; k <= to; ++k) local.push_back(k == to ? 1.0 : (frames.times[k] - t0) / span);
-    const auto segment = transition(motion, *heldFormations[s], *heldFormations[s + 1], local, c.settings.radius);
+    const auto segment =
+        transition(motion, *heldFormations[s], *heldFormations[s + 1], local, c.settings.radius);
     for (int k = from; k <= to; ++k) frames.positions[k] = segment[k - from];
   }
   for (int frame : heldFrames)

@@ -8,6 +8,7 @@
 
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -298,4 +299,20 @@ TEST_CASE("degenerate but valid choreographies are solved to finite frames") {
     for (const char* motion : {"linear", "sam", "lisama", "samba"})
       solvedFinite("{" + three + ", \"settings\": {\"frames\": 9, \"motion\": \"" + motion + "\"}}");
   }
+}
+
+TEST_CASE("steady honours pins, at their own time, and key formations") {
+  // With 9 intermediate frames, t = 0.5 is frame 5; t = 0.52 moves that frame to 0.52.
+  json result = solvedFinite(
+      "{\"start\": [[0, 0], [100, 0], [200, 0]], \"end\": [[0, 100], [100, 100], [200, 100]], "
+      "\"pins\": [{\"dancer\": 1, \"t\": 0.52, \"at\": [160, 20]}], "
+      "\"formations\": [{\"t\": 0.25, \"at\": [[10, 40], [110, 30], [210, 40]]}], "
+      "\"settings\": {\"frames\": 9}}");
+  const auto& times = result["times"];
+  REQUIRE(times.size() == result["frames"].size());
+  CHECK(times[5].get<double>() == 0.52);
+  CHECK(result["frames"][5][1] == json::array({160, 20}));
+  const auto k = std::find(times.begin(), times.end(), json(0.25)) - times.begin();
+  REQUIRE(k < static_cast<long>(times.size()));
+  CHECK(result["frames"][k] == json::parse("[[10, 40], [110, 30], [210, 40]]"));
 }

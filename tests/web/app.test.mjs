@@ -4,7 +4,7 @@
 import assert from 'node:assert/strict';
 import { after, before, test } from 'node:test';
 
-import { launch, loadExample, mouseDrag, result, runApp, settle, state, statusText, toScreen } from './harness.mjs';
+import { close, launch, loadExample, mouseDrag, pixelAt, result, runApp, settle, state, statusText, toScreen } from './harness.mjs';
 
 let session;
 before(async () => {
@@ -12,20 +12,8 @@ before(async () => {
 });
 after(() => session.close());
 
-const close = (a, b, tolerance = 0.75) => Math.abs(a - b) <= tolerance;
 
 const withApp = (options, body) => runApp(session, options, body);
-
-// The colour of the canvas pixel under a page point, as [r, g, b].
-async function pixelAt(page, [x, y]) {
-  return page.evaluate(([px, py]) => {
-    const canvas = document.getElementById('stage');
-    const box = canvas.getBoundingClientRect();
-    const ratio = canvas.width / box.width;
-    const data = canvas.getContext('2d').getImageData(Math.round((px - box.left) * ratio), Math.round((py - box.top) * ratio), 1, 1).data;
-    return [data[0], data[1], data[2]];
-  }, [x, y]);
-}
 
 test('opens on a steadied example: start, end, trajectories and links drawn', () =>
   withApp({}, async ({ page }) => {

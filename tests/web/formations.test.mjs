@@ -8,7 +8,7 @@ import { readFile } from 'node:fs/promises';
 import { after, before, test } from 'node:test';
 
 import { fragmentOf } from './fragments.mjs';
-import { launch, loadExample, mouseDrag, result, runApp, settle, state, statusText, toScreen } from './harness.mjs';
+import { close, launch, loadExample, mouseDrag, near, pixelAt, placeAt, result, runApp, settle, state, statusText, toScreen } from './harness.mjs';
 
 let session;
 before(async () => {
@@ -16,12 +16,8 @@ before(async () => {
 });
 after(() => session.close());
 
-const close = (a, b, tolerance = 0.75) => Math.abs(a - b) <= tolerance;
-const near = (p, q, tolerance = 0.75) => close(p[0], q[0], tolerance) && close(p[1], q[1], tolerance);
-
 const withApp = (options, body) => runApp(session, options, body);
 
-const placeAt = (page, i, t) => page.evaluate(([dancer, time]) => window.sambaApp.positionAt(dancer, time), [i, t]);
 const placesAt = (page, t) =>
   page.evaluate((time) => window.sambaApp.state().start.map((_, i) => window.sambaApp.positionAt(i, time)), t);
 const selection = (page) => page.evaluate(() => window.sambaApp.selection());
@@ -54,16 +50,6 @@ async function addFormationAt(page, t) {
   await setTime(page, t);
   await page.click('#add-formation');
   await settle(page);
-}
-
-async function pixelAt(page, [x, y]) {
-  return page.evaluate(([px, py]) => {
-    const canvas = document.getElementById('stage');
-    const box = canvas.getBoundingClientRect();
-    const ratio = canvas.width / box.width;
-    const data = canvas.getContext('2d').getImageData(Math.round((px - box.left) * ratio), Math.round((py - box.top) * ratio), 1, 1).data;
-    return [data[0], data[1], data[2]];
-  }, [x, y]);
 }
 
 test('add a key formation at the current time: a copy of the dancers’ places there, shown as a keyframe', () =>

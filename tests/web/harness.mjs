@@ -90,3 +90,21 @@ export async function runApp(session, options, body) {
     await app.context.close();
   }
 }
+
+// The colour of the canvas pixel under a page point, as [r, g, b].
+export async function pixelAt(page, [x, y]) {
+  return page.evaluate(([px, py]) => {
+    const canvas = document.getElementById('stage');
+    const box = canvas.getBoundingClientRect();
+    const ratio = canvas.width / box.width;
+    const data = canvas.getContext('2d').getImageData(Math.round((px - box.left) * ratio), Math.round((py - box.top) * ratio), 1, 1).data;
+    return [data[0], data[1], data[2]];
+  }, [x, y]);
+}
+
+// Dancer i's place at time t on the drawn choreography, as the page interpolates it.
+export const placeAt = (page, i, t) => page.evaluate(([dancer, time]) => window.sambaApp.positionAt(dancer, time), [i, t]);
+
+// Stage coordinates equal to drawing precision.
+export const close = (a, b, tolerance = 0.75) => Math.abs(a - b) <= tolerance;
+export const near = (p, q, tolerance = 0.75) => close(p[0], q[0], tolerance) && close(p[1], q[1], tolerance);

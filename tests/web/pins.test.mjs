@@ -7,7 +7,7 @@ import { readFile } from 'node:fs/promises';
 import { after, before, test } from 'node:test';
 
 import { fragmentOf } from './fragments.mjs';
-import { launch, loadExample, mouseDrag, result, runApp, settle, state, statusText, toScreen } from './harness.mjs';
+import { close, launch, loadExample, mouseDrag, near, pixelAt, placeAt, result, runApp, settle, state, statusText, toScreen } from './harness.mjs';
 
 let session;
 before(async () => {
@@ -15,13 +15,8 @@ before(async () => {
 });
 after(() => session.close());
 
-const close = (a, b, tolerance = 0.75) => Math.abs(a - b) <= tolerance;
-const near = (p, q, tolerance = 0.75) => close(p[0], q[0], tolerance) && close(p[1], q[1], tolerance);
-
 const withApp = (options, body) => runApp(session, options, body);
 
-// Dancer i's place at time t on the drawn choreography, as the page interpolates it.
-const placeAt = (page, i, t) => page.evaluate(([dancer, time]) => window.sambaApp.positionAt(dancer, time), [i, t]);
 const selection = (page) => page.evaluate(() => window.sambaApp.selection());
 
 // Drags the point of dancer i's trajectory at time t by `offset` (stage units); returns where it
@@ -31,16 +26,6 @@ async function dragTrajectory(page, i, t, offset, options) {
   const to = [from[0] + offset[0], from[1] + offset[1]];
   await mouseDrag(page, from, to, options);
   return { from, to };
-}
-
-async function pixelAt(page, [x, y]) {
-  return page.evaluate(([px, py]) => {
-    const canvas = document.getElementById('stage');
-    const box = canvas.getBoundingClientRect();
-    const ratio = canvas.width / box.width;
-    const data = canvas.getContext('2d').getImageData(Math.round((px - box.left) * ratio), Math.round((py - box.top) * ratio), 1, 1).data;
-    return [data[0], data[1], data[2]];
-  }, [x, y]);
 }
 
 test('dragging a trajectory point pins that dancer at that time, recomputing while dragging', () =>

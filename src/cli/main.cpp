@@ -54,7 +54,9 @@ Choreography file (JSON; only start and end are required):
   The result adds "frames" (frames + 2 formations: the first is start, the last end; a pin or key
   formation between frames moves the nearest frame to its time or adds one), "times" (each frame's
   time), "passes", "error" (steadiness error of the result: for samba the best the passes reached)
-  and "history" (the error after each pass).
+  and "history" (the error after each pass). samba stops once the error is at most
+  tolerance * size^2 (size: the diameter of the circle about the centroid of the start and end
+  points that holds them all), when no dancer moves by more than tolerance * size, or at maxPasses.
 
 Exit status: 0 on success, 2 on bad input or usage (one line on standard error), 1 on failure.
 )";

@@ -33,7 +33,7 @@ struct Settings {
   Schedule schedule = Schedule::Halving;
   double step = 0.5;          // fraction of the way towards the LISAMA prediction, in (0, 1]
   int maxPasses = 1000;       // pass cap, 0..100000 (the first pass counts)
-  double tolerance = 1e-6;    // stop when a pass moves no dancer by more than tolerance * stage size
+  double tolerance = 1e-6;    // stop at a steadiness error <= tolerance * size^2 (samba.h)
 };
 
 struct Dancer {

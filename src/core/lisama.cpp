@@ -2,7 +2,9 @@
 
 #include "affine.h"
 
+#include <algorithm>
 #include <optional>
+#include <vector>
 
 namespace samba {
 
@@ -20,61 +22,112 @@ constexpr double kPull = 0.05;
 // their final steadiness error fell 2 to 10 times on most of six random 30-dancer cases).
 constexpr double kPowerMargin = 0.2;
 
-double kernelWeight(const Point& center, const Point& other, double radiusSquared) {
-  const double d2 = (other - center).squaredNorm();
-  if (d2 >= radiusSquared) return 0;
-  const double x = 1 - d2 / radiusSquared;
+// Multiplies by 1 / r^2: a division per pair was half the time of a pass. Never negative, as
+// d^2 * (1 / r^2) rounds to at most 1 for d < r.
+double kernelWeight(const Point& center, const Point& other, double radiusSquared,
+                    double inverseRadiusSquared) {
+  const double dx = other.x() - center.x(), dy = other.y() - center.y();
+  const double d2 = dx * dx + dy * dy;
+  const double x = d2 < radiusSquared ? 1 - d2 * inverseRadiusSquared : 0;
   return x * x * x;
 }
 
-// Accumulates eq. 7's sums and the similarity fit's over the dancers k != i with weight(k) > 0.
-template <class Weight>
-LocalFit fitWithWeights(const Formation& a, const Formation& c, int i, Weight weight) {
-  Matrix2d N = Matrix2d::Zero(), M = Matrix2d::Zero();
-  double dot = 0, cross = 0;
-  const int n = static_cast<int>(a.size());
-  for (int k = 0; k < n; ++k) {
-    if (k == i) continue;
-    const double w = weight(k);
-    if (w <= 0) continue;
-    const Point va = a[k] - a[i], vc = c[k] - c[i];
-    N += w * va * va.transpose();
-    M += w * vc * va.transpose();
-    dot += w * va.dot(vc);
-    cross += w * (va.x() * vc.y() - va.y() * vc.x());
+// Eq. 7's sums and the similarity fit's over dancer i's neighbours, in scalars: N is symmetric, and
+// the similarity's sums are M's trace (sum w va . vc) and M(1,0) - M(0,1) (sum w va x vc).
+LocalFit fitWithWeights(const Formation& a, const Formation& c, int i, const int* neighbour,
+                        const double* weight, int count) {
+  double n00 = 0, n01 = 0, n11 = 0, m00 = 0, m01 = 0, m10 = 0, m11 = 0;
+  const double ax = a[i].x(), ay = a[i].y(), cx = c[i].x(), cy = c[i].y();
+  for (int j = 0; j < count; ++j) {
+    const int k = neighbour[j];
+    const double vax = a[k].x() - ax, vay = a[k].y() - ay;
+    const double vcx = c[k].x() - cx, vcy = c[k].y() - cy;
+    const double wx = weight[j] * vax, wy = weight[j] * vay;
+    n00 += wx * vax;
+    n01 += wx * vay;
+    n11 += wy * vay;
+    m00 += vcx * wx;
+    m01 += vcx * wy;
+    m10 += vcy * wx;
+    m11 += vcy * wy;
   }
   LocalFit fit;
-  const double traceN = N.trace();
+  const double traceN = n00 + n11;
   if (!(traceN > 0)) return fit;
   fit.hasNeighbours = true;
-  const double p = dot / traceN, q = cross / traceN;
+  const double p = (m00 + m11) / traceN, q = (m10 - m01) / traceN;
   fit.similarity << p, -q, q, p;
-  const double detN = N(0, 0) * N(1, 1) - N(0, 1) * N(1, 0);
+  const double detN = n00 * n11 - n01 * n01;
   const double shape = 4 * detN / (traceN * traceN);
   const double gate = shape >= kShapeGate ? 0 : (1 - shape / kShapeGate) * (1 - shape / kShapeGate);
   const double lambda = kPull * traceN * gate;
-  const Matrix2d regularisedN = N + lambda * Matrix2d::Identity();
-  const double det = regularisedN(0, 0) * regularisedN(1, 1) - regularisedN(0, 1) * regularisedN(1, 0);
-  Matrix2d inverseN;
-  inverseN << regularisedN(1, 1) / det, -regularisedN(0, 1) / det, -regularisedN(1, 0) / det,
-      regularisedN(0, 0) / det;
-  fit.affine = (M + lambda * fit.similarity) * inverseN;
+  const double r00 = n00 + lambda, r11 = n11 + lambda;
+  const double det = r00 * r11 - n01 * n01;
+  const double s00 = m00 + lambda * p, s01 = m01 - lambda * q, s10 = m10 + lambda * q,
+               s11 = m11 + lambda * p;
+  // (M + lambda S) (N + lambda I)^-1, the inverse written out.
+  fit.affine << (s00 * r11 - s01 * n01) / det, (s01 * r00 - s00 * n01) / det,
+      (s10 * r11 - s11 * n01) / det, (s11 * r00 - s10 * n01) / det;
   return fit;
+}
+
+// One dancer's neighbours and weights, for the single fits.
+template <class Weight>
+LocalFit fitOne(const Formation& a, const Formation& c, int i, Weight weightOf) {
+  std::vector<int> neighbour;
+  std::vector<double> weight;
+  for (int k = 0; k < static_cast<int>(a.size()); ++k) {
+    const double w = k == i ? 0 : weightOf(k);
+    if (w <= 0) continue;
+    neighbour.push_back(k);
+    weight.push_back(w);
+  }
+  return fitWithWeights(a, c, i, neighbour.data(), weight.data(), static_cast<int>(neighbour.size()));
 }
 
 }  // namespace
 
+void findNeighbourhoods(const Formation& b, double radius, Neighbourhoods& out) {
+  const int n = static_cast<int>(b.size());
+  const double r2 = radius * radius, inverseR2 = 1 / r2;
+  // Branch-free: every dancer is written at the end of the list, and kept (the end moved past it)
+  // only when it has a weight; whether a pair is inside the radius is as good as random to a
+  // branch predictor.
+  out.first.resize(n + 1);
+  size_t end = 0;
+  for (int i = 0; i < n; ++i) {
+    out.first[i] = static_cast<int>(end);
+    if (out.neighbour.size() < end + n) {
+      out.neighbour.resize(std::max(2 * out.neighbour.size(), end + n));
+      out.weight.resize(out.neighbour.size());
+    }
+    for (int k = 0; k < n; ++k) {
+      const double w = kernelWeight(b[i], b[k], r2, inverseR2);
+      out.neighbour[end] = k;
+      out.weight[end] = w;
+      end += (w > 0) & (k != i);
+    }
+  }
+  out.first[n] = static_cast<int>(end);
+}
+
+LocalFit fitLocal(const Formation& a, const Formation& c, int dancer, const Neighbourhoods& weights) {
+  const int first = weights.first[dancer];
+  return fitWithWeights(a, c, dancer, weights.neighbour.data() + first, weights.weight.data() + first,
+                        weights.first[dancer + 1] - first);
+}
+
 LocalFit fitLocal(const Formation& a, const Formation& b, const Formation& c, int dancer,
                   double radius) {
-  const double r2 = radius * radius;
-  return fitWithWeights(a, c, dancer,
-                        [&](int k) { return kernelWeight(b[dancer], b[k], r2); });
+  const double r2 = radius * radius, inverseR2 = 1 / r2;
+  return fitOne(a, c, dancer, [&](int k) { return kernelWeight(b[dancer], b[k], r2, inverseR2); });
 }
 
 LocalFit fitLocalAveraged(const Formation& a, const Formation& c, int dancer, double radius) {
-  const double r2 = radius * radius;
-  return fitWithWeights(a, c, dancer, [&](int k) {
-    return (kernelWeight(a[dancer], a[k], r2) + kernelWeight(c[dancer], c[k], r2)) / 2;
+  const double r2 = radius * radius, inverseR2 = 1 / r2;
+  return fitOne(a, c, dancer, [&](int k) {
+    return (kernelWeight(a[dancer], a[k], r2, inverseR2) +
+            kernelWeight(c[dancer], c[k], r2, inverseR2)) / 2;
   });
 }
 
@@ -114,6 +167,14 @@ Point predict(const LocalFit& fit, const Point& pa, const Point& pc, double u) {
   const Matrix2d fallback = similar ? *similar : u * Matrix2d::Identity();
   if (!affine) return pa + fallback * (pc - pa);
   return pa + (affineShare * *affine + (1 - affineShare) * fallback) * (pc - pa);
+}
+
+void predictFormation(const Formation& a, const Formation& b, const Formation& c, double u,
+                      double radius, Neighbourhoods& scratch, Formation& out) {
+  findNeighbourhoods(b, radius, scratch);
+  out.resize(b.size());
+  for (size_t i = 0; i < b.size(); ++i)
+    out[i] = predict(fitLocal(a, c, static_cast<int>(i), scratch), a[i], c[i], u);
 }
 
 }  // namespace samba

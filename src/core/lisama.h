@@ -24,6 +24,8 @@
 
 #include <Eigen/Core>
 
+#include <vector>
+
 namespace samba {
 
 struct LocalFit {
@@ -32,6 +34,19 @@ struct LocalFit {
   Eigen::Matrix2d similarity = Eigen::Matrix2d::Identity();
 };
 
+// The kernel weights of every dancer's neighbours in one formation (eq. 3), found once per frame for
+// all the fits that take their weights from it: dancer i's neighbours are neighbour[j], with weight
+// weight[j] > 0, for j in [first[i], first[i + 1]), in increasing order, i itself left out.
+// The lists may be longer than first[n]: finding them again reuses their storage.
+struct Neighbourhoods {
+  std::vector<int> first;  // n + 1 offsets
+  std::vector<int> neighbour;
+  std::vector<double> weight;
+};
+void findNeighbourhoods(const Formation& b, double radius, Neighbourhoods& out);
+
+// Weights from a formation's neighbourhoods.
+LocalFit fitLocal(const Formation& a, const Formation& c, int dancer, const Neighbourhoods& weights);
 // Weights from formation b.
 LocalFit fitLocal(const Formation& a, const Formation& b, const Formation& c, int dancer,
                   double radius);
@@ -40,5 +55,10 @@ LocalFit fitLocalAveraged(const Formation& a, const Formation& c, int dancer, do
 
 // The position at time u of the dancer that is at pa in frame a and at pc in frame c.
 Point predict(const LocalFit& fit, const Point& pa, const Point& pc, double u);
+
+// The predictions of every dancer at frame b from frames a and c, weights from frame b (eq. 3), at
+// time u: out[i] = predict(fitLocal(a, c, i, neighbourhoods of b), a[i], c[i], u). scratch is reused.
+void predictFormation(const Formation& a, const Formation& b, const Formation& c, double u,
+                      double radius, Neighbourhoods& scratch, Formation& out);
 
 }  // namespace samba

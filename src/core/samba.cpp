@@ -22,16 +22,23 @@ constexpr double kDeviation = 0.29;
 // 30 times higher); divergence raises it by orders of magnitude.
 constexpr double kGrowth = 100;
 
-// The larger side of the bounding box of start and end: the scale of the stopping tolerance.
+// A pass adds this fraction of each sample's move in the previous pass to its own (heavy-ball
+// momentum, not in the paper), between passes of the same spread only: the fixed points stay the
+// same, and the smooth part of the error, which passes at step 0.5 remove a little at a time, goes
+// about twice as fast (bench: 0.3 to 0.8 tried, 0.5 best; 0.8 overshot and took more passes).
+constexpr double kMomentum = 0.5;
+
+// The diameter of the circle about the centroid of the start and end points that holds them all:
+// the scale of the stopping tolerance, the same for a rotated input (a bounding box is not).
 double stageSize(const Formation& start, const Formation& end) {
-  Point lo = start[0], hi = start[0];
-  for (const Formation* formation : {&start, &end}) {
-    for (const Point& p : *formation) {
-      lo = lo.cwiseMin(p);
-      hi = hi.cwiseMax(p);
-    }
-  }
-  return (hi - lo).maxCoeff();
+  Point centroid = Point::Zero();
+  for (const Formation* formation : {&start, &end})
+    for (const Point& p : *formation) centroid += p;
+  centroid /= static_cast<double>(start.size() + end.size());
+  double farthest = 0;
+  for (const Formation* formation : {&start, &end})
+    for (const Point& p : *formation) farthest = std::max(farthest, (p - centroid).norm());
+  return 2 * farthest;
 }
 
 // The frames and which of their samples stay where they are: start, end, key formations and pins.
@@ -40,47 +47,76 @@ struct Frames {
   std::vector<double> times;
   std::vector<char> held;  // frame-major, one per dancer and frame
   int dancers = 0;
+  // Per frame b, the nearest held formation (start, key formation, end) before b and after b.
+  std::vector<int> formationBefore, formationAfter;
 
   bool isHeld(int frame, int dancer) const { return held[frame * dancers + dancer] != 0; }
+  // The frames a pass at spread d predicts frame b from: b - d and b + d, but never beyond the
+  // held formations on either side, so each transition is steadied on its own, as its first pass
+  // was (windows across a key formation raised the error twentyfold, measured).
+  int frameBefore(int b, int spread) const { return std::max(formationBefore[b], b - spread); }
+  int frameAfter(int b, int spread) const { return std::min(formationAfter[b], b + spread); }
 };
 
-// One pass of Algorithm 1 with spread d: frames are updated in order, each from its neighbours at
-// distance d (the earlier one already updated in this pass); held samples stay. Returns the largest
-// move of a dancer.
-double steadyingPass(Frames& frames, int spread, double radius, double step) {
+// The predictions of every intermediate frame b from frames a = b - d and c = b + d (as clamped by
+// Frames), weights from frame b, all taken from the same choreography.
+void predictAtSpread(const Frames& frames, int spread, double radius,
+                     std::vector<Formation>& predictions) {
+  const std::vector<Formation>& p = frames.positions;
+  const int last = static_cast<int>(p.size()) - 1;
+  predictions.resize(p.size());
+  Neighbourhoods scratch;
+  for (int b = 1; b < last; ++b) {
+    const int a = frames.frameBefore(b, spread), c = frames.frameAfter(b, spread);
+    predictFormation(p[a], p[b], p[c], fractionBetween(frames.times, a, b, c), radius, scratch,
+                     predictions[b]);
+  }
+}
+
+void clearMoves(std::vector<Formation>& moves) {
+  for (Formation& frame : moves) std::fill(frame.begin(), frame.end(), Point::Zero());
+}
+
+// Moves every sample by step towards its prediction (made at this spread), plus kMomentum times
+// its move in the previous pass (moves: in, the previous pass's, all zero for none; out, this
+// pass's); held samples stay. Returns the largest move of a dancer.
+double moveTowards(Frames& frames, const std::vector<Formation>& predictions, int spread,
+                   double step, std::vector<Formation>& moves) {
   std::vector<Formation>& p = frames.positions;
   const int last = static_cast<int>(p.size()) - 1;
   const int n = frames.dancers;
-  Formation targets(n);
-  double largestMove = 0;
+  for (Formation& frame : moves)
+    for (Point& move : frame) move *= kMomentum;
   for (int b = 1; b < last; ++b) {
-    const int a = std::max(0, b - spread), c = std::min(last, b + spread);
+    const int a = frames.frameBefore(b, spread), c = frames.frameAfter(b, spread);
     const double u = fractionBetween(frames.times, a, b, c);
     for (int i = 0; i < n; ++i) {
-      const LocalFit fit = fitLocal(p[a], p[b], p[c], i, radius);
+      Point q = predictions[b][i];
       if (frames.isHeld(b, i)) {
         // A held sample (pin, key formation) cannot move towards its prediction, so its neighbours
-        // move instead, which shifts the prediction by as much: the path flows through the held
-        // place instead of turning there (measured in docs/benchmarks.md).
-        const Point residual = step * (p[b][i] - predict(fit, p[a][i], p[c][i], u));
-        if (!frames.isHeld(a, i)) p[a][i] += residual;
-        if (!frames.isHeld(c, i)) p[c][i] += residual;
+        // move by its misprediction instead, which shifts the prediction onto the held place: the
+        // path flows through it instead of turning there (docs/benchmarks.md). Not by step times
+        // it: their own pull towards their predictions takes part of it back in the same pass, and
+        // the turns at a key formation stayed twice as large.
+        const Point residual = p[b][i] - q;
+        if (!frames.isHeld(a, i)) moves[a][i] += residual;
+        if (!frames.isHeld(c, i)) moves[c][i] += residual;
         continue;
       }
       const Point& pa = p[a][i];
       const Point& pc = p[c][i];
-      Point q = predict(fit, pa, pc, u);
       const Point chordPoint = (1 - u) * pa + u * pc;
       const double limit = kDeviation * (pc - pa).norm();
       const double deviation = (q - chordPoint).norm();
       if (deviation > limit) q = chordPoint + (q - chordPoint) * (limit / deviation);
-      targets[i] = q;
+      moves[b][i] += step * (q - p[b][i]);
     }
+  }
+  double largestMove = 0;
+  for (int b = 1; b < last; ++b) {
     for (int i = 0; i < n; ++i) {
-      if (frames.isHeld(b, i)) continue;
-      const Point move = step * (targets[i] - p[b][i]);
-      p[b][i] += move;
-      largestMove = std::max(largestMove, move.norm());
+      p[b][i] += moves[b][i];
+      largestMove = std::max(largestMove, moves[b][i].norm());
     }
   }
   return largestMove;
@@ -132,6 +168,12 @@ Frames initialFrames(const Choreography& c, Motion motion) {
   }
   for (int frame : heldFrames)
     std::fill_n(frames.held.begin() + frame * frames.dancers, frames.dancers, 1);
+  frames.formationBefore.assign(last + 1, 0);
+  frames.formationAfter.assign(last + 1, last);
+  for (size_t s = 0; s + 1 < heldFrames.size(); ++s) {
+    for (int k = heldFrames[s] + 1; k <= heldFrames[s + 1]; ++k) frames.formationBefore[k] = heldFrames[s];
+    for (int k = heldFrames[s]; k < heldFrames[s + 1]; ++k) frames.formationAfter[k] = heldFrames[s + 1];
+  }
 
   std::vector<std::vector<PinnedSample>> pinsOf(frames.dancers);
   for (size_t k = 0; k < c.pins.size(); ++k) {
@@ -155,36 +197,50 @@ Result steady(const Choreography& choreography) {
   const Settings& s = choreography.settings;
   const bool passes = s.motion == Motion::Lisama || s.motion == Motion::Samba;
   Frames frames = initialFrames(choreography, passes && s.maxPasses == 0 ? Motion::Linear : s.motion);
+  // A spread-1 pass moves each sample towards the very prediction the steadiness error measures it
+  // against, so one computation gives the error of a choreography and the next pass's predictions.
+  std::vector<Formation> predictions;
   Result result;
-  result.error = steadinessError(frames.positions, frames.times, s.radius);
+  result.error = steadinessError(frames.positions, frames.times, s.radius, predictions);
   if (!passes || s.maxPasses == 0) return finish(std::move(frames), result);
 
   result.passes = 1;
   result.history.push_back(result.error);
   if (s.motion == Motion::Samba) {
-    const double tolerance = s.tolerance * stageSize(choreography.start, choreography.end);
+    // The paper's stop (section 5): the steadiness error reaches the threshold, here tolerance *
+    // size^2 (an RMS misprediction of sqrt(tolerance) * size: 1/1000 of the size at 1e-6), so a
+    // scaled input stops at the same pass. A choreography that cannot get there (held samples keep
+    // some error) stops once no dancer moves by more than tolerance * size in a pass.
+    const double size = stageSize(choreography.start, choreography.end);
+    const double errorThreshold = s.tolerance * size * size, moveThreshold = s.tolerance * size;
     // A safeguard the paper lacks: a pass that leaves the error above kGrowth times the best seen is
     // undone and the step halved, and the result is the best choreography seen, so no setting can
     // make SAMBA diverge (step 1 on a line to a circle reached 1e22 without it).
     std::vector<Formation> best = frames.positions;
-    double step = s.step;
-    int spread = s.spread;
-    while (result.passes < s.maxPasses) {
-      const double largestMove = steadyingPass(frames, spread, s.radius, step);
+    std::vector<Formation> moves(frames.positions.size(), Formation(frames.dancers, Point::Zero()));
+    double error = result.error, step = s.step, largestMove = 0;
+    int spread = s.spread, lastSpread = 0;
+    bool spreadSettled = false;  // the last pass had the final spread
+    while (result.passes < s.maxPasses &&
+           !(spreadSettled && (error <= errorThreshold || largestMove <= moveThreshold))) {
+      if (spread != 1) predictAtSpread(frames, spread, s.radius, predictions);
+      if (spread != lastSpread) clearMoves(moves);
+      largestMove = moveTowards(frames, predictions, spread, step, moves);
+      lastSpread = spread;
       ++result.passes;
-      double error = steadinessError(frames.positions, frames.times, s.radius);
+      spreadSettled = s.schedule == Schedule::Fixed || spread == 1;
+      if (s.schedule == Schedule::Halving) spread = std::max(1, spread / 2);
+      error = steadinessError(frames.positions, frames.times, s.radius, predictions);
       if (error <= result.error) {
         best = frames.positions;
         result.error = error;
       } else if (!(error <= kGrowth * result.error)) {
         frames.positions = best;
-        error = result.error;
+        error = steadinessError(frames.positions, frames.times, s.radius, predictions);
         step /= 2;
+        clearMoves(moves);
       }
       result.history.push_back(error);
-      const bool spreadSettled = s.schedule == Schedule::Fixed || spread == 1;
-      if (spreadSettled && largestMove <= tolerance) break;
-      if (s.schedule == Schedule::Halving) spread = std::max(1, spread / 2);
     }
     frames.positions = std::move(best);
   }

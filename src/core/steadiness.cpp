@@ -7,20 +7,25 @@
 namespace samba {
 
 double steadinessError(const std::vector<Formation>& frames, const std::vector<double>& times,
-                       double radius) {
+                       double radius, std::vector<Formation>& predictions) {
   const int m = static_cast<int>(frames.size()) - 1;
+  predictions.resize(frames.size());
   if (m < 2) return 0;
   const int n = static_cast<int>(frames[0].size());
   double sum = 0;
+  Neighbourhoods scratch;
   for (int b = 1; b < m; ++b) {
     const double u = fractionBetween(times, b - 1, b, b + 1);
-    for (int i = 0; i < n; ++i) {
-      const LocalFit fit = fitLocal(frames[b - 1], frames[b], frames[b + 1], i, radius);
-      const Point q = predict(fit, frames[b - 1][i], frames[b + 1][i], u);
-      sum += (q - frames[b][i]).squaredNorm();
-    }
+    predictFormation(frames[b - 1], frames[b], frames[b + 1], u, radius, scratch, predictions[b]);
+    for (int i = 0; i < n; ++i) sum += (predictions[b][i] - frames[b][i]).squaredNorm();
   }
   return sum / (static_cast<double>(m - 1) * n);
+}
+
+double steadinessError(const std::vector<Formation>& frames, const std::vector<double>& times,
+                       double radius) {
+  std::vector<Formation> predictions;
+  return steadinessError(frames, times, radius, predictions);
 }
 
 double steadinessError(const std::vector<Formation>& frames, double radius) {

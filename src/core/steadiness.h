@@ -16,6 +16,10 @@ namespace samba {
 
 double steadinessError(const std::vector<Formation>& frames, const std::vector<double>& times,
                        double radius);
+// The same, keeping the predictions: predictions[b][i] is Q of dancer i at frame b (0 < b < m);
+// frames 0 and m are left empty.
+double steadinessError(const std::vector<Formation>& frames, const std::vector<double>& times,
+                       double radius, std::vector<Formation>& predictions);
 double steadinessError(const std::vector<Formation>& frames, double radius);
 
 }  // namespace samba

@@ -137,6 +137,33 @@ TEST_CASE("passes, history and the schedule") {
   CHECK(largestDistance(none.frames, linearMotion(c.start, c.end, uniformTimes(30))) == 0);
 }
 
+TEST_CASE("SAMBA stops at the paper's error threshold, tolerance * size^2") {
+  for (const Choreography& c : {lineToCircle(30), randomPair(30, 2), twoClusters()}) {
+    // size: the diameter of the circle about the centroid of start and end that holds them all.
+    Point centroid = Point::Zero();
+    for (const Formation* f : {&c.start, &c.end})
+      for (const Point& p : *f) centroid += p / (2.0 * c.start.size());
+    double size = 0;
+    for (const Formation* f : {&c.start, &c.end})
+      for (const Point& p : *f) size = std::max(size, 2 * (p - centroid).norm());
+    const double threshold = c.settings.tolerance * size * size;
+    const Result r = steady(c);
+    CAPTURE(c.start.size());
+    REQUIRE(r.passes < c.settings.maxPasses);
+    CHECK(r.history.back() <= threshold * (1 + 1e-12));
+    CHECK(r.error <= threshold * (1 + 1e-12));
+    // It did not stop earlier: the passes with the final spread (from the fifth: 8, 4, 2, 1) were
+    // all above it.
+    for (int k = 4; k + 1 < r.passes; ++k) CHECK(r.history[k] > threshold * (1 - 1e-12));
+    // A tenth of the tolerance takes more passes and ends steadier.
+    Choreography tighter = c;
+    tighter.settings.tolerance /= 10;
+    const Result t = steady(tighter);
+    CHECK(t.passes > r.passes);
+    CHECK(t.error < r.error);
+  }
+}
+
 TEST_CASE("degenerate input is solved with finite output and exact ends") {
   const std::vector<Choreography> cases{
       choreography({Point(10, 10), Point(10, 10), Point(50, 60)},

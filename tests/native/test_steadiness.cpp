@@ -2,6 +2,7 @@
 // the LISAMA prediction otherwise.
 #include "formations.h"
 #include "motions.h"
+#include "lisama.h"
 #include "steadiness.h"
 
 #include <doctest/doctest.h>
@@ -24,4 +25,23 @@ TEST_CASE("a lone dancer's error is its mean squared distance from the midpoints
 
 TEST_CASE("fewer than three frames have no intermediate frame") {
   CHECK(steadinessError({{Point(0, 0)}, {Point(1, 1)}}, 150) == 0);
+}
+
+TEST_CASE("the error with its predictions kept is the same error, and each prediction is LISAMA's") {
+  const Choreography pair = testing::randomPair(12, 4);
+  const auto frames = firstPassMotion(pair.start, pair.end, uniformTimes(9), 150);
+  std::vector<Formation> predictions;
+  const double error = steadinessError(frames, uniformTimes(9), 150, predictions);
+  CHECK(error == steadinessError(frames, 150));
+  REQUIRE(predictions.size() == frames.size());
+  double sum = 0;
+  for (size_t b = 1; b + 1 < frames.size(); ++b) {
+    for (size_t i = 0; i < 12; ++i) {
+      const Point q = predict(fitLocal(frames[b - 1], frames[b], frames[b + 1], static_cast<int>(i), 150),
+                              frames[b - 1][i], frames[b + 1][i], 0.5);
+      CHECK(predictions[b][i] == q);
+      sum += (q - frames[b][i]).squaredNorm();
+    }
+  }
+  CHECK(error == doctest::Approx(sum / (9 * 12)).epsilon(1e-15));
 }

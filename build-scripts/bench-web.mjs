@@ -1,17 +1,18 @@
 // bench-web.mjs: how fast the page answers a drag. Opens SAMBA Studio in Debian's Chromium, loads
 // 30 dancers (a line to a circle on the 800 x 500 stage), drags one dancer's end position with the
-// mouse at about 60 moves per second, and reports the page's own measurements
-// (window.sambaApp.stats()): for every redrawn choreography, the time from the pointer move it
-// answers to the end of its drawing, and the solver's time.
+// mouse, asking for a move every 16 ms (Playwright delivers 15 to 21 a second), and reports the
+// page's own measurements (window.sambaApp.stats()): for every redrawn choreography, the time from
+// the pointer move it answers to the end of its drawing, and the solver's time.
 //
 //   node build-scripts/bench-web.mjs        (needs build-scripts/build-wasm.sh first)
+//   MOVE_INTERVAL_MS=0 node build-scripts/bench-web.mjs   moves as fast as Playwright delivers them
 import { chromium } from 'playwright-core';
 
 import { startServer } from './serve.mjs';
 
 const DANCERS = 30;
 const MOVES = 240;
-const MOVE_INTERVAL_MS = 16;
+const MOVE_INTERVAL_MS = Number(process.env.MOVE_INTERVAL_MS ?? 16);
 
 const start = Array.from({ length: DANCERS }, (_, i) => [100 + (600 * i) / (DANCERS - 1), 420]);
 const end = Array.from({ length: DANCERS }, (_, i) => {
@@ -44,7 +45,7 @@ try {
     // Back and forth, so the formation keeps changing.
     const phase = Math.sin((Math.PI * 4 * m) / MOVES);
     await page.mouse.move(x0 + (x1 - x0) * Math.abs(phase), y0 + (y1 - y0) * phase);
-    await page.waitForTimeout(MOVE_INTERVAL_MS);
+    if (MOVE_INTERVAL_MS > 0) await page.waitForTimeout(MOVE_INTERVAL_MS);
   }
   const dragSeconds = (Date.now() - began) / 1000;
   await page.mouse.up();

@@ -71,64 +71,50 @@ LocalFit fitWithWeights(const Formation& a, const Formation& c, int i, const int
   return fit;
 }
 
-// One dancer's neighbours and weights, for the single fits.
+// Dancer i's neighbours with weightOf(k) > 0, written branch-free: every dancer is written at the
+// end of the list, which moves past it only if it has a weight (whether a pair is inside the radius
+// is as good as random to a branch predictor).
 template <class Weight>
-LocalFit fitOne(const Formation& a, const Formation& c, int i, Weight weightOf) {
-  std::vector<int> neighbour;
-  std::vector<double> weight;
-  for (int k = 0; k < static_cast<int>(a.size()); ++k) {
-    const double w = k == i ? 0 : weightOf(k);
-    if (w <= 0) continue;
-    neighbour.push_back(k);
-    weight.push_back(w);
+void listNeighbours(int dancers, int i, Weight weightOf, Neighbours& out) {
+  out.neighbour.resize(dancers);
+  out.weight.resize(dancers);
+  int count = 0;
+  for (int k = 0; k < dancers; ++k) {
+    const double w = weightOf(k);
+    out.neighbour[count] = k;
+    out.weight[count] = w;
+    count += (w > 0) & (k != i);
   }
-  return fitWithWeights(a, c, i, neighbour.data(), weight.data(), static_cast<int>(neighbour.size()));
+  out.count = count;
 }
 
 }  // namespace
 
-void findNeighbourhoods(const Formation& b, double radius, Neighbourhoods& out) {
-  const int n = static_cast<int>(b.size());
+void findNeighbours(const Formation& b, int dancer, double radius, Neighbours& out) {
   const double r2 = radius * radius, inverseR2 = 1 / r2;
-  // Branch-free: every dancer is written at the end of the list, and kept (the end moved past it)
-  // only when it has a weight; whether a pair is inside the radius is as good as random to a
-  // branch predictor.
-  out.first.resize(n + 1);
-  size_t end = 0;
-  for (int i = 0; i < n; ++i) {
-    out.first[i] = static_cast<int>(end);
-    if (out.neighbour.size() < end + n) {
-      out.neighbour.resize(std::max(2 * out.neighbour.size(), end + n));
-      out.weight.resize(out.neighbour.size());
-    }
-    for (int k = 0; k < n; ++k) {
-      const double w = kernelWeight(b[i], b[k], r2, inverseR2);
-      out.neighbour[end] = k;
-      out.weight[end] = w;
-      end += (w > 0) & (k != i);
-    }
-  }
-  out.first[n] = static_cast<int>(end);
+  listNeighbours(static_cast<int>(b.size()), dancer,
+                 [&](int k) { return kernelWeight(b[dancer], b[k], r2, inverseR2); }, out);
 }
 
-LocalFit fitLocal(const Formation& a, const Formation& c, int dancer, const Neighbourhoods& weights) {
-  const int first = weights.first[dancer];
-  return fitWithWeights(a, c, dancer, weights.neighbour.data() + first, weights.weight.data() + first,
-                        weights.first[dancer + 1] - first);
+LocalFit fitLocal(const Formation& a, const Formation& c, int dancer, const Neighbours& weights) {
+  return fitWithWeights(a, c, dancer, weights.neighbour.data(), weights.weight.data(), weights.count);
 }
 
 LocalFit fitLocal(const Formation& a, const Formation& b, const Formation& c, int dancer,
                   double radius) {
-  const double r2 = radius * radius, inverseR2 = 1 / r2;
-  return fitOne(a, c, dancer, [&](int k) { return kernelWeight(b[dancer], b[k], r2, inverseR2); });
+  Neighbours weights;
+  findNeighbours(b, dancer, radius, weights);
+  return fitLocal(a, c, dancer, weights);
 }
 
 LocalFit fitLocalAveraged(const Formation& a, const Formation& c, int dancer, double radius) {
   const double r2 = radius * radius, inverseR2 = 1 / r2;
-  return fitOne(a, c, dancer, [&](int k) {
+  Neighbours weights;
+  listNeighbours(static_cast<int>(a.size()), dancer, [&](int k) {
     return (kernelWeight(a[dancer], a[k], r2, inverseR2) +
             kernelWeight(c[dancer], c[k], r2, inverseR2)) / 2;
-  });
+  }, weights);
+  return fitLocal(a, c, dancer, weights);
 }
 
 namespace {
@@ -170,11 +156,12 @@ Point predict(const LocalFit& fit, const Point& pa, const Point& pc, double u) {
 }
 
 void predictFormation(const Formation& a, const Formation& b, const Formation& c, double u,
-                      double radius, Neighbourhoods& scratch, Formation& out) {
-  findNeighbourhoods(b, radius, scratch);
+                      double radius, Neighbours& scratch, Formation& out) {
   out.resize(b.size());
-  for (size_t i = 0; i < b.size(); ++i)
+  for (size_t i = 0; i < b.size(); ++i) {
+    findNeighbours(b, static_cast<int>(i), radius, scratch);
     out[i] = predict(fitLocal(a, c, static_cast<int>(i), scratch), a[i], c[i], u);
+  }
 }
 
 }  // namespace samba

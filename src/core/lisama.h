@@ -34,19 +34,18 @@ struct LocalFit {
   Eigen::Matrix2d similarity = Eigen::Matrix2d::Identity();
 };
 
-// The kernel weights of every dancer's neighbours in one formation (eq. 3), found once per frame for
-// all the fits that take their weights from it: dancer i's neighbours are neighbour[j], with weight
-// weight[j] > 0, for j in [first[i], first[i + 1]), in increasing order, i itself left out.
-// The lists may be longer than first[n]: finding them again reuses their storage.
-struct Neighbourhoods {
-  std::vector<int> first;  // n + 1 offsets
+// One dancer's neighbours in a formation and their kernel weights (eq. 3): neighbour[j] with weight
+// weight[j] > 0 for j < count, in increasing order, the dancer itself left out. findNeighbours
+// reuses out's storage (n entries), so a frame's fits allocate nothing after the first.
+struct Neighbours {
   std::vector<int> neighbour;
   std::vector<double> weight;
+  int count = 0;
 };
-void findNeighbourhoods(const Formation& b, double radius, Neighbourhoods& out);
+void findNeighbours(const Formation& b, int dancer, double radius, Neighbours& out);
 
-// Weights from a formation's neighbourhoods.
-LocalFit fitLocal(const Formation& a, const Formation& c, int dancer, const Neighbourhoods& weights);
+// Weights from the dancer's neighbours (found in formation b).
+LocalFit fitLocal(const Formation& a, const Formation& c, int dancer, const Neighbours& weights);
 // Weights from formation b.
 LocalFit fitLocal(const Formation& a, const Formation& b, const Formation& c, int dancer,
                   double radius);
@@ -57,8 +56,8 @@ LocalFit fitLocalAveraged(const Formation& a, const Formation& c, int dancer, do
 Point predict(const LocalFit& fit, const Point& pa, const Point& pc, double u);
 
 // The predictions of every dancer at frame b from frames a and c, weights from frame b (eq. 3), at
-// time u: out[i] = predict(fitLocal(a, c, i, neighbourhoods of b), a[i], c[i], u). scratch is reused.
+// time u: out[i] = predict(fitLocal(a, b, c, i, radius), a[i], c[i], u). scratch is reused.
 void predictFormation(const Formation& a, const Formation& b, const Formation& c, double u,
-                      double radius, Neighbourhoods& scratch, Formation& out);
+                      double radius, Neighbours& scratch, Formation& out);
 
 }  // namespace samba

@@ -65,7 +65,7 @@ void predictAtSpread(const Frames& frames, int spread, double radius,
   const std::vector<Formation>& p = frames.positions;
   const int last = static_cast<int>(p.size()) - 1;
   predictions.resize(p.size());
-  Neighbourhoods scratch;
+  Neighbours scratch;
   for (int b = 1; b < last; ++b) {
     const int a = frames.frameBefore(b, spread), c = frames.frameAfter(b, spread);
     predictFormation(p[a], p[b], p[c], fractionBetween(frames.times, a, b, c), radius, scratch,

@@ -56,7 +56,8 @@ Choreography file (JSON; only start and end are required):
   time), "passes", "error" (steadiness error of the result: for samba the best the passes reached)
   and "history" (the error after each pass). samba stops once the error is at most
   tolerance * size^2 (size: the diameter of the circle about the centroid of the start and end
-  points that holds them all), when no dancer moves by more than tolerance * size, or at maxPasses.
+  points that holds them all), when no dancer moves by more than tolerance * size, or at maxPasses;
+  with pins or key formations also after 50 passes without a steadier result.
 
 Exit status: 0 on success, 2 on bad input or usage (one line on standard error), 1 on failure.
 )";

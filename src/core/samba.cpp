@@ -28,6 +28,12 @@ constexpr double kGrowth = 100;
 // about twice as fast (bench: 0.3 to 0.8 tried, 0.5 best; 0.8 overshot and took more passes).
 constexpr double kMomentum = 0.5;
 
+// A dance with held samples inside stops after this many passes without a better choreography: the
+// dances through key formations of `samba-choreo bench formations` found their best within 10 to
+// 40 passes (three of four) and then wandered to the 1000-pass cap; stopped at 50 they end with
+// the same turns at the formations, or smaller.
+constexpr int kStallPasses = 50;
+
 // The diameter of the circle about the centroid of the start and end points that holds them all:
 // the scale of the stopping tolerance, the same for a rotated input (a bounding box is not).
 double stageSize(const Formation& start, const Formation& end) {
@@ -221,7 +227,12 @@ Result steady(const Choreography& choreography) {
     double error = result.error, step = s.step, largestMove = 0;
     int spread = s.spread, lastSpread = 0;
     bool spreadSettled = false;  // the last pass had the final spread
-    while (result.passes < s.maxPasses &&
+    // Held samples inside the dance (pins, key formations) keep an error the passes cannot remove,
+    // and passes wander instead of settling, so such a dance also stops once kStallPasses passes
+    // in a row found no better choreography.
+    const bool holdsSamples = !choreography.pins.empty() || !choreography.formations.empty();
+    int sinceBest = 0;
+    while (result.passes < s.maxPasses && !(holdsSamples && sinceBest >= kStallPasses) &&
            !(spreadSettled && (error <= errorThreshold || largestMove <= moveThreshold))) {
       if (spread != 1) predictAtSpread(frames, spread, s.radius, predictions);
       if (spread != lastSpread) clearMoves(moves);
@@ -231,9 +242,11 @@ Result steady(const Choreography& choreography) {
       spreadSettled = s.schedule == Schedule::Fixed || spread == 1;
       if (s.schedule == Schedule::Halving) spread = std::max(1, spread / 2);
       error = steadinessError(frames.positions, frames.times, s.radius, predictions);
+      ++sinceBest;
       if (error <= result.error) {
         best = frames.positions;
         result.error = error;
+        sinceBest = 0;
       } else if (!(error <= kGrowth * result.error)) {
         frames.positions = best;
         error = steadinessError(frames.positions, frames.times, s.radius, predictions);

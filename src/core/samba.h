@@ -9,7 +9,8 @@
 // passes of Algorithm 1 of the paper (section 5), held samples staying put, until the steadiness
 // error is at most tolerance * size^2 (the paper's error threshold; size is the diameter of the
 // circle about the centroid of the start and end points that holds them all), no dancer moves by
-// more than tolerance * size in a pass, or maxPasses passes have run, and returns the best (least
+// more than tolerance * size in a pass, or maxPasses passes have run (a dance with pins or key
+// formations also stops after 50 passes without a better choreography), and returns the best (least
 // steadiness error) choreography its passes reached. Where it departs from Algorithm 1 (samba.cpp,
 // measured in docs/benchmarks.md): every frame of a pass is predicted from the same choreography
 // before any moves (so the spread-1 predictions are the steadiness error's own, computed once);

@@ -253,4 +253,9 @@ TEST_CASE("key formations are met and motion flows through them") {
     return sum / 10;
   };
   CHECK(turnAt(samba) < 0.5 * turnAt(linear));
+  // The formation keeps an error the passes cannot remove: the dance stops 50 passes after its best.
+  REQUIRE(samba.passes < dance.settings.maxPasses);
+  REQUIRE(samba.passes > 51);
+  CHECK(samba.history[samba.passes - 51] == samba.error);
+  for (int k = samba.passes - 50; k < samba.passes; ++k) CHECK(samba.history[k] > samba.error);
 }

@@ -64,6 +64,11 @@ const agreementCases = {
     pins: [{ dancer: 2, t: 0.5, at: [400, 250] }],
     settings: { schedule: 'fixed', maxPasses: 200 },
   },
+  'random group through a key formation, samba': {
+    start: randomPoints(30, 13),
+    end: randomPoints(30, 17),
+    formations: [{ t: 0.4, at: randomPoints(30, 19) }],
+  },
 };
 
 describe('native and WebAssembly agree bit for bit', () => {

@@ -36,7 +36,7 @@ double kernelWeight(const Point& center, const Point& other, double radiusSquare
 // the similarity's sums are M's trace (sum w va . vc) and M(1,0) - M(0,1) (sum w va x vc).
 LocalFit fitWithWeights(const Formation& a, const Formation& c, int i, const int* neighbour,
                         const double* weight, int count) {
-  double n00 = 0, n01 = 0, n11 = 0, m00 = 0, m01 = 0, m10 = 0, m11 = 0;
+  double n00 = 0, n01 = 0, n11 = 0, m00 = 0, m01 = 0, m10 = 0, m11 = 0, c2 = 0;
   const double ax = a[i].x(), ay = a[i].y(), cx = c[i].x(), cy = c[i].y();
   for (int j = 0; j < count; ++j) {
     const int k = neighbour[j];
@@ -50,6 +50,7 @@ LocalFit fitWithWeights(const Formation& a, const Formation& c, int i, const int
     m01 += vcx * wy;
     m10 += vcy * wx;
     m11 += vcy * wy;
+    c2 += weight[j] * (vcx * vcx + vcy * vcy);
   }
   LocalFit fit;
   const double traceN = n00 + n11;
@@ -57,6 +58,8 @@ LocalFit fitWithWeights(const Formation& a, const Formation& c, int i, const int
   fit.hasNeighbours = true;
   const double p = (m00 + m11) / traceN, q = (m10 - m01) / traceN;
   fit.similarity << p, -q, q, p;
+  // The similarity's least-squares residual is c2 - tr N (p^2 + q^2).
+  fit.similarityExplains = c2 > 0 ? std::min(1.0, traceN * (p * p + q * q) / c2) : 1;
   const double detN = n00 * n11 - n01 * n01;
   const double shape = 4 * detN / (traceN * traceN);
   const double gate = shape >= kShapeGate ? 0 : (1 - shape / kShapeGate) * (1 - shape / kShapeGate);
@@ -150,7 +153,12 @@ Point predict(const LocalFit& fit, const Point& pa, const Point& pc, double u) {
   const auto affine = affineShare > 0 ? translationFactor(fit.affine, u) : std::nullopt;
   if (affine && affineShare == 1) return pa + *affine * (pc - pa);
   const auto similar = translationFactor(fit.similarity, u);
-  const Matrix2d fallback = similar ? *similar : u * Matrix2d::Identity();
+  // The similarity counts as much as it explains, linear motion for the rest: neighbours that move
+  // at random give a similarity near 0, a "collapse" whose steady power sends the dancer most of
+  // the way at once (one such sample held a random 100-dancer case at 134 passes; with it, 8).
+  const Matrix2d linear = u * Matrix2d::Identity();
+  const Matrix2d fallback =
+      similar ? fit.similarityExplains * *similar + (1 - fit.similarityExplains) * linear : linear;
   if (!affine) return pa + fallback * (pc - pa);
   return pa + (affineShare * *affine + (1 - affineShare) * fallback) * (pc - pa);
 }

@@ -14,7 +14,8 @@
 // neighbourhoods (three dancers in a fair triangle, any exact affinity) keep the exact eq. 7 fit.
 // Thin neighbourhoods keep the pull even where an affinity explains them exactly: without it a line
 // to a V diverged (rounding in the thin direction is amplified pass after pass).
-// Where L has no real steady power we use S (paper, section 4), and where neither has one, or the
+// Where L has no real steady power we use S (paper, section 4), weighted by the fraction of the
+// neighbours' motion it explains with linear motion for the rest, and where neither has one, or the
 // dancer has no neighbour, linear motion; as L nears the matrices without a real power (a collapse,
 // a flip of orientation, a half turn) the prediction blends continuously from L's towards S's, where
 // the paper switches abruptly (lisama.cpp).
@@ -32,6 +33,9 @@ struct LocalFit {
   bool hasNeighbours = false;                             // a weighted neighbour apart at frame a
   Eigen::Matrix2d affine = Eigen::Matrix2d::Identity();  // L of eq. 7, regularised as above
   Eigen::Matrix2d similarity = Eigen::Matrix2d::Identity();
+  // The fraction of the neighbours' weighted motion sum_k w_k |cP_k - cP_i|^2 that the similarity
+  // fit explains (its R^2), in [0, 1].
+  double similarityExplains = 1;
 };
 
 // One dancer's neighbours in a formation and their kernel weights (eq. 3): neighbour[j] with weight

@@ -3,6 +3,8 @@
 
 #include <doctest/doctest.h>
 
+#include <cmath>
+
 using namespace samba;
 using Eigen::Matrix2d;
 
@@ -84,4 +86,22 @@ TEST_CASE("a formation's predictions are its dancers' own fits and predictions")
     for (int i = 0; i < 5; ++i)
       CHECK(predictions[i] == predict(fitLocal(a, b, c, i, 150), a[i], c[i], u));
   }
+}
+
+TEST_CASE("where the fit falls back on the similarity, it counts as much as it explains") {
+  // The neighbours are mirrored and squashed, L = diag(1, -0.8): no real steady power. The
+  // similarity fit is 0.1 I and explains 400 * 0.01 / 328 of their motion.
+  const Formation a{Point(0, 0), Point(10, 0), Point(0, 10), Point(-10, 0), Point(0, -10)};
+  Formation c;
+  for (const Point& p : a) c.push_back(Point(p.x(), -0.8 * p.y()) + Point(30, 40));
+  const LocalFit fit = fitLocal(a, a, c, 0, 150);
+  REQUIRE(fit.hasNeighbours);
+  CHECK(fit.similarityExplains == doctest::Approx(4.0 / 328).epsilon(1e-12));
+  // The similarity's own steady power would go 1 / (sqrt(0.1) + 1) = 76% of the way at u = 1/2.
+  const double share = fit.similarityExplains / (std::sqrt(0.1) + 1) + (1 - fit.similarityExplains) * 0.5;
+  CHECK((predict(fit, a[0], c[0], 0.5) - share * c[0]).norm() < 1e-12);
+  // Neighbours that follow one similarity are fully explained.
+  Formation turned;
+  for (const Point& p : a) turned.push_back(Point(0.6 * p.x() - 0.8 * p.y(), 0.8 * p.x() + 0.6 * p.y()));
+  CHECK(fitLocal(a, a, turned, 0, 150).similarityExplains == doctest::Approx(1).epsilon(1e-12));
 }

@@ -81,13 +81,15 @@ Pair seriesNearIdentity(double traceE, double detE, double t) {
   return sum;
 }
 
-// The steady power of L = -c I (c > 0): a turn by t pi scaled by c^t, with J the quarter turn.
-PowerFactors negativeScalarPower(double c, double t) {
+// The steady power of L = -c I (c > 0): a turn by t pi (by -t pi the other way) scaled by c^t, with
+// J the quarter turn.
+PowerFactors negativeScalarPower(double c, double t, Branch branch) {
   const double m = el::log(c);
   const double growth = el::exp(t * m);
   const double cosine = el::cos(t * kPi), sine = el::sin(t * kPi);
   Matrix2d J;
   J << 0, -1, 1, 0;
+  if (branch == Branch::OtherWay) J = -J;
   // g(-c) = ((-c)^t - 1) / (-c - 1), with (-c)^t = c^t e^(i t pi).
   const double realNumerator = el::expm1(t * m) * cosine - 2 * square(el::sin(t * kPi / 2));
   const double imagNumerator = growth * sine;
@@ -98,12 +100,23 @@ PowerFactors negativeScalarPower(double c, double t) {
 
 }  // namespace
 
-std::optional<PowerFactors> steadyPowerFactors(const Matrix2d& L, double t) {
+Turn turnOf(const Matrix2d& L) {
+  const double a = L(0, 0), b = L(0, 1), c = L(1, 0), d = L(1, 1);
+  const double det = a * d - b * c;
+  if (!(det > 0)) return {};
+  if (b == 0 && c == 0 && a == d && a < 0) return {1, -1};
+  const double half = (a - d) / 2;
+  if (!(half * half + b * c < 0)) return {};
+  // Complex eigenvalues: b c < -half^2 <= 0, so b and c have opposite signs and c - b is nonzero.
+  return {c > b ? 1 : -1, (a + d) / 2 / std::sqrt(det)};
+}
+
+std::optional<PowerFactors> steadyPowerFactors(const Matrix2d& L, double t, Branch branch) {
   if (!L.allFinite() || !std::isfinite(t)) return std::nullopt;
   const double a = L(0, 0), b = L(0, 1), c = L(1, 0), d = L(1, 1);
   const double det = a * d - b * c;
   if (!(det > 0)) return std::nullopt;
-  if (b == 0 && c == 0 && a == d && a < 0) return negativeScalarPower(-a, t);
+  if (b == 0 && c == 0 && a == d && a < 0) return negativeScalarPower(-a, t, branch);
 
   // L = mu I + N with N traceless, N^2 = D I; D = ((a - d) / 2)^2 + b c avoids the cancellation of
   // mu^2 - det near a half turn.
@@ -152,7 +165,8 @@ std::optional<PowerFactors> steadyPowerFactors(const Matrix2d& L, double t) {
   } else {
     // Complex eigenvalues mu +- i omega = rho e^(+-i theta).
     const double omega = std::sqrt(-D);
-    const double theta = el::atan2(omega, mu);
+    // The other way round turns by theta - 2 pi: sin(theta) and so omega stay the same.
+    const double theta = el::atan2(omega, mu) - (branch == Branch::OtherWay ? 2 * kPi : 0);
     const double cosT = el::cos(t * theta), sinT = el::sin(t * theta);
     const double growth = el::exp(t * m);
     power.e = growth * cosT;
@@ -179,7 +193,7 @@ std::optional<PowerFactors> steadyPowerFactors(const Matrix2d& L, double t) {
   return result;
 }
 
-std::optional<Matrix2d> halfwayTranslationFactor(const Matrix2d& L) {
+std::optional<Matrix2d> halfwayTranslationFactor(const Matrix2d& L, Branch branch) {
   const double det = L(0, 0) * L(1, 1) - L(0, 1) * L(1, 0);
   if (!(det > 0) || !L.allFinite()) return std::nullopt;
   const double s = std::sqrt(det);
@@ -187,14 +201,16 @@ std::optional<Matrix2d> halfwayTranslationFactor(const Matrix2d& L) {
   // tau = 0 for -c I (a half turn, handled by the general formula) and for a negative Jordan block;
   // tau < 0 for two distinct negative eigenvalues.
   if (!(tau > 0)) {
-    const auto factors = steadyPowerFactors(L, 0.5);
+    const auto factors = steadyPowerFactors(L, 0.5, branch);
     if (!factors) return std::nullopt;
     return factors->translation;
   }
   const double r = std::sqrt(tau);
-  // sqrt(L) + I = (L + (s + r) I) / r; its inverse is r adj(L + (s + r) I) / det(L + (s + r) I).
-  const double a = L(0, 0) + s + r, b = L(0, 1), c = L(1, 0), d = L(1, 1) + s + r;
-  const double scale = r / (a * d - b * c);
+  // The other way round only differs for complex eigenvalues: its root is -sqrt(L).
+  const double root = branch == Branch::OtherWay && turnOf(L).sense != 0 ? -r : r;
+  // sqrt(L) + I = (L + (s + root) I) / root; its inverse is root adj(L + (s + root) I) / det(...).
+  const double a = L(0, 0) + s + root, b = L(0, 1), c = L(1, 0), d = L(1, 1) + s + root;
+  const double scale = root / (a * d - b * c);
   Matrix2d result;
   result << d * scale, -b * scale, -c * scale, a * scale;
   if (!result.allFinite()) return std::nullopt;

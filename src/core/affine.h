@@ -39,18 +39,35 @@ std::optional<Affine> inverse(const Affine& a);
 Affine affineFromTriangle(const Eigen::Vector2d& p0, const Eigen::Vector2d& p1,
                           const Eigen::Vector2d& p2);
 
+// Which real logarithm a turning L (complex eigenvalues rho e^(+-i theta), 0 < theta < pi, or -c I)
+// is taken with: the principal one turns by theta, the shorter way (-c I: by +pi, towards the y
+// axis); the other one turns the other way round, by 2 pi - theta (-c I: by -pi). For L without
+// complex eigenvalues the two are the same.
+enum class Branch { Principal, OtherWay };
+
 // L^t and G_t(L) (see above), for L with a real logarithm; nothing otherwise (never NaN for finite
 // input and finite t).
 struct PowerFactors {
   Eigen::Matrix2d linear;       // L^t
   Eigen::Matrix2d translation;  // G_t(L)
 };
-std::optional<PowerFactors> steadyPowerFactors(const Eigen::Matrix2d& L, double t);
+std::optional<PowerFactors> steadyPowerFactors(const Eigen::Matrix2d& L, double t,
+                                               Branch branch = Branch::Principal);
 
 // G_(1/2)(L) = (sqrt(L) + I)^(-1), the factor of the halfway point, with the principal square root
-// sqrt(L) = (L + sqrt(det L) I) / sqrt(tr L + 2 sqrt(det L)): square roots only, so it is exact to
-// rounding and fast. Nothing when no real steady power exists.
-std::optional<Eigen::Matrix2d> halfwayTranslationFactor(const Eigen::Matrix2d& L);
+// sqrt(L) = (L + sqrt(det L) I) / sqrt(tr L + 2 sqrt(det L)) (the other branch's root is -sqrt(L)):
+// square roots only, so it is exact to rounding and fast. Nothing when no real steady power exists.
+std::optional<Eigen::Matrix2d> halfwayTranslationFactor(const Eigen::Matrix2d& L,
+                                                        Branch branch = Branch::Principal);
+
+// The turn of L: +1 when L turns from the x axis towards the y axis (complex eigenvalues, or -c I),
+// -1 the other way, 0 when L has real eigenvalues; and cos(theta) of its complex eigenvalues
+// rho e^(+-i theta) (1 when real). Where theta nears pi both ways round are nearly as short.
+struct Turn {
+  int sense = 0;
+  double cosine = 1;
+};
+Turn turnOf(const Eigen::Matrix2d& L);
 
 // A^t, or nothing when no real steady power exists.
 std::optional<Affine> steadyPower(const Affine& a, double t);

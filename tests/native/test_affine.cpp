@@ -232,3 +232,59 @@ TEST_CASE("the halfway factor (sqrt(L) + I)^-1 equals G_1/2 of the general formu
   REQUIRE((halfTurn && general));
   CHECK((*halfTurn - general->translation).norm() < 1e-15);
 }
+
+TEST_CASE("the other way round is the real power of the other logarithm, exp(t (log L - 2 pi J))") {
+  using Matrix2l = Eigen::Matrix<long double, 2, 2>;
+  std::mt19937_64 rng(31);
+  int compared = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    Matrix2d l;
+    l << uniform(rng, -2, 2), uniform(rng, -2, 2), uniform(rng, -2, 2), uniform(rng, -2, 2);
+    const samba::Turn turn = samba::turnOf(l);
+    if (turn.sense == 0 || turn.cosine > -0.5) continue;  // turns of more than 120 degrees
+    const double t = uniform(rng, -1.5, 1.5);
+    const auto other = samba::steadyPowerFactors(l, t, samba::Branch::OtherWay);
+    REQUIRE(other);
+    // L = mu I + omega J with J^2 = -I; the principal logarithm turns by theta, the other one by
+    // theta - 2 pi about the same J.
+    const double mu = l.trace() / 2, omega = std::sqrt(l.determinant() - mu * mu);
+    const Matrix2l j = ((l - mu * Matrix2d::Identity()) / omega).cast<long double>();
+    const Matrix2l log = l.cast<long double>().log() - 2 * 3.14159265358979323846264338L * j;
+    const Matrix2l power = (t * log).exp();
+    const Matrix2l factor = (power - Matrix2l::Identity()) * (l.cast<long double>() - Matrix2l::Identity()).inverse();
+    CHECK((other->linear - power.cast<double>()).norm() < 1e-12 * (1 + power.cast<double>().norm()));
+    CHECK((other->translation - factor.cast<double>()).norm() < 1e-12 * (1 + factor.cast<double>().norm()));
+    const auto halfway = samba::halfwayTranslationFactor(l, samba::Branch::OtherWay);
+    const auto general = samba::steadyPowerFactors(l, 0.5, samba::Branch::OtherWay);
+    REQUIRE((halfway && general));
+    CHECK((*halfway - general->translation).norm() < 1e-12 * (1 + general->translation.norm()));
+    ++compared;
+  }
+  CHECK(compared > 200);
+  // -I: a half turn by -pi the other way round.
+  const auto minus = samba::steadyPowerFactors(-Matrix2d::Identity(), 0.5, samba::Branch::OtherWay);
+  REQUIRE(minus);
+  Matrix2d quarter;
+  quarter << 0, 1, -1, 0;
+  CHECK((minus->linear - quarter).norm() < 1e-15);
+  // Real eigenvalues have one real logarithm: both ways are the principal power.
+  Matrix2d stretch;
+  stretch << 2, 0.3, 0, 0.5;
+  CHECK(samba::steadyPowerFactors(stretch, 0.3, samba::Branch::OtherWay)->linear ==
+        samba::steadyPowerFactors(stretch, 0.3)->linear);
+}
+
+TEST_CASE("the turn of L: its sense and the cosine of its eigenvalues' angle") {
+  for (double angle : {0.3, 1.5, 2.9, -0.3, -2.9}) {
+    Matrix2d turn;
+    turn << 1.7 * std::cos(angle), -1.7 * std::sin(angle), 1.7 * std::sin(angle), 1.7 * std::cos(angle);
+    const samba::Turn t = samba::turnOf(turn);
+    CHECK(t.sense == (angle > 0 ? 1 : -1));
+    CHECK(t.cosine == doctest::Approx(std::cos(angle)).epsilon(1e-14));
+  }
+  Matrix2d stretch;
+  stretch << 2, 1, 0, -3;
+  CHECK(samba::turnOf(stretch).sense == 0);
+  CHECK(samba::turnOf(-2 * Matrix2d::Identity()).sense == 1);
+  CHECK(samba::turnOf(-2 * Matrix2d::Identity()).cosine == -1);
+}

@@ -46,18 +46,20 @@ Choreography file (JSON; only start and end are required):
     "links": [[0, 1], [1, 2]],                             default: a chain in dancer order
     "pins": [{"dancer": 0, "t": 0.5, "at": [x, y]}],       a dancer at a place at 0 < t < 1
     "formations": [{"t": 0.4, "at": [[x, y], ...]}],       every dancer at a place at 0 < t < 1
-    "settings": {"motion": "samba", "frames": 30, "radius": 150, "spread": 8,
-                 "schedule": "halving", "step": 0.5, "maxPasses": 1000, "tolerance": 1e-6} }
+    "settings": {"motion": "samba", "frames": 30, "radius": 150, "solver": "steady",
+                 "spread": 8, "schedule": "halving", "step": 0.5, "maxPasses": 1000,
+                 "tolerance": 1e-6} }
   motion: linear, dynamic (2 dancers), spiral (2), sam (3), lisama (first pass only) or samba;
-  schedule: halving or fixed; frames 1..2000; radius > 0; spread 1..2000; step in (0, 1];
-  maxPasses 0..100000; tolerance >= 0; at most 10000 dancers; input at most 64 MiB.
+  solver: steady (the anchored steadiness problem's solution) or paper (Algorithm 1, which
+  spread, schedule (halving or fixed) and step steer); frames 1..2000; radius > 0;
+  spread 1..2000; step in (0, 1]; maxPasses 0..100000; tolerance >= 0; at most 10000 dancers;
+  input at most 64 MiB.
   The result adds "frames" (frames + 2 formations: the first is start, the last end; a pin or key
   formation between frames moves the nearest frame to its time or adds one), "times" (each frame's
-  time), "passes", "error" (steadiness error of the result: for samba the best the passes reached)
-  and "history" (the error after each pass). samba stops once the error is at most
-  tolerance * size^2 (size: the diameter of the circle about the centroid of the start and end
-  points that holds them all), when no dancer moves by more than tolerance * size, or at maxPasses;
-  with pins or key formations also after 50 passes without a steadier result.
+  time), "passes", "error" (the paper's steadiness error of the result) and "history" (the error
+  after each pass). The steady solver stops once no sample moves by more than tolerance * size in
+  a pass (size: the diameter of the circle about the centroid of the start and end points that
+  holds them all); the paper's once the error is at most tolerance * size^2; both at maxPasses.
 
 Exit status: 0 on success, 2 on bad input or usage (one line on standard error), 1 on failure.
 )";

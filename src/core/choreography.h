@@ -7,9 +7,8 @@
 //
 // A result holds f + 2 frames of n points: frame 0 is `start` and frame f + 1 is `end`, exactly; frame
 // k is at time times[k], k / (f + 1) unless a pin or key formation between frames moved a frame to
-// its time or added one there (timeline.h). `history[p]` is the steadiness error after pass p + 1, `error` that of
-// the frames returned (for SAMBA the best the passes reached, the least entry of `history`; the
-// error of the frames when no pass ran), `passes` the number of passes run.
+// its time or added one there (timeline.h). `history[p]` is the steadiness error (steadiness.h) after
+// pass p + 1, `error` that of the frames returned, `passes` the number of passes run.
 #pragma once
 
 #include <Eigen/Core>
@@ -24,16 +23,21 @@ using Formation = std::vector<Point>;
 
 enum class Motion { Linear, Dynamic, Spiral, Sam, Lisama, Samba };
 enum class Schedule { Halving, Fixed };
+// Which choreography SAMBA returns: the solution of the anchored steadiness problem (anchored.h), or
+// the passes of the paper's Algorithm 1 (algorithm1.h), which spread, schedule and step steer.
+enum class Solver { Steady, Paper };
 
 struct Settings {
   Motion motion = Motion::Samba;
   int frames = 30;            // f, the number of intermediate frames, 1..2000
   double radius = 150;        // r of the kernel (eq. 3), > 0
-  int spread = 8;             // starting spread d of Algorithm 1, >= 1
-  Schedule schedule = Schedule::Halving;
-  double step = 0.5;          // fraction of the way towards the LISAMA prediction, in (0, 1]
+  Solver solver = Solver::Steady;
+  int spread = 8;             // the paper's solver: starting spread d of Algorithm 1, >= 1
+  Schedule schedule = Schedule::Halving;  // the paper's solver: how the spread goes down
+  double step = 0.5;          // the paper's solver: fraction of the way towards the prediction, (0, 1]
   int maxPasses = 1000;       // pass cap, 0..100000 (the first pass counts)
-  double tolerance = 1e-6;    // stop at a steadiness error <= tolerance * size^2 (samba.h)
+  double tolerance = 1e-6;    // steady: no sample moves by more than tolerance * size in a pass;
+                              // paper: a steadiness error <= tolerance * size^2 (samba.h)
 };
 
 struct Dancer {

@@ -193,14 +193,22 @@ Schedule readSchedule(const json& j, const std::string& path) {
   throw InputError(path + ": unknown schedule " + quotedName(name) + " (halving or fixed)");
 }
 
+Solver readSolver(const json& j, const std::string& path) {
+  std::string name = readString(j, path);
+  if (name == "steady") return Solver::Steady;
+  if (name == "paper") return Solver::Paper;
+  throw InputError(path + ": unknown solver " + quotedName(name) + " (steady or paper)");
+}
+
 Settings readSettings(const json& j) {
   const std::string path = "settings";
-  requireObject(j, path, {"motion", "frames", "radius", "spread", "schedule", "step", "maxPasses",
-                          "tolerance"});
+  requireObject(j, path, {"motion", "frames", "radius", "solver", "spread", "schedule", "step",
+                          "maxPasses", "tolerance"});
   Settings s;
   if (j.contains("motion")) s.motion = readMotion(j["motion"], path + ".motion");
   if (j.contains("frames")) s.frames = readInteger(j["frames"], path + ".frames");
   if (j.contains("radius")) s.radius = readNumber(j["radius"], path + ".radius");
+  if (j.contains("solver")) s.solver = readSolver(j["solver"], path + ".solver");
   if (j.contains("spread")) s.spread = readInteger(j["spread"], path + ".spread");
   if (j.contains("schedule")) s.schedule = readSchedule(j["schedule"], path + ".schedule");
   if (j.contains("step")) s.step = readNumber(j["step"], path + ".step");
@@ -342,6 +350,7 @@ ordered_json choreographyJson(const Choreography& c) {
   j["settings"] = {{"motion", motionName(s.motion)},
                    {"frames", s.frames},
                    {"radius", s.radius},
+                   {"solver", s.solver == Solver::Paper ? "paper" : "steady"},
                    {"spread", s.spread},
                    {"schedule", s.schedule == Schedule::Fixed ? "fixed" : "halving"},
                    {"step", s.step},

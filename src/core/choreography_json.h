@@ -7,12 +7,12 @@
 //     "links": [[0, 1], [1, 2]],
 //     "pins": [{"dancer": 0, "t": 0.5, "at": [x, y]}],
 //     "formations": [{"t": 0.4, "at": [[x, y], ...]}],
-//     "settings": {"motion": "samba", "frames": 30, "radius": 150, "spread": 8,
+//     "settings": {"motion": "samba", "frames": 30, "radius": 150, "solver": "steady", "spread": 8,
 //                  "schedule": "halving", "step": 0.5, "maxPasses": 1000, "tolerance": 1e-6} }
 // Only `start` and `end` are required. Defaults: no dancer names or colours (`dancers` stays empty),
 // links a chain in dancer order (0-1, 1-2, ...; written out explicitly into `value.links`), no pins,
 // no key formations, the Settings defaults of choreography.h. motion is one of linear, dynamic,
-// spiral, sam, lisama, samba; schedule one of halving, fixed. Integers may be written as integral
+// spiral, sam, lisama, samba; solver one of steady, paper; schedule one of halving, fixed. Integers may be written as integral
 // numbers (30 or 30.0 or 3e1). The fields a result adds (frames, times, passes, error, history) are ignored,
 // so a result reads back as its choreography; any other unknown field is refused, to catch typos.
 // On success `error` is ""; otherwise `value` is unspecified and `error` is one line naming the JSON

@@ -13,14 +13,51 @@ using Eigen::Matrix2d;
 namespace {
 
 // Below this shape measure 4 det N / tr(N)^2 (0 for collinear neighbours, 1 for isotropic ones) the
-// fit is pulled towards the similarity fit, fully at 0.
+// fit is pulled towards the similarity fit, fully at 0 (the brief's gate), unless eq. 7 explains the
+// neighbours' motion relative to the dancer to within kExactFit of it (an exact affinity, such as
+// any three dancers', which the pull would bend: a thin triangle missed SAM by up to 27 units) and
+// they are not collinear to rounding (kCollinear: a neighbour on a line, or so faint beside the
+// other that N's condition passes 1e8; a SAM triangle with a faint far vertex reached 1e-4).
 constexpr double kShapeGate = 0.25;
 constexpr double kPull = 0.05;
-// Below this power margin (see powerMargin) the prediction blends from the fit's steady power to the
-// similarity's, reaching it where the fit has no real power: the paper's hard switch made continuous
-// (it happened at some dancer every pass on random formations and kept them from settling; blended,
-// their final steadiness error fell 2 to 10 times on most of six random 30-dancer cases).
-constexpr double kPowerMargin = 0.2;
+constexpr double kExactFit = 1e-10;
+constexpr double kCollinear = 1e-8;
+// The same pull where the neighbours are well spread only through far, faint ones: below this
+// shape of the directions alone, sum_k w_k va_k va_k^T / |va_k|^2. A far neighbour at the rim of the
+// radius weighs little but has a long lever (|va|^2 in N), so such fits swing as it moves: a random
+// 11-dancer dance cycled for ever between two fits of one sample, 12 units apart (docs/solver.md).
+// Exact affinities keep eq. 7 unless one neighbour's direction carries under 1.3% of the weight.
+constexpr double kDirectionGate = 0.05;
+// Where the fit nears the matrices without a real steady power the prediction blends from the fit's
+// power to the similarity's: below these margins (see powerMargin), fully where the power is lost.
+// The paper switches abruptly. Every exact affinity of the tested range (stretches to 5:1 either
+// way, shears to 2, turns to 170 degrees, scales 0.05 to 8, mixed) lies above the first (its least
+// det L / (|L|^2 / 2) was 0.014) and all but 1 in 20,000 above the second (least 0.029).
+constexpr double kDeterminantMargin = 0.005;
+constexpr double kNormalityMargin = 0.03;
+constexpr double kScalarTurn = 1e-6;
+// The affine fit counts as far as it explains its neighbours' motion: not at all below 30%, fully
+// from 80% (smoothly between). A loose fit near the loss of its power swung a random dance's dancer
+// by 29 units on a drag of half a unit.
+constexpr double kExplainsNothing = 0.3;
+constexpr double kExplainsAll = 0.8;
+// The prediction strays from linear motion by at most about kStray * e / (1 - e) chords, e being
+// the share of the neighbours' motion its fit explains: exact fits are untouched, a loose one near
+// a half turn threw a dancer half the stage's size off it.
+constexpr double kStray = 0.05;
+// Near a half turn both ways round are nearly as short, and neighbours whose fits straddle pi would
+// part: within kHalfTurnBand of it the prediction blends the two ways, leaning the way the whole
+// group turns (groupSense), continuous in the fit (groupWayShare). Turns up to 170 degrees keep
+// their exact steady power; a line reversed in place turns as a flattened swirl, 2 * 0.6 - 1 = 0.2
+// of the circle's width, instead of a circle half the line's length off its box.
+constexpr double kHalfTurnBand = 0.17453292519943295;  // 10 degrees
+constexpr double kGroupWayAtHalfTurn = 0.6;
+// Below this total kernel weight (one neighbour at 95% of the radius) the prediction blends towards
+// linear motion, reached with no neighbour: a lone neighbour entering the radius would otherwise
+// decide the whole fit at once.
+constexpr double kLeastWeight = 1e-3;
+
+double smoothStep(double x) { return x <= 0 ? 0 : x >= 1 ? 1 : x * x * (3 - 2 * x); }
 
 // Multiplies by 1 / r^2: a division per pair was half the time of a pass. Never negative, as
 // d^2 * (1 / r^2) rounds to at most 1 for d < r.
@@ -37,6 +74,7 @@ double kernelWeight(const Point& center, const Point& other, double radiusSquare
 LocalFit fitWithWeights(const Formation& a, const Formation& c, int i, const int* neighbour,
                         const double* weight, int count) {
   double n00 = 0, n01 = 0, n11 = 0, m00 = 0, m01 = 0, m10 = 0, m11 = 0, c2 = 0;
+  double d00 = 0, d01 = 0, d11 = 0;  // the directions' sum
   const double ax = a[i].x(), ay = a[i].y(), cx = c[i].x(), cy = c[i].y();
   for (int j = 0; j < count; ++j) {
     const int k = neighbour[j];
@@ -51,26 +89,74 @@ LocalFit fitWithWeights(const Formation& a, const Formation& c, int i, const int
     m10 += vcy * wx;
     m11 += vcy * wy;
     c2 += weight[j] * (vcx * vcx + vcy * vcy);
+    const double length2 = vax * vax + vay * vay;
+    if (length2 > 0) {
+      d00 += wx * vax / length2;
+      d01 += wx * vay / length2;
+      d11 += wy * vay / length2;
+    }
   }
   LocalFit fit;
   const double traceN = n00 + n11;
   if (!(traceN > 0)) return fit;
   fit.hasNeighbours = true;
+  for (int j = 0; j < count; ++j) fit.weight += weight[j];
   const double p = (m00 + m11) / traceN, q = (m10 - m01) / traceN;
   fit.similarity << p, -q, q, p;
   // The similarity's least-squares residual is c2 - tr N (p^2 + q^2).
   fit.similarityExplains = c2 > 0 ? std::min(1.0, traceN * (p * p + q * q) / c2) : 1;
+  auto pullAt = [](double shape, double threshold) {
+    return shape >= threshold ? 0 : (1 - shape / threshold) * (1 - shape / threshold);
+  };
+  const double shape = 4 * (n00 * n11 - n01 * n01) / (traceN * traceN);
+  const double traceD = d00 + d11;
+  const double directions = traceD > 0 ? 4 * (d00 * d11 - d01 * d01) / (traceD * traceD) : 0;
+  const double collinear = pullAt(shape, kCollinear);
+  const double thin = std::max(pullAt(shape, kShapeGate), pullAt(directions, kDirectionGate));
+  // Where the neighbours are thin, eq. 7's own fit and how much of their motion relative to the
+  // dancer it leaves unexplained, summed term by term (the closed form c2 - tr(E M^T) cancels to
+  // 1e-13): an exact affinity needs no pull unless they are all but collinear.
+  double misfit = 1;
   const double detN = n00 * n11 - n01 * n01;
-  const double shape = 4 * detN / (traceN * traceN);
-  const double gate = shape >= kShapeGate ? 0 : (1 - shape / kShapeGate) * (1 - shape / kShapeGate);
-  const double lambda = kPull * traceN * gate;
-  const double r00 = n00 + lambda, r11 = n11 + lambda;
-  const double det = r00 * r11 - n01 * n01;
-  const double s00 = m00 + lambda * p, s01 = m01 - lambda * q, s10 = m10 + lambda * q,
-               s11 = m11 + lambda * p;
+  // An exact fit is evidence of an affinity when the neighbours are the whole group (any three
+  // dancers, for SAM; a group all within the radius). Within a larger dance, fits of two neighbours
+  // are always exact and smooth motion makes others so: freed of the pull, lines of eight and eleven
+  // beside circles jumped by 19 to 37 units on half-unit drags.
+  const bool evidence = count + 1 == static_cast<int>(a.size());
+  if (evidence && thin > collinear && detN > 0 && c2 > 0) {
+    const double e00 = (m00 * n11 - m01 * n01) / detN, e01 = (m01 * n00 - m00 * n01) / detN,
+                 e10 = (m10 * n11 - m11 * n01) / detN, e11 = (m11 * n00 - m10 * n01) / detN;
+    double unexplained = 0, moved = 0;
+    for (int j = 0; j < count; ++j) {
+      const int k = neighbour[j];
+      const double vax = a[k].x() - ax, vay = a[k].y() - ay;
+      const double vcx = c[k].x() - cx, vcy = c[k].y() - cy;
+      const double rx = vcx - (e00 * vax + e01 * vay), ry = vcy - (e10 * vax + e11 * vay);
+      unexplained += weight[j] * (rx * rx + ry * ry);
+      moved += weight[j] * ((vcx - vax) * (vcx - vax) + (vcy - vay) * (vcy - vay));
+    }
+    misfit = moved > 0 ? smoothStep(unexplained / moved / kExactFit) : 0;
+  }
+  const double gate = collinear + (1 - collinear) * misfit * thin;
   // (M + lambda S) (N + lambda I)^-1, the inverse written out.
-  fit.affine << (s00 * r11 - s01 * n01) / det, (s01 * r00 - s00 * n01) / det,
-      (s10 * r11 - s11 * n01) / det, (s11 * r00 - s10 * n01) / det;
+  auto pulled = [&](double lambda) {
+    const double r00 = n00 + lambda, r11 = n11 + lambda;
+    const double det = r00 * r11 - n01 * n01;
+    const double s00 = m00 + lambda * p, s01 = m01 - lambda * q, s10 = m10 + lambda * q,
+                 s11 = m11 + lambda * p;
+    Matrix2d l;
+    l << (s00 * r11 - s01 * n01) / det, (s01 * r00 - s00 * n01) / det, (s10 * r11 - s11 * n01) / det,
+        (s11 * r00 - s10 * n01) / det;
+    return l;
+  };
+  fit.affine = pulled(kPull * traceN * gate);
+  fit.paperAffine = pulled(kPull * traceN * pullAt(shape, kShapeGate));
+  // Its residual sum_k w |vc - L va|^2 = c2 - 2 sum L .* M + sum_rows L_r N L_r^T.
+  const Matrix2d& L = fit.affine;
+  const double cross = L(0, 0) * m00 + L(0, 1) * m01 + (L(1, 0) * m10 + L(1, 1) * m11);
+  const double quadratic = (L(0, 0) * L(0, 0) * n00 + 2 * L(0, 0) * L(0, 1) * n01 + L(0, 1) * L(0, 1) * n11) +
+                           (L(1, 0) * L(1, 0) * n00 + 2 * L(1, 0) * L(1, 1) * n01 + L(1, 1) * L(1, 1) * n11);
+  fit.affineExplains = c2 > 0 ? std::clamp(1 - (c2 - 2 * cross + quadratic) / c2, 0.0, 1.0) : 1;
   return fit;
 }
 
@@ -122,45 +208,126 @@ LocalFit fitLocalAveraged(const Formation& a, const Formation& c, int dancer, do
 
 namespace {
 
-std::optional<Matrix2d> translationFactor(const Matrix2d& L, double u) {
-  if (u == 0.5) return halfwayTranslationFactor(L);
-  const auto factors = steadyPowerFactors(L, u);
-  if (!factors) return std::nullopt;
-  return factors->translation;
-}
-
-// How far L is from the matrices without a real steady power, in [0, 1]: the lesser of
-// det L / (|L|^2 / 2) (0 where L collapses or flips orientation) and
-// (tr L + 2 sqrt(det L)) / (2 |L| / sqrt(2) + |tr L|) (0 where an eigenvalue turns negative: for a
-// turn by theta it is (1 + cos theta) / (1 + |cos theta|)); 1 for any turn up to a quarter turn.
+// How far L is from the matrices without a real steady power, in [0, 1]: 1 at least
+// kDeterminantMargin (in det L / (|L|^2 / 2), 0 where L collapses or flips orientation) and
+// kNormalityMargin (in omega / (|N| / sqrt 2) for L = mu I + N turning by more than a quarter turn,
+// 0 where its complex eigenvalues meet on the negative axis, 1 for a similarity) away, 0 beyond.
 double powerMargin(const Matrix2d& L) {
   const double det = L(0, 0) * L(1, 1) - L(0, 1) * L(1, 0);
   // Summed in a fixed order: Eigen's own reduction order differs between vectorised (native) and
   // WebAssembly builds, and so would the bits.
   const double size = (L(0, 0) * L(0, 0) + L(0, 1) * L(0, 1) + (L(1, 0) * L(1, 0) + L(1, 1) * L(1, 1))) / 2;
   if (!(det > 0) || !(size > 0)) return 0;
-  const double trace = L.trace();
-  return std::min(det / size, (trace + 2 * std::sqrt(det)) / (2 * std::sqrt(size) + std::fabs(trace)));
+  double margin = smoothStep(det / size / kDeterminantMargin);
+  const double mu = (L(0, 0) + L(1, 1)) / 2, half = (L(0, 0) - L(1, 1)) / 2;
+  const double D = half * half + L(0, 1) * L(1, 0);
+  if (mu < 0) {
+    if (D >= 0) return L(0, 1) == 0 && L(1, 0) == 0 && half == 0 ? margin : 0;
+    // |N|^2 / 2 = half^2 + (b^2 + c^2) / 2 >= -D; the power grows as 1 / omega near the meeting
+    // point, so the margin is taken in omega^2 (it falls faster than the power grows). At -c I the
+    // half turn has no one axis (every J with J^2 = -I gives a real square root; rounding picks
+    // one), so there the similarity's turn takes over: kScalarTurn * mu^2 keeps the margin near 0
+    // within about 0.06 degrees of -c I, where the two agree.
+    const double normalSize = half * half + (L(0, 1) * L(0, 1) + L(1, 0) * L(1, 0)) / 2;
+    margin = std::min(margin, smoothStep(-D / (normalSize + kScalarTurn * mu * mu) /
+                                         (kNormalityMargin * kNormalityMargin)));
+  }
+  return margin;
 }
 
-double smoothStep(double x) { return x <= 0 ? 0 : x >= 1 ? 1 : x * x * (3 - 2 * x); }
+// The halfway factor's square roots lose the half angle's precision near a half turn (1 + cos theta
+// cancels); the general formula takes the angle from atan2 there.
+std::optional<Matrix2d> branchFactor(const Matrix2d& L, double u, Branch branch, const Turn& turn) {
+  if (u == 0.5 && turn.cosine > 0) return halfwayTranslationFactor(L, branch);
+  const auto factors = steadyPowerFactors(L, u, branch);
+  if (!factors) return std::nullopt;
+  return factors->translation;
+}
+
+// The share of the turn the group's way round for a fit that turns by psi that way (2 pi - psi the
+// other): 1 up to kHalfTurnBand short of a half turn, 0 beyond it by as much, kGroupWayAtHalfTurn at
+// the half turn itself, smooth in between (C1).
+double groupWayShare(double psi) {
+  constexpr double kPi = 3.14159265358979323846;
+  const double x = (psi - kPi) / kHalfTurnBand;
+  if (x <= -1) return 1;
+  if (x >= 1) return 0;
+  if (x <= 0) return 1 - (1 - kGroupWayAtHalfTurn) * smoothStep(x + 1);
+  return kGroupWayAtHalfTurn * (1 - smoothStep(x));
+}
+
+// G_u of L; near a half turn, turning the way round `sense` gives (or blending both ways round, see
+// groupWayShare); 0 takes the principal power. Nothing where L has no real power.
+std::optional<Matrix2d> translationFactor(const Matrix2d& L, double u, int sense) {
+  const Turn turn = turnOf(L);
+  if (sense == 0 || turn.sense == 0) return branchFactor(L, u, Branch::Principal, turn);
+  const double theta = std::acos(std::clamp(turn.cosine, -1.0, 1.0));
+  constexpr double kPi = 3.14159265358979323846;
+  const double share = groupWayShare(turn.sense == sense ? theta : 2 * kPi - theta);
+  const Branch groupWay = turn.sense == sense ? Branch::Principal : Branch::OtherWay;
+  const Branch otherWay = turn.sense == sense ? Branch::OtherWay : Branch::Principal;
+  if (share == 1) return branchFactor(L, u, groupWay, turn);
+  if (share == 0) return branchFactor(L, u, otherWay, turn);
+  const auto one = branchFactor(L, u, groupWay, turn), other = branchFactor(L, u, otherWay, turn);
+  if (!one || !other) return std::nullopt;
+  return share * *one + (1 - share) * *other;
+}
 
 }  // namespace
 
-Point predict(const LocalFit& fit, const Point& pa, const Point& pc, double u) {
-  if (!fit.hasNeighbours) return pa + u * (pc - pa);
-  const double affineShare = smoothStep(powerMargin(fit.affine) / kPowerMargin);
-  const auto affine = affineShare > 0 ? translationFactor(fit.affine, u) : std::nullopt;
-  if (affine && affineShare == 1) return pa + *affine * (pc - pa);
-  const auto similar = translationFactor(fit.similarity, u);
+Matrix2d predictionFactor(const LocalFit& fit, double u, int sense) {
+  const Matrix2d linear = u * Matrix2d::Identity();
+  if (!fit.hasNeighbours) return linear;
+  const double present = smoothStep(fit.weight / kLeastWeight);
+  const double affineShare = powerMargin(fit.affine) * smoothStep((fit.affineExplains - kExplainsNothing) /
+                                                                  (kExplainsAll - kExplainsNothing));
+  const auto affine = affineShare > 0 ? translationFactor(fit.affine, u, sense) : std::nullopt;
+  const auto similar = translationFactor(fit.similarity, u, sense);
   // The similarity counts as much as it explains, linear motion for the rest: neighbours that move
   // at random give a similarity near 0, a "collapse" whose steady power sends the dancer most of
   // the way at once (one such sample held a random 100-dancer case at 134 passes; with it, 8).
-  const Matrix2d linear = u * Matrix2d::Identity();
   const Matrix2d fallback =
-      similar ? fit.similarityExplains * *similar + (1 - fit.similarityExplains) * linear : linear;
-  if (!affine) return pa + fallback * (pc - pa);
-  return pa + (affineShare * *affine + (1 - affineShare) * fallback) * (pc - pa);
+      similar ? Matrix2d(fit.similarityExplains * *similar + (1 - fit.similarityExplains) * linear) : linear;
+  const Matrix2d fitted = affine ? Matrix2d(affineShare * *affine + (1 - affineShare) * fallback) : fallback;
+  // How much of the neighbours' motion the prediction rests on, and so how far it may stray (kStray).
+  const double explained = affine ? affineShare * fit.affineExplains + (1 - affineShare) * fit.similarityExplains
+                                  : fit.similarityExplains;
+  Matrix2d stray = fitted - linear;
+  const double size = std::sqrt(stray(0, 0) * stray(0, 0) + stray(0, 1) * stray(0, 1) +
+                                (stray(1, 0) * stray(1, 0) + stray(1, 1) * stray(1, 1)));
+  // Beyond the bound the stray grows ever more slowly, to twice it (continuous with its slope).
+  const double bound = explained < 1 ? kStray * explained / (1 - explained) : size;
+  if (size > bound) stray *= bound * (2 - bound / size) / size;
+  return linear + present * stray;
+}
+
+Point predict(const LocalFit& fit, const Point& pa, const Point& pc, double u, int sense) {
+  return pa + predictionFactor(fit, u, sense) * (pc - pa);
+}
+
+Matrix2d paperPredictionFactor(const LocalFit& fit, double u) {
+  if (fit.hasNeighbours) {
+    if (const auto affine = translationFactor(fit.paperAffine, u, 0)) return *affine;
+    if (const auto similar = translationFactor(fit.similarity, u, 0)) return *similar;
+  }
+  return u * Matrix2d::Identity();
+}
+
+int groupSense(const Formation& a, const Formation& c) {
+  Point centroidA = Point::Zero(), centroidC = Point::Zero();
+  for (size_t k = 0; k < a.size(); ++k) {
+    centroidA += a[k];
+    centroidC += c[k];
+  }
+  centroidA /= static_cast<double>(a.size());
+  centroidC /= static_cast<double>(c.size());
+  double cross = 0, scale = 0;
+  for (size_t k = 0; k < a.size(); ++k) {
+    const Point va = a[k] - centroidA, vc = c[k] - centroidC;
+    cross += va.x() * vc.y() - va.y() * vc.x();
+    scale += va.norm() * vc.norm();
+  }
+  return cross >= -1e-9 * scale ? 1 : -1;
 }
 
 void predictFormation(const Formation& a, const Formation& b, const Formation& c, double u,
@@ -168,7 +335,8 @@ void predictFormation(const Formation& a, const Formation& b, const Formation& c
   out.resize(b.size());
   for (size_t i = 0; i < b.size(); ++i) {
     findNeighbours(b, static_cast<int>(i), radius, scratch);
-    out[i] = predict(fitLocal(a, c, static_cast<int>(i), scratch), a[i], c[i], u);
+    const LocalFit fit = fitLocal(a, c, static_cast<int>(i), scratch);
+    out[i] = a[i] + paperPredictionFactor(fit, u) * (c[i] - a[i]);
   }
 }
 

@@ -7,18 +7,28 @@
 // as in SAMBA's first pass). The affinity of LISAMA maps aP_i to cP_i with linear part L, and predict
 // evaluates its steady power at time u in [0, 1]: Q = aP_i + G_u(L) (cP_i - aP_i) (affine.h).
 //
-// Where the paper is fragile we deviate, measured in tests/native/test_samba.cpp: when the
-// neighbours are close to collinear (N = sum_k w_k aV_k aV_k^T near singular, eq. 7 ill-posed), L is
-// pulled towards the weighted similarity fit S by a Tikhonov term lambda |L - S|^2 with lambda up to
-// 5% of tr N, fading to 0 once the shape measure 4 det N / tr(N)^2 reaches 1/4; well-spread
-// neighbourhoods (three dancers in a fair triangle, any exact affinity) keep the exact eq. 7 fit.
-// Thin neighbourhoods keep the pull even where an affinity explains them exactly: without it a line
-// to a V diverged (rounding in the thin direction is amplified pass after pass).
-// Where L has no real steady power we use S (paper, section 4), weighted by the fraction of the
-// neighbours' motion it explains with linear motion for the rest, and where neither has one, or the
-// dancer has no neighbour, linear motion; as L nears the matrices without a real power (a collapse,
-// a flip of orientation, a half turn) the prediction blends continuously from L's towards S's, where
-// the paper switches abruptly (lisama.cpp).
+// The fit. When the neighbours are thin (N = sum_k w_k aV_k aV_k^T near
+// singular, eq. 7 ill-posed), L is pulled towards the weighted similarity fit S by a Tikhonov term
+// lambda |L - S|^2, lambda up to 5% of tr N, fading to 0 once the shape 4 det N / tr(N)^2 reaches
+// 1/4 (the brief's gate: paperAffine). For SAMBA Studio's own prediction (affine) the pull also
+// acts where a direction is carried only by far, faint neighbours, and not where eq. 7 fits the
+// whole group exactly (an exact affinity, as any three dancers are) unless the neighbours are
+// collinear to rounding. Constants and their measurements: lisama.cpp.
+//
+// The paper's prediction (paperPredictionFactor): paperAffine's principal steady power where it has one, else
+// S's, else (and with no neighbour) linear motion. It jumps where L loses its power and where a fit
+// crosses a half turn, so SAMBA's steadiness error (steadiness.h) measures with it, but the solver
+// (anchored.h) predicts with predictionFactor, continuous in the fit and equal to the paper's
+// wherever that is well defined:
+// - as L nears the matrices without a real power (a collapse or flip, complex eigenvalues meeting
+//   on the negative axis) it blends towards S's power, S weighted by the share of the neighbours'
+//   motion it explains, linear motion for the rest;
+// - a loose affine fit (explaining under 80% of the neighbours' motion) counts less, none under 30%;
+// - the prediction strays from linear motion only as far as its fit explains the motion;
+// - within 10 degrees of a half turn it blends both ways round, leaning the way the whole group turns
+//   (groupSense), so neighbours whose fits straddle pi move together and a formation crossing it
+//   changes continuously;
+// - a lone faint neighbour (total weight under 1e-3) counts for little: linear motion at none.
 #pragma once
 
 #include "choreography.h"
@@ -29,13 +39,20 @@
 
 namespace samba {
 
+// Which LISAMA predicts: SAMBA Studio's, continuous in the fit (predictionFactor), or the paper's
+// own (paperPredictionFactor).
+enum class Prediction { Continuous, Paper };
+
 struct LocalFit {
   bool hasNeighbours = false;                             // a weighted neighbour apart at frame a
   Eigen::Matrix2d affine = Eigen::Matrix2d::Identity();  // L of eq. 7, regularised as above
+  Eigen::Matrix2d paperAffine = Eigen::Matrix2d::Identity();  // the same with the brief's gate alone
   Eigen::Matrix2d similarity = Eigen::Matrix2d::Identity();
   // The fraction of the neighbours' weighted motion sum_k w_k |cP_k - cP_i|^2 that the similarity
   // fit explains (its R^2), in [0, 1].
   double similarityExplains = 1;
+  double affineExplains = 1;  // the same for the affine fit
+  double weight = 0;  // the sum of the neighbours' kernel weights (each at most 1)
 };
 
 // One dancer's neighbours in a formation and their kernel weights (eq. 3): neighbour[j] with weight
@@ -56,11 +73,28 @@ LocalFit fitLocal(const Formation& a, const Formation& b, const Formation& c, in
 // Weights averaged over formations a and c.
 LocalFit fitLocalAveraged(const Formation& a, const Formation& c, int dancer, double radius);
 
-// The position at time u of the dancer that is at pa in frame a and at pc in frame c.
-Point predict(const LocalFit& fit, const Point& pa, const Point& pc, double u);
+// The factor G of the prediction at time u: the dancer that is at pa in frame a and at pc in frame c
+// is predicted at pa + G (pc - pa) (the identity of affine.h, with G = G_u of the fit's steady power
+// or the blend described above). A fit turning by nearly a half turn goes the way round `sense`
+// gives (+1 from the x axis towards the y axis, -1 the other way; see groupSense).
+Eigen::Matrix2d predictionFactor(const LocalFit& fit, double u, int sense);
 
-// The predictions of every dancer at frame b from frames a and c, weights from frame b (eq. 3), at
-// time u: out[i] = predict(fitLocal(a, b, c, i, radius), a[i], c[i], u). scratch is reused.
+// The position at time u of the dancer that is at pa in frame a and at pc in frame c.
+Point predict(const LocalFit& fit, const Point& pa, const Point& pc, double u, int sense);
+
+// The paper's own prediction factor (section 4, as the brief states it): G_u of the fit's principal
+// steady power where it has one, else of the similarity's, else (or with no neighbour) linear motion.
+// Discontinuous where the fit loses its power; the steadiness error (steadiness.h) measures with it.
+Eigen::Matrix2d paperPredictionFactor(const LocalFit& fit, double u);
+
+// The way the whole group turns from formation a to formation c: the sign of the cross term of the
+// least-squares rotation about the centroids, +1 (towards the y axis) when it is zero to rounding,
+// as for a line that reverses about its middle.
+int groupSense(const Formation& a, const Formation& c);
+
+// The paper's predictions of every dancer at frame b from frames a and c, weights from frame b
+// (eq. 3), at time u: out[i] = a[i] + paperPredictionFactor(fitLocal(a, b, c, i, radius), u)
+// (c[i] - a[i]). scratch is reused.
 void predictFormation(const Formation& a, const Formation& b, const Formation& c, double u,
                       double radius, Neighbours& scratch, Formation& out);
 

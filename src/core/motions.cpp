@@ -104,12 +104,16 @@ std::vector<Formation> samMotion(const Formation& start, const Formation& end, c
 }
 
 std::vector<Formation> firstPassMotion(const Formation& start, const Formation& end,
-                                       const Times& times, double radius) {
+                                       const Times& times, double radius, Prediction prediction) {
   auto result = endpointFrames(start, end, times);
+  const int sense = groupSense(start, end);
   for (size_t i = 0; i < start.size(); ++i) {
     const LocalFit fit = fitLocalAveraged(start, end, static_cast<int>(i), radius);
-    for (int k = 1; k <= intermediateFrames(times); ++k)
-      result[k][i] = predict(fit, start[i], end[i], times[k]);
+    for (int k = 1; k <= intermediateFrames(times); ++k) {
+      const Matrix2d factor = prediction == Prediction::Paper ? paperPredictionFactor(fit, times[k])
+                                                              : predictionFactor(fit, times[k], sense);
+      result[k][i] = start[i] + factor * (end[i] - start[i]);
+    }
   }
   return result;
 }

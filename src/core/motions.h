@@ -16,6 +16,7 @@
 #pragma once
 
 #include "choreography.h"
+#include "lisama.h"
 
 #include <vector>
 
@@ -34,8 +35,9 @@ std::vector<Formation> samMotion(const Formation& start, const Formation& end, c
                                  double radius);
 
 // SAMBA's first pass (section 5): every dancer follows the LISAMA of its own start and end, with
-// kernel weights averaged over the two.
+// kernel weights averaged over the two, predicted as `prediction` asks (lisama.h).
 std::vector<Formation> firstPassMotion(const Formation& start, const Formation& end,
-                                       const Times& times, double radius);
+                                       const Times& times, double radius,
+                                       Prediction prediction = Prediction::Continuous);
 
 }  // namespace samba

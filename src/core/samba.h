@@ -5,19 +5,13 @@
 // the first == start and the last == end bit for bit, and each key formation and pin met exactly at
 // its time. Each transition between held formations (start, key formations, end) follows the motion:
 // LINEAR, DYNAMIC, SPIRAL and SAM are closed-form (motions.h) and run no pass; LISAMA is SAMBA's
-// first pass alone. Pinned dancers are then bent through their pins (pins.h). SAMBA goes on with the
-// passes of Algorithm 1 of the paper (section 5), held samples staying put, until the steadiness
-// error is at most tolerance * size^2 (the paper's error threshold; size is the diameter of the
-// circle about the centroid of the start and end points that holds them all), no dancer moves by
-// more than tolerance * size in a pass, or maxPasses passes have run (a dance with pins or key
-// formations also stops after 50 passes without a better choreography), and returns the best (least
-// steadiness error) choreography its passes reached. Where it departs from Algorithm 1 (samba.cpp,
-// measured in docs/benchmarks.md): every frame of a pass is predicted from the same choreography
-// before any moves (so the spread-1 predictions are the steadiness error's own, computed once);
-// a pass adds half of each sample's previous move (momentum); a window never reaches across a key
-// formation; a held sample's neighbours move by its misprediction; a prediction strays at most
-// 0.29 of the chord from the chord point; and a pass that raises the error more than a hundredfold
-// is undone and the step halved.
+// first pass alone (maxPasses 0: linear motion). Pinned dancers are then bent through their pins
+// (pins.h). SAMBA goes on from there with settings.solver: by default the solution of the anchored
+// steadiness problem (anchored.h, docs/solver.md), converged until no sample moves by more than
+// tolerance * size in a pass; or the paper's Algorithm 1 (algorithm1.h), stopped at the paper's error
+// threshold tolerance * size^2. size is the diameter of the circle about the centroid of the start
+// and end points that holds them all, so a scaled or turned input stops at the same pass.
+// `error` is the paper's steadiness error of the frames returned (steadiness.h).
 #pragma once
 
 #include "choreography.h"
@@ -25,5 +19,8 @@
 namespace samba {
 
 Result steady(const Choreography& choreography);
+
+// The diameter of the circle about the centroid of the start and end points that holds them all.
+double stageSize(const Formation& start, const Formation& end);
 
 }  // namespace samba

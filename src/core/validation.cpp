@@ -163,6 +163,8 @@ std::string checkSettings(const Settings& s, size_t dancers) {
   if (s.frames < 1 || s.frames > kMaxIntermediateFrames) return "settings.frames: must be 1..2000";
   std::string problem = checkRadius(s.radius, "settings.radius");
   if (!problem.empty()) return problem;
+  if (s.solver != Solver::Steady && s.solver != Solver::Paper)
+    return "settings.solver: must be steady or paper";
   if (s.spread < 1 || s.spread > kMaxSpread) return "settings.spread: must be 1..2000";
   if (s.schedule != Schedule::Halving && s.schedule != Schedule::Fixed)
     return "settings.schedule: must be halving or fixed";

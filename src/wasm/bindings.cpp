@@ -42,7 +42,8 @@ samba::Formation formation(const std::vector<double>& flat, size_t first, size_t
   return points;
 }
 
-// Reads the settings object ({motion, frames, radius, spread, schedule, step, maxPasses, tolerance});
+// Reads the settings object ({motion, frames, radius, solver, spread, schedule, step, maxPasses,
+// tolerance});
 // a missing field keeps the core's default. Returns "" or a message naming the bad field.
 std::string readSettings(const val& object, samba::Settings& settings) {
   auto has = [&](const char* key) { return !object[key].isUndefined() && !object[key].isNull(); };
@@ -56,6 +57,12 @@ std::string readSettings(const val& object, samba::Settings& settings) {
     for (const auto& [motionName, motion] : motions)
       if (name == motionName) settings.motion = motion, known = true;
     if (!known) return "settings.motion: unknown motion \"" + name + "\"";
+  }
+  if (has("solver")) {
+    const std::string name = object["solver"].as<std::string>();
+    if (name == "steady") settings.solver = samba::Solver::Steady;
+    else if (name == "paper") settings.solver = samba::Solver::Paper;
+    else return "settings.solver: unknown solver \"" + name + "\"";
   }
   if (has("schedule")) {
     const std::string name = object["schedule"].as<std::string>();

@@ -68,6 +68,138 @@ inline Choreography randomPair(int n, unsigned seed, double size = 400) {
   return choreography(start, end);
 }
 
+// A line of n dancers at y = lineY from x = 40 to 360, ending on a circle about (cx, cy) of radius
+// R, dancer i at angle 2 pi i / n (below the circle when lineY < cy - R).
+inline Choreography lineBesideCircle(int n, double lineY, double cx, double cy, double R) {
+  Formation start, end;
+  for (int i = 0; i < n; ++i) {
+    start.emplace_back(40 + 320.0 * i / (n - 1), lineY);
+    const double angle = 2 * M_PI * i / n;
+    end.emplace_back(cx + R * std::cos(angle), cy + R * std::sin(angle));
+  }
+  return choreography(start, end);
+}
+
+// A line whose dancers end in the reverse order, moved by dy.
+inline Choreography reversedLine(int n, double dy) {
+  Formation start, end;
+  for (int i = 0; i < n; ++i) {
+    start.emplace_back(40 + 320.0 * i / (n - 1), 200);
+    end.emplace_back(40 + 320.0 * (n - 1 - i) / (n - 1), 200 + dy);
+  }
+  return choreography(start, end);
+}
+
+// A random dance of the kinds a choreographer makes and the solver must survive: 1 to 60 dancers,
+// at random, all ending on one spot, starting on a line, reversing a line, barely moving, a line to
+// a circle, from a small area to the whole stage; a third of them with one to three pins.
+inline Choreography randomDance(unsigned seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> unit(0, 1);
+  const int n = 1 + static_cast<int>(rng() % 60);
+  auto place = [&](double size) {
+    const double x = size * unit(rng);
+    return Point(x, size * unit(rng));
+  };
+  auto onLine = [&](int i) { return n == 1 ? 200.0 : 40 + 320.0 * i / (n - 1); };
+  Choreography c;
+  switch (rng() % 7) {
+    case 0:
+      for (int i = 0; i < n; ++i) c.start.push_back(place(400));
+      for (int i = 0; i < n; ++i) c.end.push_back(place(400));
+      break;
+    case 1: {
+      const Point spot = place(400);
+      for (int i = 0; i < n; ++i) {
+        c.start.push_back(place(400));
+        c.end.push_back(spot);
+      }
+      if (rng() % 2) std::swap(c.start, c.end);
+      break;
+    }
+    case 2: {
+      const double y = 400 * unit(rng);
+      for (int i = 0; i < n; ++i) {
+        c.start.emplace_back(onLine(i), y);
+        c.end.push_back(place(400));
+      }
+      break;
+    }
+    case 3: {
+      const double y = 400 * unit(rng), dy = 200 * unit(rng) - 100;
+      for (int i = 0; i < n; ++i) {
+        c.start.emplace_back(onLine(i), y);
+        c.end.emplace_back(onLine(n - 1 - i), y + dy);
+      }
+      break;
+    }
+    case 4:
+      for (int i = 0; i < n; ++i) {
+        const Point p = place(400);
+        c.start.push_back(p);
+        c.end.push_back(p + place(0.01));
+      }
+      break;
+    case 5: {
+      const double y = 400 * unit(rng);
+      const Point centre = place(400);
+      const double radius = 50 + 150 * unit(rng);
+      for (int i = 0; i < n; ++i) {
+        c.start.emplace_back(onLine(i), y);
+        const double angle = 2 * M_PI * i / n;
+        c.end.push_back(centre + radius * Point(std::cos(angle), std::sin(angle)));
+      }
+      break;
+    }
+    default:
+      for (int i = 0; i < n; ++i) c.start.push_back(place(100));
+      for (int i = 0; i < n; ++i) c.end.push_back(place(400));
+  }
+  if (rng() % 3 == 0) {
+    const int pins = 1 + static_cast<int>(rng() % 3);
+    for (int p = 0; p < pins; ++p) {
+      const int dancer = static_cast<int>(rng() % n);
+      const double t = 0.05 + 0.9 * unit(rng);
+      const Point at = place(400);
+      bool clash = false;  // validation refuses one dancer pinned twice at one time
+      for (const Pin& pin : c.pins) clash = clash || (pin.dancer == dancer && pin.t == t);
+      if (!clash) c.pins.push_back({dancer, t, at});
+    }
+  }
+  return c;
+}
+
+// The box of the held places (start, end, pins, key formations) and its diagonal.
+struct HeldBox {
+  Point low, high;
+  double size() const { return (high - low).norm(); }
+};
+inline HeldBox heldBox(const Choreography& c) {
+  HeldBox box{c.start[0], c.start[0]};
+  auto add = [&](const Point& p) {
+    box.low = box.low.cwiseMin(p);
+    box.high = box.high.cwiseMax(p);
+  };
+  for (const Point& p : c.start) add(p);
+  for (const Point& p : c.end) add(p);
+  for (const Pin& pin : c.pins) add(pin.at);
+  for (const KeyFormation& f : c.formations)
+    for (const Point& p : f.at) add(p);
+  return box;
+}
+
+// How far the farthest sample lies outside the held box, in units of the box's diagonal (0 inside).
+inline double outsideHeldBox(const Choreography& c, const std::vector<Formation>& frames) {
+  const HeldBox box = heldBox(c);
+  double worst = 0;
+  for (const Formation& f : frames)
+    for (const Point& p : f) {
+      const Point outside = (box.low - p).cwiseMax(p - box.high).cwiseMax(Point::Zero());
+      worst = std::max(worst, outside.norm());
+    }
+  return box.size() > 0 ? worst / box.size() : worst;
+}
+
 // The largest turn, in degrees, of any dancer's path between consecutive frames.
 inline double largestTurnDegrees(const std::vector<Formation>& frames) {
   double worst = 0;
@@ -81,10 +213,12 @@ inline double largestTurnDegrees(const std::vector<Formation>& frames) {
   return worst;
 }
 
-inline double largestDistance(const std::vector<Formation>& a, const std::vector<Formation>& b) {
+inline double largestDistance(const std::vector<Formation>& a, const std::vector<Formation>& b,
+                              int except = -1) {
   double worst = 0;
   for (size_t k = 0; k < a.size(); ++k)
-    for (size_t i = 0; i < a[k].size(); ++i) worst = std::max(worst, (a[k][i] - b[k][i]).norm());
+    for (size_t i = 0; i < a[k].size(); ++i)
+      if (static_cast<int>(i) != except) worst = std::max(worst, (a[k][i] - b[k][i]).norm());
   return worst;
 }
 

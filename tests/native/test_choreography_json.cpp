@@ -175,6 +175,12 @@ TEST_CASE("motion and schedule names") {
         std::string::npos);
   CHECK(errorOf(lineFile(4, R"(,"settings":{"schedule":"linear"})")) ==
         "settings.schedule: unknown schedule \"linear\" (halving or fixed)");
+  CHECK(parseChoreography(lineFile(4, R"(,"settings":{"solver":"paper"})")).value.settings.solver ==
+        Solver::Paper);
+  CHECK(parseChoreography(lineFile(4, "")).value.settings.solver == Solver::Steady);
+  CHECK(errorOf(lineFile(4, R"(,"settings":{"solver":"fast"})")) ==
+        "settings.solver: unknown solver \"fast\" (steady or paper)");
+  CHECK(errorOf(lineFile(4, R"(,"settings":{"solver":1})")).rfind("settings.solver: ", 0) == 0);
   CHECK(errorOf(lineFile(4, R"(,"settings":{"motion":"spiral"})")) ==
         "settings.motion: spiral needs exactly 2 dancers");
 }
@@ -229,7 +235,7 @@ TEST_CASE("the writer fills default dancers and writes every field") {
   CHECK(j["links"] == nlohmann::json::parse("[[0,1],[1,2]]"));
   CHECK(j["pins"] == nlohmann::json::array());
   CHECK(j["formations"] == nlohmann::json::array());
-  CHECK(j["settings"] == nlohmann::json::parse(R"({"motion":"samba","frames":30,"radius":150,"spread":8,
+  CHECK(j["settings"] == nlohmann::json::parse(R"({"motion":"samba","frames":30,"radius":150,"solver":"steady","spread":8,
       "schedule":"halving","step":0.5,"maxPasses":1000,"tolerance":1e-6})"));
   ParsedChoreography back = parseChoreography(j.dump());
   REQUIRE(back.error == "");

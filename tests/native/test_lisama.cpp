@@ -1,9 +1,13 @@
 // LISAMA (paper, section 4): the local fit of eq. 7, its regularisation and its prediction.
 #include "lisama.h"
 
+#include "affine.h"
+
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <random>
 
 using namespace samba;
 using Eigen::Matrix2d;
@@ -31,7 +35,7 @@ TEST_CASE("neighbours outside the radius are not seen; alone, a dancer moves lin
   const Formation a{Point(0, 0), Point(200, 0)}, c{Point(10, 10), Point(250, 80)};
   const LocalFit fit = fitLocal(a, a, c, 0, 150);
   CHECK_FALSE(fit.hasNeighbours);
-  CHECK((predict(fit, a[0], c[0], 0.25) - Point(2.5, 2.5)).norm() < 1e-15);
+  CHECK((predict(fit, a[0], c[0], 0.25, 1) - Point(2.5, 2.5)).norm() < 1e-15);
 }
 
 TEST_CASE("the prediction is continuous where the fit loses its real steady power") {
@@ -40,15 +44,15 @@ TEST_CASE("the prediction is continuous where the fit loses its real steady powe
   fit.similarity = Matrix2d::Identity();
   auto at = [&](double eps) {
     fit.affine << 1, 0.3, 0, eps;  // det = eps: the fit flips orientation at eps = 0
-    return predict(fit, Point(0, 0), Point(30, 40), 0.5);
+    return predict(fit, Point(0, 0), Point(30, 40), 0.5, 1);
   };
   CHECK((at(1e-9) - at(-1e-9)).norm() < 1e-6);
   CHECK((at(0.5) - at(0.4)).norm() < 5);
   fit.affine << 1, 0.3, 0, 1.1;  // far from the boundary: the fit's own power, untouched
   fit.similarity = 2 * Matrix2d::Identity();
-  const Point own = predict(fit, Point(0, 0), Point(30, 40), 0.5);
+  const Point own = predict(fit, Point(0, 0), Point(30, 40), 0.5, 1);
   fit.similarity = 0.5 * Matrix2d::Identity();
-  CHECK(predict(fit, Point(0, 0), Point(30, 40), 0.5) == own);
+  CHECK(predict(fit, Point(0, 0), Point(30, 40), 0.5, 1) == own);
 }
 
 TEST_CASE("a dancer's neighbours are those inside the radius, with eq. 3's weights, in order") {
@@ -84,11 +88,11 @@ TEST_CASE("a formation's predictions are its dancers' own fits and predictions")
     predictFormation(a, b, c, u, 150, scratch, predictions);
     REQUIRE(predictions.size() == a.size());
     for (int i = 0; i < 5; ++i)
-      CHECK(predictions[i] == predict(fitLocal(a, b, c, i, 150), a[i], c[i], u));
+      CHECK(predictions[i] == a[i] + paperPredictionFactor(fitLocal(a, b, c, i, 150), u) * (c[i] - a[i]));
   }
 }
 
-TEST_CASE("where the fit falls back on the similarity, it counts as much as it explains") {
+TEST_CASE("where the fit falls back on the similarity, a loose one barely strays from linear motion") {
   // The neighbours are mirrored and squashed, L = diag(1, -0.8): no real steady power. The
   // similarity fit is 0.1 I and explains 400 * 0.01 / 328 of their motion.
   const Formation a{Point(0, 0), Point(10, 0), Point(0, 10), Point(-10, 0), Point(0, -10)};
@@ -97,11 +101,111 @@ TEST_CASE("where the fit falls back on the similarity, it counts as much as it e
   const LocalFit fit = fitLocal(a, a, c, 0, 150);
   REQUIRE(fit.hasNeighbours);
   CHECK(fit.similarityExplains == doctest::Approx(4.0 / 328).epsilon(1e-12));
-  // The similarity's own steady power would go 1 / (sqrt(0.1) + 1) = 76% of the way at u = 1/2.
-  const double share = fit.similarityExplains / (std::sqrt(0.1) + 1) + (1 - fit.similarityExplains) * 0.5;
-  CHECK((predict(fit, a[0], c[0], 0.5) - share * c[0]).norm() < 1e-12);
-  // Neighbours that follow one similarity are fully explained.
+  // The similarity's own steady power would go 1 / (sqrt(0.1) + 1) = 76% of the way at u = 1/2;
+  // the prediction stays within a hundredth of the chord of the midpoint.
+  CHECK((predict(fit, a[0], c[0], 0.5, 1) - 0.5 * c[0]).norm() < 0.01 * c[0].norm());
+  // The paper takes the similarity's power all the same.
+  CHECK((a[0] + paperPredictionFactor(fit, 0.5) * c[0] - c[0] / (std::sqrt(0.1) + 1)).norm() < 1e-12);
+  // Neighbours that follow one similarity are fully explained, and followed exactly.
   Formation turned;
   for (const Point& p : a) turned.push_back(Point(0.6 * p.x() - 0.8 * p.y(), 0.8 * p.x() + 0.6 * p.y()));
-  CHECK(fitLocal(a, a, turned, 0, 150).similarityExplains == doctest::Approx(1).epsilon(1e-12));
+  const LocalFit exact = fitLocal(a, a, turned, 0, 150);
+  CHECK(exact.similarityExplains == doctest::Approx(1).epsilon(1e-12));
+  CHECK(exact.affineExplains == doctest::Approx(1).epsilon(1e-12));
+}
+
+namespace {
+
+// Six neighbours about the origin, moved by the linear map L (and translated).
+LocalFit affineNeighbourhood(const Matrix2d& L) {
+  const Formation a{Point(0, 0), Point(40, 5), Point(-12, 35), Point(-30, -20), Point(25, -33), Point(5, 60), Point(-50, 8)};
+  Formation c;
+  for (const Point& p : a) c.push_back(L * p + Point(70, -20));
+  return fitLocal(a, a, c, 0, 150);
+}
+
+Matrix2d turn(double angle, double scale) {
+  Matrix2d m;
+  m << scale * std::cos(angle), -scale * std::sin(angle), scale * std::sin(angle), scale * std::cos(angle);
+  return m;
+}
+
+}  // namespace
+
+TEST_CASE("neighbours moved by an exact affinity are predicted by its steady power") {
+  std::mt19937_64 rng(8);
+  std::uniform_real_distribution<double> unit(0, 1);
+  int checked = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    // A stretch up to 5:1, a shear up to 2, a turn up to 170 degrees with a scale of 0.05 to 8.
+    const double stretch = std::exp((2 * unit(rng) - 1) * std::log(5.0)), shear = 4 * unit(rng) - 2;
+    const double angle = (2 * unit(rng) - 1) * 170 * M_PI / 180;
+    const double scale = std::exp(std::log(0.05) + unit(rng) * std::log(8 / 0.05));
+    Matrix2d s, h;
+    s << stretch, 0, 0, 1 / stretch;
+    h << 1, shear, 0, 1;
+    const Matrix2d L = turn(angle, scale) * h * s;
+    const Turn t = turnOf(L);
+    if (t.sense != 0 && t.cosine < std::cos(170 * M_PI / 180)) continue;
+    const LocalFit fit = affineNeighbourhood(L);
+    for (double u : {0.5, 0.2, 0.9}) {
+      const auto power = steadyPowerFactors(L, u);
+      if (!power) continue;
+      CHECK((predictionFactor(fit, u, 1) - power->translation).norm() < 1e-9);
+      CHECK((predictionFactor(fit, u, -1) - power->translation).norm() < 1e-9);
+      ++checked;
+    }
+  }
+  CHECK(checked > 500);
+}
+
+TEST_CASE("across a half turn the prediction changes continuously, the group's way round") {
+  const Point pa(0, 0), pc(30, 40);
+  auto at = [&](double degrees, int sense) {
+    return predict(affineNeighbourhood(turn(degrees * M_PI / 180, 1.3)), pa, pc, 0.5, sense);
+  };
+  for (int sense : {1, -1}) {
+    double largestStep = 0;
+    for (double degrees = 150; degrees < 210; degrees += 0.01)
+      largestStep = std::max(largestStep, (at(degrees + 0.01, sense) - at(degrees, sense)).norm());
+    // A turn by 0.01 degree moves the prediction by well under 1% of the chord of 50.
+    CHECK(largestStep < 0.1);
+  }
+  // Turns up to 170 degrees either way keep the principal power exactly.
+  for (double degrees : {100.0, 169.9, -169.9}) {
+    const auto power = halfwayTranslationFactor(turn(degrees * M_PI / 180, 1.3));
+    CHECK((at(degrees, 1) - (pa + *power * (pc - pa))).norm() < 1e-9);
+  }
+  // At the half turn itself both senses lean their own way round: mirror images about the chord.
+  const Point up = at(180, 1), down = at(180, -1), mid = (pa + pc) / 2;
+  const Point normal(-0.8, 0.6);
+  CHECK((up - mid).dot(normal) == doctest::Approx(-(down - mid).dot(normal)).epsilon(1e-9));
+  CHECK(std::abs((up - mid).dot(normal)) > 1);
+}
+
+TEST_CASE("a lone neighbour entering the radius moves the prediction continuously") {
+  const Point pa(0, 0), pc(40, 0);
+  auto at = [&](double distance) {
+    const Formation a{pa, Point(0, distance)}, c{pc, pc + Point(-30, 0)};
+    return predict(fitLocal(a, a, c, 0, 150), pa, pc, 0.5, 1);
+  };
+  CHECK((at(149.999) - at(150.001)).norm() < 1e-6);
+  CHECK((at(150.001) - Point(20, 0)).norm() == 0);
+  double largestStep = 0;
+  for (double d = 120; d < 150; d += 0.01) largestStep = std::max(largestStep, (at(d + 0.01) - at(d)).norm());
+  CHECK(largestStep < 0.5);
+}
+
+TEST_CASE("the group turns the way of the least-squares rotation about the centroids") {
+  const Formation a{Point(0, 0), Point(100, 0), Point(50, 80)};
+  Formation left, right;
+  for (const Point& p : a) {
+    left.push_back(turn(0.4, 1) * p + Point(300, 0));
+    right.push_back(turn(-0.4, 2) * p);
+  }
+  CHECK(groupSense(a, left) == 1);
+  CHECK(groupSense(a, right) == -1);
+  // A line reversed about its middle turns by exactly pi: towards +y by convention.
+  const Formation line{Point(0, 0), Point(10, 0), Point(20, 0)}, reversed{Point(20, 0), Point(10, 0), Point(0, 0)};
+  CHECK(groupSense(line, reversed) == 1);
 }

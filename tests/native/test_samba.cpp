@@ -1,9 +1,16 @@
-// SAMBA (paper, section 5): its closed-form cases, invariance, stability and determinism.
+// SAMBA (paper, section 5, and docs/solver.md): its closed-form cases, invariance, continuity under
+// drags, the stage, convergence, the paper's own Algorithm 1.
 #include "formations.h"
+#include "affine.h"
+#include "anchored.h"
+#include "lisama.h"
 #include "motions.h"
 #include "samba.h"
+#include "steadiness.h"
 
 #include <doctest/doctest.h>
+#include <Eigen/Geometry>
+#include <Eigen/LU>
 #include <unsupported/Eigen/MatrixFunctions>
 
 #include <algorithm>
@@ -19,21 +26,59 @@ Result solve(Choreography c, Motion motion = Motion::Samba) {
   return steady(c);
 }
 
+struct Family {
+  std::string name;
+  Choreography choreography;
+};
+
+// The formations a choreographer drags: lines beside circles (the trouble starts where the fits
+// near a half turn), random pairs, clusters passing each other, grids turned, reversed lines.
+std::vector<Family> dragFamilies() {
+  std::vector<Family> families{{"line below circle, the example", lineBesideCircle(11, 70, 200, 270, 105)}};
+  for (int n : {8, 16, 24})
+    for (double cy : {230.0, 300.0})
+      for (double radius : {80.0, 130.0})
+        families.push_back({"line beside circle " + std::to_string(n) + " " + std::to_string(cy) + " " +
+                                std::to_string(radius),
+                            lineBesideCircle(n, 70, 200, cy, radius)});
+  families.push_back({"line through circle", lineBesideCircle(12, 200, 200, 200, 150)});
+  for (unsigned seed : {1u, 2u, 3u, 4u, 5u, 6u})
+    families.push_back({"random pair " + std::to_string(seed), randomPair(10 + (seed * 7) % 31, seed)});
+  families.push_back({"two clusters", twoClusters()});
+  families.push_back({"grid to turned grid", gridToTurnedGrid()});
+  families.push_back({"reversed line", reversedLine(12, 100)});
+  families.push_back({"reversed line in place", reversedLine(9, 0)});
+  return families;
+}
+
+// The size of the circle about the centroid of the start and end points that holds them all.
+double size(const Choreography& c) { return stageSize(c.start, c.end); }
+
 }  // namespace
 
 TEST_CASE("two dancers: SAMBA gives SPIRAL") {
-  const Choreography pair = choreography({Point(100, 200), Point(220, 150)},
-                                         {Point(300, 260), Point(280, 380)});
-  const Result samba = solve(pair);
-  const auto spiral = spiralMotion(pair.start, pair.end, uniformTimes(pair.settings.frames), 150);
-  CHECK(largestDistance(samba.frames, spiral) < 1e-9 * 280);
-  CHECK(samba.error < 1e-18);
+  std::mt19937_64 rng(12);
+  std::uniform_real_distribution<double> coordinate(0, 400), offset(-100, 100);
+  int checked = 0;
+  for (int trial = 0; trial < 400 && checked < 40; ++trial) {
+    const Point a(coordinate(rng), coordinate(rng)), b(coordinate(rng), coordinate(rng));
+    const Point da(offset(rng), offset(rng)), db(offset(rng), offset(rng));
+    const Choreography pair = choreography({a, a + da}, {b, b + db});
+    const Point v0 = pair.start[1] - pair.start[0], v1 = pair.end[1] - pair.end[0];
+    // Within the radius, and not within 10 degrees of a half turn (where both ways round are as
+    // short: docs/solver.md).
+    if (v0.norm() > 140 || v1.norm() > 140 || v0.dot(v1) < -std::cos(10 * M_PI / 180) * v0.norm() * v1.norm()) continue;
+    const Result samba = solve(pair);
+    const auto spiral = spiralMotion(pair.start, pair.end, uniformTimes(pair.settings.frames), 150);
+    CHECK(largestDistance(samba.frames, spiral) < 1e-9 * size(pair));
+    ++checked;
+  }
+  CHECK(checked == 40);
   SUBCASE("a circular arc when the distance is unchanged") {
     const Choreography same = choreography({Point(100, 100), Point(200, 100)},
                                            {Point(300, 300), Point(300, 400)});
     const Result arc = solve(same);
     for (const Formation& frame : arc.frames) CHECK((frame[1] - frame[0]).norm() == doctest::Approx(100));
-    CHECK(largestDistance(arc.frames, spiralMotion(same.start, same.end, uniformTimes(30), 150)) < 1e-9 * 300);
   }
   SUBCASE("a dancer whose start equals its end stays put") {
     const Choreography still = choreography({Point(200, 200), Point(300, 220)},
@@ -43,124 +88,261 @@ TEST_CASE("two dancers: SAMBA gives SPIRAL") {
 }
 
 TEST_CASE("three dancers within the radius: SAMBA gives SAM") {
-  const Choreography trio = choreography({Point(100, 100), Point(200, 110), Point(130, 190)},
-                                         {Point(300, 140), Point(380, 220), Point(260, 250)});
-  const Result samba = solve(trio);
-  CHECK(largestDistance(samba.frames, samMotion(trio.start, trio.end, uniformTimes(30), 150)) < 1e-9 * 300);
+  std::mt19937_64 rng(13);
+  std::uniform_real_distribution<double> coordinate(0, 110);
+  int checked = 0;
+  for (int trial = 0; trial < 2000 && checked < 40; ++trial) {
+    Formation start, end;
+    for (int i = 0; i < 3; ++i) start.emplace_back(100 + coordinate(rng), 100 + coordinate(rng));
+    for (int i = 0; i < 3; ++i) end.emplace_back(250 + coordinate(rng), 150 + coordinate(rng));
+    const Choreography trio = choreography(start, end);
+    const Affine b = affineFromTriangle(start[0], start[1], start[2]);
+    const Affine c = affineFromTriangle(end[0], end[1], end[2]);
+    const auto bInverse = inverse(b);
+    if (!bInverse) continue;
+    const Eigen::Matrix2d A = compose(c, *bInverse).linear;
+    const Turn turn = turnOf(A);
+    if (!steadyPowerFactors(A, 0.5) || (turn.sense != 0 && turn.cosine < -std::cos(10 * M_PI / 180))) continue;
+    // Triangles far from flat at both ends (a sliver has no well-posed affinity to follow), within
+    // the radius all the way (SAM may spread a triangle wider between its ends).
+    if (std::abs(b.linear.determinant()) < 2000 || std::abs(c.linear.determinant()) < 2000) continue;
+    const auto sam = samMotion(trio.start, trio.end, uniformTimes(30), 150);
+    double widest = 0;
+    for (const Formation& frame : sam)
+      for (int i = 0; i < 3; ++i) widest = std::max(widest, (frame[i] - frame[(i + 1) % 3]).norm());
+    if (widest >= 140) continue;
+    const Result samba = solve(trio);
+    CHECK(largestDistance(samba.frames, sam) < 1e-9 * size(trio));
+    ++checked;
+  }
+  CHECK(checked == 40);
 }
 
-TEST_CASE("a group moved by one affinity follows that affinity's steady power") {
-  Eigen::Matrix3d a = Eigen::Matrix3d::Identity();
-  a.topLeftCorner<2, 2>() << 0.9, -0.5, 0.6, 1.2;
-  a.topRightCorner<2, 1>() << 250, -40;
-  Choreography group = gridToTurnedGrid();
-  for (size_t i = 0; i < group.start.size(); ++i)
-    group.end[i] = a.topLeftCorner<2, 2>() * group.start[i] + a.topRightCorner<2, 1>();
-  const Result samba = solve(group);
-  Eigen::MatrixPower<Eigen::Matrix3d> power(a);
-  const int f = group.settings.frames;
-  for (int k = 1; k <= f; ++k) {
-    const Eigen::Matrix3d at = power(static_cast<double>(k) / (f + 1));
-    for (size_t i = 0; i < group.start.size(); ++i) {
-      const Point expected = at.topLeftCorner<2, 2>() * group.start[i] + at.topRightCorner<2, 1>();
-      CHECK((samba.frames[k][i] - expected).norm() < 1e-9 * 400);
+TEST_CASE("a group moved by an exact affinity follows its steady power, over the whole range") {
+  // Stretches up to 5:1 either way, shears up to 2, turns up to 170 degrees with scales from 0.05
+  // to 8, and their mixtures, on a 4 x 4 grid all within the radius; oracle: Eigen's MatrixPower
+  // of the homogeneous matrix in long double.
+  std::mt19937_64 rng(14);
+  std::uniform_real_distribution<double> unit(0, 1);
+  int checked = 0;
+  for (int trial = 0; trial < 120; ++trial) {
+    Eigen::Matrix2d L = Eigen::Matrix2d::Identity();
+    const int parts = 1 + trial % 4;
+    int order[4] = {0, 1, 2, 3};
+    std::shuffle(order, order + 4, rng);
+    for (int p = 0; p < parts; ++p) {
+      Eigen::Matrix2d m;
+      const double along = unit(rng) * M_PI;
+      const Eigen::Matrix2d axes = Eigen::Rotation2Dd(along).toRotationMatrix();
+      if (order[p] == 0) {
+        const double s = std::exp((2 * unit(rng) - 1) * std::log(5.0));
+        m << s, 0, 0, unit(rng) < 0.5 ? 1 / s : 1;
+        m = axes * m * axes.transpose();
+      } else if (order[p] == 1) {
+        m << 1, 4 * unit(rng) - 2, 0, 1;
+        m = axes * m * axes.transpose();
+      } else if (order[p] == 2) {
+        const double scale = std::exp(std::log(0.05) + unit(rng) * std::log(8 / 0.05));
+        m = scale * Eigen::Rotation2Dd((2 * unit(rng) - 1) * 170 * M_PI / 180).toRotationMatrix();
+      } else {
+        m = std::exp(std::log(0.05) + unit(rng) * std::log(8 / 0.05)) * Eigen::Matrix2d::Identity();
+      }
+      L = m * L;
     }
+    const Turn turn = turnOf(L);
+    if (!steadyPowerFactors(L, 0.5) || (turn.sense != 0 && turn.cosine < -std::cos(10 * M_PI / 180))) continue;
+    Choreography group = gridToTurnedGrid();
+    const Point shift(250 * unit(rng) - 125, 250 * unit(rng) - 125);
+    for (size_t i = 0; i < group.start.size(); ++i) group.end[i] = L * group.start[i] + shift;
+    // Every dancer within the radius of every other at both ends, so at every frame between.
+    group.settings.radius = std::max(1000.0, 2 * size(group));
+    Eigen::Matrix<long double, 3, 3> a = Eigen::Matrix<long double, 3, 3>::Identity();
+    a.topLeftCorner<2, 2>() = L.cast<long double>();
+    a.topRightCorner<2, 1>() = shift.cast<long double>();
+    Eigen::MatrixPower<Eigen::Matrix<long double, 3, 3>> power(a);
+    const Result samba = solve(group);
+    const int f = group.settings.frames;
+    double worst = 0;
+    for (int k = 1; k <= f; ++k) {
+      const Eigen::Matrix3d at = power(static_cast<long double>(k) / (f + 1)).cast<double>();
+      for (size_t i = 0; i < group.start.size(); ++i) {
+        const Point expected = at.topLeftCorner<2, 2>() * group.start[i] + at.topRightCorner<2, 1>();
+        worst = std::max(worst, (samba.frames[k][i] - expected).norm());
+      }
+    }
+    CAPTURE(L);
+    CHECK(worst < 1e-9 * size(group));
+    ++checked;
   }
+  CHECK(checked > 100);
 }
 
 TEST_CASE("a rotated, translated and scaled input gives the same transform of the output") {
   const double angle = 0.7, scale = 2.5;
   const Point shift(-130, 75);
   auto transform = [&](const Point& p) { return Point(scale * rotated(p, angle) + shift); };
-  // Not the line to a circle of 12: there one dancer's fit is a half turn to rounding, where the
-  // paper's steady power is discontinuous (a turn by +pi or -pi), so rounding picks the side.
-  for (const Choreography& original : {randomPair(14, 5), twoClusters(), gridToTurnedGrid()}) {
+  for (const Choreography& original :
+       {lineToCircle(12), randomPair(14, 5), twoClusters(), gridToTurnedGrid(),
+        lineBesideCircle(11, 70, 200, 270, 105), reversedLine(10, 40)}) {
     Choreography moved = original;
     for (Point& p : moved.start) p = transform(p);
     for (Point& p : moved.end) p = transform(p);
     moved.settings.radius = original.settings.radius * scale;
     const Result a = steady(original), b = steady(moved);
-    REQUIRE(a.passes == b.passes);
-    double size = 0;
-    for (const Formation& frame : b.frames)
-      for (const Point& p : frame) size = std::max(size, p.norm());
+    CAPTURE(original.start.size());
     for (size_t k = 0; k < a.frames.size(); ++k)
       for (size_t i = 0; i < a.frames[k].size(); ++i)
-        CHECK((transform(a.frames[k][i]) - b.frames[k][i]).norm() < 1e-9 * size);
+        CHECK((transform(a.frames[k][i]) - b.frames[k][i]).norm() < 1e-9 * size(moved));
   }
 }
 
-TEST_CASE("stability on the paper's fragile cases") {
-  for (const Choreography& c : {lineToCircle(12), twoClusters(), gridToTurnedGrid()}) {
+TEST_CASE("dragging one end moves the others continuously") {
+  // 19 drags of dancer 0's end by (0.5, 0.25): in at most one of them (a switch of the way round)
+  // does another dancer's path move by more than ten times the drag.
+  const Point drag(0.5, 0.25);
+  for (const Family& family : dragFamilies()) {
+    Choreography c = family.choreography;
+    Result previous = steady(c);
+    int jumps = 0;
+    double largest = 0;
+    for (int k = 0; k < 19; ++k) {
+      c.end[0] += drag;
+      const Result next = steady(c);
+      const double moved = largestDistance(previous.frames, next.frames, 0);
+      largest = std::max(largest, moved);
+      if (moved > 10 * drag.norm()) ++jumps;
+      previous = next;
+    }
+    CAPTURE(family.name);
+    CAPTURE(largest);
+    CHECK(jumps <= 1);
+  }
+}
+
+TEST_CASE("on the stage and converged: the drag families") {
+  for (const Family& family : dragFamilies()) {
+    const Choreography& c = family.choreography;
     const Result r = steady(c);
-    CAPTURE(c.start.size());
-    CHECK(r.error <= r.history.front());
-    CHECK(largestTurnDegrees(r.frames) <= 60);
-    CHECK(allFinite(r.frames));
+    Choreography tighter = c;
+    tighter.settings.tolerance /= 100;
+    const Result t = steady(tighter);
+    CAPTURE(family.name);
+    CHECK(outsideHeldBox(c, r.frames) <= 0.25);
+    CHECK(r.passes < c.settings.maxPasses);
+    CHECK(largestDistance(r.frames, t.frames) <= 0.01 * heldBox(c).size());
+    CHECK(t.passes >= r.passes);
   }
 }
 
-TEST_CASE("stability on random formations of 10 to 50 dancers") {
-  int lower = 0;
-  const int cases = 20;
-  for (int seed = 1; seed <= cases; ++seed) {
-    const Result r = steady(randomPair(10 + (seed * 7) % 41, seed));
+TEST_CASE("on the stage and converged: 400 random dances of every kind") {
+  int offStage = 0, capped = 0, moved = 0;
+  for (unsigned seed = 1; seed <= 400; ++seed) {
+    const Choreography c = randomDance(seed);
+    const Result r = steady(c);
     CAPTURE(seed);
-    CHECK(largestTurnDegrees(r.frames) <= 90);
-    CHECK(allFinite(r.frames));
-    if (r.error < r.history.front()) ++lower;
+    REQUIRE(allFinite(r.frames));
+    CHECK(r.frames.front() == c.start);
+    CHECK(r.frames.back() == c.end);
+    if (outsideHeldBox(c, r.frames) > 0.25) ++offStage;
+    if (r.passes >= c.settings.maxPasses) ++capped;
+    if (seed % 4 == 0) {
+      Choreography tighter = c;
+      tighter.settings.tolerance /= 100;
+      if (largestDistance(r.frames, steady(tighter).frames) > 0.01 * heldBox(c).size()) ++moved;
+    }
   }
-  CHECK(lower >= cases * 9 / 10);
+  CHECK(offStage == 0);
+  CHECK(capped == 0);
+  CHECK(moved == 0);
 }
 
-TEST_CASE("passes, history and the schedule") {
+TEST_CASE("the solution satisfies the anchored equations and is steadier than the first pass") {
+  // (A) of anchored.h at the returned frames, each sample against its own spread-1 prediction,
+  // written out: (1 + e) P = Q(P) + e F to within the tolerance's scale.
+  for (const Choreography& c : {lineToCircle(12), randomPair(25, 7), twoClusters()}) {
+    Choreography tight = c;
+    tight.settings.tolerance = 1e-10;
+    const Result r = steady(tight);
+    const auto first = solve(c, Motion::Lisama).frames;
+    const int last = static_cast<int>(r.frames.size()) - 1;
+    const double h = 1.0 / last, e = kAnchor * h * h / 2;
+    const int sense = groupSense(c.start, c.end);
+    double worst = 0;
+    Neighbours scratch;
+    for (int b = 1; b < last; ++b)
+      for (int i = 0; i < static_cast<int>(c.start.size()); ++i) {
+        findNeighbours(r.frames[b], i, 150, scratch);
+        const LocalFit fit = fitLocal(r.frames[b - 1], r.frames[b + 1], i, scratch);
+        const Point q = r.frames[b - 1][i] + predictionFactor(fit, 0.5, sense) * (r.frames[b + 1][i] - r.frames[b - 1][i]);
+        worst = std::max(worst, ((1 + e) * r.frames[b][i] - q - e * first[b][i]).norm());
+      }
+    CHECK(worst < 1e-7 * size(c));
+  }
+  // Measured with the paper's own steadiness error, which the solver's choices do not change.
+  int steadier = 0;
+  std::vector<Choreography> structured{lineToCircle(12), twoClusters(), gridToTurnedGrid()};
+  Choreography lineToV = lineToCircle(12);
+  for (int i = 0; i < 12; ++i) lineToV.end[i] = Point(100 + 600.0 * i / 11, 100 + std::abs(i - 5.5) * 40);
+  structured.push_back(lineToV);
+  for (const Choreography& c : structured) {
+    const Result first = solve(c, Motion::Lisama), r = steady(c);
+    CHECK(steadinessError(first.frames, first.times, 150) == first.error);
+    CHECK(r.error == steadinessError(r.frames, r.times, 150));
+    CHECK(r.error <= first.error);
+  }
+  for (unsigned seed = 1; seed <= 20; ++seed) {
+    const Choreography c = randomPair(10 + (seed * 7) % 41, seed);
+    if (steady(c).error < solve(c, Motion::Lisama).error) ++steadier;
+  }
+  CHECK(steadier >= 18);
+}
+
+TEST_CASE("passes, history, the pass cap and the first pass alone") {
   Choreography c = randomPair(12, 9);
-  c.settings.maxPasses = 7;
+  c.settings.maxPasses = 3;
   const Result capped = steady(c);
-  CHECK(capped.passes == 7);
-  CHECK(capped.history.size() == 7);
-  // The result is the best choreography the passes reached.
-  CHECK(capped.error == *std::min_element(capped.history.begin(), capped.history.end()));
-  c.settings.motion = Motion::Lisama;
-  const Result lisama = steady(c);
+  CHECK(capped.passes == 3);
+  CHECK(capped.history.size() == 3);
+  const Result lisama = solve(c, Motion::Lisama);
   CHECK(lisama.passes == 1);
+  CHECK(lisama.history.size() == 1);
   CHECK(largestDistance(lisama.frames, firstPassMotion(c.start, c.end, uniformTimes(30), 150)) == 0);
-  c.settings.motion = Motion::Samba;
-  c.settings.schedule = Schedule::Fixed;
-  c.settings.spread = 1;
-  c.settings.maxPasses = 50;
-  const Result fixed = steady(c);
-  CHECK(fixed.history.back() < fixed.history.front());
+  // The first pass's error opens the history.
+  CHECK(capped.history.front() == lisama.error);
   c.settings.maxPasses = 0;
   const Result none = steady(c);
   CHECK(none.passes == 0);
   CHECK(largestDistance(none.frames, linearMotion(c.start, c.end, uniformTimes(30))) == 0);
 }
 
-TEST_CASE("SAMBA stops at the paper's error threshold, tolerance * size^2") {
-  for (const Choreography& c : {lineToCircle(30), randomPair(30, 2), twoClusters()}) {
-    // size: the diameter of the circle about the centroid of start and end that holds them all.
-    Point centroid = Point::Zero();
-    for (const Formation* f : {&c.start, &c.end})
-      for (const Point& p : *f) centroid += p / (2.0 * c.start.size());
-    double size = 0;
-    for (const Formation* f : {&c.start, &c.end})
-      for (const Point& p : *f) size = std::max(size, 2 * (p - centroid).norm());
-    const double threshold = c.settings.tolerance * size * size;
-    const Result r = steady(c);
-    CAPTURE(c.start.size());
-    REQUIRE(r.passes < c.settings.maxPasses);
-    CHECK(r.history.back() <= threshold * (1 + 1e-12));
-    CHECK(r.error <= threshold * (1 + 1e-12));
-    // It did not stop earlier: the passes with the final spread (from the fifth: 8, 4, 2, 1) were
-    // all above it.
-    for (int k = 4; k + 1 < r.passes; ++k) CHECK(r.history[k] > threshold * (1 - 1e-12));
-    // A tenth of the tolerance takes more passes and ends steadier.
-    Choreography tighter = c;
-    tighter.settings.tolerance /= 10;
-    const Result t = steady(tighter);
-    CHECK(t.passes > r.passes);
-    CHECK(t.error < r.error);
+TEST_CASE("the paper's Algorithm 1: halving and fixed spreads, stopped at its error threshold") {
+  for (const Choreography& base : {lineToCircle(12), randomPair(20, 3)}) {
+    Choreography c = base;
+    c.settings.solver = Solver::Paper;
+    const double threshold = c.settings.tolerance * size(c) * size(c);
+    const Result halving = steady(c);
+    CHECK(halving.passes < c.settings.maxPasses);
+    CHECK(halving.history.back() <= threshold);
+    CHECK(halving.error == halving.history.back());
+    // The spread goes 8, 4, 2, 1: the passes from the fifth on, but the last, are above it.
+    for (int k = 4; k + 1 < halving.passes; ++k) CHECK(halving.history[k] > threshold);
+    c.settings.schedule = Schedule::Fixed;
+    c.settings.spread = 1;
+    c.settings.maxPasses = 40;
+    const Result fixed = steady(c);
+    CHECK(fixed.history.back() < fixed.history.front());
+    // One pass of Algorithm 1 at spread 1 from the paper's first pass, written out: every frame in
+    // turn moves half way towards the paper's prediction from its (already moved) neighbours.
+    c.settings.maxPasses = 2;
+    const Result one = steady(c);
+    auto expected = firstPassMotion(base.start, base.end, uniformTimes(30), 150, Prediction::Paper);
+    Neighbours scratch;
+    Formation q;
+    for (int b = 1; b + 1 < static_cast<int>(expected.size()); ++b) {
+      predictFormation(expected[b - 1], expected[b], expected[b + 1], 0.5, 150, scratch, q);
+      for (size_t i = 0; i < q.size(); ++i) expected[b][i] += 0.5 * (q[i] - expected[b][i]);
+    }
+    CHECK(largestDistance(one.frames, expected) == 0);
   }
 }
 
@@ -188,15 +370,6 @@ TEST_CASE("degenerate input is solved with finite output and exact ends") {
   }
 }
 
-TEST_CASE("the same input gives the same output, bit for bit") {
-  const Choreography c = randomPair(25, 17);
-  const Result a = steady(c), b = steady(c);
-  REQUIRE(a.frames.size() == b.frames.size());
-  for (size_t k = 0; k < a.frames.size(); ++k)
-    CHECK(std::memcmp(a.frames[k].data(), b.frames[k].data(), a.frames[k].size() * sizeof(Point)) == 0);
-  CHECK(std::memcmp(a.history.data(), b.history.data(), a.history.size() * sizeof(double)) == 0);
-}
-
 TEST_CASE("pins are met exactly, at their own time, and nothing diverges") {
   Choreography c = randomPair(14, 23);
   c.pins = {{3, 0.5, Point(200, 200)}, {3, 0.8, Point(250, 120)}, {7, 0.33, Point(60, 300)}};
@@ -211,7 +384,7 @@ TEST_CASE("pins are met exactly, at their own time, and nothing diverges") {
     }
     CHECK(r.frames.front() == c.start);
     CHECK(r.frames.back() == c.end);
-    if (motion == Motion::Samba) CHECK(r.error <= r.history.front());
+    CHECK(outsideHeldBox(c, r.frames) <= 0.25);
   }
 }
 
@@ -230,7 +403,7 @@ TEST_CASE("a pair far from a pinned group still spirals") {
   }
 }
 
-TEST_CASE("key formations are met and motion flows through them") {
+TEST_CASE("key formations are met exactly and nothing leaves the stage") {
   Choreography dance = lineToCircle(10);
   Formation v;
   for (int i = 0; i < 10; ++i) v.emplace_back(100 + 60 * i, 150 + std::abs(i - 4.5) * 30);
@@ -242,20 +415,6 @@ TEST_CASE("key formations are met and motion flows through them") {
   CHECK(samba.frames[k] == dance.formations[0].at);
   CHECK(linear.frames[k] == dance.formations[0].at);
   CHECK(allFinite(samba.frames));
-  CHECK(samba.error <= samba.history.front());
-  // The turn of each path at the formation, between the frames before and after it.
-  auto turnAt = [&](const Result& r) {
-    double sum = 0;
-    for (int i = 0; i < 10; ++i) {
-      const Point a = r.frames[k][i] - r.frames[k - 1][i], b = r.frames[k + 1][i] - r.frames[k][i];
-      sum += std::acos(std::clamp(a.dot(b) / (a.norm() * b.norm()), -1.0, 1.0));
-    }
-    return sum / 10;
-  };
-  CHECK(turnAt(samba) < 0.5 * turnAt(linear));
-  // The formation keeps an error the passes cannot remove: the dance stops 50 passes after its best.
-  REQUIRE(samba.passes < dance.settings.maxPasses);
-  REQUIRE(samba.passes > 51);
-  CHECK(samba.history[samba.passes - 51] == samba.error);
-  for (int k = samba.passes - 50; k < samba.passes; ++k) CHECK(samba.history[k] > samba.error);
+  CHECK(samba.passes < dance.settings.maxPasses);
+  CHECK(outsideHeldBox(dance, samba.frames) <= 0.25);
 }

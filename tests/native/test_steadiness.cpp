@@ -37,8 +37,8 @@ TEST_CASE("the error with its predictions kept is the same error, and each predi
   double sum = 0;
   for (size_t b = 1; b + 1 < frames.size(); ++b) {
     for (size_t i = 0; i < 12; ++i) {
-      const Point q = predict(fitLocal(frames[b - 1], frames[b], frames[b + 1], static_cast<int>(i), 150),
-                              frames[b - 1][i], frames[b + 1][i], 0.5);
+      const LocalFit fit = fitLocal(frames[b - 1], frames[b], frames[b + 1], static_cast<int>(i), 150);
+      const Point q = frames[b - 1][i] + paperPredictionFactor(fit, 0.5) * (frames[b + 1][i] - frames[b - 1][i]);
       CHECK(predictions[b][i] == q);
       sum += (q - frames[b][i]).squaredNorm();
     }

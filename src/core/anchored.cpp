@@ -1,0 +1,262 @@
+#include "anchored.h"
+
+#include "banded.h"
+#include "lisama.h"
+#include "timeline.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace samba {
+
+using Eigen::Matrix2d;
+
+namespace {
+
+// Anderson acceleration keeps this many past corrections (5 took the fewest passes over the bench
+// cases; 0, plain passes, cycled on a third of the random ones) and moves half of the way the mixed
+// correction points (with the whole way the passes overshot on lines beside circles).
+constexpr int kMixedPasses = 5;
+constexpr double kMixing = 0.5;
+// An attempt that has not lowered its largest correction for this many passes, or has run this
+// many, has stalled: it starts again with kappa doubled (random dances that stalled cycled between
+// two fits of one sample; doubled, 1 in 600 needed a second attempt and none a third).
+constexpr int kStallPasses = 25;
+constexpr int kAttemptPasses = 200;
+
+// The mixing of the last kMixedPasses (iterate, correction) differences, in plain loops (Eigen's
+// reductions sum in another order when vectorised natively than in WebAssembly).
+class AndersonMixing {
+ public:
+  explicit AndersonMixing(size_t size) : previousX_(size), previousF_(size), gamma_(kMixedPasses) {
+    for (int k = 0; k < kMixedPasses; ++k) {
+      dX_[k].resize(size);
+      dF_[k].resize(size);
+    }
+  }
+
+  void clear() {
+    count_ = 0;
+    havePrevious_ = false;
+  }
+
+  // The next iterate from x and its correction f (both of the given size), into next.
+  void next(const std::vector<double>& x, const std::vector<double>& f, std::vector<double>& next) {
+    const size_t size = x.size();
+    if (havePrevious_) {
+      const int slot = newest_ = (newest_ + 1) % kMixedPasses;
+      for (size_t j = 0; j < size; ++j) {
+        dX_[slot][j] = x[j] - previousX_[j];
+        dF_[slot][j] = f[j] - previousF_[j];
+      }
+      count_ = std::min(count_ + 1, kMixedPasses);
+    }
+    previousX_ = x;
+    previousF_ = f;
+    havePrevious_ = true;
+    for (size_t j = 0; j < size; ++j) next[j] = x[j] + kMixing * f[j];
+    if (count_ == 0) return;
+    // gamma minimises |f - dF gamma|: (dF^T dF + tiny I) gamma = dF^T f, by Cholesky.
+    double a[kMixedPasses][kMixedPasses], g[kMixedPasses];
+    for (int p = 0; p < count_; ++p) {
+      const std::vector<double>& dp = dF_[slotOf(p)];
+      double sum = 0;
+      for (size_t j = 0; j < size; ++j) sum += dp[j] * f[j];
+      g[p] = sum;
+      for (int q = 0; q <= p; ++q) {
+        const std::vector<double>& dq = dF_[slotOf(q)];
+        double product = 0;
+        for (size_t j = 0; j < size; ++j) product += dp[j] * dq[j];
+        a[p][q] = a[q][p] = product;
+      }
+    }
+    double trace = 0;
+    for (int p = 0; p < count_; ++p) trace += a[p][p];
+    if (!(trace > 0)) return;
+    for (int p = 0; p < count_; ++p) a[p][p] += 1e-10 * trace;
+    for (int p = 0; p < count_; ++p) {
+      for (int q = 0; q <= p; ++q) {
+        double sum = a[p][q];
+        for (int k = 0; k < q; ++k) sum -= a[p][k] * a[q][k];
+        a[p][q] = p == q ? std::sqrt(std::max(sum, std::numeric_limits<double>::min())) : sum / a[q][q];
+      }
+    }
+    for (int p = 0; p < count_; ++p) {
+      double sum = g[p];
+      for (int k = 0; k < p; ++k) sum -= a[p][k] * gamma_[k];
+      gamma_[p] = sum / a[p][p];
+    }
+    for (int p = count_ - 1; p >= 0; --p) {
+      double sum = gamma_[p];
+      for (int k = p + 1; k < count_; ++k) sum -= a[k][p] * gamma_[k];
+      gamma_[p] = sum / a[p][p];
+    }
+    for (int p = 0; p < count_; ++p) {
+      const std::vector<double>& dx = dX_[slotOf(p)];
+      const std::vector<double>& df = dF_[slotOf(p)];
+      for (size_t j = 0; j < size; ++j) next[j] -= gamma_[p] * (dx[j] + kMixing * df[j]);
+    }
+  }
+
+ private:
+  // The p-th newest stored difference, p = 0 the newest.
+  int slotOf(int p) const { return (newest_ - p + kMixedPasses) % kMixedPasses; }
+
+  std::vector<double> dX_[kMixedPasses], dF_[kMixedPasses];
+  std::vector<double> previousX_, previousF_;
+  std::vector<double> gamma_;
+  int count_ = 0, newest_ = 0;
+  bool havePrevious_ = false;
+};
+
+// One dancer's path as the banded normal equations of (A) with the factors fixed, solved for the
+// correction of its free samples (zero at held ones). The unknowns are the 2 (m + 1) coordinates of
+// frames 0..m; a frame's equation couples it with its two neighbours, so the normal matrix has a
+// half bandwidth of 5.
+class PathSolver {
+ public:
+  explicit PathSolver(int frames) : dimension_(2 * frames), band_(dimension_ * (kBand + 1)), rhs_(dimension_) {}
+
+  void correct(const Frames& frames, const std::vector<Formation>& first,
+               const std::vector<Matrix2d>& factors, const std::vector<double>& anchor, int dancer,
+               std::vector<Point>& correction) {
+    const std::vector<Formation>& p = frames.positions;
+    const int last = frames.last(), n = frames.dancers;
+    std::fill(band_.begin(), band_.end(), 0.0);
+    std::fill(rhs_.begin(), rhs_.end(), 0.0);
+    for (int b = 1; b < last; ++b) {
+      if (frames.isHeld(b, dancer)) continue;
+      const Matrix2d& G = factors[b * n + dancer];
+      const double e = anchor[b];
+      // The residual of (A) and its derivatives by the samples of frames b - 1, b and b + 1.
+      const Matrix2d jacobian[3] = {G - Matrix2d::Identity(), (1 + e) * Matrix2d::Identity(), -G};
+      const Point residual = (1 + e) * p[b][dancer] -
+                             (p[b - 1][dancer] + G * (p[b + 1][dancer] - p[b - 1][dancer])) -
+                             e * first[b][dancer];
+      for (int x = 0; x < 3; ++x) {
+        const int fx = b - 1 + x;
+        if (frames.isHeld(fx, dancer)) continue;
+        const Point gradient = jacobian[x].transpose() * residual;
+        rhs_[2 * fx] -= gradient.x();
+        rhs_[2 * fx + 1] -= gradient.y();
+        for (int y = 0; y <= x; ++y) {
+          const int fy = b - 1 + y;
+          if (frames.isHeld(fy, dancer)) continue;
+          const Matrix2d block = jacobian[x].transpose() * jacobian[y];
+          for (int cx = 0; cx < 2; ++cx)
+            for (int cy = 0; cy < 2; ++cy) {
+              const int row = 2 * fx + cx, column = 2 * fy + cy;
+              if (column <= row) band_[row * (kBand + 1) + (row - column)] += block(cx, cy);
+            }
+        }
+      }
+    }
+    // Held samples do not move: their rows are the identity with a zero right-hand side.
+    for (int f = 0; f <= last; ++f)
+      if (frames.isHeld(f, dancer))
+        for (int c = 0; c < 2; ++c) band_[(2 * f + c) * (kBand + 1)] = 1;
+    solveBandedPositiveDefinite(band_, dimension_, kBand, rhs_);
+    for (int b = 0; b <= last; ++b) correction[b] = Point(rhs_[2 * b], rhs_[2 * b + 1]);
+  }
+
+ private:
+  static constexpr int kBand = 5;
+  int dimension_;
+  std::vector<double> band_, rhs_;
+};
+
+}  // namespace
+
+AnchoredSolve solveAnchored(Frames& frames, double radius, double tolerance, int maxPasses,
+                            double size) {
+  const std::vector<Formation> first = frames.positions;
+  const int last = frames.last(), n = frames.dancers;
+  AnchoredSolve solve;
+  std::vector<double> anchor(last + 1, 0.0);
+  auto setAnchor = [&](double kappa) {
+    solve.anchor = kappa;
+    for (int b = 1; b < last; ++b) {
+      const double h = (frames.times[b + 1] - frames.times[b - 1]) / 2;
+      anchor[b] = kappa * h * h / 2;
+    }
+  };
+  setAnchor(kAnchor);
+
+  const size_t unknowns = 2 * static_cast<size_t>(n) * (last + 1);
+  std::vector<Matrix2d> factors((last + 1) * n, Matrix2d::Identity());
+  std::vector<double> x(unknowns), f(unknowns), next(unknowns);
+  std::vector<Point> path(last + 1);
+  AndersonMixing mixing(unknowns);
+  PathSolver solver(last + 1);
+  Neighbours scratch;
+  const double threshold = tolerance * size;
+  int attemptPasses = 0, sinceSmaller = 0;
+  double smallest = std::numeric_limits<double>::infinity();
+
+  while (true) {
+    std::vector<Formation>& p = frames.positions;
+    // The factors of the current choreography, and its steadiness error by the paper's prediction
+    // from the same fits.
+    double error = 0;
+    for (int b = 1; b < last; ++b) {
+      const double u = fractionBetween(frames.times, b - 1, b, b + 1);
+      for (int i = 0; i < n; ++i) {
+        findNeighbours(p[b], i, radius, scratch);
+        const LocalFit fit = fitLocal(p[b - 1], p[b + 1], i, scratch);
+        factors[b * n + i] = predictionFactor(fit, u, frames.sense[b]);
+        const Point q = p[b - 1][i] + paperPredictionFactor(fit, u) * (p[b + 1][i] - p[b - 1][i]);
+        error += (q - p[b][i]).squaredNorm();
+      }
+    }
+    solve.history.push_back(last > 1 ? error / (static_cast<double>(last - 1) * n) : 0);
+    if (solve.passes >= maxPasses) break;
+
+    double largest = 0;
+    for (int i = 0; i < n; ++i) {
+      solver.correct(frames, first, factors, anchor, i, path);
+      for (int b = 0; b <= last; ++b) {
+        const size_t j = 2 * (static_cast<size_t>(b) * n + i);
+        x[j] = p[b][i].x();
+        x[j + 1] = p[b][i].y();
+        f[j] = path[b].x();
+        f[j + 1] = path[b].y();
+        largest = std::max(largest, path[b].norm());
+      }
+    }
+    ++solve.passes;
+    if (largest <= threshold) {
+      for (int b = 1; b < last; ++b)
+        for (int i = 0; i < n; ++i) {
+          const size_t j = 2 * (static_cast<size_t>(b) * n + i);
+          p[b][i] += Point(f[j], f[j + 1]);
+        }
+      break;
+    }
+    ++attemptPasses;
+    if (largest < smallest) {
+      smallest = largest;
+      sinceSmaller = 0;
+    } else {
+      ++sinceSmaller;
+    }
+    if (sinceSmaller >= kStallPasses || attemptPasses >= kAttemptPasses) {
+      setAnchor(2 * solve.anchor);
+      p = first;
+      mixing.clear();
+      attemptPasses = sinceSmaller = 0;
+      smallest = std::numeric_limits<double>::infinity();
+      continue;
+    }
+    mixing.next(x, f, next);
+    for (int b = 1; b < last; ++b)
+      for (int i = 0; i < n; ++i) {
+        if (frames.isHeld(b, i)) continue;
+        const size_t j = 2 * (static_cast<size_t>(b) * n + i);
+        p[b][i] = Point(next[j], next[j + 1]);
+      }
+  }
+  return solve;
+}
+
+}  // namespace samba

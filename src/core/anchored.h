@@ -1,0 +1,46 @@
+// anchored.h: SAMBA Studio's steadied choreography, the solution of the anchored steadiness problem
+// (docs/solver.md gives the formulation, why it is well posed and how it reduces to the paper's
+// closed forms).
+//
+// Unknowns: the samples P_b,i (frame b, dancer i) that are not held (frames.h). The spread-1 LISAMA
+// prediction of a sample from its neighbours in the frames before and after it is
+//     Q_b,i(P) = P_b-1,i + G_b,i(P) (P_b+1,i - P_b-1,i),
+// G the factor of lisama.h's predictionFactor (weights from frame b, time u of frame b between its
+// neighbours). The solution satisfies, for every sample not held,
+//     (1 + e_b) P_b,i = Q_b,i(P) + e_b F_b,i,                                            (A)
+// F the frames as given (the first pass), e_b = kappa h_b^2 / 2 with h_b the mean spacing of the
+// frame times around b: a pull towards the first pass, scaled so that it means the same in
+// continuous time for any number of frames. A steady choreography (Q = P, as the paper's closed
+// forms are) that is also the first pass solves (A) exactly.
+//
+// solveAnchored solves (A) by passes of a lagged iteration: each pass takes the factors G at the
+// current choreography and solves the linear least-squares problem of (A) per dancer exactly (a
+// banded Cholesky solve over its path), mixed with the previous passes' corrections (Anderson
+// acceleration). It stops once no sample's correction exceeds tolerance * size, after maxPasses
+// passes in all (counting the first pass), or, where the iteration does not settle (no smaller
+// largest correction in 25 passes, or 200 passes), starts again from the first pass with kappa
+// doubled: the result is then the solution with the weakest pull of kappa * 2^k that the passes
+// reach. frames.positions holds the result; history[p] the paper's steadiness error
+// (steadiness.h) after pass p + 1, the first pass's first.
+#pragma once
+
+#include "frames.h"
+
+#include <vector>
+
+namespace samba {
+
+// kappa of (A): measured in docs/solver.md (100 keeps every drag family continuous and converged;
+// 30 let the lines beside circles jump, 300 left the steadiness error twice as high).
+constexpr double kAnchor = 100;
+
+struct AnchoredSolve {
+  int passes = 1;
+  std::vector<double> history;
+  double anchor = kAnchor;  // the kappa of the returned solution
+};
+
+AnchoredSolve solveAnchored(Frames& frames, double radius, double tolerance, int maxPasses,
+                            double size);
+
+}  // namespace samba

@@ -50,7 +50,8 @@ else()
   target_link_libraries(samba_cli_tests PRIVATE samba_core doctest::doctest)
   target_compile_options(samba_cli_tests PRIVATE -Wall -Wextra)
   target_compile_definitions(samba_cli_tests PRIVATE
-                             SAMBA_CHOREO_PATH="$<TARGET_FILE:samba-choreo>")
+                             SAMBA_CHOREO_PATH="$<TARGET_FILE:samba-choreo>"
+                             SAMBA_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/tests/data")
   add_dependencies(samba_cli_tests samba-choreo)
   add_test(NAME samba_cli_tests COMMAND samba_cli_tests)
 endif()

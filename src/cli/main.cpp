@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <exception>
 #include <string>
@@ -30,11 +31,14 @@ const char* const kUsage = R"(samba-choreo: steadied group choreographies (SAMBA
 Usage:
   samba-choreo steady [FILE]       read a choreography from FILE (or standard input when FILE is
                                    absent or -), write the steadied result as JSON to standard output
-  samba-choreo steadiness [FILE]   read {"frames": [formation, ...], "settings": {"radius": 150}}
+  samba-choreo steadiness [FILE]   read {"frames": [formation, ...], "times": [t, ...],
+                                   "settings": {"radius": 150}} (times optional, evenly spaced)
                                    (2..2002 frames of the same 1..10000 points; a result file works
                                    as it is) and print {"error": E}, the paper's steadiness error
   samba-choreo bench               time the solver: one JSON line per case (line-circle and random,
                                    10, 30, 100, 300 dancers, 30 frames, 400 x 400 stage, radius 150)
+  samba-choreo bench digest        one hash of every bench case's result bits (tests/data holds the
+                                   expected one: a change of the solver's bits is a decision)
   samba-choreo bench formations    the turn of the paths at key formations (degrees between the
                                    frame before and after), SAMBA against per-transition LINEAR
   samba-choreo --help | -h         this text
@@ -109,7 +113,9 @@ int runSteadiness(const std::string& file) {
   if (!input.error.empty()) return fail(kBadInput, input.error);
   samba::ParsedFrames parsed = samba::parseFrames(input.text);
   if (!parsed.error.empty()) return fail(kBadInput, input.source + ": " + parsed.error);
-  double error = samba::steadinessError(parsed.frames, parsed.radius);
+  double error = parsed.times.empty()
+                     ? samba::steadinessError(parsed.frames, parsed.radius)
+                     : samba::steadinessError(parsed.frames, parsed.times, parsed.radius);
   if (!std::isfinite(error))
     return fail(kFailure, "internal error: the steadiness error is not a finite number");
   return writeOutput(nlohmann::json{{"error", error}}.dump());
@@ -119,26 +125,35 @@ int runSteadiness(const std::string& file) {
 // nearest to the decimal, which the JSON writer then prints short (58419 * 1e-5 would not be).
 double rounded(double value, double scale) { return std::round(value * scale) / scale; }
 
-// Median wall time to convergence over repeated runs: at least 5 runs and about 0.5 s per case.
-int runBench() {
+// Median wall time of a whole solve over repeated runs: at least 5 runs and about 0.5 s.
+double medianMilliseconds(const samba::Choreography& choreography, samba::Result& result) {
   using Clock = std::chrono::steady_clock;
   constexpr int kMinRuns = 5;
-  constexpr double kMinSecondsPerCase = 0.5;
+  constexpr double kMinSeconds = 0.5;
+  std::vector<double> milliseconds;
+  double totalSeconds = 0;
+  while (static_cast<int>(milliseconds.size()) < kMinRuns || totalSeconds < kMinSeconds) {
+    Clock::time_point begin = Clock::now();
+    result = samba::steady(choreography);
+    std::chrono::duration<double> elapsed = Clock::now() - begin;
+    milliseconds.push_back(elapsed.count() * 1000);
+    totalSeconds += elapsed.count();
+  }
+  std::sort(milliseconds.begin(), milliseconds.end());
+  size_t middle = milliseconds.size() / 2;
+  return milliseconds.size() % 2 ? milliseconds[middle]
+                                 : (milliseconds[middle - 1] + milliseconds[middle]) / 2;
+}
+
+// Each bench case to convergence with the default solver, and with the paper's Algorithm 1 beside
+// it (the same case, settings.solver paper).
+int runBench() {
   for (const samba::BenchCase& benchCase : samba::benchCases()) {
-    std::vector<double> milliseconds;
-    double totalSeconds = 0;
-    samba::Result result;
-    while (static_cast<int>(milliseconds.size()) < kMinRuns || totalSeconds < kMinSecondsPerCase) {
-      Clock::time_point begin = Clock::now();
-      result = samba::steady(benchCase.choreography);
-      std::chrono::duration<double> elapsed = Clock::now() - begin;
-      milliseconds.push_back(elapsed.count() * 1000);
-      totalSeconds += elapsed.count();
-    }
-    std::sort(milliseconds.begin(), milliseconds.end());
-    size_t middle = milliseconds.size() / 2;
-    double median = milliseconds.size() % 2 ? milliseconds[middle]
-                                            : (milliseconds[middle - 1] + milliseconds[middle]) / 2;
+    samba::Result result, paper;
+    const double median = medianMilliseconds(benchCase.choreography, result);
+    samba::Choreography paperCase = benchCase.choreography;
+    paperCase.settings.solver = samba::Solver::Paper;
+    const double paperMedian = medianMilliseconds(paperCase, paper);
     nlohmann::ordered_json line = {
         {"case", benchCase.name},
         {"dancers", benchCase.choreography.start.size()},
@@ -147,11 +162,39 @@ int runBench() {
         {"error", result.error},
         {"ms", rounded(median, 1e3)},
         {"msPerPass", rounded(median / std::max(result.passes, 1), 1e5)},
-        {"runs", milliseconds.size()}};
+        {"paperPasses", paper.passes},
+        {"paperError", paper.error},
+        {"paperMs", rounded(paperMedian, 1e3)}};
     int written = writeOutput(line.dump());
     if (written != 0) return written;
   }
   return 0;
+}
+
+// FNV-1a over the bytes of every double of every bench case's result (frames, times, history,
+// error) and its pass count: the same bits give the same digest on every platform.
+int runDigest() {
+  std::uint64_t hash = 1469598103934665603ull;
+  auto mix = [&](const void* data, size_t size) {
+    const unsigned char* bytes = static_cast<const unsigned char*>(data);
+    for (size_t k = 0; k < size; ++k) hash = (hash ^ bytes[k]) * 1099511628211ull;
+  };
+  for (const samba::BenchCase& benchCase : samba::benchCases()) {
+    const samba::Result result = samba::steady(benchCase.choreography);
+    for (const samba::Formation& frame : result.frames)
+      for (const samba::Point& p : frame) {
+        const double xy[2] = {p.x(), p.y()};
+        mix(xy, sizeof xy);
+      }
+    mix(result.times.data(), result.times.size() * sizeof(double));
+    mix(result.history.data(), result.history.size() * sizeof(double));
+    mix(&result.error, sizeof result.error);
+    const std::int64_t passes = result.passes;
+    mix(&passes, sizeof passes);
+  }
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(hash));
+  return writeOutput(nlohmann::json{{"digest", hex}}.dump());
 }
 
 // Mean and largest turn (degrees) of the dancers' paths at the key formations, between the frame
@@ -215,7 +258,8 @@ int main(int argc, char** argv) {
     }
     if (command == "bench") {
       if (args.size() == 2 && args[1] == "formations") return runFormationBench();
-      if (args.size() > 1) return fail(kBadInput, "bench takes no arguments but formations");
+      if (args.size() == 2 && args[1] == "digest") return runDigest();
+      if (args.size() > 1) return fail(kBadInput, "bench takes no arguments but formations or digest");
       return runBench();
     }
   } catch (const std::exception& e) {

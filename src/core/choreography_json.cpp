@@ -393,6 +393,21 @@ ParsedFrames parseFrames(const std::string& text) {
         parsed.radius = readNumber(settings["radius"], "settings.radius");
     }
     parsed.error = checkFrames(parsed.frames, parsed.radius);
+    if (parsed.error.empty() && j.contains("times")) {
+      // A result's frame times (a pin or key formation moves or adds frames, timeline.h).
+      const json& times = requireArray(j["times"], "times", "numbers");
+      if (times.size() != parsed.frames.size())
+        throw InputError("times: has " + std::to_string(times.size()) + " entries, frames has " +
+                         std::to_string(parsed.frames.size()));
+      for (size_t k = 0; k < times.size(); ++k) {
+        const double t = readNumber(times[k], at("times", k));
+        if (k == 0 && t != 0) throw InputError("times[0]: must be 0");
+        if (k + 1 == times.size() && t != 1) throw InputError(at("times", k) + ": must be 1");
+        if (k > 0 && !(t > parsed.times.back()))
+          throw InputError(at("times", k) + ": must be greater than the time before it");
+        parsed.times.push_back(t);
+      }
+    }
   } catch (const InputError& e) {
     parsed.error = e.what();
   }

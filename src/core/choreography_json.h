@@ -22,8 +22,10 @@
 // "fast" ...`, or a message of checkChoreography (validation.h), which every parsed value passes.
 //
 // parseFrames(text) reads the input of a steadiness measurement: {"frames": [formation, ...],
-// "settings": {"radius": r}} with settings and radius optional (radius 150); other fields, and other
-// settings, are ignored so that a result file can be measured as it is. Checked with checkFrames.
+// "times": [t, ...], "settings": {"radius": r}} with times (a result's frame times: 0 first, 1 last,
+// increasing, one per frame; evenly spaced when absent), settings and radius optional (radius 150);
+// other fields, and other settings, are ignored so that a result file can be measured as it is.
+// Checked with checkFrames.
 //
 // writeChoreography(c) writes every field of the format (dancers written as n entries, empty names
 // and colours when c.dancers is empty). writeResult(c, r) writes c's fields followed by `frames`
@@ -49,6 +51,7 @@ struct ParsedChoreography {
 
 struct ParsedFrames {
   std::vector<Formation> frames;
+  std::vector<double> times;  // empty when not given: evenly spaced
   double radius = 150;
   std::string error;  // "" on success
 };

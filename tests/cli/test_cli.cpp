@@ -239,6 +239,49 @@ TEST_CASE("steadiness measures frames, and agrees with the error steady reports"
   CHECK(json::parse(remeasured.out)["error"] == json::parse(solved.out)["error"]);
 }
 
+TEST_CASE("steadiness of a result with pins and a key formation is the solver's own error") {
+  // Pins and key formations move frames off their even times; the result carries them.
+  json dance = json::parse(R"({"start": [[10, 20], [80, 40], [150, 30], [60, 120], [140, 150], [220, 90],
+      [30, 200], [110, 230], [200, 210], [260, 160], [300, 60], [320, 240]],
+    "end": [[300, 250], [240, 310], [180, 280], [320, 180], [90, 300], [150, 200],
+      [260, 100], [40, 260], [120, 110], [200, 40], [60, 60], [280, 20]],
+    "pins": [{"dancer": 3, "t": 0.37, "at": [200, 160]}],
+    "settings": {"frames": 20}})");
+  json formation = json::array();
+  for (size_t i = 0; i < dance["start"].size(); ++i)
+    formation.push_back({(dance["start"][i][0].get<double>() + dance["end"][i][0].get<double>()) / 2 + 25,
+                         (dance["start"][i][1].get<double>() + dance["end"][i][1].get<double>()) / 2});
+  dance["formations"] = json::array({{{"t", 0.61}, {"at", formation}}});
+  Run solved = steadyText(dance.dump());
+  REQUIRE_MESSAGE(solved.exitCode == 0, solved.err);
+  const json result = json::parse(solved.out);
+  bool moved = false;
+  const size_t last = result["times"].size() - 1;
+  for (size_t k = 0; k <= last; ++k) moved = moved || result["times"][k].get<double>() != static_cast<double>(k) / last;
+  REQUIRE(moved);
+  Run measured = runTool("steadiness " + quotedForShell(writeFile("result.json", solved.out).string()));
+  REQUIRE_MESSAGE(measured.exitCode == 0, measured.err);
+  CHECK(json::parse(measured.out)["error"] == result["error"]);
+  // The same frames measured as if evenly spaced give another number.
+  json even = result;
+  even.erase("times");
+  Run evenly = runTool("steadiness " + quotedForShell(writeFile("even.json", even.dump()).string()));
+  REQUIRE_MESSAGE(evenly.exitCode == 0, evenly.err);
+  CHECK(json::parse(evenly.out)["error"] != result["error"]);
+}
+
+TEST_CASE("the same input gives the same bytes in another process, and the bench cases their stored digest") {
+  std::string dancers = "{\"start\": " + points({{0, 0}, {90, 10}, {200, 40}, {40, 150}, {170, 190}, {300, 120}}) +
+                        ", \"end\": " + points({{250, 300}, {120, 260}, {330, 200}, {60, 40}, {210, 80}, {20, 300}}) + "}";
+  const Run first = steadyText(dancers), second = steadyText(dancers);
+  REQUIRE(first.exitCode == 0);
+  CHECK(first.out == second.out);
+  const Run digest = runTool("bench digest");
+  REQUIRE_MESSAGE(digest.exitCode == 0, digest.err);
+  // A change of these bits is a decision: run `samba-choreo bench digest > tests/data/solver-digest.json`.
+  CHECK(json::parse(digest.out) == json::parse(readWhole(fs::path(SAMBA_TEST_DATA) / "solver-digest.json")));
+}
+
 TEST_CASE("steadiness refuses bad frames") {
   auto steadiness = [](const std::string& text) {
     return runTool("steadiness " + quotedForShell(writeFile("frames.json", text).string()));
@@ -253,6 +296,12 @@ TEST_CASE("steadiness refuses bad frames") {
   std::string tooMany = "{\"frames\": [[[0, 0]]";
   for (int k = 1; k < 2003; ++k) tooMany += ", [[0, 0]]";
   checkRefused(steadiness(tooMany + "]}"), "frames: at most 2002 frames");
+  const std::string three = "{\"frames\": [[[0, 0]], [[1, 1]], [[2, 0]]], \"times\": ";
+  checkRefused(steadiness(three + "[0, 1]}"), "times: has 2 entries, frames has 3");
+  checkRefused(steadiness(three + "[0, 0.5, 0.9]}"), "times[2]: must be 1");
+  checkRefused(steadiness(three + "[0.1, 0.5, 1]}"), "times[0]: must be 0");
+  checkRefused(steadiness(three + "[0, 1, 1]}"), "times[2]: must be greater than the time before it");
+  checkRefused(steadiness(three + "[0, \"x\", 1]}"), "times[1]: ");
 }
 
 TEST_CASE("degenerate but valid choreographies are solved to finite frames") {

@@ -174,7 +174,7 @@ int runBench() {
 // FNV-1a over the bytes of every double of every bench case's result (frames, times, history,
 // error) and its pass count: the same bits give the same digest on every platform.
 int runDigest() {
-  std::uint64_t hash = 1469598103934665603ull;
+  std::uint64_t hash = 14695981039346656037ull;
   auto mix = [&](const void* data, size_t size) {
     const unsigned char* bytes = static_cast<const unsigned char*>(data);
     for (size_t k = 0; k < size; ++k) hash = (hash ^ bytes[k]) * 1099511628211ull;

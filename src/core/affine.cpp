@@ -104,11 +104,12 @@ Turn turnOf(const Matrix2d& L) {
   const double a = L(0, 0), b = L(0, 1), c = L(1, 0), d = L(1, 1);
   const double det = a * d - b * c;
   if (!(det > 0)) return {};
-  if (b == 0 && c == 0 && a == d && a < 0) return {1, -1};
-  const double half = (a - d) / 2;
-  if (!(half * half + b * c < 0)) return {};
+  if (b == 0 && c == 0 && a == d && a < 0) return {1, -1, kPi};
+  const double half = (a - d) / 2, D = half * half + b * c;
+  if (!(D < 0)) return {};
   // Complex eigenvalues: b c < -half^2 <= 0, so b and c have opposite signs and c - b is nonzero.
-  return {c > b ? 1 : -1, (a + d) / 2 / std::sqrt(det)};
+  const double mu = (a + d) / 2;
+  return {c > b ? 1 : -1, mu / std::sqrt(det), el::atan2(std::sqrt(-D), mu)};
 }
 
 std::optional<PowerFactors> steadyPowerFactors(const Matrix2d& L, double t, Branch branch) {

@@ -61,11 +61,13 @@ std::optional<Eigen::Matrix2d> halfwayTranslationFactor(const Eigen::Matrix2d& L
                                                         Branch branch = Branch::Principal);
 
 // The turn of L: +1 when L turns from the x axis towards the y axis (complex eigenvalues, or -c I),
-// -1 the other way, 0 when L has real eigenvalues; and cos(theta) of its complex eigenvalues
-// rho e^(+-i theta) (1 when real). Where theta nears pi both ways round are nearly as short.
+// -1 the other way, 0 when L has real eigenvalues; and the angle theta in (0, pi] of its complex
+// eigenvalues rho e^(+-i theta) with its cosine (0 and 1 when real). Where theta nears pi both ways
+// round are nearly as short.
 struct Turn {
   int sense = 0;
   double cosine = 1;
+  double angle = 0;
 };
 Turn turnOf(const Eigen::Matrix2d& L);
 

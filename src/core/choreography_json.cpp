@@ -393,7 +393,7 @@ ParsedFrames parseFrames(const std::string& text) {
         parsed.radius = readNumber(settings["radius"], "settings.radius");
     }
     parsed.error = checkFrames(parsed.frames, parsed.radius);
-    if (parsed.error.empty() && j.contains("times")) {
+    if (parsed.error.empty() && j.contains("times") && !(j["times"].is_array() && j["times"].empty())) {
       // A result's frame times (a pin or key formation moves or adds frames, timeline.h).
       const json& times = requireArray(j["times"], "times", "numbers");
       if (times.size() != parsed.frames.size())

@@ -261,9 +261,8 @@ double groupWayShare(double psi) {
 std::optional<Matrix2d> translationFactor(const Matrix2d& L, double u, int sense) {
   const Turn turn = turnOf(L);
   if (sense == 0 || turn.sense == 0) return branchFactor(L, u, Branch::Principal, turn);
-  const double theta = std::acos(std::clamp(turn.cosine, -1.0, 1.0));
   constexpr double kPi = 3.14159265358979323846;
-  const double share = groupWayShare(turn.sense == sense ? theta : 2 * kPi - theta);
+  const double share = groupWayShare(turn.sense == sense ? turn.angle : 2 * kPi - turn.angle);
   const Branch groupWay = turn.sense == sense ? Branch::Principal : Branch::OtherWay;
   const Branch otherWay = turn.sense == sense ? Branch::OtherWay : Branch::Principal;
   if (share == 1) return branchFactor(L, u, groupWay, turn);

@@ -97,8 +97,8 @@ describe('results', () => {
     const { passes, history, error } = solver.solve(agreementCases['line to circle, samba']);
     assert.ok(passes > 1);
     assert.equal(history.length, passes);
-    // The result is the best choreography the passes reached.
-    assert.equal(error, Math.min(...history));
+    // The error of the returned frames closes the history, below the first pass's.
+    assert.equal(error, history[history.length - 1]);
     assert.ok(error < history[0]);
   });
 
@@ -169,4 +169,27 @@ test('validate returns the normalized choreography with the same number bits', (
   assert.deepEqual(choreography.links, [[0, 1], [1, 2], [2, 3]]);
   assert.equal(choreography.settings.radius, 150);
   assert.equal(choreography.dancers.length, 4);
+});
+
+test('the bench cases give the stored digest of the native bits (tests/data/solver-digest.json)', () => {
+  // FNV-1a over the same bytes, in the same order, as `samba-choreo bench digest`.
+  let hash = 0xcbf29ce484222325n;
+  const prime = 0x100000001b3n, mask = (1n << 64n) - 1n;
+  const mix = (bytes) => {
+    for (const byte of bytes) hash = ((hash ^ BigInt(byte)) * prime) & mask;
+  };
+  const doubles = (values) => new Uint8Array(Float64Array.from(values).buffer);
+  for (const { name, json } of solver.module._benchCases()) {
+    const { choreography } = solver.validate(json);
+    const flat = (points) => Float64Array.from(points.flat());
+    const answer = solver.module._solve(flat(choreography.start), flat(choreography.end), new Float64Array(), new Float64Array(), new Float64Array(), choreography.settings);
+    assert.equal(answer.message, '', name);
+    mix(doubles(answer.frames));
+    mix(doubles(answer.times));
+    mix(doubles(answer.history));
+    mix(doubles([answer.error]));
+    mix(new Uint8Array(BigInt64Array.from([BigInt(answer.passes)]).buffer));
+  }
+  const stored = JSON.parse(readFileSync(join(root, 'tests/data/solver-digest.json'), 'utf8'));
+  assert.equal(hash.toString(16).padStart(16, '0'), stored.digest);
 });

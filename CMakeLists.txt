@@ -32,16 +32,16 @@ else()
   find_package(doctest REQUIRED)
   enable_testing()
 
-  add_library(samba_bench_cases STATIC src/cli/bench_cases.cpp)
-  target_link_libraries(samba_bench_cases PUBLIC samba_core)
+  add_library(samba_samples STATIC src/samples/samples.cpp)
+  target_link_libraries(samba_samples PUBLIC samba_core)
 
   add_executable(samba-choreo src/cli/main.cpp src/cli/read_input.cpp)
-  target_link_libraries(samba-choreo PRIVATE samba_core samba_bench_cases)
+  target_link_libraries(samba-choreo PRIVATE samba_core samba_samples)
   target_compile_options(samba-choreo PRIVATE -Wall -Wextra)
 
   file(GLOB SAMBA_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/native/*.cpp)
   add_executable(samba_tests ${SAMBA_TEST_SOURCES})
-  target_link_libraries(samba_tests PRIVATE samba_core samba_bench_cases doctest::doctest)
+  target_link_libraries(samba_tests PRIVATE samba_core samba_samples doctest::doctest)
   target_compile_options(samba_tests PRIVATE -Wall -Wextra)
   add_test(NAME samba_tests COMMAND samba_tests)
 

@@ -3,7 +3,7 @@
 // Exit codes: 0 on success; 2 on bad input or bad usage, with exactly one line on standard error
 // starting "samba-choreo: "; 1 when the solver fails (a non-finite result, out of memory) or the
 // output cannot be written.
-#include "bench_cases.h"
+#include "samples/samples.h"
 #include "read_input.h"
 
 #include "core/choreography_json.h"
@@ -17,6 +17,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <string>
 #include <vector>
@@ -39,6 +40,10 @@ Usage:
                                    10, 30, 100, 300 dancers, 30 frames, 400 x 400 stage, radius 150)
   samba-choreo bench digest        one hash of every bench case's result bits (tests/data holds the
                                    expected one: a change of the solver's bits is a decision)
+  samba-choreo bench drags         drag continuity, the stage and convergence on the drag families
+                                   (src/samples/samples.h), the steady solver beside the paper's
+  samba-choreo bench random [N]    N random dances of every kind (default 600): pass caps, samples
+                                   off the stage, convergence, non-finite numbers
   samba-choreo bench formations    the turn of the paths at key formations (degrees between the
                                    frame before and after), SAMBA against per-transition LINEAR
   samba-choreo --help | -h         this text
@@ -219,6 +224,106 @@ std::pair<double, double> turnsAtFormations(const samba::Choreography& dance,
   return {count ? sum / count : 0, largest};
 }
 
+// The box of the held places (start, end, pins, key formations) and how far outside it the
+// farthest sample of the frames lies, in units of the box's diagonal.
+double outsideHeldBox(const samba::Choreography& c, const std::vector<samba::Formation>& frames) {
+  samba::Point low = c.start[0], high = c.start[0];
+  auto add = [&](const samba::Point& p) {
+    low = low.cwiseMin(p);
+    high = high.cwiseMax(p);
+  };
+  for (const samba::Formation* formation : {&c.start, &c.end})
+    for (const samba::Point& p : *formation) add(p);
+  for (const samba::Pin& pin : c.pins) add(pin.at);
+  for (const samba::KeyFormation& f : c.formations)
+    for (const samba::Point& p : f.at) add(p);
+  double worst = 0;
+  for (const samba::Formation& frame : frames)
+    for (const samba::Point& p : frame)
+      worst = std::max(worst, (low - p).cwiseMax(p - high).cwiseMax(samba::Point::Zero()).norm());
+  const double size = (high - low).norm();
+  return size > 0 ? worst / size : worst;
+}
+
+double largestShift(const samba::Result& a, const samba::Result& b, int except = -1) {
+  double worst = 0;
+  for (size_t k = 0; k < a.frames.size() && k < b.frames.size(); ++k)
+    for (size_t i = 0; i < a.frames[k].size(); ++i)
+      if (static_cast<int>(i) != except) worst = std::max(worst, (a.frames[k][i] - b.frames[k][i]).norm());
+  return worst;
+}
+
+// For each drag family and solver: 19 drags of dancer 0's end by (0.5, 0.25), how many of them
+// moved another dancer's path by more than ten times the drag and the largest such move; the
+// farthest sample outside the box of the held places; the largest move of a sample when the
+// tolerance is 100 times tighter (in units of the stage's size); the most passes a solve took.
+int runDragBench() {
+  const samba::Point drag(0.5, 0.25);
+  for (const samba::NamedChoreography& family : samba::dragFamilies()) {
+    for (samba::Solver solver : {samba::Solver::Steady, samba::Solver::Paper}) {
+      samba::Choreography c = family.choreography;
+      c.settings.solver = solver;
+      samba::Result previous = samba::steady(c);
+      samba::Choreography tighter = c;
+      tighter.settings.tolerance /= 100;
+      const double size = samba::stageSize(c.start, c.end);
+      const double converged = largestShift(previous, samba::steady(tighter)) / size;
+      int jumps = 0, passes = previous.passes;
+      double largest = 0, outside = outsideHeldBox(c, previous.frames);
+      for (int k = 0; k < 19; ++k) {
+        c.end[0] += drag;
+        const samba::Result next = samba::steady(c);
+        const double moved = largestShift(previous, next, 0);
+        jumps += moved > 10 * drag.norm();
+        largest = std::max(largest, moved);
+        outside = std::max(outside, outsideHeldBox(c, next.frames));
+        passes = std::max(passes, next.passes);
+        previous = next;
+      }
+      nlohmann::ordered_json line = {{"family", family.name},
+                                     {"solver", solver == samba::Solver::Paper ? "paper" : "steady"},
+                                     {"jumps", jumps},
+                                     {"largestMove", rounded(largest, 100)},
+                                     {"outsideBox", rounded(outside, 1e3)},
+                                     {"tighterMove", rounded(converged, 1e6)},
+                                     {"mostPasses", passes}};
+      int written = writeOutput(line.dump());
+      if (written != 0) return written;
+    }
+  }
+  return 0;
+}
+
+// The property run: `count` random dances of every kind (samples.h, randomDance), each solved with
+// the default settings: how many reached the pass cap, left the box of the held places by more than
+// a quarter of its diagonal, moved by more than 1% of the size under a 100 times tighter tolerance
+// (every tenth dance), or gave a non-finite number; the passes, mean and most.
+int runRandomBench(int count) {
+  int capped = 0, outside = 0, unconverged = 0, nonFinite = 0, mostPasses = 0;
+  double passes = 0, farthest = 0;
+  for (int seed = 1; seed <= count; ++seed) {
+    const samba::Choreography c = samba::randomDance(seed);
+    const samba::Result r = samba::steady(c);
+    nonFinite += !allFinite(r);
+    capped += r.passes >= c.settings.maxPasses;
+    const double out = outsideHeldBox(c, r.frames);
+    farthest = std::max(farthest, out);
+    outside += out > 0.25;
+    passes += r.passes;
+    mostPasses = std::max(mostPasses, r.passes);
+    if (seed % 10 == 0) {
+      samba::Choreography tighter = c;
+      tighter.settings.tolerance /= 100;
+      unconverged += largestShift(r, samba::steady(tighter)) > 0.01 * samba::stageSize(c.start, c.end);
+    }
+  }
+  nlohmann::ordered_json line = {{"dances", count},          {"capped", capped},
+                                 {"outsideBox", outside},     {"farthestOutside", rounded(farthest, 1e3)},
+                                 {"unconverged", unconverged}, {"nonFinite", nonFinite},
+                                 {"meanPasses", rounded(passes / count, 10)}, {"mostPasses", mostPasses}};
+  return writeOutput(line.dump());
+}
+
 int runFormationBench() {
   for (const samba::BenchCase& dance : samba::formationDances()) {
     samba::Choreography linear = dance.choreography;
@@ -259,7 +364,14 @@ int main(int argc, char** argv) {
     if (command == "bench") {
       if (args.size() == 2 && args[1] == "formations") return runFormationBench();
       if (args.size() == 2 && args[1] == "digest") return runDigest();
-      if (args.size() > 1) return fail(kBadInput, "bench takes no arguments but formations or digest");
+      if (args.size() == 2 && args[1] == "drags") return runDragBench();
+      if ((args.size() == 2 || args.size() == 3) && args[1] == "random") {
+        const int count = args.size() == 3 ? std::atoi(args[2].c_str()) : 600;
+        if (count < 1 || count > 10000000) return fail(kBadInput, "bench random takes a count of 1..10000000");
+        return runRandomBench(count);
+      }
+      if (args.size() > 1)
+        return fail(kBadInput, "bench takes no arguments but formations, digest, drags or random [COUNT]");
       return runBench();
     }
   } catch (const std::exception& e) {

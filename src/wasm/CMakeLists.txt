@@ -1,7 +1,7 @@
 # The WebAssembly build of the core: one Embind file over samba_core, written into web/wasm/ (a build
 # artefact, ignored by git) so the static server hands it to the browser next to the front end. The
 # bench case generator of samba-choreo is built in too, so benchmarks run the very same inputs.
-add_executable(samba_wasm bindings.cpp ${CMAKE_CURRENT_SOURCE_DIR}/../cli/bench_cases.cpp)
+add_executable(samba_wasm bindings.cpp ${CMAKE_CURRENT_SOURCE_DIR}/../samples/samples.cpp)
 target_link_libraries(samba_wasm PRIVATE samba_core)
 
 # -fexceptions: Debian's Emscripten 3.1.6 otherwise turns any C++ throw into a bare number in JS and

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "cli/bench_cases.h"
+#include "samples/samples.h"
 #include "choreography.h"
 #include "choreography_json.h"
 #include "samba.h"
@@ -148,7 +148,7 @@ val validate(const std::string& text) {
   }
 }
 
-// The cases `samba-choreo bench` times (src/cli/bench_cases.h), built by the same code, so the
+// The cases `samba-choreo bench` times (src/samples/samples.h), built by the same code, so the
 // WebAssembly timings are of bit-identical inputs. Returns [{name, json}] with json a choreography file.
 val benchCases() {
   val out = val::array();

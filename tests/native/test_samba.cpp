@@ -26,31 +26,6 @@ Result solve(Choreography c, Motion motion = Motion::Samba) {
   return steady(c);
 }
 
-struct Family {
-  std::string name;
-  Choreography choreography;
-};
-
-// The formations a choreographer drags: lines beside circles (the trouble starts where the fits
-// near a half turn), random pairs, clusters passing each other, grids turned, reversed lines.
-std::vector<Family> dragFamilies() {
-  std::vector<Family> families{{"line below circle, the example", lineBesideCircle(11, 70, 200, 270, 105)}};
-  for (int n : {8, 16, 24})
-    for (double cy : {230.0, 300.0})
-      for (double radius : {80.0, 130.0})
-        families.push_back({"line beside circle " + std::to_string(n) + " " + std::to_string(cy) + " " +
-                                std::to_string(radius),
-                            lineBesideCircle(n, 70, 200, cy, radius)});
-  families.push_back({"line through circle", lineBesideCircle(12, 200, 200, 200, 150)});
-  for (unsigned seed : {1u, 2u, 3u, 4u, 5u, 6u})
-    families.push_back({"random pair " + std::to_string(seed), randomPair(10 + (seed * 7) % 31, seed)});
-  families.push_back({"two clusters", twoClusters()});
-  families.push_back({"grid to turned grid", gridToTurnedGrid()});
-  families.push_back({"reversed line", reversedLine(12, 100)});
-  families.push_back({"reversed line in place", reversedLine(9, 0)});
-  return families;
-}
-
 // The size of the circle about the centroid of the start and end points that holds them all.
 double size(const Choreography& c) { return stageSize(c.start, c.end); }
 
@@ -151,7 +126,7 @@ TEST_CASE("a group moved by an exact affinity follows its steady power, over the
     }
     const Turn turn = turnOf(L);
     if (!steadyPowerFactors(L, 0.5) || (turn.sense != 0 && turn.cosine < -std::cos(10 * M_PI / 180))) continue;
-    Choreography group = gridToTurnedGrid();
+    Choreography group = gridToTurnedGrid(0.9);
     const Point shift(250 * unit(rng) - 125, 250 * unit(rng) - 125);
     for (size_t i = 0; i < group.start.size(); ++i) group.end[i] = L * group.start[i] + shift;
     // Every dancer within the radius of every other at both ends, so at every frame between.
@@ -182,7 +157,7 @@ TEST_CASE("a rotated, translated and scaled input gives the same transform of th
   const Point shift(-130, 75);
   auto transform = [&](const Point& p) { return Point(scale * rotated(p, angle) + shift); };
   for (const Choreography& original :
-       {lineToCircle(12), randomPair(14, 5), twoClusters(), gridToTurnedGrid(),
+       {lineToCircle(12), randomPair(14, 5), twoClusters(3, 500), gridToTurnedGrid(0.9),
         lineBesideCircle(11, 70, 200, 270, 105), reversedLine(10, 40)}) {
     Choreography moved = original;
     for (Point& p : moved.start) p = transform(p);
@@ -200,7 +175,7 @@ TEST_CASE("dragging one end moves the others continuously") {
   // 19 drags of dancer 0's end by (0.5, 0.25): in at most one of them (a switch of the way round)
   // does another dancer's path move by more than ten times the drag.
   const Point drag(0.5, 0.25);
-  for (const Family& family : dragFamilies()) {
+  for (const NamedChoreography& family : dragFamilies()) {
     Choreography c = family.choreography;
     Result previous = steady(c);
     int jumps = 0;
@@ -220,7 +195,7 @@ TEST_CASE("dragging one end moves the others continuously") {
 }
 
 TEST_CASE("on the stage and converged: the drag families") {
-  for (const Family& family : dragFamilies()) {
+  for (const NamedChoreography& family : dragFamilies()) {
     const Choreography& c = family.choreography;
     const Result r = steady(c);
     Choreography tighter = c;
@@ -259,7 +234,7 @@ TEST_CASE("on the stage and converged: 400 random dances of every kind") {
 TEST_CASE("the solution satisfies the anchored equations and is steadier than the first pass") {
   // (A) of anchored.h at the returned frames, each sample against its own spread-1 prediction,
   // written out: (1 + e) P = Q(P) + e F to within the tolerance's scale.
-  for (const Choreography& c : {lineToCircle(12), randomPair(25, 7), twoClusters()}) {
+  for (const Choreography& c : {lineToCircle(12), randomPair(25, 7), twoClusters(3, 500)}) {
     Choreography tight = c;
     tight.settings.tolerance = 1e-10;
     const Result r = steady(tight);
@@ -280,9 +255,9 @@ TEST_CASE("the solution satisfies the anchored equations and is steadier than th
   }
   // Measured with the paper's own steadiness error, which the solver's choices do not change.
   int steadier = 0;
-  std::vector<Choreography> structured{lineToCircle(12), twoClusters(), gridToTurnedGrid()};
+  std::vector<Choreography> structured{lineToCircle(12), twoClusters(3, 500), gridToTurnedGrid(0.9)};
   Choreography lineToV = lineToCircle(12);
-  for (int i = 0; i < 12; ++i) lineToV.end[i] = Point(100 + 600.0 * i / 11, 100 + std::abs(i - 5.5) * 40);
+  for (int i = 0; i < 12; ++i) lineToV.end[i] = Point(40 + 320.0 * i / 11, 100 + std::abs(i - 5.5) * 20);
   structured.push_back(lineToV);
   for (const Choreography& c : structured) {
     const Result first = solve(c, Motion::Lisama), r = steady(c);

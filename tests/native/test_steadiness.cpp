@@ -28,7 +28,7 @@ TEST_CASE("fewer than three frames have no intermediate frame") {
 }
 
 TEST_CASE("the error with its predictions kept is the same error, and each prediction is LISAMA's") {
-  const Choreography pair = testing::randomPair(12, 4);
+  const Choreography pair = randomPair(12, 4);
   const auto frames = firstPassMotion(pair.start, pair.end, uniformTimes(9), 150);
   std::vector<Formation> predictions;
   const double error = steadinessError(frames, uniformTimes(9), 150, predictions);

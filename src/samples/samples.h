@@ -1,4 +1,6 @@
-// bench_cases.h: the choreographies `samba-choreo bench` times, built the same way on every platform.
+// samples.h: sample choreographies, built the same way on every platform: the cases `samba-choreo
+// bench` times (and bench-wasm.mjs, through the WebAssembly module), the families the solver's
+// tests drag and solve, and random dances of every kind a choreographer makes.
 //
 // Every case is n dancers on a 400 x 400 stage (coordinates in [0, 400]) with 30 intermediate frames,
 // radius 150 and the other settings at their defaults (SAMBA, halving spread from 8, step 0.5,
@@ -40,6 +42,32 @@ std::vector<BenchCase> formationDances();
 
 Choreography lineToCircle(int dancers);
 Choreography randomPair(int dancers, std::uint64_t seed);
+
+// A line of n dancers at y = lineY from x = 40 to 360, ending on a circle about (cx, cy) of radius R,
+// dancer i at angle 2 pi i / n: below the circle when lineY < cy - R (the fits near a half turn).
+Choreography lineBesideCircle(int dancers, double lineY, double cx, double cy, double radius);
+// A line of n dancers at y = 200 from x = 40 to 360 whose dancers end in the reverse order, moved by dy.
+Choreography reversedLine(int dancers, double dy);
+// Figure 7: two clusters of 8 that swap sides, gap apart (a random offset in [-40, 40] per dancer).
+Choreography twoClusters(std::uint64_t seed, double gap);
+// A 4 x 4 grid (spacing 60) that moves by 300 and turns by `angle`.
+Choreography gridToTurnedGrid(double angle);
+// A random dance of the kinds the solver must survive (seed decides all): 1 to 60 dancers on a 400 x
+// 400 stage, at random; ending on one spot (or starting there); from a line; a line reversed and
+// moved; barely moving (by 0.01); a line to a circle; from a small corner to the whole stage; a
+// third of them with one to three pins.
+Choreography randomDance(std::uint64_t seed);
+
+// The formations a choreographer drags, for the continuity measurement (`samba-choreo bench
+// drags`, tests/native/test_samba.cpp): lines beside circles of several sizes and offsets (the
+// first is the line of 11 below the circle about (200, 270) of radius 105), a line through its
+// circle, random pairs of 10 to 40 dancers, two clusters passing each other, a grid to a turned grid,
+// reversed lines.
+struct NamedChoreography {
+  std::string name;
+  Choreography choreography;
+};
+std::vector<NamedChoreography> dragFamilies();
 
 // The cases in the order bench prints them: for 10, 30, 100 and 300 dancers, line-circle then random.
 std::vector<BenchCase> benchCases();

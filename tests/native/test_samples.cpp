@@ -1,6 +1,7 @@
-// test_bench_cases.cpp: the benchmark's choreographies are the documented shapes, valid, and built
-// from the core's own elementary functions, so every platform builds the same bits.
-#include "cli/bench_cases.h"
+// test_samples.cpp: the sample choreographies (bench cases, drag families, random dances) are the
+// documented shapes, valid, and built from the core's own elementary functions, so every platform
+// builds the same bits.
+#include "samples/samples.h"
 #include "core/validation.h"
 
 #include <doctest/doctest.h>
@@ -60,4 +61,30 @@ TEST_CASE("random: the seeded draws on the stage, reproducible") {
     }
   CHECK(randomPair(100, kBenchSeed).end == c.end);
   CHECK(randomPair(100, kBenchSeed + 1).end != c.end);
+}
+
+TEST_CASE("the drag families and random dances are valid and built the same every time") {
+  for (const NamedChoreography& family : dragFamilies()) {
+    CAPTURE(family.name);
+    CHECK(checkChoreography(family.choreography) == "");
+  }
+  const Choreography below = dragFamilies().front().choreography;
+  CHECK(below.start.size() == 11);
+  CHECK(below.start[10] == Point(360, 70));
+  CHECK((below.end[0] - Point(305, 270)).norm() < 1e-12);
+  const Choreography reversed = reversedLine(5, 30);
+  for (int i = 0; i < 5; ++i) CHECK(reversed.end[i] == reversed.start[4 - i] + Point(0, 30));
+  int pinned = 0, sizes = 0;
+  std::vector<bool> seen(61, false);
+  for (std::uint64_t seed = 1; seed <= 300; ++seed) {
+    const Choreography dance = randomDance(seed);
+    CAPTURE(seed);
+    CHECK(checkChoreography(dance) == "");
+    CHECK(randomDance(seed).end == dance.end);
+    pinned += !dance.pins.empty();
+    if (!seen[dance.start.size()]) ++sizes, seen[dance.start.size()] = true;
+  }
+  CHECK(pinned > 60);
+  CHECK(pinned < 150);
+  CHECK(sizes > 40);
 }

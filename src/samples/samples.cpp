@@ -1,0 +1,236 @@
+#include "samples.h"
+
+#include "core/elementary.h"
+
+#include <random>
+
+namespace samba {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kStage = 400;
+constexpr double kCentre = 200;
+constexpr double kCircleRadius = 150;
+constexpr double kLineLeft = 40;
+constexpr double kLineRight = 360;
+
+Choreography benchChoreography(Formation start, Formation end) {
+  Choreography c;
+  c.start = std::move(start);
+  c.end = std::move(end);
+  for (size_t i = 1; i < c.start.size(); ++i)
+    c.links.push_back({static_cast<int>(i - 1), static_cast<int>(i)});
+  c.settings.frames = 30;
+  c.settings.radius = 150;
+  return c;
+}
+
+}  // namespace
+
+double unitInterval(std::uint64_t bits) { return static_cast<double>(bits >> 11) * 0x1.0p-53; }
+Choreography lineToCircle(int dancers) {
+  Formation start, end;
+  for (int i = 0; i < dancers; ++i) {
+    double x = dancers == 1 ? kCentre
+                            : kLineLeft + (kLineRight - kLineLeft) * i / (dancers - 1);
+    start.emplace_back(x, kCentre);
+    double angle = 2 * kPi * i / dancers;
+    end.emplace_back(kCentre + kCircleRadius * elementary::cos(angle),
+                     kCentre + kCircleRadius * elementary::sin(angle));
+  }
+  return benchChoreography(start, end);
+}
+
+Choreography randomPair(int dancers, std::uint64_t seed) {
+  std::mt19937_64 bits(seed);
+  auto coordinate = [&bits] { return kStage * unitInterval(bits()); };
+  Formation start, end;
+  // x is drawn on its own line: the order in which function arguments are evaluated is unspecified.
+  for (int i = 0; i < dancers; ++i) {
+    double x = coordinate();
+    start.emplace_back(x, coordinate());
+  }
+  for (int i = 0; i < dancers; ++i) {
+    double x = coordinate();
+    end.emplace_back(x, coordinate());
+  }
+  return benchChoreography(start, end);
+}
+
+Choreography lineBesideCircle(int dancers, double lineY, double cx, double cy, double radius) {
+  Formation start, end;
+  for (int i = 0; i < dancers; ++i) {
+    start.emplace_back(kLineLeft + (kLineRight - kLineLeft) * i / (dancers - 1), lineY);
+    const double angle = 2 * kPi * i / dancers;
+    end.emplace_back(cx + radius * elementary::cos(angle), cy + radius * elementary::sin(angle));
+  }
+  return benchChoreography(start, end);
+}
+
+Choreography reversedLine(int dancers, double dy) {
+  Formation start, end;
+  for (int i = 0; i < dancers; ++i) {
+    start.emplace_back(kLineLeft + (kLineRight - kLineLeft) * i / (dancers - 1), kCentre);
+    end.emplace_back(kLineLeft + (kLineRight - kLineLeft) * (dancers - 1 - i) / (dancers - 1), kCentre + dy);
+  }
+  return benchChoreography(start, end);
+}
+
+Choreography twoClusters(std::uint64_t seed, double gap) {
+  std::mt19937_64 bits(seed);
+  Formation start, end;
+  for (int i = 0; i < 16; ++i) {
+    const double dx = 80 * unitInterval(bits()) - 40;
+    const Point offset(dx, 80 * unitInterval(bits()) - 40);
+    const bool right = i < 8;
+    start.push_back(Point(right ? 150 : 150 + gap, right ? 250 : 260) + offset);
+    end.push_back(Point(right ? 150 + gap : 150, right ? 250 : 260) + offset);
+  }
+  return benchChoreography(start, end);
+}
+
+Choreography gridToTurnedGrid(double angle) {
+  Formation start, end;
+  const double c = elementary::cos(angle), s = elementary::sin(angle);
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) {
+      const Point p(-90 + 60 * i, -90 + 60 * j);
+      start.push_back(Point(250, 250) + p);
+      end.push_back(Point(550, 250) + Point(c * p.x() - s * p.y(), s * p.x() + c * p.y()));
+    }
+  return benchChoreography(start, end);
+}
+
+Choreography randomDance(std::uint64_t seed) {
+  std::mt19937_64 bits(seed);
+  auto unit = [&bits] { return unitInterval(bits()); };
+  auto place = [&](double size) {
+    const double x = size * unit();
+    return Point(x, size * unit());
+  };
+  const int n = 1 + static_cast<int>(bits() % 60);
+  auto onLine = [&](int i) { return n == 1 ? kCentre : kLineLeft + (kLineRight - kLineLeft) * i / (n - 1); };
+  Formation start, end;
+  switch (bits() % 7) {
+    case 0:
+      for (int i = 0; i < n; ++i) start.push_back(place(kStage));
+      for (int i = 0; i < n; ++i) end.push_back(place(kStage));
+      break;
+    case 1: {
+      const Point spot = place(kStage);
+      for (int i = 0; i < n; ++i) {
+        start.push_back(place(kStage));
+        end.push_back(spot);
+      }
+      if (bits() % 2) std::swap(start, end);
+      break;
+    }
+    case 2: {
+      const double y = kStage * unit();
+      for (int i = 0; i < n; ++i) {
+        start.emplace_back(onLine(i), y);
+        end.push_back(place(kStage));
+      }
+      break;
+    }
+    case 3: {
+      const double y = kStage * unit(), dy = 200 * unit() - 100;
+      for (int i = 0; i < n; ++i) {
+        start.emplace_back(onLine(i), y);
+        end.emplace_back(onLine(n - 1 - i), y + dy);
+      }
+      break;
+    }
+    case 4:
+      for (int i = 0; i < n; ++i) {
+        const Point p = place(kStage);
+        start.push_back(p);
+        end.push_back(p + place(0.01));
+      }
+      break;
+    case 5: {
+      const double y = kStage * unit();
+      const Point centre = place(kStage);
+      const double radius = 50 + 150 * unit();
+      for (int i = 0; i < n; ++i) {
+        start.emplace_back(onLine(i), y);
+        const double angle = 2 * kPi * i / n;
+        end.push_back(centre + radius * Point(elementary::cos(angle), elementary::sin(angle)));
+      }
+      break;
+    }
+    default:
+      for (int i = 0; i < n; ++i) start.push_back(place(kStage / 4));
+      for (int i = 0; i < n; ++i) end.push_back(place(kStage));
+  }
+  Choreography dance = benchChoreography(start, end);
+  if (bits() % 3 == 0) {
+    const int pins = 1 + static_cast<int>(bits() % 3);
+    for (int p = 0; p < pins; ++p) {
+      const int dancer = static_cast<int>(bits() % n);
+      const double t = 0.05 + 0.9 * unit();
+      const Point at = place(kStage);
+      bool clash = false;  // one dancer pinned twice at one time is refused by validation
+      for (const Pin& pin : dance.pins) clash = clash || (pin.dancer == dancer && pin.t == t);
+      if (!clash) dance.pins.push_back({dancer, t, at});
+    }
+  }
+  return dance;
+}
+
+std::vector<NamedChoreography> dragFamilies() {
+  std::vector<NamedChoreography> families{{"line below circle 11", lineBesideCircle(11, 70, 200, 270, 105)}};
+  for (int n : {8, 16, 24})
+    for (int cy : {230, 300})
+      for (int radius : {80, 130})
+        families.push_back({"line beside circle " + std::to_string(n) + " at " + std::to_string(cy) +
+                                " radius " + std::to_string(radius),
+                            lineBesideCircle(n, 70, 200, cy, radius)});
+  families.push_back({"line through circle 12", lineBesideCircle(12, 200, 200, 200, 150)});
+  for (int seed = 1; seed <= 6; ++seed) {
+    const int n = 10 + (seed * 7) % 31;
+    families.push_back({"random " + std::to_string(n) + " seed " + std::to_string(seed), randomPair(n, seed)});
+  }
+  families.push_back({"two clusters", twoClusters(3, 500)});
+  families.push_back({"two clusters close", twoClusters(7, 350)});
+  families.push_back({"grid to turned grid", gridToTurnedGrid(0.9)});
+  families.push_back({"grid to half-turned grid", gridToTurnedGrid(2.5)});
+  families.push_back({"reversed line 12", reversedLine(12, 100)});
+  families.push_back({"reversed line in place 9", reversedLine(9, 0)});
+  return families;
+}
+
+std::vector<BenchCase> benchCases() {
+  std::vector<BenchCase> cases;
+  for (int dancers : {10, 30, 100, 300}) {
+    cases.push_back({"line-circle", lineToCircle(dancers)});
+    cases.push_back({"random", randomPair(dancers, kBenchSeed)});
+  }
+  return cases;
+}
+
+std::vector<BenchCase> formationDances() {
+  std::vector<BenchCase> dances;
+  for (int n : {10, 30}) {
+    // The line at the bottom of the stage, the circle in the middle, the V at the top: the dancers
+    // travel on, so a steadied path has no reason to turn sharply at the circle.
+    Choreography dance = lineToCircle(n);
+    Formation v;
+    for (int i = 0; i < n; ++i) {
+      const double x = kLineLeft + (kLineRight - kLineLeft) * i / (n - 1);
+      dance.start[i].y() = kStage;
+      v.emplace_back(x, (x > kCentre ? x - kCentre : kCentre - x) * 0.5 - kStage / 2);
+    }
+    dance.formations.push_back({0.5, dance.end});
+    dance.end = v;
+    dances.push_back({"line-circle-v", dance});
+
+    Choreography random = randomPair(n, kBenchSeed + n);
+    for (int k = 1; k <= 3; ++k)
+      random.formations.push_back({0.25 * k, randomPair(n, kBenchSeed + 100 * k + n).start});
+    dances.push_back({"random-3", random});
+  }
+  return dances;
+}
+
+}  // namespace samba

@@ -19,10 +19,13 @@ namespace {
 // correction points (with the whole way the passes overshot on lines beside circles).
 constexpr int kMixedPasses = 5;
 constexpr double kMixing = 0.5;
-// An attempt that has not lowered its largest correction for this many passes, or has run this
-// many, has stalled: it starts again with kappa doubled (random dances that stalled cycled between
-// two fits of one sample; doubled, 1 in 600 needed a second attempt and none a third).
-constexpr int kStallPasses = 25;
+// An attempt whose last kStallPasses passes have not halved the largest correction of the passes
+// before them, or that has run kAttemptPasses, has stalled: it starts again with kappa doubled.
+// Converging passes halve it every one or two passes; stalled ones wandered (a random 30-dancer
+// case for 80 passes before this test, 12 passes without halving, caught it at 36). Waiting 25
+// passes without a new least correction took 2.5 times as long on those; 8 let a random 38-dancer
+// drag switch kappa back and forth.
+constexpr int kStallPasses = 12;
 constexpr int kAttemptPasses = 200;
 
 // The mixing of the last kMixedPasses (iterate, correction) differences, in plain loops (Eigen's
@@ -191,8 +194,7 @@ AnchoredSolve solveAnchored(Frames& frames, double radius, double tolerance, int
   PathSolver solver(last + 1);
   Neighbours scratch;
   const double threshold = tolerance * size;
-  int attemptPasses = 0, sinceSmaller = 0;
-  double smallest = std::numeric_limits<double>::infinity();
+  std::vector<double> corrections;  // the largest correction of each pass of this attempt
 
   while (true) {
     std::vector<Formation>& p = frames.positions;
@@ -233,19 +235,19 @@ AnchoredSolve solveAnchored(Frames& frames, double radius, double tolerance, int
         }
       break;
     }
-    ++attemptPasses;
-    if (largest < smallest) {
-      smallest = largest;
-      sinceSmaller = 0;
-    } else {
-      ++sinceSmaller;
+    corrections.push_back(largest);
+    const int attempt = static_cast<int>(corrections.size());
+    bool stalled = attempt >= kAttemptPasses;
+    if (attempt > kStallPasses) {
+      const auto lately = corrections.end() - kStallPasses;
+      stalled = stalled || *std::min_element(lately, corrections.end()) >
+                               0.5 * *std::min_element(corrections.begin(), lately);
     }
-    if (sinceSmaller >= kStallPasses || attemptPasses >= kAttemptPasses) {
+    if (stalled) {
+      corrections.clear();
       setAnchor(2 * solve.anchor);
       p = first;
       mixing.clear();
-      attemptPasses = sinceSmaller = 0;
-      smallest = std::numeric_limits<double>::infinity();
       continue;
     }
     mixing.next(x, f, next);

@@ -17,8 +17,8 @@
 // current choreography and solves the linear least-squares problem of (A) per dancer exactly (a
 // banded Cholesky solve over its path), mixed with the previous passes' corrections (Anderson
 // acceleration). It stops once no sample's correction exceeds tolerance * size, after maxPasses
-// passes in all (counting the first pass), or, where the iteration does not settle (no smaller
-// largest correction in 25 passes, or 200 passes), starts again from the first pass with kappa
+// passes in all (counting the first pass), or, where the iteration does not settle (12 passes that
+// do not halve the largest correction, or 200 passes), starts again from the first pass with kappa
 // doubled: the result is then the solution with the weakest pull of kappa * 2^k that the passes
 // reach. frames.positions holds the result; history[p] the paper's steadiness error
 // (steadiness.h) after pass p + 1, the first pass's first.

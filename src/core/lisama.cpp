@@ -48,10 +48,11 @@ constexpr double kStray = 0.05;
 // Near a half turn both ways round are nearly as short, and neighbours whose fits straddle pi would
 // part: within kHalfTurnBand of it the prediction blends the two ways, leaning the way the whole
 // group turns (groupSense), continuous in the fit (groupWayShare). Turns up to 170 degrees keep
-// their exact steady power; a line reversed in place turns as a flattened swirl, 2 * 0.6 - 1 = 0.2
-// of the circle's width, instead of a circle half the line's length off its box.
+// their exact steady power; a line reversed in place turns as a flattened swirl (2 * 0.55 - 1 = 0.1
+// of the circle's width after the first pass, 0.4 after the passes: 0.21 of its length off its
+// box, where 0.6 reached 0.24 and a circle reaches 0.5).
 constexpr double kHalfTurnBand = 0.17453292519943295;  // 10 degrees
-constexpr double kGroupWayAtHalfTurn = 0.6;
+constexpr double kGroupWayAtHalfTurn = 0.55;
 // Below this total kernel weight (one neighbour at 95% of the radius) the prediction blends towards
 // linear motion, reached with no neighbour: a lone neighbour entering the radius would otherwise
 // decide the whole fit at once.

@@ -5,6 +5,7 @@
 //   const solver = await createSolver();
 //   const { choreography } = solver.validate(text);   // throws SambaError with the core's message
 //   const result = solver.solve(choreography);         // {frames: [[[x, y], ...], ...], times?, passes, error, history}
+//   solver.rules                                       // the core's defaults, motions and limits (rules.js)
 
 // Untrusted text (a file, a link) larger than this is refused before it is parsed.
 export const MAX_TEXT_BYTES = 1024 * 1024;
@@ -43,9 +44,16 @@ export function framesToPoints(frames, n) {
   return out;
 }
 
+// A frozen copy of a plain object tree.
+function deepFreeze(value) {
+  if (value && typeof value === 'object') Object.values(value).forEach(deepFreeze);
+  return Object.freeze(value);
+}
+
 class Solver {
   constructor(module) {
     this.module = module;
+    this.rules = deepFreeze(module._rules());
   }
 
   // Parses and checks a choreography file's text with the core's validator. Returns

@@ -154,10 +154,81 @@ val benchCases() {
   return out;
 }
 
+// ---- the core's rules, for the page to restate none of them ----
+
+// A one-dancer choreography with these settings, as the core's writer spells it: the names of the
+// motion and schedule come from the one place that writes them.
+val writtenSettings(const samba::Settings& settings) {
+  samba::Choreography choreography;
+  choreography.start = {samba::Point::Zero()};
+  choreography.end = choreography.start;
+  choreography.settings = settings;
+  return val::global("JSON").call<val>("parse", samba::writeChoreography(choreography))["settings"];
+}
+
+// How many dancers the validator lets `motion` move: the one count of 1 to 4 it accepts, or 0 when it
+// accepts every count (a motion for any group).
+int dancersForMotion(samba::Motion motion) {
+  int accepted = 0;
+  int count = 0;
+  for (int n = 1; n <= 4; ++n) {
+    samba::Choreography choreography;
+    for (int i = 0; i < n; ++i) {
+      choreography.start.emplace_back(10.0 * i, 0.0);
+      choreography.end.emplace_back(10.0 * i, 10.0);
+    }
+    choreography.settings.motion = motion;
+    if (samba::checkChoreography(choreography).empty()) accepted = n, ++count;
+  }
+  return count == 4 ? 0 : accepted;
+}
+
+// {defaults: the Settings of choreography.h as the file format writes them, motions: [{name,
+// dancers}] in the order of samba::Motion (dancers: 0 for any group, else the exact count),
+// schedules: the names of samba::Schedule, limits: the bounds of validation.h and
+// choreography_json.h}.
+val rules() {
+  val motions = val::array();
+  // samba::Motion runs from Linear to Samba (choreography.h).
+  for (int m = static_cast<int>(samba::Motion::Linear); m <= static_cast<int>(samba::Motion::Samba); ++m) {
+    samba::Settings settings;
+    settings.motion = static_cast<samba::Motion>(m);
+    val motion = val::object();
+    motion.set("name", writtenSettings(settings)["motion"]);
+    motion.set("dancers", dancersForMotion(settings.motion));
+    motions.call<void>("push", motion);
+  }
+  val schedules = val::array();
+  for (samba::Schedule schedule : {samba::Schedule::Halving, samba::Schedule::Fixed}) {
+    samba::Settings settings;
+    settings.schedule = schedule;
+    schedules.call<void>("push", writtenSettings(settings)["schedule"]);
+  }
+  val limits = val::object();
+  limits.set("maxDancers", samba::kMaxDancers);
+  limits.set("maxCoordinate", samba::kMaxCoordinate);
+  limits.set("maxFrames", samba::kMaxIntermediateFrames);
+  limits.set("maxFormations", samba::kMaxFormations);
+  limits.set("maxPins", samba::kMaxPins);
+  limits.set("maxLinks", samba::kMaxLinks);
+  limits.set("maxSpread", samba::kMaxSpread);
+  limits.set("maxPasses", samba::kMaxPassCap);
+  limits.set("minRadius", samba::kMinRadius);
+  limits.set("maxRadius", samba::kMaxRadius);
+  limits.set("maxInputBytes", static_cast<double>(samba::kMaxInputBytes));
+  val out = val::object();
+  out.set("defaults", writtenSettings(samba::Settings{}));
+  out.set("motions", motions);
+  out.set("schedules", schedules);
+  out.set("limits", limits);
+  return out;
+}
+
 }  // namespace
 
 EMSCRIPTEN_BINDINGS(samba) {
   emscripten::function("_solve", &solve);
   emscripten::function("_validate", &validate);
   emscripten::function("_benchCases", &benchCases);
+  emscripten::function("_rules", &rules);
 }

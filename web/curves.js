@@ -91,3 +91,22 @@ export function sampleTimes(frameCount, times = null, steps = 4) {
   }
   return out;
 }
+
+const sampled = new WeakMap();
+
+// Each dancer's path at the times of sampleTimes, in stage units: {times, points: one Float64Array
+// of (x, y) pairs per dancer}. Computed once per result (results are never changed once made).
+export function sampleTrajectories(result, steps = 4) {
+  const cached = sampled.get(result);
+  if (cached && cached.steps === steps) return cached;
+  const frameCount = result.frames.length / (2 * result.n);
+  const times = sampleTimes(frameCount, result.times, steps);
+  const points = Array.from({ length: result.n }, (_, i) => {
+    const flat = new Float64Array(2 * times.length);
+    times.forEach((time, s) => flat.set(positionAt(result.frames, result.n, i, time, result.times), 2 * s));
+    return flat;
+  });
+  const samples = { steps, times, points };
+  sampled.set(result, samples);
+  return samples;
+}

@@ -1,7 +1,19 @@
-// files.js: saving the choreography as a JSON file download and opening one with the file picker.
+// files.js: saving the choreography as a JSON file download, opening one with the file picker, and
+// reading untrusted text (a file, a link) into a choreography.
+import { rosterProblem } from './dancers.js';
 import { MAX_TEXT_BYTES, SambaError } from './samba.js';
+import { withDefaults } from './state.js';
 
-export function saveFile(choreography, filename = 'choreography.samba.json') {
+export const FILE_SUFFIX = '.samba.json';
+
+// A file name for a piece called `title`: its letters and digits, words joined by hyphens.
+export function fileNameFor(title) {
+  if (title.toLowerCase().endsWith('.json')) return title;
+  const words = title.normalize('NFKD').replace(/\p{M}/gu, '').replace(/[^\p{L}\p{N}]+/gu, ' ').trim().toLowerCase().split(' ').filter(Boolean);
+  return (words.join('-').slice(0, 60) || 'piece') + FILE_SUFFIX;
+}
+
+export function saveFile(choreography, filename) {
   const blob = new Blob([JSON.stringify(choreography, null, 2) + '\n'], { type: 'application/json' });
   const url = URL.createObjectURL(blob);
   const link = document.createElement('a');
@@ -16,4 +28,13 @@ export function saveFile(choreography, filename = 'choreography.samba.json') {
 export async function readChosenFile(file) {
   if (file.size > MAX_TEXT_BYTES) throw new SambaError(`the file is larger than ${MAX_TEXT_BYTES / 1024 / 1024} MiB`);
   return file.text();
+}
+
+// The choreography in untrusted text, checked by the core's validator and against the roster's rules
+// (names of at most 100 characters, no control characters); throws SambaError saying what is wrong.
+export function readChoreography(validator, text) {
+  const choreography = withDefaults(validator.validate(text).choreography);
+  const problem = rosterProblem(choreography);
+  if (problem) throw new SambaError(problem);
+  return choreography;
 }

@@ -4,10 +4,14 @@
 // answer to a superseded request is still passed on so a drag shows progress, and the caller
 // decides what to draw.
 
+const startWorker = () => new Worker(new URL('./worker.js', import.meta.url), { type: 'module' });
+
 export class SolverClient {
-  constructor(onAnswer) {
+  // `createWorker` makes the worker (something with postMessage, onmessage and onerror): the
+  // solver's worker.js unless another is given.
+  constructor(onAnswer, createWorker = startWorker) {
     this.onAnswer = onAnswer;
-    this.worker = new Worker(new URL('./worker.js', import.meta.url), { type: 'module' });
+    this.worker = createWorker();
     this.worker.onmessage = ({ data }) => this.answered(data);
     this.worker.onerror = (event) => {
       event.preventDefault();

@@ -1,43 +1,12 @@
 // state.js: the choreography being edited (in the file format of the brief), its edits and their
-// undo/redo history. Every edit returns a new choreography; nothing here mutates its input.
+// undo/redo history. Every edit returns a new choreography that shares what it did not change with
+// the old one; nothing here mutates its input.
+import { motionProblem, rules } from './rules.js';
 
 export const STAGE = { width: 800, height: 500 };
 
-export const DEFAULT_SETTINGS = Object.freeze({
-  motion: 'samba',
-  frames: 30,
-  radius: 150,
-  spread: 8,
-  schedule: 'halving',
-  step: 0.5,
-  maxPasses: 1000,
-  tolerance: 1e-6,
-});
-
-export const MOTIONS = ['linear', 'dynamic', 'spiral', 'sam', 'lisama', 'samba'];
-
-// The closed-form motions of the paper are defined for one group size only.
-const MOTION_DANCER_COUNT = { dynamic: 2, spiral: 2, sam: 3 };
-
-// "" when `motion` can move n dancers, else why not.
-export function motionProblem(motion, n) {
-  const needed = MOTION_DANCER_COUNT[motion];
-  if (needed === undefined || needed === n) return '';
-  return `${motion} moves exactly ${needed === 2 ? 'two' : 'three'} dancers`;
-}
-
-const PALETTE = ['#d1495b', '#00798c', '#edae49', '#30638e', '#6a4c93', '#66a182', '#e07a5f', '#3d405b'];
-
-export function dancerColor(choreography, i) {
-  return choreography.dancers[i]?.color || PALETTE[i % PALETTE.length];
-}
-
-export function dancerName(choreography, i) {
-  return choreography.dancers[i]?.name || `Dancer ${i + 1}`;
-}
-
-// A choreography with every optional field present (the links default to a chain in dancer order,
-// as in the file format).
+// A choreography with every optional field present, the settings' defaults those of the core (the
+// links default to a chain in dancer order, as in the file format).
 export function withDefaults({ start, end, dancers, links, pins, formations, settings }) {
   const n = start.length;
   return {
@@ -49,81 +18,118 @@ export function withDefaults({ start, end, dancers, links, pins, formations, set
     links: links ? links.map(([a, b]) => [a, b]) : Array.from({ length: Math.max(n - 1, 0) }, (_, i) => [i, i + 1]),
     pins: pins ? structuredClone(pins) : [],
     ...(formations?.length ? { formations: structuredClone(formations) } : {}),
-    settings: { ...DEFAULT_SETTINGS, ...settings },
+    settings: { ...rules().defaults, ...settings },
   };
 }
 
-export function moveDancer(choreography, dancer, which, point) {
-  const next = structuredClone(choreography);
-  next[which][dancer] = [point[0], point[1]];
-  return next;
+// ---- formations: 'start', 'end' or the index of a key formation ----
+
+export function formationTime(choreography, formation) {
+  if (formation === 'start') return 0;
+  if (formation === 'end') return 1;
+  return choreography.formations[formation].t;
 }
 
-// A new dancer has no computed motion yet: in each key formation it stands where a straight walk
-// from its start to its end would be at that formation's time.
-export function addDancer(choreography, start, end) {
-  const next = structuredClone(choreography);
-  next.start.push([start[0], start[1]]);
-  next.end.push([end[0], end[1]]);
-  next.dancers.push({ name: '', color: '' });
-  next.formations?.forEach(({ t, at }) => at.push([start[0] + (end[0] - start[0]) * t, start[1] + (end[1] - start[1]) * t]));
-  return keepMotionValid(next);
+// The formation at exactly time t, or null.
+export function formationAt(choreography, t) {
+  if (t === 0) return 'start';
+  if (t === 1) return 'end';
+  const k = (choreography.formations ?? []).findIndex((formation) => formation.t === t);
+  return k === -1 ? null : k;
 }
 
-export function deleteDancer(choreography, dancer) {
-  const next = structuredClone(choreography);
-  const renumber = (i) => (i > dancer ? i - 1 : i);
-  next.start.splice(dancer, 1);
-  next.end.splice(dancer, 1);
-  next.dancers.splice(dancer, 1);
-  next.links = next.links.filter((link) => !link.includes(dancer)).map((link) => link.map(renumber));
-  next.pins = next.pins.filter((pin) => pin.dancer !== dancer).map((pin) => ({ ...pin, dancer: renumber(pin.dancer) }));
-  next.formations?.forEach((formation) => formation.at.splice(dancer, 1));
-  return keepMotionValid(next);
+export function formationExists(choreography, formation) {
+  return formation === 'start' || formation === 'end' || (Number.isInteger(formation) && formation >= 0 && formation < (choreography.formations?.length ?? 0));
+}
+
+// Every formation in time order: start, the key formations, end.
+export function formationsInOrder(choreography) {
+  return ['start', ...(choreography.formations ?? []).map((_, k) => k), 'end'];
+}
+
+export function placesOf(choreography, formation) {
+  if (formation === 'start' || formation === 'end') return choreography[formation];
+  return choreography.formations[formation].at;
+}
+
+// The choreography with some dancers at new places in one formation: `places` maps dancer indices
+// to points. A place in a key formation moves the pins at that formation's time with it (the
+// validator refuses a pin and a formation that disagree).
+export function setPlaces(choreography, formation, places) {
+  const moved = (points) => points.map((point, i) => (places.has(i) ? [places.get(i)[0], places.get(i)[1]] : point));
+  if (formation === 'start' || formation === 'end') return { ...choreography, [formation]: moved(choreography[formation]) };
+  const formations = choreography.formations.map((keyFormation, k) => (k === formation ? { ...keyFormation, at: moved(keyFormation.at) } : keyFormation));
+  const { t } = choreography.formations[formation];
+  const pins = choreography.pins.map((pin) => (pin.t === t && places.has(pin.dancer) ? { ...pin, at: [places.get(pin.dancer)[0], places.get(pin.dancer)[1]] } : pin));
+  return { ...choreography, pins, formations };
+}
+
+// A new dancer stands at `place` in every formation (start, end and each key formation) until it is
+// moved; it is unnamed, uncoloured and holds no hands.
+export function addDancer(choreography, place) {
+  const at = () => [place[0], place[1]];
+  return keepMotionValid({
+    ...choreography,
+    start: [...choreography.start, at()],
+    end: [...choreography.end, at()],
+    dancers: [...choreography.dancers, { name: '', color: '' }],
+    ...(choreography.formations ? { formations: choreography.formations.map((formation) => ({ ...formation, at: [...formation.at, at()] })) } : {}),
+  });
+}
+
+// Removes dancers from the whole piece: their places in every formation, their links and pins; the
+// other dancers are renumbered in order.
+export function deleteDancers(choreography, indices) {
+  const gone = new Set(indices);
+  const newIndex = [];
+  let next = 0;
+  for (let i = 0; i < choreography.start.length; ++i) newIndex.push(gone.has(i) ? -1 : next++);
+  const kept = (list) => list.filter((_, i) => !gone.has(i));
+  return keepMotionValid({
+    ...choreography,
+    start: kept(choreography.start),
+    end: kept(choreography.end),
+    dancers: kept(choreography.dancers),
+    links: choreography.links.filter(([a, b]) => !gone.has(a) && !gone.has(b)).map(([a, b]) => [newIndex[a], newIndex[b]]),
+    pins: choreography.pins.filter((pin) => !gone.has(pin.dancer)).map((pin) => ({ ...pin, dancer: newIndex[pin.dancer] })),
+    ...(choreography.formations ? { formations: choreography.formations.map((formation) => ({ ...formation, at: kept(formation.at) })) } : {}),
+  });
 }
 
 // ---- pins: {dancer, t, at}, this dancer is at this place at this time ----
 
 // A pin at the exact time of a key formation must agree with it (the validator refuses a pin that
-// does not), so a pin and a formation at one time move together.
-function agreeAtFormations(choreography, dancer, t, at) {
-  choreography.formations?.forEach((formation) => {
-    if (formation.t === t) formation.at[dancer] = [at[0], at[1]];
-  });
-}
-
-function agreeWithPins(choreography, dancer, t, at) {
-  choreography.pins.forEach((pin) => {
-    if (pin.dancer === dancer && pin.t === t) pin.at = [at[0], at[1]];
-  });
+// does not), and two pins of one dancer at one time must agree: a pin moves them with it.
+function placeAtTime(choreography, dancer, t, at) {
+  const point = () => [at[0], at[1]];
+  const pins = choreography.pins.map((pin) => (pin.dancer === dancer && pin.t === t ? { ...pin, at: point() } : pin));
+  if (!choreography.formations) return { ...choreography, pins };
+  const formations = choreography.formations.map((formation) =>
+    formation.t === t ? { ...formation, at: formation.at.map((place, i) => (i === dancer ? point() : place)) } : formation,
+  );
+  return { ...choreography, pins, formations };
 }
 
 export function addPin(choreography, dancer, t, at) {
-  const next = structuredClone(choreography);
-  next.pins.push({ dancer, t, at: [at[0], at[1]] });
-  agreeWithPins(next, dancer, t, at);
-  agreeAtFormations(next, dancer, t, at);
-  return next;
+  return placeAtTime({ ...choreography, pins: [...choreography.pins, { dancer, t, at: [at[0], at[1]] }] }, dancer, t, at);
 }
 
 export function movePin(choreography, pin, at) {
-  const next = structuredClone(choreography);
-  const { dancer, t } = next.pins[pin];
-  agreeWithPins(next, dancer, t, at);
-  agreeAtFormations(next, dancer, t, at);
-  return next;
+  const { dancer, t } = choreography.pins[pin];
+  return placeAtTime(choreography, dancer, t, at);
 }
 
 export function deletePin(choreography, pin) {
-  const next = structuredClone(choreography);
-  next.pins.splice(pin, 1);
-  return next;
+  return { ...choreography, pins: choreography.pins.filter((_, p) => p !== pin) };
 }
 
 // ---- key formations: {t, at: one point per dancer}, strictly between start (0) and end (1) ----
 
 // The closest times two key formations may have (the timeline's resolution).
 export const FORMATION_TIME_STEP = 0.001;
+
+// Times on the timeline's grid, as short decimals (0.35, not 0.35000000000000003).
+export const roundTime = (t) => Math.round(t / FORMATION_TIME_STEP) / Math.round(1 / FORMATION_TIME_STEP);
 
 // Where a key formation at time t goes in the (increasing) list, or -1 when one is already there.
 function formationSlot(choreography, t) {
@@ -134,29 +140,23 @@ function formationSlot(choreography, t) {
 }
 
 // Adds a key formation at t with the given places (pins at that very time keep their places).
-// Returns {choreography, index} or null when t is not strictly inside (0, 1) or is taken.
+// Returns {choreography, index} or null when t is not strictly inside (0, 1), is taken, or the
+// piece has as many key formations as the core allows.
 export function addFormation(choreography, t, places) {
   if (!(t > 0 && t < 1)) return null;
+  if ((choreography.formations?.length ?? 0) >= rules().limits.maxFormations) return null;
   const index = formationSlot(choreography, t);
   if (index === -1) return null;
-  const next = structuredClone(choreography);
   const at = places.map(([x, y]) => [x, y]);
-  next.pins.forEach((pin) => {
+  choreography.pins.forEach((pin) => {
     if (pin.t === t) at[pin.dancer] = [pin.at[0], pin.at[1]];
   });
+  const formations = [...(choreography.formations ?? [])];
+  formations.splice(index, 0, { t, at });
   // The first key formation goes where withDefaults puts the field (before `settings`), so a
   // choreography reads the same whether it was edited here or opened from its link.
-  const { settings, ...rest } = next;
-  const withFormations = { ...rest, formations: next.formations ?? [], settings };
-  withFormations.formations.splice(index, 0, { t, at });
-  return { choreography: withFormations, index };
-}
-
-export function moveFormationPoint(choreography, formation, dancer, at) {
-  const next = structuredClone(choreography);
-  next.formations[formation].at[dancer] = [at[0], at[1]];
-  agreeWithPins(next, dancer, next.formations[formation].t, at);
-  return next;
+  const { settings, ...rest } = choreography;
+  return { choreography: { ...rest, formations, settings }, index };
 }
 
 // The times formation k may take: strictly after the one before, before the one after, inside (0, 1).
@@ -178,51 +178,53 @@ export function retimeFormation(choreography, k, t) {
     (pin) => pin.t === time && (pin.at[0] !== formation.at[pin.dancer][0] || pin.at[1] !== formation.at[pin.dancer][1]),
   );
   if (clash || time === formation.t) return choreography;
-  const next = structuredClone(choreography);
-  next.formations[k].t = time;
-  return next;
+  return { ...choreography, formations: choreography.formations.map((keyFormation, j) => (j === k ? { ...keyFormation, t: time } : keyFormation)) };
 }
 
 // Without key formations a choreography has no `formations` field, as in files that predate them.
 export function deleteFormation(choreography, k) {
-  const next = structuredClone(choreography);
-  next.formations.splice(k, 1);
-  if (next.formations.length === 0) delete next.formations;
-  return next;
+  const formations = choreography.formations.filter((_, j) => j !== k);
+  if (formations.length > 0) return { ...choreography, formations };
+  const { formations: _deleted, ...rest } = choreography;
+  return rest;
 }
+
+// ---- links, names, colours, settings ----
 
 export function hasLink(choreography, a, b) {
   return choreography.links.some(([p, q]) => (p === a && q === b) || (p === b && q === a));
 }
 
 export function toggleLink(choreography, a, b) {
-  const next = structuredClone(choreography);
-  if (hasLink(choreography, a, b)) next.links = next.links.filter(([p, q]) => !((p === a && q === b) || (p === b && q === a)));
-  else next.links.push([a, b]);
-  return next;
+  const links = hasLink(choreography, a, b)
+    ? choreography.links.filter(([p, q]) => !((p === a && q === b) || (p === b && q === a)))
+    : [...choreography.links, [a, b]];
+  return { ...choreography, links };
 }
 
 export function renameDancer(choreography, dancer, name) {
-  const next = structuredClone(choreography);
-  next.dancers[dancer].name = name;
-  return next;
+  return { ...choreography, dancers: choreography.dancers.map((entry, i) => (i === dancer ? { ...entry, name } : entry)) };
+}
+
+// Gives the dancers one colour ("" for the palette's).
+export function recolorDancers(choreography, indices, color) {
+  const chosen = new Set(indices);
+  return { ...choreography, dancers: choreography.dancers.map((entry, i) => (chosen.has(i) ? { ...entry, color } : entry)) };
 }
 
 export function changeSettings(choreography, changes) {
-  const next = structuredClone(choreography);
-  Object.assign(next.settings, changes);
-  return next;
+  return { ...choreography, settings: { ...choreography.settings, ...changes } };
 }
 
 // A change of group size can leave a two- or three-dancer motion behind: fall back to SAMBA, which
 // moves any group.
 function keepMotionValid(choreography) {
-  if (motionProblem(choreography.settings.motion, choreography.start.length)) choreography.settings.motion = 'samba';
-  return choreography;
+  if (!motionProblem(choreography.settings.motion, choreography.start.length)) return choreography;
+  return changeSettings(choreography, { motion: 'samba' });
 }
 
-// Undo/redo over whole choreographies. A drag previews many states and commits once, so one drag
-// is one undo step.
+// Undo/redo over whole choreographies. A gesture (a drag, a held arrow key, a slider) previews many
+// states and commits once, so it is one undo step.
 export class History {
   constructor(initial) {
     this.past = [];
@@ -231,11 +233,13 @@ export class History {
     this.previewBase = null;
   }
 
+  // Makes `next` the present as one undo step (after a preview: one step from before the preview).
+  // Returns whether it differs from what it replaces.
   commit(next) {
     const base = this.previewBase ?? this.present;
     this.previewBase = null;
     if (JSON.stringify(base) === JSON.stringify(next)) {
-      this.present = next;
+      this.present = base;
       return false;
     }
     this.past.push(base);
@@ -247,6 +251,17 @@ export class History {
   preview(next) {
     this.previewBase ??= this.present;
     this.present = next;
+  }
+
+  get previewing() {
+    return this.previewBase !== null;
+  }
+
+  // Ends a preview without a step: the present is what it was before the preview.
+  cancelPreview() {
+    if (this.previewBase === null) return;
+    this.present = this.previewBase;
+    this.previewBase = null;
   }
 
   get canUndo() {

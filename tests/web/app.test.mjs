@@ -4,7 +4,7 @@
 import assert from 'node:assert/strict';
 import { after, before, test } from 'node:test';
 
-import { close, launch, loadExample, mouseDrag, pixelAt, result, runApp, settle, state, statusText, toScreen } from './harness.mjs';
+import { close, dancerRgb, launch, loadExample, markPixel, mouseDrag, openAdvanced, pixelAt, result, runApp, settle, state, statusText, toScreen } from './harness.mjs';
 
 let session;
 before(async () => {
@@ -26,10 +26,10 @@ test('opens on a steadied example: start, end, trajectories and links drawn', ()
     assert.deepEqual(computed.frames[0], choreography.start);
     assert.deepEqual(computed.frames.at(-1), choreography.end);
     assert.ok(computed.passes > 1, 'SAMBA ran passes');
-    // An end position is a filled circle of the dancer's colour, a start position a hollow one
+    // An end position is a filled square of the dancer's colour, a start position a hollow circle
     // (white inside).
-    const endPixel = await pixelAt(page, await toScreen(page, choreography.end[0]));
-    const startPixel = await pixelAt(page, await toScreen(page, choreography.start[0]));
+    const endPixel = await markPixel(page, choreography.end[0], 'end');
+    const startPixel = await markPixel(page, choreography.start[0], 'start');
     assert.notDeepEqual(endPixel, [255, 255, 255]);
     assert.deepEqual(startPixel, [255, 255, 255]);
     // The trajectory passes through its middle frame: a drawn (non-stage-coloured) pixel there.
@@ -117,7 +117,8 @@ test('play, pause and scrub: the dancer is drawn at its interpolated position', 
     // One dancer moves linearly: halfway at t = 0.5.
     const halfway = await toScreen(page, expected);
     assert.ok(close(where[0], halfway[0], 0.5) && close(where[1], halfway[1], 0.5));
-    assert.deepEqual(await pixelAt(page, where), [0xd1, 0x49, 0x5b], 'the dancer is drawn in its colour there');
+    // Below its label, the disc of the dancer at that time is of the dancer's colour.
+    assert.deepEqual(await pixelAt(page, [where[0], where[1] + 6.5]), await dancerRgb(page, 0), 'the dancer is drawn in its colour there');
   }));
 
 test('add a dancer by double-clicking, delete it with the Delete key and with the button', () =>
@@ -136,7 +137,7 @@ test('add a dancer by double-clicking, delete it with the Delete key and with th
     await settle(page);
     choreography = await state(page);
     assert.equal(choreography.start.length, 3);
-    assert.match(await statusText(page), /Deleted/);
+    assert.match(await statusText(page), /Removed Dancer 4 from the piece/);
 
     const [sx, sy] = await toScreen(page, choreography.start[0]);
     await page.mouse.click(sx, sy);
@@ -147,7 +148,7 @@ test('add a dancer by double-clicking, delete it with the Delete key and with th
     assert.deepEqual(choreography.links, [[0, 1]], 'links of the deleted dancer are gone, the rest renumbered');
   }));
 
-test('link and unlink two dancers with shift-click and with the button', () =>
+test('select two dancers with click and shift-click, then make them hold hands and let go with the button', () =>
   withApp({}, async ({ page }) => {
     await loadExample(page, 'figure-1a');
     const [x, y] = await toScreen(page, [400, 450]);
@@ -161,16 +162,22 @@ test('link and unlink two dancers with shift-click and with the button', () =>
     await page.mouse.click(...second);
     await page.keyboard.up('Shift');
     await settle(page);
+    assert.deepEqual((await page.evaluate(() => window.sambaApp.selection())).dancers, [0, 1]);
+    assert.deepEqual((await state(page)).links, [], 'shift-click selects; it links nobody');
+    assert.equal(await page.textContent('#link'), 'Hold hands');
+    await page.click('#link');
+    await settle(page);
     assert.deepEqual((await state(page)).links, [[0, 1]]);
-    assert.equal(await page.textContent('#link'), 'Unlink');
+    assert.equal(await page.textContent('#link'), 'Let go');
     await page.click('#link');
     await settle(page);
     assert.deepEqual((await state(page)).links, []);
-    assert.equal(await page.textContent('#link'), 'Link');
+    assert.equal(await page.textContent('#link'), 'Hold hands');
   }));
 
 test('settings: radius, frames, spread, schedule and motion, with motions a group cannot use disabled', () =>
   withApp({}, async ({ page }) => {
+    await openAdvanced(page);
     assert.equal(await page.locator('#motion option[value=spiral]').isDisabled(), true);
     assert.equal(await page.locator('#motion option[value=sam]').isDisabled(), true);
     assert.match(await page.textContent('#motion-note'), /two dancers/);
@@ -239,6 +246,7 @@ test('the radius circle is drawn around the hovered dancer', () =>
 
 test('the convergence plot shows the error per pass, the passes and the time', () =>
   withApp({}, async ({ page }) => {
+    await openAdvanced(page);
     const computed = await result(page);
     assert.ok(computed.history.length === computed.passes && computed.passes > 1);
     const stats = await page.textContent('#stats');
@@ -276,6 +284,7 @@ test('every example loads and is computed', () =>
 
 test('undo and redo with Ctrl+Z, Ctrl+Shift+Z, Ctrl+Y and the buttons', () =>
   withApp({}, async ({ page }) => {
+    await openAdvanced(page);
     const original = await state(page);
     await page.locator('#frames').fill('10');
     await page.locator('#frames').dispatchEvent('change');

@@ -5,7 +5,7 @@ import assert from 'node:assert/strict';
 import { deflateRawSync } from 'node:zlib';
 import { after, before, test } from 'node:test';
 
-import { fragmentOf } from './fragments.mjs';
+import { fragmentOf, textOfFragment } from './fragments.mjs';
 import { launch, mouseDrag, openApp, settle, state, statusText } from './harness.mjs';
 
 let session;
@@ -62,6 +62,23 @@ async function editedApp() {
   return { ...app, good: await state(app.page), goodHash: await app.page.evaluate(() => location.hash) };
 }
 
+// The damaged link stays in the address bar, as it was pasted, so it can be seen and fixed; the next
+// edit puts the kept piece (with the edit) back in the address.
+async function expectDamagedLinkKept(page, fragment, goodHash, name) {
+  const hash = await page.evaluate(() => location.hash);
+  assert.notEqual(hash, goodHash, name);
+  assert.equal(decodeURIComponent(hash), decodeURIComponent(fragment), name);
+}
+
+async function expectAddressFollowsNextEdit(page) {
+  const kept = await state(page);
+  await mouseDrag(page, kept.start[1], [kept.start[1][0] + 25, kept.start[1][1] - 15]);
+  const edited = await state(page);
+  assert.notDeepEqual(edited, kept);
+  assert.deepEqual(JSON.parse(textOfFragment(await page.evaluate(() => location.hash))), edited);
+  assert.doesNotMatch(await statusText(page), /cannot be opened/, 'the message went with the link');
+}
+
 test('a bad link opened in a running page is refused and the last good choreography kept', async () => {
   const { page, context, problems, good: kept, goodHash } = await editedApp();
   for (const [name, { fragment, message }] of Object.entries(badFragments)) {
@@ -72,10 +89,10 @@ test('a bad link opened in a running page is refused and the last good choreogra
     await expectProblem(page, message);
     await settle(page);
     assert.deepEqual(await state(page), kept, name);
-    // The address is restored to the kept choreography, so a reload keeps it too.
-    assert.equal(await page.evaluate(() => location.hash), goodHash, name);
+    await expectDamagedLinkKept(page, fragment, goodHash, name);
   }
   assert.doesNotMatch(JSON.stringify(await state(page)), /null/);
+  await expectAddressFollowsNextEdit(page);
   assert.deepEqual(problems, []);
   await context.close();
 });
@@ -112,10 +129,10 @@ test('names are shown as text, never as HTML', async () => {
   const { page, context, problems } = await openApp(session, { fragment: fragmentOf(file) });
   const [x, y] = await page.evaluate(() => window.sambaApp.toScreen(window.sambaApp.state().start[0]));
   await page.mouse.click(x, y);
-  assert.equal(await page.inputValue('#dancer-name'), name);
+  assert.equal(await page.inputValue('#roster-list li:nth-child(1) .name'), name);
   await page.keyboard.press('Delete');
   await settle(page);
-  assert.equal(await statusText(page), `Deleted ${name}.`);
+  assert.equal(await statusText(page), `Removed ${name} from the piece (Undo brings this dancer back).`);
   assert.equal(await page.locator('img, b').count(), 0);
   assert.equal(await page.evaluate(() => window.__injected), undefined);
   assert.deepEqual(problems, []);
@@ -175,9 +192,10 @@ test('a link with bad pins or key formations is refused, naming the field; the l
     assert.match(await statusText(page), /This link cannot be opened/, name);
     await settle(page);
     assert.deepEqual(await state(page), kept, name);
-    assert.equal(await page.evaluate(() => location.hash), goodHash, name);
+    await expectDamagedLinkKept(page, fragmentOf(text), goodHash, name);
     assert.equal(await page.locator('.keyframe').count(), 1, name);
   }
+  await expectAddressFollowsNextEdit(page);
   assert.deepEqual(problems, []);
   await context.close();
 });

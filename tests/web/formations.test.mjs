@@ -8,7 +8,7 @@ import { readFile } from 'node:fs/promises';
 import { after, before, test } from 'node:test';
 
 import { fragmentOf } from './fragments.mjs';
-import { close, launch, loadExample, mouseDrag, near, pixelAt, placeAt, result, runApp, settle, state, statusText, toScreen } from './harness.mjs';
+import { close, dancerRgb, launch, loadExample, markPixel, mouseDrag, near, placeAt, result, runApp, settle, state, statusText, toScreen } from './harness.mjs';
 
 let session;
 before(async () => {
@@ -75,12 +75,13 @@ test('add a key formation at the current time: a copy of the dancers’ places t
     const box = await page.locator('.keyframe').first().boundingBox();
     const [x] = await trackPoint(page, 0.4);
     assert.ok(close(box.x + box.width / 2, x, 1), `keyframe at ${box.x + box.width / 2}, t = 0.4 at ${x}`);
-    // Adding again at the same time selects the one there instead.
+    // Adding again from that formation adds one halfway to the next (the end), never on top of it.
     await page.click('#add-formation');
     await settle(page);
-    assert.equal((await state(page)).formations.length, 1);
-    assert.match(await statusText(page), /already a key formation/);
-    // Undo removes it, and the choreography is the old one again, with no `formations` field.
+    assert.deepEqual((await state(page)).formations.map(({ t }) => t), [0.4, 0.7]);
+    assert.match(await statusText(page), /Added a key formation at t = 0\.70/);
+    // Undo removes them, and the choreography is the old one again, with no `formations` field.
+    await page.keyboard.press('Control+z');
     await page.keyboard.press('Control+z');
     await settle(page);
     assert.deepEqual(await state(page), before);
@@ -100,14 +101,17 @@ test('a selected key formation shows its places on the stage; dragging one moves
       if (i !== 6) assert.deepEqual(point, added.formations[0].at[i]);
     });
     assert.deepEqual([edited.start, edited.end, edited.pins], [added.start, added.end, added.pins], 'only the formation moved');
-    // The edited place is drawn as a square of the dancer's colour.
-    assert.deepEqual(await pixelAt(page, await toScreen(page, to)), [0xe0, 0x7a, 0x5f]);
+    // The edited place is drawn as a triangle of the dancer's colour.
+    assert.deepEqual(await markPixel(page, to, 'key'), await dancerRgb(page, 6));
 
-    // An empty click leaves the formation; clicking its keyframe edits it again at its time.
+    // An empty click unselects and stays in the formation; scrubbing away leaves it; clicking its
+    // keyframe edits it again at its time.
     const [ex, ey] = await toScreen(page, [20, 20]);
     await page.mouse.click(ex, ey);
-    assert.equal((await selection(page)).formation, null);
+    assert.deepEqual((await selection(page)).dancers, []);
+    assert.equal((await selection(page)).formation, 0);
     await setTime(page, 0.1);
+    assert.equal((await selection(page)).formation, null);
     await page.locator('.keyframe').first().click();
     await settle(page);
     assert.equal((await selection(page)).formation, 0);
@@ -227,11 +231,7 @@ test('playback runs through the whole dance and meets each key formation at its 
     const places = await placesAt(page, t);
     places.forEach((place, i) => assert.ok(near(place, at[i], 0.5 / unit), `dancer ${i} at ${place}, formation places it at ${at[i]}`));
     await setTime(page, t);
-    const colours = ['#d1495b', '#00798c', '#edae49', '#30638e', '#6a4c93', '#66a182', '#e07a5f', '#3d405b'];
-    for (let i = 0; i < at.length; ++i) {
-      const expected = colours[i % colours.length].match(/[0-9a-f]{2}/g).map((hex) => parseInt(hex, 16));
-      assert.deepEqual(await pixelAt(page, await toScreen(page, at[i])), expected, `dancer ${i} drawn at its formation place`);
-    }
+    for (let i = 0; i < at.length; ++i) assert.deepEqual(await markPixel(page, at[i], 'key'), await dancerRgb(page, i), `dancer ${i} drawn at its formation place`);
   }));
 
 test('the formation is met at its time when it falls between frames, to 1e-9', () =>

@@ -102,6 +102,31 @@ export async function pixelAt(page, [x, y]) {
   }, [x, y]);
 }
 
+// Where to look for a mark's fill: its label (initials or number) is drawn at its centre, so a point
+// below the label, inside the shape ('start', 'end', 'figure' or 'key'), in CSS pixels.
+const FILL_OFFSETS = { start: [0, 6], end: [0, 6.5], figure: [0, 6.5], key: [-7, 5] };
+
+// The colour of a dancer's mark of `kind` drawn at a stage point, as [r, g, b].
+export async function markPixel(page, point, kind) {
+  const [x, y] = await toScreen(page, point);
+  const [dx, dy] = FILL_OFFSETS[kind];
+  return pixelAt(page, [x + dx, y + dy]);
+}
+
+// The colour the page gives dancer i, as [r, g, b].
+export async function dancerRgb(page, i) {
+  const color = await page.evaluate(async (dancer) => {
+    const { dancerColor } = await import('./dancers.js');
+    return dancerColor(window.sambaApp.state(), dancer);
+  }, i);
+  return color.match(/[0-9a-f]{2}/gi).slice(0, 3).map((hex) => parseInt(hex, 16));
+}
+
+// Opens the "Advanced" panel (the solver's settings and the convergence plot) as a user does.
+export async function openAdvanced(page) {
+  if (!(await page.locator('#advanced').evaluate((details) => details.open))) await page.click('#advanced summary');
+}
+
 // Dancer i's place at time t on the drawn choreography, as the page interpolates it.
 export const placeAt = (page, i, t) => page.evaluate(([dancer, time]) => window.sambaApp.positionAt(dancer, time), [i, t]);
 

@@ -7,7 +7,7 @@ import { readFile } from 'node:fs/promises';
 import { after, before, test } from 'node:test';
 
 import { fragmentOf } from './fragments.mjs';
-import { close, launch, loadExample, mouseDrag, near, pixelAt, placeAt, result, runApp, settle, state, statusText, toScreen } from './harness.mjs';
+import { close, dancerRgb, launch, loadExample, mouseDrag, near, pixelAt, placeAt, result, runApp, settle, state, statusText, toScreen } from './harness.mjs';
 
 let session;
 before(async () => {
@@ -56,7 +56,7 @@ test('dragging a trajectory point pins that dancer at that time, recomputing whi
     assert.equal(await page.textContent('#delete'), 'Delete pin');
     assert.match(await statusText(page), /Pinned/);
     // A diamond in the dancer's colour at the pinned place.
-    assert.deepEqual(await pixelAt(page, await toScreen(page, pin.at)), [0x00, 0x79, 0x8c]);
+    assert.deepEqual(await pixelAt(page, await toScreen(page, pin.at)), await dancerRgb(page, 1));
     // One drag, one undo step.
     await page.keyboard.press('Control+z');
     await settle(page);

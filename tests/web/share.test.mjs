@@ -6,7 +6,7 @@ import { readFile } from 'node:fs/promises';
 import { after, before, test } from 'node:test';
 
 import { fragmentOf } from './fragments.mjs';
-import { launch, mouseDrag, runApp, settle, state } from './harness.mjs';
+import { launch, mouseDrag, openAdvanced, runApp, settle, state } from './harness.mjs';
 
 let session;
 before(async () => {
@@ -25,8 +25,9 @@ test('Copy link puts the whole choreography in the address; another browser open
     await mouseDrag(page, first.end[2], [first.end[2][0] + 33.3, first.end[2][1] - 17.7]);
     const [x, y] = await page.evaluate((p) => window.sambaApp.toScreen(p), (await state(page)).start[0]);
     await page.mouse.click(x, y);
-    await page.fill('#dancer-name', 'Ana “the first” ✓');
-    await page.press('#dancer-name', 'Enter');
+    await page.fill('#roster-list li:nth-child(1) .name', 'Ana “the first” ✓');
+    await page.press('#roster-list li:nth-child(1) .name', 'Enter');
+    await openAdvanced(page);
     await page.locator('#radius').fill('173');
     await settle(page);
     await page.click('#share');
@@ -58,36 +59,49 @@ test('numbers that need all 17 digits survive a link exactly', () => {
   });
 });
 
-test('the address follows every edit: reload keeps the work, back and forward step through edits', () =>
+test('the address follows every edit without adding history entries: reload keeps the work, Back leaves the page', () =>
   withApp({}, async ({ page }) => {
-    const states = [await state(page)];
+    // A page before the app, to go back to.
+    const before = 'data:text/html,<link rel="icon" href="data:,"><title>before</title>';
+    await page.goto(before);
+    await page.goto(session.url);
+    await settle(page);
+    const entries = await page.evaluate(() => window.history.length);
+    await openAdvanced(page);
     for (const frames of ['20', '25']) {
       await page.locator('#frames').fill(frames);
       await page.locator('#frames').dispatchEvent('change');
       await settle(page);
-      states.push(await state(page));
     }
-    const first = states[0];
+    const first = await state(page);
     await mouseDrag(page, first.start[5], [first.start[5][0] + 20, first.start[5][1] + 25]);
-    states.push(await state(page));
+    const last = await state(page);
+    assert.equal(await page.evaluate(() => window.history.length), entries, 'edits add no history entries');
+
+    // Undo is the app's own: it steps back through the edits, and the address follows it.
+    await page.keyboard.press('Control+z');
+    await settle(page);
+    assert.notDeepEqual(await state(page), last);
+    await page.keyboard.press('Control+Shift+z');
+    await settle(page);
+    assert.deepEqual(await state(page), last);
+    assert.equal(await page.evaluate(() => window.history.length), entries);
 
     await page.reload();
     await settle(page);
-    assert.deepEqual(await state(page), states[3], 'reload keeps the last edit');
+    assert.deepEqual(await state(page), last, 'reload keeps the last edit');
 
-    for (const expected of [states[2], states[1], states[0]]) {
-      await page.goBack();
-      await page.waitForFunction((frames) => window.sambaApp.state().settings.frames === frames, expected.settings.frames);
-      await settle(page);
-      assert.deepEqual(await state(page), expected);
-    }
+    // One Back leaves the page, however many edits; Forward comes back to the last of them.
+    await page.goBack();
+    assert.equal(page.url(), before);
     await page.goForward();
     await settle(page);
-    assert.deepEqual(await state(page), states[1]);
+    assert.deepEqual(await state(page), last);
   }));
 
 test('save downloads the JSON file; open reads it back', () =>
   withApp({}, async ({ page }) => {
+    await openAdvanced(page);
     await page.locator('#frames').fill('17');
     await page.locator('#frames').dispatchEvent('change');
     await settle(page);

@@ -1,0 +1,123 @@
+// advanced.js: the "Advanced" panel: how the paths are computed (the motion of the paper, the
+// kernel radius, the frames, the spread and its schedule) and the convergence plot of the paper's
+// figure 6. The motions, schedules and limits are the core's (rules.js).
+import { motionProblem, rules } from './rules.js';
+
+// The motions in words; the core's name where a motion has none here.
+const MOTION_LABELS = {
+  samba: 'SAMBA: steadied (the paper’s method)',
+  lisama: 'LISAMA: the first pass only',
+  linear: 'Linear: straight lines, constant speed',
+  dynamic: 'Dynamic: two dancers',
+  spiral: 'Spiral: two dancers',
+  sam: 'SAM: three dancers',
+};
+
+// The convergence plot: steadiness error per pass, log scale.
+export function drawConvergence(canvas, history) {
+  const { width, height } = canvas.getBoundingClientRect();
+  const ratio = window.devicePixelRatio || 1;
+  canvas.width = Math.max(1, Math.round(width * ratio));
+  canvas.height = Math.max(1, Math.round(height * ratio));
+  const g = canvas.getContext('2d');
+  g.setTransform(ratio, 0, 0, ratio, 0, 0);
+  g.clearRect(0, 0, width, height);
+  const values = Array.from(history ?? []).filter((value) => value > 0 && Number.isFinite(value));
+  g.font = '11px system-ui, sans-serif';
+  g.fillStyle = '#666';
+  if (values.length === 0) {
+    g.fillText('no passes run', 8, height / 2);
+    return;
+  }
+  const logs = values.map(Math.log10);
+  const low = Math.floor(Math.min(...logs));
+  const high = Math.max(Math.ceil(Math.max(...logs)), low + 1);
+  const left = 38;
+  const bottom = height - 16;
+  const x = (p) => left + ((width - left - 6) * p) / Math.max(values.length - 1, 1);
+  const y = (log) => 6 + ((bottom - 6) * (high - log)) / (high - low);
+  g.strokeStyle = '#e4e1d8';
+  g.lineWidth = 1;
+  for (let decade = low; decade <= high; ++decade) {
+    g.beginPath();
+    g.moveTo(left, y(decade));
+    g.lineTo(width - 6, y(decade));
+    g.stroke();
+    g.fillText(`1e${decade}`, 2, y(decade) + 4);
+  }
+  g.fillText(`pass ${values.length}`, width - 60, height - 3);
+  g.strokeStyle = '#d1495b';
+  g.lineWidth = 1.5;
+  g.beginPath();
+  logs.forEach((log, p) => (p === 0 ? g.moveTo(x(p), y(log)) : g.lineTo(x(p), y(log))));
+  g.stroke();
+}
+
+function readInteger(input, low, high) {
+  const value = Math.round(Number(input.value));
+  return input.value !== '' && Number.isFinite(value) ? Math.min(Math.max(value, low), high) : null;
+}
+
+export function attachAdvanced(elements, editor) {
+  const { motion, motionNote, radius, radiusLabel, frames, spread, schedule, convergence, stats, advanced } = elements;
+  const { motions, schedules, limits } = rules();
+  for (const { name } of motions) motion.add(new Option(MOTION_LABELS[name] ?? name, name));
+  for (const name of schedules) schedule.add(new Option(name, name));
+  frames.max = String(limits.maxFrames);
+  spread.max = String(limits.maxSpread);
+  let history = null;
+
+  function render() {
+    const { choreography } = editor;
+    const n = choreography.start.length;
+    const { settings } = choreography;
+    for (const option of motion.options) {
+      const problem = motionProblem(option.value, n);
+      option.disabled = problem !== '';
+      option.title = problem;
+    }
+    motion.value = settings.motion;
+    const unavailable = motions.map(({ name }) => motionProblem(name, n)).filter(Boolean);
+    motionNote.textContent = unavailable.length ? `With ${n} dancer${n === 1 ? '' : 's'}: ${unavailable.join('; ')}.` : '';
+    if (document.activeElement !== radius) radius.value = String(settings.radius);
+    radiusLabel.textContent = String(settings.radius);
+    frames.value = String(settings.frames);
+    spread.value = String(settings.spread);
+    schedule.value = settings.schedule;
+  }
+  editor.listen(({ choreography }) => {
+    if (choreography) render();
+  });
+  render();
+
+  motion.addEventListener('change', () => editor.changeSettings({ motion: motion.value }));
+  schedule.addEventListener('change', () => editor.changeSettings({ schedule: schedule.value }));
+  // The radius is shown and computed while the slider moves, and made one undo step when let go.
+  radius.addEventListener('input', () => editor.changeSettings({ radius: Number(radius.value) }, { gesture: true }));
+  radius.addEventListener('change', () => editor.finishGesture());
+  frames.addEventListener('change', () => {
+    const value = readInteger(frames, 1, limits.maxFrames);
+    if (value === null) render();
+    else editor.changeSettings({ frames: value });
+  });
+  spread.addEventListener('change', () => {
+    const value = readInteger(spread, 1, limits.maxSpread);
+    if (value === null) render();
+    else editor.changeSettings({ spread: value });
+  });
+  // The plot is drawn when the panel is open (a closed panel has no size).
+  advanced.addEventListener('toggle', () => {
+    if (advanced.open) drawConvergence(convergence, history);
+  });
+  new ResizeObserver(() => {
+    if (advanced.open) drawConvergence(convergence, history);
+  }).observe(convergence);
+
+  return {
+    showResult(result) {
+      history = result.history;
+      if (advanced.open) drawConvergence(convergence, history);
+      stats.textContent = `${result.passes} passes · error ${result.error.toPrecision(3)} · ${result.milliseconds.toFixed(1)} ms`;
+    },
+  };
+}

@@ -1,0 +1,221 @@
+// roster.js: the dancers beside the stage. One row per dancer: its mark (colour and initials or
+// number: a button that selects it, shift-click adds it to the selection), its name (saved on
+// change: Enter, Tab or a click elsewhere alike; Enter goes on to the next dancer, Escape takes the
+// typing back), its colour and a button that removes it. Sections: the dancers that share a colour,
+// selected or recoloured together. And the table of every dancer's places, for screen readers.
+import { formationName } from './editor.js';
+import { MAX_NAME_LENGTH, dancerColor, dancerLabel, dancerName } from './dancers.js';
+import { textColorOn } from './render.js';
+import { formationsInOrder, placesOf } from './state.js';
+
+const SIX_DIGIT = /^#[0-9a-f]{6}$/i;
+
+// A #rgb or #rgba colour as #rrggbb, for <input type="color"> (which knows no other form).
+function sixDigit(color) {
+  if (SIX_DIGIT.test(color)) return color.toLowerCase();
+  if (color.length === 4 || color.length === 5) return `#${[...color.slice(1, 4)].map((d) => d + d).join('')}`.toLowerCase();
+  return color.slice(0, 7).toLowerCase();
+}
+
+export function attachRoster(elements, editor) {
+  const { rosterList: list, rosterHeading: heading, sections, sectionList, places } = elements;
+  let shownDancers = null;
+
+  function makeRow() {
+    const row = document.createElement('li');
+    row.className = 'dancer';
+    const mark = document.createElement('button');
+    mark.type = 'button';
+    mark.className = 'mark';
+    const name = document.createElement('input');
+    name.type = 'text';
+    name.className = 'name';
+    name.maxLength = MAX_NAME_LENGTH;
+    name.autocomplete = 'off';
+    name.spellcheck = false;
+    const color = document.createElement('input');
+    color.type = 'color';
+    color.className = 'color';
+    const remove = document.createElement('button');
+    remove.type = 'button';
+    remove.className = 'remove';
+    remove.textContent = '×';
+    row.append(mark, name, color, remove);
+    return row;
+  }
+
+  const rows = () => [...list.children];
+  const indexOf = (element) => rows().indexOf(element.closest('.dancer'));
+
+  function renderRows() {
+    const choreography = editor.choreography;
+    const n = choreography.start.length;
+    while (list.children.length < n) list.append(makeRow());
+    while (list.children.length > n) list.lastElementChild.remove();
+    rows().forEach((row, i) => {
+      const [mark, name, color, remove] = row.children;
+      const shown = dancerName(choreography, i);
+      const fill = dancerColor(choreography, i);
+      mark.textContent = dancerLabel(choreography, i);
+      mark.style.background = fill;
+      mark.style.color = textColorOn(fill);
+      mark.setAttribute('aria-label', `Select ${shown}`);
+      mark.title = `Select ${shown} (shift-click: add to the selection)`;
+      if (document.activeElement !== name) name.value = choreography.dancers[i].name;
+      name.placeholder = `Dancer ${i + 1}`;
+      name.setAttribute('aria-label', `Name of dancer ${i + 1}`);
+      color.value = sixDigit(fill);
+      color.setAttribute('aria-label', `Colour of ${shown}`);
+      remove.setAttribute('aria-label', `Remove ${shown} from the piece`);
+      remove.title = `Remove ${shown} from the piece`;
+      remove.disabled = n === 1;
+    });
+    heading.textContent = `Dancers (${n})`;
+    renderSections();
+  }
+
+  function renderSelection() {
+    const selected = new Set(editor.selection);
+    rows().forEach((row, i) => {
+      row.classList.toggle('selected', selected.has(i));
+      row.children[0].setAttribute('aria-pressed', String(selected.has(i)));
+    });
+  }
+
+  // Sections: the colours given by hand, each with the dancers that have it.
+  function renderSections() {
+    const choreography = editor.choreography;
+    const groups = new Map();
+    choreography.dancers.forEach(({ color }, i) => {
+      if (color) groups.set(color, [...(groups.get(color) ?? []), i]);
+    });
+    sections.hidden = groups.size === 0;
+    sectionList.replaceChildren(
+      ...[...groups].map(([color, members]) => {
+        const item = document.createElement('li');
+        const swatch = document.createElement('span');
+        swatch.className = 'swatch';
+        swatch.style.background = color;
+        const count = document.createElement('span');
+        count.textContent = `${members.length} ${members.length === 1 ? 'dancer' : 'dancers'}`;
+        const select = document.createElement('button');
+        select.type = 'button';
+        select.textContent = 'Select';
+        select.setAttribute('aria-label', `Select the section of ${members.length} (${members.map((i) => dancerName(choreography, i)).join(', ')})`);
+        select.addEventListener('click', () => editor.select(members));
+        const recolor = document.createElement('input');
+        recolor.type = 'color';
+        recolor.value = sixDigit(color);
+        recolor.setAttribute('aria-label', 'Colour of the section');
+        recolor.addEventListener('change', () => editor.recolor(members, recolor.value));
+        const ungroup = document.createElement('button');
+        ungroup.type = 'button';
+        ungroup.textContent = 'Ungroup';
+        ungroup.setAttribute('aria-label', 'Ungroup the section: its dancers take the palette’s colours again');
+        ungroup.addEventListener('click', () => editor.recolor(members, ''));
+        item.append(swatch, count, select, recolor, ungroup);
+        return item;
+      }),
+    );
+  }
+
+  // The table of places: a row per dancer, a column per formation.
+  function renderPlaces() {
+    const choreography = editor.choreography;
+    const order = formationsInOrder(choreography);
+    const header = document.createElement('tr');
+    for (const text of ['Dancer', ...order.map((formation) => formationName(choreography, formation))]) {
+      const cell = document.createElement('th');
+      cell.scope = 'col';
+      cell.textContent = text;
+      header.append(cell);
+    }
+    places.tHead.replaceChildren(header);
+    const columns = order.map((formation) => placesOf(choreography, formation));
+    places.tBodies[0].replaceChildren(
+      ...choreography.start.map((_, i) => {
+        const row = document.createElement('tr');
+        const name = document.createElement('th');
+        name.scope = 'row';
+        name.textContent = dancerName(choreography, i);
+        row.append(name);
+        for (const column of columns) {
+          const cell = document.createElement('td');
+          cell.textContent = `${Math.round(column[i][0])}, ${Math.round(column[i][1])}`;
+          row.append(cell);
+        }
+        return row;
+      }),
+    );
+  }
+
+  editor.listen((changes) => {
+    if (changes.choreography && editor.choreography.dancers !== shownDancers) {
+      shownDancers = editor.choreography.dancers;
+      renderRows();
+      renderSelection();
+    }
+    if (changes.committed) renderPlaces();
+    if (changes.selection) renderSelection();
+  });
+  shownDancers = editor.choreography.dancers;
+  renderRows();
+  renderSelection();
+  renderPlaces();
+
+  // The name typed in row i, saved when it differs; a refused name is taken back.
+  function saveName(input) {
+    const i = indexOf(input);
+    if (i < 0 || i >= editor.dancerCount) return;
+    const before = editor.choreography.dancers[i].name;
+    if (input.value === before) return;
+    if (editor.rename(i, input.value)) input.value = before;
+  }
+
+  list.addEventListener('change', (event) => {
+    if (event.target.classList.contains('name')) saveName(event.target);
+    if (event.target.classList.contains('color')) editor.recolor([indexOf(event.target)], event.target.value);
+  });
+  list.addEventListener('focusin', (event) => {
+    if (!event.target.classList.contains('name')) return;
+    const i = indexOf(event.target);
+    if (!(editor.selection.length === 1 && editor.selection[0] === i)) editor.select([i]);
+  });
+  list.addEventListener('keydown', (event) => {
+    if (!event.target.classList.contains('name')) return;
+    if (event.key === 'Enter') {
+      event.preventDefault();
+      saveName(event.target);
+      const next = rows()[indexOf(event.target) + 1]?.querySelector('.name');
+      if (next) next.focus();
+      else event.target.select();
+    } else if (event.key === 'Escape') {
+      event.target.value = editor.choreography.dancers[indexOf(event.target)].name;
+    }
+  });
+  list.addEventListener('click', (event) => {
+    const button = event.target.closest('button');
+    if (!button) return;
+    const i = indexOf(button);
+    if (button.classList.contains('mark')) {
+      if (event.shiftKey) editor.toggle(i);
+      else editor.select([i]);
+    } else if (button.classList.contains('remove')) {
+      editor.deleteDancer(i);
+      // The row is gone: the focus goes to the name of the dancer that took its place, else the one
+      // before it.
+      (rows()[i] ?? rows()[i - 1])?.querySelector('.name').focus();
+    }
+  });
+
+  return {
+    // Puts the focus in dancer i's name field, to type its name.
+    focusName(i) {
+      const input = rows()[i]?.querySelector('.name');
+      if (!input) return;
+      input.focus();
+      input.select();
+    },
+  };
+}
+

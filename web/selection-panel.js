@@ -1,0 +1,48 @@
+// selection-panel.js: what is selected, in words, and what can be done with it: arrange the
+// selected dancers in a line, a circle or a block (in the formation being edited), make the two of
+// them hold hands or let go, make them a section (a colour of their own), delete them.
+import { dancerName, dancersPhrase, sectionColor } from './dancers.js';
+import { formationName } from './editor.js';
+import { hasLink } from './state.js';
+
+export function attachSelectionPanel(elements, editor, deleteSelected) {
+  const { selectionSummary: summary, selectionTools: tools, arrangeLine, arrangeCircle, arrangeBlock, link, makeSection, delete: remove } = elements;
+
+  function render() {
+    const { choreography, selection, pin, formation } = editor;
+    const where = formation !== null ? ` in ${formationName(choreography, formation)}` : ` at t = ${editor.time.toFixed(2)}`;
+    if (pin !== null && choreography.pins[pin]) {
+      const { dancer, t } = choreography.pins[pin];
+      summary.textContent = `The pin of ${dancerName(choreography, dancer)} at t = ${t.toFixed(2)}.`;
+    } else if (selection.length > 0) {
+      summary.textContent = `${dancersPhrase(choreography, selection)}${where}.`;
+    } else {
+      summary.textContent = 'Nothing selected: click a dancer, shift-click or drag a box for several, Ctrl+A for everyone.';
+    }
+    tools.hidden = selection.length === 0 && pin === null;
+    const arrangeable = selection.length >= 2 && formation !== null;
+    for (const button of [arrangeLine, arrangeCircle, arrangeBlock]) button.disabled = !arrangeable;
+    const pair = selection.length === 2;
+    link.disabled = !pair;
+    link.textContent = pair && hasLink(choreography, selection[0], selection[1]) ? 'Let go' : 'Hold hands';
+    makeSection.disabled = selection.length === 0;
+    remove.disabled = selection.length === 0 && pin === null;
+    remove.textContent = pin !== null ? 'Delete pin' : selection.length > 1 ? 'Delete dancers' : 'Delete dancer';
+  }
+  editor.listen((changes) => {
+    if (changes.selection || changes.choreography || changes.time) render();
+  });
+  render();
+
+  arrangeLine.addEventListener('click', () => editor.arrange('line'));
+  arrangeCircle.addEventListener('click', () => editor.arrange('circle'));
+  arrangeBlock.addEventListener('click', () => editor.arrange('block'));
+  link.addEventListener('click', () => editor.toggleLink());
+  makeSection.addEventListener('click', () => {
+    const color = sectionColor(editor.choreography);
+    const members = editor.selection;
+    editor.recolor(members, color);
+    editor.say(`${dancersPhrase(editor.choreography, members)} now form a section of their own colour.`);
+  });
+  remove.addEventListener('click', deleteSelected);
+}

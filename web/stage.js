@@ -1,0 +1,99 @@
+// stage.js: the stage canvas: its view (zoom and pan, fit to the piece), the drawn result, and
+// drawing at most once per animation frame. Input on it is in stage-input.js.
+import { StageView } from './render.js';
+import { STAGE } from './state.js';
+import { ViewTransform, ZOOM_STEP, contentBox } from './view.js';
+
+export class Stage {
+  constructor(canvas, editor) {
+    this.canvas = canvas;
+    this.editor = editor;
+    this.view = new ViewTransform();
+    this.renderer = new StageView(canvas, this.view);
+    this.result = null; // the drawn answer of the solver: {id, n, frames, times?, passes, ...}
+    this.hovered = null;
+    this.box = null;
+    this.drawRequested = false;
+    this.beforeDraw = []; // fn(now): runs first in each drawing (playback advances the time there)
+    this.afterDraw = []; // fn(now): runs after each drawing
+    new ResizeObserver(() => {
+      this.renderer.resize();
+      this.requestDraw();
+    }).observe(canvas);
+    this.renderer.resize();
+    editor.listen((changes) => {
+      if (changes.opened) this.fit();
+      if (changes.choreography || changes.selection || changes.time) this.requestDraw();
+    });
+  }
+
+  setResult(result) {
+    this.result = result;
+    this.requestDraw();
+  }
+
+  // The result when it is of the piece as it stands (a result for another group size belongs to an
+  // earlier piece and cannot be drawn over this one).
+  get usableResult() {
+    return this.result && this.result.n === this.editor.dancerCount ? this.result : null;
+  }
+
+  requestDraw() {
+    if (this.drawRequested) return;
+    this.drawRequested = true;
+    requestAnimationFrame((now) => this.draw(now));
+  }
+
+  draw(now) {
+    this.drawRequested = false;
+    this.beforeDraw.forEach((hook) => hook(now));
+    const { editor } = this;
+    this.renderer.draw({
+      choreography: editor.choreography,
+      result: this.usableResult,
+      time: editor.time,
+      formation: editor.formation,
+      selection: editor.selection,
+      pin: editor.pin,
+      hovered: this.hovered,
+      box: this.box,
+    });
+    this.afterDraw.forEach((hook) => hook(now));
+  }
+
+  get drawnNames() {
+    return this.renderer.drawnNames;
+  }
+
+  // ---- the view ----
+
+  fit() {
+    this.view.fit(contentBox(this.editor.choreography, STAGE));
+    this.requestDraw();
+  }
+
+  zoom(factor, canvasPoint) {
+    this.view.zoomAt(factor, canvasPoint);
+    this.requestDraw();
+  }
+
+  zoomIn() {
+    this.zoom(ZOOM_STEP);
+  }
+
+  zoomOut() {
+    this.zoom(1 / ZOOM_STEP);
+  }
+
+  pan(dx, dy) {
+    this.view.panBy(dx, dy);
+    this.requestDraw();
+  }
+
+  // A stage point in page coordinates (CSS pixels from the viewport's corner).
+  toPage(point) {
+    const box = this.canvas.getBoundingClientRect();
+    const [x, y] = this.view.toCanvas(point);
+    return [box.left + x, box.top + y];
+  }
+}

@@ -12,5 +12,6 @@ ctest --test-dir build/native --output-on-failure
 
 # --- WebAssembly and browser tests (added by the web front end) go below this line. ---
 bash build-scripts/build-wasm.sh
-# The wasm tests compare against build/native/samba-choreo, built above.
-node --test tests/wasm/ tests/web/
+# The wasm tests compare against build/native/samba-choreo, built above; the unit tests of the
+# page's pure modules (tests/unit) run under Node with the WebAssembly core as their oracle.
+node --test tests/wasm/ tests/unit/ tests/web/

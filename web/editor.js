@@ -206,6 +206,16 @@ export class Editor {
     this.selectionChanged();
   }
 
+  // What is selected and edited, to come back to (a press that turns out to start a pinch).
+  get choice() {
+    return { selection: this.selection, lead: this.lead, pin: this.pin, formation: this.formation, time: this.time };
+  }
+
+  restoreChoice({ selection, lead, pin, formation, time }) {
+    Object.assign(this, { selection, lead, pin, formation, time });
+    this.emit({ selection: true, time: true });
+  }
+
   selectPin(pin) {
     this.selection = [];
     this.pin = pin;

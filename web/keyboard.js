@@ -1,7 +1,8 @@
 // keyboard.js: the page's shortcuts. A key goes to the page only where no control owns it: a text
 // field keeps its typing, Ctrl+Z and the clipboard keys; a button, a select or a link keeps Space
 // and Enter; a select or a slider keeps its arrows. Ctrl+Z and Ctrl+Y undo and redo from anywhere
-// else, a select or a button included.
+// else, a select or a button included, and from a text field nothing has been typed in since it
+// took the focus (it has nothing of its own to undo).
 const NUDGE = 5; // stage units an arrow key moves the selection
 const NUDGE_FAR = 25; // with Shift
 
@@ -46,6 +47,10 @@ const ARROWS = { ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, -1], Arrow
 // the editor's own.
 export function attachKeyboard(stageCanvas, editor, actions) {
   let nudging = false;
+  const valueOnFocus = new WeakMap();
+  document.addEventListener('focusin', (event) => {
+    if (typingIn(event.target)) valueOnFocus.set(event.target, event.target.value);
+  });
 
   document.addEventListener('keydown', (event) => {
     if (event.defaultPrevented || document.querySelector('dialog[open]')) return;
@@ -53,7 +58,8 @@ export function attachKeyboard(stageCanvas, editor, actions) {
     const typing = typingIn(target);
     const lower = key.toLowerCase();
     if ((event.ctrlKey || event.metaKey) && !event.altKey) {
-      if (typing) return;
+      const typed = typing && valueOnFocus.get(target) !== target.value;
+      if (typed || (typing && lower !== 'z' && lower !== 'y')) return;
       if (lower === 'z') {
         event.preventDefault();
         if (event.shiftKey) actions.redo();

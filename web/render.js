@@ -188,13 +188,13 @@ export class StageView {
     g.beginPath();
     let labelY = y;
     if (kind === 'start' || kind === 'figure') {
-      g.arc(x, y, kind === 'start' ? r - 1.5 : r - 0.5, 0, 2 * Math.PI);
+      g.arc(x, y, kind === 'start' ? r - 2 : r - 0.5, 0, 2 * Math.PI);
     } else if (kind === 'end') {
-      g.rect(x - r + 1.5, y - r + 1.5, 2 * r - 3, 2 * r - 3);
+      g.rect(x - r + 1, y - r + 1, 2 * r - 2, 2 * r - 2);
     } else {
-      // An upward triangle whose incircle is centred on the place, so the label sits inside it.
-      const side = 2 * (r + 2) * Math.sqrt(3);
-      const inradius = side / (2 * Math.sqrt(3));
+      // An upward triangle whose incircle (radius 0.8 r) is centred on the place, the label in it.
+      const inradius = 0.8 * r;
+      const side = 2 * Math.sqrt(3) * inradius;
       g.moveTo(x, y - 2 * inradius);
       g.lineTo(x + side / 2, y + inradius);
       g.lineTo(x - side / 2, y + inradius);

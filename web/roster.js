@@ -202,9 +202,9 @@ export function attachRoster(elements, editor) {
       else editor.select([i]);
     } else if (button.classList.contains('remove')) {
       editor.deleteDancer(i);
-      // The row is gone: the focus goes to the name of the dancer that took its place, else the one
-      // before it.
-      (rows()[i] ?? rows()[i - 1])?.querySelector('.name').focus();
+      // The row is gone: the focus goes to the remove button of the dancer that took its place, else
+      // of the one before it (a button, so that Ctrl+Z there undoes the removal).
+      (rows()[i] ?? rows()[i - 1])?.querySelector('.remove').focus();
     }
   });
 

@@ -22,6 +22,7 @@ export function attachStageInput(stage, editor) {
   const pointers = new Map(); // touch pointers down: id -> canvas point
   let gesture = null;
   let lastTap = null;
+  let choiceBeforePress = null; // what was selected before the first finger came down
 
   const canvasPoint = (event) => {
     const box = canvas.getBoundingClientRect();
@@ -77,9 +78,11 @@ export function attachStageInput(stage, editor) {
     const point = canvasPoint(event);
     if (event.pointerType === 'touch') {
       pointers.set(event.pointerId, point);
+      if (pointers.size === 1) choiceBeforePress = editor.choice;
       if (pointers.size === 2) {
-        // A second finger: whatever the first began becomes a pinch.
+        // A second finger: whatever the first began becomes a pinch, and its press is taken back.
         if (gesture?.kind === 'move' || gesture?.kind === 'pin' || gesture?.kind === 'path') editor.cancelGesture();
+        if (choiceBeforePress) editor.restoreChoice(choiceBeforePress);
         stage.box = null;
         const [a, b] = [...pointers.values()];
         gesture = { kind: 'pinch', distance: Math.hypot(a[0] - b[0], a[1] - b[1]), middle: [(a[0] + b[0]) / 2, (a[1] + b[1]) / 2] };

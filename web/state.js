@@ -216,11 +216,11 @@ export function changeSettings(choreography, changes) {
   return { ...choreography, settings: { ...choreography.settings, ...changes } };
 }
 
-// A change of group size can leave a two- or three-dancer motion behind: fall back to SAMBA, which
-// moves any group.
+// A change of group size can leave a two- or three-dancer motion behind: fall back to the core's
+// default motion (SAMBA, which moves any group).
 function keepMotionValid(choreography) {
   if (!motionProblem(choreography.settings.motion, choreography.start.length)) return choreography;
-  return changeSettings(choreography, { motion: 'samba' });
+  return changeSettings(choreography, { motion: rules().defaults.motion });
 }
 
 // Undo/redo over whole choreographies. A gesture (a drag, a held arrow key, a slider) previews many

@@ -4,7 +4,7 @@
 import assert from 'node:assert/strict';
 import { after, before, test } from 'node:test';
 
-import { close, dancerRgb, launch, loadExample, markPixel, mouseDrag, openAdvanced, pixelAt, result, runApp, settle, state, statusText, toScreen } from './harness.mjs';
+import { animationFrames, close, dancerRgb, launch, loadExample, markPixel, mouseDrag, openAdvanced, pixelAt, result, runApp, settle, state, statusText, toScreen } from './harness.mjs';
 
 let session;
 before(async () => {
@@ -99,7 +99,7 @@ test('play, pause and scrub: the dancer is drawn at its interpolated position', 
     await page.waitForFunction(() => Number(document.getElementById('time').value) > 100);
     await page.click('#play');
     const paused = await page.inputValue('#time');
-    await page.waitForTimeout(200);
+    await animationFrames(page, 10);
     assert.equal(await page.inputValue('#time'), paused, 'pause stops time');
     assert.ok(Number(paused) > 0 && Number(paused) < 1000);
 
@@ -239,7 +239,7 @@ test('the radius circle is drawn around the hovered dancer', () =>
       }, [cx, cy, choreography.settings.radius]);
     const without = await ringPixels();
     await page.mouse.move(cx, cy);
-    await page.waitForTimeout(100);
+    await settle(page);
     const withHover = await ringPixels();
     assert.ok(withHover > without + 40, `ring samples drawn: ${without} before hovering, ${withHover} after`);
   }));

@@ -26,6 +26,18 @@ const badTexts = {
   'more dancers than the limit': { text: `{"start": ${points(10001)}, "end": ${points(10001)}}`, message: /10,?000|dancers/ },
   'not a choreography': { text: '[1, 2, 3]', message: /./ },
   'over 1 MiB': { text: `{"start": [[1, 2]], "end": [[3, 4]]}${' '.repeat(MIB + 10)}`, message: /larger than 1 MiB/ },
+  'a name of 2000 characters': {
+    text: JSON.stringify({ start: [[1, 2], [5, 6]], end: [[3, 4], [7, 8]], dancers: [{ name: 'Ana' }, { name: 'x'.repeat(2000) }] }),
+    message: /dancers\[1\]\.name: a name has at most 100 characters/,
+  },
+  'a name with a control character': {
+    text: JSON.stringify({ start: [[1, 2]], end: [[3, 4]], dancers: [{ name: 'Ana\u001b[31m' }] }),
+    message: /dancers\[0\]\.name: a name cannot hold control characters/,
+  },
+  'a roster longer than the dancers': {
+    text: JSON.stringify({ start: [[1, 2], [5, 6]], end: [[3, 4], [7, 8]], dancers: [{ name: 'Ana' }, { name: 'Ben' }, { name: 'Cleo' }] }),
+    message: /dancers has 3 entries, start has 2/,
+  },
 };
 
 const validFragment = fragmentOf(good);

@@ -214,15 +214,22 @@ test('playback runs through the whole dance and meets each key formation at its 
     assert.equal(t, 0.5);
     assert.equal(await page.locator('.keyframe').count(), 1);
 
-    // Playback goes from 0 to 1, through the formation's time, and stops at the end.
-    const times = [];
+    // Playback goes from 0 to 1, through the formation's time, and stops at the end: the time at
+    // every animation frame until it stops.
     await page.click('#play');
-    for (;;) {
-      const { time, playing } = await selection(page);
-      times.push(time);
-      if (!playing) break;
-      await page.waitForTimeout(50);
-    }
+    const times = await page.evaluate(
+      () =>
+        new Promise((resolve) => {
+          const seen = [];
+          const step = () => {
+            const { time, playing } = window.sambaApp.selection();
+            seen.push(time);
+            if (playing) requestAnimationFrame(step);
+            else resolve(seen);
+          };
+          step();
+        }),
+    );
     assert.ok(times.some((time) => time > 0 && time < t) && times.some((time) => time > t && time < 1), `times ${times}`);
     assert.equal(times.at(-1), 1);
 
@@ -340,4 +347,22 @@ test('a focused keyframe is retimed with the arrow keys and deleted with Delete'
     await page.keyboard.press('Control+z');
     await settle(page);
     assert.equal((await state(page)).formations[0].t, 0.51);
+  }));
+
+test('Add formation at the end of playback puts one halfway back, not on top of the end places', () =>
+  withApp({}, async ({ page }) => {
+    await loadExample(page, 'figure-1c');
+    await page.click('#play');
+    await page.waitForFunction(() => !window.sambaApp.selection().playing);
+    assert.equal((await selection(page)).time, 1);
+    const places = await placesAt(page, 0.5);
+    await page.click('#add-formation');
+    await settle(page);
+    const { formations, end } = await state(page);
+    assert.deepEqual(formations.map(({ t }) => t), [0.5]);
+    formations[0].at.forEach((point, i) => {
+      assert.ok(near(point, places[i], 1e-9), 'a copy of the places at t = 0.5');
+      assert.ok(Math.hypot(point[0] - end[i][0], point[1] - end[i][1]) > 50, 'away from the end places');
+    });
+    assert.equal((await selection(page)).formation, 0);
   }));

@@ -51,6 +51,18 @@ export async function openApp(session, { fragment = '', contextOptions = {}, wai
   return { page, context, problems };
 }
 
+// Resolves after the page has drawn `count` more animation frames.
+export function animationFrames(page, count = 2) {
+  return page.evaluate(
+    (frames) =>
+      new Promise((resolve) => {
+        const step = (left) => (left === 0 ? resolve() : requestAnimationFrame(() => step(left - 1)));
+        step(frames);
+      }),
+    count,
+  );
+}
+
 export async function settle(page) {
   await page.waitForFunction(() => window.sambaApp !== undefined);
   await page.evaluate(() => window.sambaApp.ready);
@@ -58,12 +70,25 @@ export async function settle(page) {
 }
 
 export const state = (page) => page.evaluate(() => window.sambaApp.state());
+export const selection = (page) => page.evaluate(() => window.sambaApp.selection());
 export const result = (page) => page.evaluate(() => window.sambaApp.result());
 export const toScreen = (page, point) => page.evaluate((p) => window.sambaApp.toScreen(p), point);
 export const statusText = (page) => page.locator('#status').textContent();
 
 export async function loadExample(page, id) {
   await page.selectOption('#example', id);
+  await settle(page);
+}
+
+// The name field of dancer i (from 0) in the roster.
+export const nameField = (page, i) => page.locator('#roster-list .name').nth(i);
+
+// Opens a choreography file (text or an object) with the Open button's file input, and waits
+// until it is computed and drawn.
+export async function openFile(page, contents, name = 'piece.json') {
+  const text = typeof contents === 'string' ? contents : JSON.stringify(contents);
+  await page.setInputFiles('#open-file', { name, mimeType: 'application/json', buffer: Buffer.from(text) });
+  await page.waitForFunction((expected) => document.getElementById('status').textContent.includes(expected), name);
   await settle(page);
 }
 

@@ -1,0 +1,139 @@
+// What is open and what it is called: the examples menu names no example once something else is
+// open, Save names the file after the piece and says so, messages go once they stop being true,
+// the main screen speaks a choreographer's words, and the page on a phone.
+import assert from 'node:assert/strict';
+import { readFile } from 'node:fs/promises';
+import { after, before, test } from 'node:test';
+
+import { fragmentOf } from './fragments.mjs';
+import { launch, loadExample, nameField, openFile, runApp, selection, settle, state, statusText, toScreen } from './harness.mjs';
+
+let session;
+before(async () => {
+  session = await launch();
+});
+after(() => session.close());
+
+const withApp = (options, body) => runApp(session, options, body);
+const six = { start: [[150, 300], [250, 300], [350, 300], [450, 300], [550, 300], [650, 300]], end: [[400, 120], [520, 180], [520, 320], [400, 380], [280, 320], [280, 180]] };
+
+async function save(page) {
+  const [download] = await Promise.all([page.waitForEvent('download'), page.click('#save')]);
+  return { name: download.suggestedFilename(), text: await readFile(await download.path(), 'utf8') };
+}
+
+test('the examples menu names no example once a file or a link is open; the piece’s name says what is open, and Save uses it', async () => {
+  await withApp({}, async ({ page }) => {
+    assert.equal(await page.textContent('#piece'), 'Example: Figure 4: a group');
+    await loadExample(page, 'figure-7');
+    assert.equal(await page.inputValue('#example'), '', 'the menu is a menu: it shows “Examples…” again');
+    assert.equal(await page.textContent('#piece'), 'Example: Figure 7: two clusters');
+    let saved = await save(page);
+    assert.equal(saved.name, 'figure-7.samba.json');
+    assert.equal(await statusText(page), 'Saved the piece as “figure-7.samba.json” (in your downloads).');
+    await openFile(page, six, 'rehearsal 3.json');
+    assert.equal(await page.textContent('#piece'), 'rehearsal 3.json');
+    assert.equal(await page.locator('#example option:checked').textContent(), 'Examples…');
+    saved = await save(page);
+    assert.equal(saved.name, 'rehearsal 3.json', 'saved under the name it was opened with');
+    assert.deepEqual(JSON.parse(saved.text), await state(page));
+  });
+  await withApp({ fragment: fragmentOf(JSON.stringify(six)) }, async ({ page }) => {
+    assert.equal(await page.textContent('#piece'), 'Shared piece');
+    assert.equal((await save(page)).name, 'shared-piece.samba.json');
+  });
+});
+
+test('messages go once they stop being true', () =>
+  withApp({}, async ({ page }) => {
+    await openFile(page, six, 'six.json');
+    await page.locator('#roster-list .remove').nth(2).click();
+    await settle(page);
+    assert.match(await statusText(page), /Removed Dancer 3 from the piece/);
+    await page.keyboard.press('Control+z');
+    await settle(page);
+    assert.equal(await statusText(page), '', 'the dancer is back: the message went');
+    // A problem goes once something else is done.
+    await page.locator('#stage').focus();
+    await page.keyboard.press('Control+v');
+    assert.match(await statusText(page), /Nothing was pasted/);
+    await page.mouse.click(...(await toScreen(page, six.start[0])));
+    assert.equal(await statusText(page), '');
+    assert.equal(await page.locator('#status.problem').count(), 0);
+  }));
+
+test('the main screen speaks a choreographer’s words; the solver’s terms are in the Advanced panel', () =>
+  withApp({}, async ({ page }) => {
+    // What the page shows (a closed panel shows only its summary).
+    const visible = await page.evaluate(() => document.body.innerText);
+    assert.doesNotMatch(visible, /LISAMA|radius|spread|passes|steadiness|convergence/i);
+    assert.match(visible, /Dancers \(20\)/);
+    assert.match(visible, /Add dancer/);
+    assert.equal(await page.locator('#advanced').evaluate((details) => details.open), false, 'Advanced starts closed');
+    await page.click('#advanced summary');
+    assert.match(await page.locator('#advanced').innerText(), /Neighbourhood radius r[\s\S]*Starting spread[\s\S]*Convergence/);
+  }));
+
+const phone = { viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true, deviceScaleFactor: 3 };
+
+test('on a phone: one toolbar row, the stage as wide as the phone, the roster right under the timeline, names apart', () =>
+  withApp({ contextOptions: phone }, async ({ page }) => {
+    await openFile(page, { ...six, dancers: six.start.map((_, i) => ({ name: ['Ana', 'Ben', 'Cleo', 'Dee', 'Eli', 'Fay'][i] })) }, 'six.json');
+    const layout = await page.evaluate(() => {
+      const box = (id) => document.getElementById(id).getBoundingClientRect();
+      return {
+        scrollWidth: document.documentElement.scrollWidth,
+        toolbar: document.querySelector('.toolbar').getBoundingClientRect().height,
+        stage: box('stage'),
+        timelineBottom: box('timeline').bottom,
+        rosterTop: box('roster').top,
+        selectionTop: box('selection').top,
+        advancedTop: box('advanced').top,
+      };
+    });
+    assert.ok(layout.scrollWidth <= 390, `no sideways scrolling (${layout.scrollWidth})`);
+    assert.ok(layout.toolbar <= 56, `the toolbar is one row (${layout.toolbar} px)`);
+    assert.ok(layout.stage.width >= 388 && layout.stage.height >= 260, `stage ${layout.stage.width} x ${layout.stage.height}`);
+    // The stage (800 x 500 units) drawn across the phone's width.
+    const [left] = await toScreen(page, [0, 0]);
+    const [right] = await toScreen(page, [800, 500]);
+    assert.ok(right - left >= 350, `the stage is drawn ${right - left} px wide`);
+    assert.ok(layout.selectionTop >= layout.timelineBottom && layout.rosterTop < layout.advancedTop, 'selection and roster come before the solver’s settings');
+    const drawn = await page.evaluate(() => window.sambaApp.drawnNames());
+    assert.equal(drawn.length, 6);
+    for (let a = 0; a < drawn.length; ++a)
+      for (let b = a + 1; b < drawn.length; ++b) {
+        const [p, q] = [drawn[a].rect, drawn[b].rect];
+        assert.ok(p.x + p.width <= q.x || q.x + q.width <= p.x || p.y + p.height <= q.y || q.y + q.height <= p.y, `${drawn[a].text} and ${drawn[b].text} apart`);
+      }
+    // A name can be typed at once: the first field is within one screen's scroll.
+    await nameField(page, 0).tap();
+    assert.equal(await page.evaluate(() => document.activeElement.getAttribute('aria-label')), 'Name of dancer 1');
+  }));
+
+test('on a phone, two fingers pinch to zoom about their middle and a finger drags a dancer', () =>
+  withApp({ contextOptions: phone }, async ({ page }) => {
+    await openFile(page, six, 'six.json');
+    const cdp = await page.context().newCDPSession(page);
+    const before = await page.evaluate(() => window.sambaApp.view());
+    const [cx, cy] = await toScreen(page, [400, 250]);
+    const touch = (type, touchPoints) => cdp.send('Input.dispatchTouchEvent', { type, touchPoints });
+    await touch('touchStart', [{ x: cx - 30, y: cy, id: 1 }, { x: cx + 30, y: cy, id: 2 }]);
+    for (let s = 1; s <= 6; ++s) await touch('touchMove', [{ x: cx - 30 - 10 * s, y: cy, id: 1 }, { x: cx + 30 + 10 * s, y: cy, id: 2 }]);
+    await touch('touchEnd', []);
+    await settle(page);
+    const after = await page.evaluate(() => window.sambaApp.view());
+    assert.ok(Math.abs(after.scale / before.scale - 3) < 1e-6, `zoomed ${after.scale / before.scale} times (fingers 60 then 180 px apart)`);
+    const [mx, my] = await toScreen(page, [400, 250]);
+    assert.ok(Math.abs(mx - cx) < 1.5 && Math.abs(my - cy) < 1.5, 'about the fingers’ middle');
+    assert.deepEqual((await state(page)).start, six.start, 'a pinch moves nobody');
+    assert.deepEqual((await selection(page)).dancers, []);
+    // Zoomed in, a finger drags a dancer's start place.
+    const from = await toScreen(page, six.start[3]);
+    await touch('touchStart', [{ x: from[0], y: from[1], id: 3 }]);
+    for (let s = 1; s <= 4; ++s) await touch('touchMove', [{ x: from[0] + 10 * s, y: from[1] + 8 * s, id: 3 }]);
+    await touch('touchEnd', []);
+    await settle(page);
+    const moved = (await state(page)).start[3];
+    assert.ok(Math.abs(moved[0] - (six.start[3][0] + 40 / after.scale)) < 1 && Math.abs(moved[1] - (six.start[3][1] + 32 / after.scale)) < 1, `moved to ${moved}`);
+  }));

@@ -1,0 +1,167 @@
+// The roster, as a new user meets it: naming dancers goes to the dancer whose field is typed in,
+// however the field is left (Enter, Tab, a click on another dancer or on the empty stage); a blank
+// piece from New; dancers added where nobody stands, removed from their row; sections.
+import assert from 'node:assert/strict';
+import { after, before, test } from 'node:test';
+
+import { close, launch, loadExample, nameField, openFile, runApp, selection, settle, state, statusText, toScreen } from './harness.mjs';
+
+let session;
+before(async () => {
+  session = await launch();
+});
+after(() => session.close());
+
+const withApp = (options, body) => runApp(session, options, body);
+const names = async (page) => (await state(page)).dancers.map(({ name }) => name);
+const six = { start: [[150, 300], [250, 300], [350, 300], [450, 300], [550, 300], [650, 300]], end: [[400, 120], [520, 180], [520, 320], [400, 380], [280, 320], [280, 180]] };
+
+test('a name goes to the dancer it was typed for, whether the field is left by a click on another dancer, Enter or the empty stage', () =>
+  withApp({}, async ({ page }) => {
+    await openFile(page, six, 'six.json');
+    const piece = await state(page);
+    // Select dancer 1 on the stage, name it from the keyboard (Enter on the stage), click dancer 2.
+    await page.mouse.click(...(await toScreen(page, piece.start[0])));
+    await page.keyboard.press('Enter');
+    await page.keyboard.type('Ana');
+    await page.mouse.click(...(await toScreen(page, piece.start[1])));
+    await settle(page);
+    assert.deepEqual((await names(page)).slice(0, 2), ['Ana', ''], 'Ana is dancer 1, dancer 2 is still unnamed');
+    assert.deepEqual((await selection(page)).dancers, [1]);
+    // Dancer 2 is selected: Enter names it, and the field holds its own (empty) name, not Ana's.
+    await page.keyboard.press('Enter');
+    assert.equal(await nameField(page, 1).inputValue(), '');
+    await page.keyboard.type('Ben');
+    await page.keyboard.press('Enter');
+    await settle(page);
+    assert.deepEqual((await names(page)).slice(0, 3), ['Ana', 'Ben', ''], 'no "AnaBen"');
+    // Enter went on to dancer 3's field: type and click the empty stage.
+    await page.keyboard.type('Cleo');
+    await page.mouse.click(...(await toScreen(page, [60, 470])));
+    await settle(page);
+    assert.deepEqual((await names(page)).slice(0, 4), ['Ana', 'Ben', 'Cleo', '']);
+    // Each name is one undo step.
+    await page.keyboard.press('Control+z');
+    await settle(page);
+    assert.deepEqual((await names(page)).slice(0, 3), ['Ana', 'Ben', '']);
+  }));
+
+test('with nothing selected, every field of the roster belongs to a dancer: typed names are kept', () =>
+  withApp({}, async ({ page }) => {
+    await loadExample(page, 'figure-1d');
+    assert.deepEqual((await selection(page)).dancers, []);
+    assert.equal(await page.locator('#roster-list .name').count(), 3);
+    for (let i = 0; i < 3; ++i) assert.equal(await nameField(page, i).getAttribute('aria-label'), `Name of dancer ${i + 1}`);
+    await nameField(page, 2).click();
+    await page.keyboard.type('Dee');
+    await page.keyboard.press('Tab');
+    await settle(page);
+    assert.deepEqual(await names(page), ['', '', 'Dee']);
+    // Shown on the stage and in the roster: the mark's label is its initials now.
+    assert.equal(await page.locator('#roster-list .mark').nth(2).textContent(), 'De');
+    assert.equal(await page.locator('#roster-list .mark').nth(0).textContent(), '1');
+  }));
+
+test('Escape takes back what was typed; a name that breaks the rules is refused with a message and nothing is lost', () =>
+  withApp({}, async ({ page }) => {
+    await loadExample(page, 'figure-1b');
+    await nameField(page, 0).fill('Ana');
+    await nameField(page, 0).press('Enter');
+    await settle(page);
+    await nameField(page, 0).fill('Anna');
+    await nameField(page, 0).press('Escape');
+    assert.equal(await nameField(page, 0).inputValue(), 'Ana');
+    // A pasted name with a control character (typing cannot make one).
+    await nameField(page, 1).evaluate((input) => {
+      input.value = 'Ben\u0007';
+      input.dispatchEvent(new Event('change', { bubbles: true }));
+    });
+    await settle(page);
+    assert.match(await statusText(page), /cannot be used: a name cannot hold control characters/);
+    assert.equal(await nameField(page, 1).inputValue(), '', 'the field shows the name kept');
+    assert.deepEqual(await names(page), ['Ana', '']);
+    // The field takes at most 100 characters.
+    await nameField(page, 1).fill('x'.repeat(150));
+    assert.equal((await nameField(page, 1).inputValue()).length, 100);
+  }));
+
+test('New makes a blank piece of the chosen size and arrangements; Undo brings the old piece back', () =>
+  withApp({}, async ({ page }) => {
+    const old = await state(page);
+    await page.click('#new');
+    await page.fill('#new-count', '6');
+    await page.selectOption('#new-start', 'line');
+    await page.selectOption('#new-end', 'circle');
+    await page.click('#new-create');
+    await settle(page);
+    const piece = await state(page);
+    assert.equal(piece.start.length, 6);
+    assert.ok(piece.start.every(([, y]) => y === piece.start[0][1]), 'a line at the start');
+    const center = [0, 1].map((axis) => piece.end.reduce((sum, point) => sum + point[axis], 0) / 6);
+    const radii = piece.end.map(([x, y]) => Math.hypot(x - center[0], y - center[1]));
+    assert.ok(radii.every((r) => close(r, radii[0], 1e-9)), 'a circle at the end');
+    assert.deepEqual(piece.dancers, Array.from({ length: 6 }, () => ({ name: '', color: '' })));
+    assert.equal(await page.textContent('#piece'), 'New piece');
+    assert.match(await statusText(page), /New piece: 6 dancers from a line to a circle/);
+    assert.equal((await page.evaluate(() => window.sambaApp.result())).frames[0].length, 6);
+    await page.keyboard.press('Control+z');
+    await settle(page);
+    assert.deepEqual(await state(page), old);
+
+    // Cancel (or Escape) makes nothing.
+    await page.click('#new');
+    await page.keyboard.press('Escape');
+    await settle(page);
+    assert.deepEqual(await state(page), old);
+  }));
+
+test('Add dancer puts each new dancer where nobody stands, in every formation; × removes one and the focus moves on', () =>
+  withApp({}, async ({ page }) => {
+    await loadExample(page, 'line-circle-v');
+    const before = await state(page);
+    for (let k = 0; k < 5; ++k) await page.click('#add-dancer');
+    await settle(page);
+    const after = await state(page);
+    assert.equal(after.start.length, before.start.length + 5);
+    const everyPlace = (piece, i) => [piece.start[i], piece.end[i], ...piece.formations.map(({ at }) => at[i])];
+    for (let i = before.start.length; i < after.start.length; ++i) {
+      const [place, ...others] = everyPlace(after, i);
+      others.forEach((other) => assert.deepEqual(other, place, 'the same place in every formation'));
+      for (let j = 0; j < after.start.length; ++j) {
+        if (j === i) continue;
+        for (const point of everyPlace(after, j)) assert.ok(Math.hypot(point[0] - place[0], point[1] - place[1]) >= 30, `new dancer ${i} is clear of dancer ${j}`);
+      }
+    }
+    assert.equal(await page.locator('#roster-list li').count(), after.start.length);
+
+    await nameField(page, 2).fill('Cleo');
+    await nameField(page, 2).press('Tab');
+    await page.locator('#roster-list .remove').nth(1).click();
+    await settle(page);
+    const removed = await state(page);
+    assert.equal(removed.start.length, after.start.length - 1);
+    assert.equal(removed.dancers[1].name, 'Cleo', 'the second dancer went, the third took its place');
+    assert.equal(await page.evaluate(() => document.activeElement.getAttribute('aria-label')), 'Remove Cleo from the piece', 'the focus is on the row that took its place');
+    assert.match(await statusText(page), /Removed Dancer 2 from the piece/);
+  }));
+
+test('sections: a colour of their own for the selected dancers, selected together from the roster', () =>
+  withApp({}, async ({ page }) => {
+    await openFile(page, six, 'six.json');
+    await page.locator('#roster-list .mark').nth(1).click();
+    await page.locator('#roster-list .mark').nth(3).click({ modifiers: ['Shift'] });
+    assert.deepEqual((await selection(page)).dancers, [1, 3]);
+    await page.click('#make-section');
+    await settle(page);
+    const { dancers } = await state(page);
+    assert.ok(dancers[1].color && dancers[1].color === dancers[3].color, 'one colour for both');
+    assert.ok(dancers.every(({ color }, i) => (i === 1 || i === 3 ? true : color === '')));
+    await page.mouse.click(...(await toScreen(page, [60, 470])));
+    assert.deepEqual((await selection(page)).dancers, []);
+    await page.locator('#section-list button', { hasText: 'Select' }).click();
+    assert.deepEqual((await selection(page)).dancers, [1, 3]);
+    await page.locator('#section-list button', { hasText: 'Ungroup' }).click();
+    await settle(page);
+    assert.ok((await state(page)).dancers.every(({ color }) => color === ''));
+    assert.equal(await page.locator('#sections').isHidden(), true);
+  }));

@@ -66,11 +66,15 @@ export function attachAdvanced(elements, editor) {
   frames.max = String(limits.maxFrames);
   spread.max = String(limits.maxSpread);
   let history = null;
+  let shown = null; // the settings and group size shown
 
   function render() {
     const { choreography } = editor;
     const n = choreography.start.length;
     const { settings } = choreography;
+    // Most changes (a dancer dragged) change neither: the panel is left alone then.
+    if (shown && shown.settings === settings && shown.n === n) return;
+    shown = { settings, n };
     for (const option of motion.options) {
       const problem = motionProblem(option.value, n);
       option.disabled = problem !== '';

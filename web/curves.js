@@ -95,8 +95,9 @@ export function sampleTimes(frameCount, times = null, steps = 4) {
 const sampled = new WeakMap();
 
 // Each dancer's path at the times of sampleTimes, in stage units: {times, points: one Float64Array
-// of (x, y) pairs per dancer}. Computed once per result (results are never changed once made).
-export function sampleTrajectories(result, steps = 4) {
+// of (x, y) pairs per dancer}. Computed once per result (results are never changed once made). Two
+// steps per frame draw a smooth curve at the default 30 frames and cost half of four.
+export function sampleTrajectories(result, steps = 2) {
   const cached = sampled.get(result);
   if (cached && cached.steps === steps) return cached;
   const frameCount = result.frames.length / (2 * result.n);

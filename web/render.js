@@ -44,6 +44,18 @@ function shortName(name) {
   return characters.length > NAME_MAX_CHARACTERS ? characters.slice(0, NAME_MAX_CHARACTERS - 1).join('') + '…' : name;
 }
 
+// A dancer's colour 70% of the way from the stage's: how its path is drawn.
+const pathColors = new Map();
+function pathColor(color) {
+  if (!pathColors.has(color)) {
+    const channels = (hex) => (hex.length <= 5 ? [...hex.slice(1, 4)].map((d) => parseInt(d + d, 16)) : [1, 3, 5].map((k) => parseInt(hex.slice(k, k + 2), 16)));
+    const stage = channels(STAGE_FILL);
+    const mixed = channels(color).map((c, k) => Math.round(stage[k] + (c - stage[k]) * 0.7));
+    pathColors.set(color, `rgb(${mixed.join(', ')})`);
+  }
+  return pathColors.get(color);
+}
+
 const overlaps = (a, b) => a.x < b.x + b.width && b.x < a.x + a.width && a.y < b.y + b.height && b.y < a.y + a.height;
 
 export class StageView {
@@ -52,6 +64,13 @@ export class StageView {
     this.context = canvas.getContext('2d');
     this.view = view;
     this.ratio = 1;
+    // What changes only with the piece, its result or the view (the stage, the paths, the faint
+    // formations) is drawn into a layer of its own once, and copied under every drawing: playback,
+    // hovering and selecting redraw only what moves.
+    this.layer = document.createElement('canvas');
+    this.layer.id = 'stage-layer';
+    this.layerContext = this.layer.getContext('2d');
+    this.layerKey = null;
     this.nameWidths = new Map();
     this.drawnNames = []; // [{dancer, text, rect}] of the last drawing, for tests and measurements
   }
@@ -60,9 +79,10 @@ export class StageView {
   resize() {
     const { width, height } = this.canvas.getBoundingClientRect();
     const ratio = window.devicePixelRatio || 1;
-    this.canvas.width = Math.max(1, Math.round(width * ratio));
-    this.canvas.height = Math.max(1, Math.round(height * ratio));
+    this.canvas.width = this.layer.width = Math.max(1, Math.round(width * ratio));
+    this.canvas.height = this.layer.height = Math.max(1, Math.round(height * ratio));
     this.ratio = ratio;
+    this.layerKey = null;
     this.view.resize(width, height);
   }
 
@@ -71,19 +91,14 @@ export class StageView {
   //         box ({x, y, width, height} in CSS pixels: a selection box being dragged, or null)}
   draw({ choreography, result, time, formation, selection, pin, hovered, box }) {
     const g = this.context;
-    const [width, height] = this.view.size;
-    g.setTransform(this.ratio, 0, 0, this.ratio, 0, 0);
-    g.clearRect(0, 0, width, height);
-    this.drawStage();
     const n = choreography.start.length;
     const usable = result && result.n === n;
+    this.drawLayer(choreography, usable ? result : null, formation);
+    g.setTransform(1, 0, 0, 1, 0, 0);
+    g.clearRect(0, 0, this.canvas.width, this.canvas.height);
+    g.drawImage(this.layer, 0, 0);
+    g.setTransform(this.ratio, 0, 0, this.ratio, 0, 0);
     const selected = new Set(selection);
-    if (usable) {
-      for (let k = 1; k <= DOTS_PER_TRAJECTORY; ++k) this.drawLinks(choreography, (i) => this.pointAt(result, i, k / (DOTS_PER_TRAJECTORY + 1)), '#cfcfcf', 1);
-      const { points } = sampleTrajectories(result);
-      for (let i = 0; i < n; ++i) this.drawTrajectory(choreography, result, points[i], i);
-    }
-    for (const f of formationsInOrder(choreography)) if (f !== formation) this.drawFormation(choreography, f, { strong: false, selected });
     if (hovered?.kind === 'mark' && hovered.dancer < n) this.drawRadius(choreography, hovered);
     if (hovered?.kind === 'trajectory' && hovered.dancer < n) this.drawGrabPoint(choreography, hovered);
     choreography.pins.forEach((p, k) => {
@@ -110,6 +125,28 @@ export class StageView {
       g.strokeRect(box.x, box.y, box.width, box.height);
       g.setLineDash([]);
     }
+  }
+
+  // The layer under everything: the stage, the links at the dots' times, the paths, the formations
+  // other than the one being edited. Redrawn when the piece, the result, that formation or the view
+  // changes.
+  drawLayer(choreography, result, formation) {
+    const { scale, offset, size } = this.view;
+    const key = [choreography, result, formation, scale, offset[0], offset[1], size[0], size[1]];
+    if (this.layerKey && key.every((value, k) => value === this.layerKey[k])) return;
+    this.layerKey = key;
+    const main = this.context;
+    this.context = this.layerContext;
+    const g = this.context;
+    g.setTransform(this.ratio, 0, 0, this.ratio, 0, 0);
+    g.clearRect(0, 0, size[0], size[1]);
+    this.drawStage();
+    if (result) {
+      for (let k = 1; k <= DOTS_PER_TRAJECTORY; ++k) this.drawLinks(choreography, (i) => this.pointAt(result, i, k / (DOTS_PER_TRAJECTORY + 1)), '#cfcfcf', 1);
+      this.drawTrajectories(choreography, result);
+    }
+    for (const f of formationsInOrder(choreography)) if (f !== formation) this.drawFormation(choreography, f, { strong: false, selected: new Set() });
+    this.context = main;
   }
 
   drawStage() {
@@ -139,23 +176,36 @@ export class StageView {
     g.stroke();
   }
 
-  drawTrajectory(choreography, result, flat, i) {
+  // Every dancer's path in its colour (lightened towards the stage instead of drawn translucent,
+  // which costs a software renderer twice as much), one stroke per colour, and the dots of five
+  // evenly spaced times on each.
+  drawTrajectories(choreography, result) {
     const g = this.context;
     const { view } = this;
-    g.strokeStyle = dancerColor(choreography, i);
-    g.globalAlpha = 0.7;
+    const { points } = sampleTrajectories(result);
+    const byColor = new Map();
+    points.forEach((flat, i) => {
+      const color = dancerColor(choreography, i);
+      byColor.set(color, [...(byColor.get(color) ?? []), flat]);
+    });
     g.lineWidth = 1.5;
-    g.beginPath();
-    g.moveTo(...view.toCanvas([flat[0], flat[1]]));
-    for (let s = 2; s < flat.length; s += 2) g.lineTo(...view.toCanvas([flat[s], flat[s + 1]]));
-    g.stroke();
-    g.globalAlpha = 1;
+    for (const [color, paths] of byColor) {
+      g.strokeStyle = pathColor(color);
+      g.beginPath();
+      for (const flat of paths) {
+        g.moveTo(...view.toCanvas([flat[0], flat[1]]));
+        for (let s = 2; s < flat.length; s += 2) g.lineTo(...view.toCanvas([flat[s], flat[s + 1]]));
+      }
+      g.stroke();
+    }
     g.fillStyle = '#333';
     g.beginPath();
-    for (let k = 1; k <= DOTS_PER_TRAJECTORY; ++k) {
-      const [x, y] = this.pointAt(result, i, k / (DOTS_PER_TRAJECTORY + 1));
-      g.moveTo(x + 2, y);
-      g.arc(x, y, 2, 0, 2 * Math.PI);
+    for (let i = 0; i < points.length; ++i) {
+      for (let k = 1; k <= DOTS_PER_TRAJECTORY; ++k) {
+        const [x, y] = this.pointAt(result, i, k / (DOTS_PER_TRAJECTORY + 1));
+        g.moveTo(x + 2, y);
+        g.arc(x, y, 2, 0, 2 * Math.PI);
+      }
     }
     g.fill();
   }

@@ -8,8 +8,13 @@ import { hasLink } from './state.js';
 export function attachSelectionPanel(elements, editor, deleteSelected) {
   const { selectionSummary: summary, selectionTools: tools, arrangeLine, arrangeCircle, arrangeBlock, link, makeSection, delete: remove } = elements;
 
+  let shown = null; // what the panel shows: redrawn only when one of these changes
+
   function render() {
     const { choreography, selection, pin, formation } = editor;
+    const showing = { selection, pin, formation, time: editor.time, dancers: choreography.dancers, links: choreography.links, pins: choreography.pins };
+    if (shown && Object.keys(showing).every((key) => showing[key] === shown[key])) return;
+    shown = showing;
     const where = formation !== null ? ` in ${formationName(choreography, formation)}` : ` at t = ${editor.time.toFixed(2)}`;
     if (pin !== null && choreography.pins[pin]) {
       const { dancer, t } = choreography.pins[pin];

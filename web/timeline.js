@@ -43,8 +43,13 @@ export function attachTimeline(elements, editor, placesAt) {
     });
   }
 
+  let shown = null; // what the timeline shows: redrawn only when one of these changes
+
   function render() {
     const { choreography, time } = editor;
+    const showing = { time, formation: editor.formation, formations: choreography.formations, playing: editor.playing };
+    if (shown && Object.keys(showing).every((key) => showing[key] === shown[key])) return;
+    shown = showing;
     slider.value = String(Math.round(time * SLIDER_STEPS));
     const where = whereInTime(choreography, time);
     slider.setAttribute('aria-valuetext', `t = ${time.toFixed(2)}, ${where}`);

@@ -16,17 +16,19 @@ const withApp = (options, body) => runApp(session, options, body);
 const six = { start: [[150, 300], [250, 300], [350, 300], [450, 300], [550, 300], [650, 300]], end: [[400, 120], [520, 180], [520, 320], [400, 380], [280, 320], [280, 180]] };
 const STAGE_FILL = [0xfb, 0xfa, 0xf7];
 
-// Records every text the stage canvas draws, with where: [{text, x, y}] since the last clear.
+// Records every text the stage draws (on its canvas and on the layer of the paths and the faint
+// formations copied under it), with where: [{canvas, text, x, y}] since each canvas's last clear.
 function recordStageTexts() {
   window.stageTexts = [];
   const prototype = CanvasRenderingContext2D.prototype;
   const { fillText, clearRect } = prototype;
+  const ofStage = (context) => context.canvas.id === 'stage' || context.canvas.id === 'stage-layer';
   prototype.fillText = function recorded(text, x, y, ...rest) {
-    if (this.canvas.id === 'stage') window.stageTexts.push({ text: String(text), x, y });
+    if (ofStage(this)) window.stageTexts.push({ canvas: this.canvas.id, text: String(text), x, y });
     return fillText.call(this, text, x, y, ...rest);
   };
   prototype.clearRect = function cleared(...args) {
-    if (this.canvas.id === 'stage') window.stageTexts = [];
+    if (ofStage(this)) window.stageTexts = window.stageTexts.filter((entry) => entry.canvas !== this.canvas.id);
     return clearRect.apply(this, args);
   };
 }

@@ -4,13 +4,21 @@
 // opened; a damaged one stays in the address bar, with its message, so it can be seen and fixed.
 import { encodeFragment } from './share.js';
 
-export function attachAddress(editor, { openFragment, describe }) {
+const IDLE_WAIT_MS = 300;
+
+// drawn(): resolves once the edit's paths are computed and drawn.
+export function attachAddress(editor, { openFragment, describe, drawn }) {
   let writes = Promise.resolve();
 
-  // Writes are chained, so an older, slower encoding never overwrites a newer one.
+  // Writes are chained, so an older, slower encoding never overwrites a newer one. They wait until
+  // the edit is drawn and the page is idle (at most IDLE_WAIT_MS more): replacing the address of a
+  // piece of a hundred dancers blocks the page for tens of milliseconds, which the edit's drawing
+  // comes before.
   function follow() {
     const choreography = editor.choreography;
     writes = writes
+      .then(drawn)
+      .then(() => new Promise((resolve) => requestIdleCallback(resolve, { timeout: IDLE_WAIT_MS })))
       .then(async () => {
         const fragment = await encodeFragment(choreography);
         if (fragment !== location.hash) window.history.replaceState(null, '', fragment);

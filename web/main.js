@@ -1,5 +1,5 @@
 // main.js: wires the page together: the core's rules and validator, the piece first shown, the
-// editor, the solver worker, and each part of the page. Exposes window.sambaApp for tests and
+// editor, the solver workers, and each part of the page. Exposes window.sambaApp for tests and
 // measurements.
 import { attachAddress } from './address.js';
 import { attachAdvanced } from './advanced.js';
@@ -15,7 +15,7 @@ import { installRules } from './rules.js';
 import { SambaError, createSolver, toResultFormat } from './samba.js';
 import { attachSelectionPanel } from './selection-panel.js';
 import { decodeFragment, hasChoreography } from './share.js';
-import { SolverClient } from './solver-client.js';
+import { Solving } from './solving.js';
 import { Stage } from './stage.js';
 import { attachStageInput } from './stage-input.js';
 import { EditTimings } from './stats.js';
@@ -65,38 +65,7 @@ async function start() {
   const timings = new EditTimings();
   const advanced = attachAdvanced(elements, editor);
 
-  // ---- solving: every change of the piece is sent to the worker; its answers are drawn ----
-  let settledWaiters = [];
-  let timingToRecord = null;
-  let requested = null;
-  const solver = new SolverClient((answer) => {
-    if (!answer.ok) {
-      if (answer.current) editor.warn(`The paths cannot be computed: ${answer.message}`);
-    } else if (answer.n === editor.dancerCount && !(stage.result && answer.id < stage.result.id)) {
-      // Drawn even when superseded (a drag in progress): it is the newest computed choreography.
-      stage.setResult(answer);
-      timingToRecord = answer.context;
-      advanced.showResult(answer);
-    }
-    resolveSettledIfIdle();
-  });
-  const isIdle = () => solver.inFlight === null && solver.waiting === null && !stage.drawRequested;
-  function resolveSettledIfIdle() {
-    if (!isIdle()) return;
-    const waiters = settledWaiters;
-    settledWaiters = [];
-    waiters.forEach((resolve) => resolve());
-  }
-  stage.afterDraw.push(() => {
-    if (timingToRecord) timings.drawn(timingToRecord, performance.now());
-    timingToRecord = null;
-    resolveSettledIfIdle();
-  });
-  editor.listen(({ choreography }) => {
-    if (!choreography || editor.choreography === requested) return;
-    requested = editor.choreography;
-    solver.request(requested, timings.now());
-  });
+  const solving = new Solving(editor, stage, timings, (answer) => advanced.showResult(answer));
 
   // Every dancer's place at time t on the drawn paths (straight from start to end before any).
   const placesAt = (t) => {
@@ -121,7 +90,7 @@ async function start() {
       editor.warn(`This link cannot be opened: ${describe(error)}. Your piece is kept; the link stays in the address bar until your next edit.`, { untilCommit: true });
     }
   }
-  const address = attachAddress(editor, { openFragment, describe });
+  const address = attachAddress(editor, { openFragment, describe, drawn: () => solving.settled() });
 
   attachToolbar(elements, editor, {
     openExample(id) {
@@ -158,7 +127,7 @@ async function start() {
   attachStageInput(stage, editor);
   attachTimeline(elements, editor, placesAt);
   attachPlayback(stage, editor, elements.play);
-  const roster = attachRoster(elements, editor);
+  const roster = attachRoster(elements, editor, () => solving.settled());
   const deleteSelected = attachDeleteConfirmation(elements, editor);
   attachSelectionPanel(elements, editor, deleteSelected);
   const showKeys = attachKeysDialog(elements, SHORTCUTS);
@@ -180,16 +149,10 @@ async function start() {
   elements.zoomFit.addEventListener('click', () => stage.fit());
 
   stage.fit();
-  solver.request(editor.choreography, timings.now());
-  requested = editor.choreography;
+  solving.request();
   if (problem) editor.warn(problem, { untilCommit: true });
   else address.follow();
 
-  const settled = () =>
-    new Promise((resolve) => {
-      settledWaiters.push(resolve);
-      resolveSettledIfIdle();
-    });
   Object.assign(window.sambaApp, {
     state: () => structuredClone(editor.choreography),
     result: () => (stage.result ? toResultFormat(stage.result) : null),
@@ -202,16 +165,20 @@ async function start() {
     drawnNames: () => structuredClone(stage.drawnNames),
     // Resolves once every requested computation has been answered and drawn, and the address
     // holds the piece.
-    settled: () => settled().then(() => address.written()),
+    settled: () => solving.settled().then(() => address.written()),
+    // Times from an edit to the first drawing of its paths, and to the steadied choreography's.
     stats: () => ({
       editToDrawMilliseconds: timings.samples.at(-1)?.fromEvent ?? null,
       editToDrawSamples: timings.samples.map(({ fromEvent }) => fromEvent),
       handledToDrawSamples: timings.samples.map(({ fromHandling }) => fromHandling),
+      editToFullDrawSamples: timings.fullSamples.map(({ fromEvent }) => fromEvent),
+      handledToFullDrawSamples: timings.fullSamples.map(({ fromHandling }) => fromHandling),
+      drawSamples: [...stage.drawMilliseconds],
       solveMilliseconds: stage.result?.milliseconds ?? null,
       passes: stage.result?.passes ?? null,
     }),
   });
-  await settled();
+  await solving.settled();
 }
 
 window.sambaApp = {};

@@ -17,7 +17,8 @@ function sixDigit(color) {
   return color.slice(0, 7).toLowerCase();
 }
 
-export function attachRoster(elements, editor) {
+// drawn(): resolves once the edit's paths are computed and drawn.
+export function attachRoster(elements, editor, drawn) {
   const { rosterList: list, rosterHeading: heading, sections, sectionList, places } = elements;
   let shownDancers = null;
 
@@ -45,6 +46,18 @@ export function attachRoster(elements, editor) {
   }
 
   const rows = () => [...list.children];
+
+  // Writes to the page only what differs from what it shows (a hundred rows are rewritten on every
+  // change of names or colours otherwise, and the page laid out again).
+  const setText = (element, text) => {
+    if (element.textContent !== text) element.textContent = text;
+  };
+  const setAttribute = (element, name, value) => {
+    if (element.getAttribute(name) !== value) element.setAttribute(name, value);
+  };
+  const setProperty = (element, name, value) => {
+    if (element[name] !== value) element[name] = value;
+  };
   const indexOf = (element) => rows().indexOf(element.closest('.dancer'));
 
   function renderRows() {
@@ -56,29 +69,32 @@ export function attachRoster(elements, editor) {
       const [mark, name, color, remove] = row.children;
       const shown = dancerName(choreography, i);
       const fill = dancerColor(choreography, i);
-      mark.textContent = dancerLabel(choreography, i);
-      mark.style.background = fill;
-      mark.style.color = textColorOn(fill);
-      mark.setAttribute('aria-label', `Select ${shown}`);
-      mark.title = `Select ${shown} (shift-click: add to the selection)`;
-      if (document.activeElement !== name) name.value = choreography.dancers[i].name;
-      name.placeholder = `Dancer ${i + 1}`;
-      name.setAttribute('aria-label', `Name of dancer ${i + 1}`);
-      color.value = sixDigit(fill);
-      color.setAttribute('aria-label', `Colour of ${shown}`);
-      remove.setAttribute('aria-label', `Remove ${shown} from the piece`);
-      remove.title = `Remove ${shown} from the piece`;
-      remove.disabled = n === 1;
+      setText(mark, dancerLabel(choreography, i));
+      if (mark.dataset.fill !== fill) {
+        mark.dataset.fill = fill;
+        mark.style.background = fill;
+        mark.style.color = textColorOn(fill);
+      }
+      setAttribute(mark, 'aria-label', `Select ${shown}`);
+      setProperty(mark, 'title', `Select ${shown} (shift-click: add to the selection)`);
+      if (document.activeElement !== name) setProperty(name, 'value', choreography.dancers[i].name);
+      setProperty(name, 'placeholder', `Dancer ${i + 1}`);
+      setAttribute(name, 'aria-label', `Name of dancer ${i + 1}`);
+      setProperty(color, 'value', sixDigit(fill));
+      setAttribute(color, 'aria-label', `Colour of ${shown}`);
+      setAttribute(remove, 'aria-label', `Remove ${shown} from the piece`);
+      setProperty(remove, 'title', `Remove ${shown} from the piece`);
+      setProperty(remove, 'disabled', n === 1);
     });
-    heading.textContent = `Dancers (${n})`;
+    setText(heading, `Dancers (${n})`);
     renderSections();
   }
 
   function renderSelection() {
     const selected = new Set(editor.selection);
     rows().forEach((row, i) => {
-      row.classList.toggle('selected', selected.has(i));
-      row.children[0].setAttribute('aria-pressed', String(selected.has(i)));
+      if (row.classList.contains('selected') !== selected.has(i)) row.classList.toggle('selected', selected.has(i));
+      setAttribute(row.children[0], 'aria-pressed', String(selected.has(i)));
     });
   }
 
@@ -119,35 +135,45 @@ export function attachRoster(elements, editor) {
     );
   }
 
-  // The table of places: a row per dancer, a column per formation.
+  // The table of places: a row per dancer, a column per formation; only cells that change are
+  // written.
   function renderPlaces() {
     const choreography = editor.choreography;
     const order = formationsInOrder(choreography);
-    const header = document.createElement('tr');
-    for (const text of ['Dancer', ...order.map((formation) => formationName(choreography, formation))]) {
-      const cell = document.createElement('th');
-      cell.scope = 'col';
-      cell.textContent = text;
-      header.append(cell);
-    }
-    places.tHead.replaceChildren(header);
+    const headers = ['Dancer', ...order.map((formation) => formationName(choreography, formation))];
+    const headerRow = places.tHead.rows[0] ?? places.tHead.insertRow();
+    while (headerRow.cells.length > headers.length) headerRow.lastElementChild.remove();
+    headers.forEach((text, k) => {
+      const cell = headerRow.cells[k] ?? headerRow.appendChild(Object.assign(document.createElement('th'), { scope: 'col' }));
+      setText(cell, text);
+    });
+    const body = places.tBodies[0];
+    const n = choreography.start.length;
+    while (body.rows.length > n) body.lastElementChild.remove();
     const columns = order.map((formation) => placesOf(choreography, formation));
-    places.tBodies[0].replaceChildren(
-      ...choreography.start.map((_, i) => {
-        const row = document.createElement('tr');
-        const name = document.createElement('th');
-        name.scope = 'row';
-        name.textContent = dancerName(choreography, i);
-        row.append(name);
-        for (const column of columns) {
-          const cell = document.createElement('td');
-          cell.textContent = `${Math.round(column[i][0])}, ${Math.round(column[i][1])}`;
-          row.append(cell);
-        }
-        return row;
-      }),
-    );
+    for (let i = 0; i < n; ++i) {
+      const row = body.rows[i] ?? body.insertRow();
+      if (row.cells.length === 0) row.appendChild(Object.assign(document.createElement('th'), { scope: 'row' }));
+      while (row.cells.length > columns.length + 1) row.lastElementChild.remove();
+      while (row.cells.length < columns.length + 1) row.insertCell();
+      setText(row.cells[0], dancerName(choreography, i));
+      columns.forEach((column, k) => setText(row.cells[k + 1], `${Math.round(column[i][0])}, ${Math.round(column[i][1])}`));
+    }
   }
+
+  // The table is for reading, not for the edit's own feedback: brought up to date once the edit is
+  // drawn and the page is idle.
+  let placesPending = false;
+  const schedulePlaces = () => {
+    if (placesPending) return;
+    placesPending = true;
+    drawn()
+      .then(() => new Promise((resolve) => requestIdleCallback(resolve, { timeout: 500 })))
+      .then(() => {
+        placesPending = false;
+        renderPlaces();
+      });
+  };
 
   editor.listen((changes) => {
     if (changes.choreography && editor.choreography.dancers !== shownDancers) {
@@ -155,7 +181,7 @@ export function attachRoster(elements, editor) {
       renderRows();
       renderSelection();
     }
-    if (changes.committed) renderPlaces();
+    if (changes.committed) schedulePlaces();
     if (changes.selection) renderSelection();
   });
   shownDancers = editor.choreography.dancers;

@@ -16,6 +16,7 @@ export class Stage {
     this.drawRequested = false;
     this.beforeDraw = []; // fn(now): runs first in each drawing (playback advances the time there)
     this.afterDraw = []; // fn(now): runs after each drawing
+    this.drawMilliseconds = []; // how long each of the last drawings took, for measurements
     new ResizeObserver(() => {
       this.renderer.resize();
       this.requestDraw();
@@ -48,6 +49,7 @@ export class Stage {
     this.drawRequested = false;
     this.beforeDraw.forEach((hook) => hook(now));
     const { editor } = this;
+    const began = performance.now();
     this.renderer.draw({
       choreography: editor.choreography,
       result: this.usableResult,
@@ -58,6 +60,8 @@ export class Stage {
       hovered: this.hovered,
       box: this.box,
     });
+    this.drawMilliseconds.push(performance.now() - began);
+    if (this.drawMilliseconds.length > 500) this.drawMilliseconds.shift();
     this.afterDraw.forEach((hook) => hook(now));
   }
 

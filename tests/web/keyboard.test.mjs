@@ -188,6 +188,7 @@ test('a table for screen readers lists every dancer’s place in every formation
     assert.deepEqual(cells, ['Dancer 1', ...[piece.start[0], piece.formations[0].at[0], piece.end[0]].map(([x, y]) => `${Math.round(x)}, ${Math.round(y)}`)]);
     await mouseDrag(page, piece.start[0], [piece.start[0][0] + 40, piece.start[0][1] - 30]);
     const moved = (await state(page)).start[0];
-    assert.equal(await table.locator('tbody tr').first().locator('td').first().textContent(), `${Math.round(moved[0])}, ${Math.round(moved[1])}`);
+    // The table is brought up to date when the page is idle.
+    await page.waitForFunction((text) => document.querySelector('#places tbody td').textContent === text, `${Math.round(moved[0])}, ${Math.round(moved[1])}`);
     assert.ok(close(moved[0], piece.start[0][0] + 40, 1));
   }));

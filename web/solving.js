@@ -1,0 +1,111 @@
+// solving.js: every change of the piece computed and drawn, in two workers. The first answers each
+// change with SAMBA's first pass only (a tenth of the work at 100 dancers), so the paths follow an
+// edit at once; the second computes the steadied choreography to the end, and its answer replaces
+// the first's. It starts once the first answer of a finished edit is drawn (so that the two do not
+// share the processor while the edit's first drawing is made), and for a gesture once it pauses.
+// An answer is drawn only when it is of the newest change drawn so far, or the full answer of the
+// change drawn.
+import { SolverClient } from './solver-client.js';
+
+// How long a gesture (a drag) pauses before the full computation of where it is starts; while it
+// moves on, the full answers would be stale before they came.
+const GESTURE_PAUSE_MS = 120;
+
+export class Solving {
+  // onResult(answer): a full answer was drawn (for the convergence plot and the figures).
+  constructor(editor, stage, timings, onResult) {
+    this.editor = editor;
+    this.stage = stage;
+    this.timings = timings;
+    this.onResult = onResult;
+    this.change = 0; // the number of the newest change requested
+    this.requested = null;
+    this.context = null; // the newest change's {change, timing}
+    this.pauseTimer = null;
+    this.awaitingFirst = null; // the change whose first answer the full computation waits for
+    this.fullAfterDraw = false; // start the full computation after the next drawing
+    this.toRecord = []; // the timings of answers drawn at the next drawing: [{timing, first, full}]
+    this.settledWaiters = [];
+    this.first = new SolverClient((answer) => this.answered(answer, false));
+    this.full = new SolverClient((answer) => this.answered(answer, true));
+    editor.listen(({ choreography, gesture, committed }) => {
+      if (choreography && editor.choreography !== this.requested) this.request({ gesture });
+      // A gesture's end commits the piece it last showed: compute it to the end now.
+      else if (committed && this.pauseTimer !== null) this.requestFull();
+    });
+    stage.afterDraw.push(() => {
+      const now = performance.now();
+      this.toRecord.forEach(({ timing, first, full }) => this.timings.drawn(timing, { first, full }, now));
+      this.toRecord = [];
+      if (this.fullAfterDraw) this.requestFull();
+      this.resolveIfIdle();
+    });
+  }
+
+  request({ gesture = false } = {}) {
+    const choreography = this.editor.choreography;
+    this.requested = choreography;
+    const context = { change: ++this.change, timing: this.timings.now() };
+    const { settings } = choreography;
+    this.first.request({ ...choreography, settings: { ...settings, maxPasses: Math.min(settings.maxPasses, 1) } }, context);
+    this.context = context;
+    clearTimeout(this.pauseTimer);
+    this.pauseTimer = null;
+    this.fullAfterDraw = false;
+    this.awaitingFirst = gesture ? null : context.change;
+    if (gesture) this.pauseTimer = setTimeout(() => this.requestFull(), GESTURE_PAUSE_MS);
+  }
+
+  requestFull() {
+    clearTimeout(this.pauseTimer);
+    this.pauseTimer = null;
+    this.awaitingFirst = null;
+    this.fullAfterDraw = false;
+    this.full.request(this.requested, this.context);
+  }
+
+  answered(answer, full) {
+    const { stage, editor } = this;
+    const shown = stage.result;
+    const { change, timing } = answer.context;
+    let drawn = false;
+    if (!answer.ok) {
+      if (full && answer.current) editor.warn(`The paths cannot be computed: ${answer.message}`);
+    } else if (answer.n === editor.dancerCount) {
+      // Drawn even when superseded (a drag in progress): it is the newest computed choreography.
+      drawn = !shown || change > shown.change || (change === shown.change && full && !shown.full);
+      if (drawn) {
+        const first = !shown || change > shown.change;
+        stage.setResult({ ...answer, change, full });
+        if (first || full) this.toRecord.push({ timing, full, first });
+        if (full) this.onResult(answer);
+      }
+    }
+    if (!full && change === this.awaitingFirst) {
+      if (drawn) this.fullAfterDraw = true;
+      else this.requestFull();
+    }
+    this.resolveIfIdle();
+  }
+
+  get idle() {
+    const clientIdle = (client) => client.inFlight === null && client.waiting === null;
+    const fullToCome = this.pauseTimer !== null || this.awaitingFirst !== null || this.fullAfterDraw;
+    return clientIdle(this.first) && clientIdle(this.full) && !fullToCome && !this.stage.drawRequested;
+  }
+
+  resolveIfIdle() {
+    if (!this.idle) return;
+    const waiters = this.settledWaiters;
+    this.settledWaiters = [];
+    waiters.forEach((resolve) => resolve());
+  }
+
+  // Resolves once every requested computation has been answered and drawn.
+  settled() {
+    return new Promise((resolve) => {
+      this.settledWaiters.push(resolve);
+      this.resolveIfIdle();
+    });
+  }
+}

@@ -64,13 +64,15 @@ export class StageView {
     this.context = canvas.getContext('2d');
     this.view = view;
     this.ratio = 1;
-    // What changes only with the piece, its result or the view (the stage, the paths, the faint
-    // formations) is drawn into a layer of its own once, and copied under every drawing: playback,
-    // hovering and selecting redraw only what moves.
-    this.layer = document.createElement('canvas');
-    this.layer.id = 'stage-layer';
-    this.layerContext = this.layer.getContext('2d');
-    this.layerKey = null;
+    // What changes only with the result (the stage, the paths and their links) and what changes
+    // only with the piece (the formations not being edited) are each drawn into a layer of their
+    // own, and copied under every drawing: playback, hovering and selecting draw only what moves,
+    // and a new result redraws only the paths.
+    this.layers = ['paths', 'formations'].map((name) => {
+      const layer = document.createElement('canvas');
+      layer.id = `stage-${name}`;
+      return { canvas: layer, context: layer.getContext('2d'), key: null };
+    });
     this.nameWidths = new Map();
     this.drawnNames = []; // [{dancer, text, rect}] of the last drawing, for tests and measurements
   }
@@ -79,10 +81,14 @@ export class StageView {
   resize() {
     const { width, height } = this.canvas.getBoundingClientRect();
     const ratio = window.devicePixelRatio || 1;
-    this.canvas.width = this.layer.width = Math.max(1, Math.round(width * ratio));
-    this.canvas.height = this.layer.height = Math.max(1, Math.round(height * ratio));
+    this.canvas.width = Math.max(1, Math.round(width * ratio));
+    this.canvas.height = Math.max(1, Math.round(height * ratio));
+    for (const layer of this.layers) {
+      layer.canvas.width = this.canvas.width;
+      layer.canvas.height = this.canvas.height;
+      layer.key = null;
+    }
     this.ratio = ratio;
-    this.layerKey = null;
     this.view.resize(width, height);
   }
 
@@ -93,10 +99,20 @@ export class StageView {
     const g = this.context;
     const n = choreography.start.length;
     const usable = result && result.n === n;
-    this.drawLayer(choreography, usable ? result : null, formation);
+    const [paths, formations] = this.layers;
+    this.drawLayer(paths, [usable ? result : null, choreography.links, choreography.dancers], () => {
+      this.drawStage();
+      if (!usable) return;
+      for (let k = 1; k <= DOTS_PER_TRAJECTORY; ++k) this.drawLinks(choreography, (i) => this.pointAt(result, i, k / (DOTS_PER_TRAJECTORY + 1)), '#cfcfcf', 1);
+      this.drawTrajectories(choreography, result);
+    });
+    this.drawLayer(formations, [choreography, formation], () => {
+      for (const f of formationsInOrder(choreography)) if (f !== formation) this.drawFormation(choreography, f, { strong: false, selected: new Set() });
+    });
     g.setTransform(1, 0, 0, 1, 0, 0);
     g.clearRect(0, 0, this.canvas.width, this.canvas.height);
-    g.drawImage(this.layer, 0, 0);
+    g.drawImage(paths.canvas, 0, 0);
+    g.drawImage(formations.canvas, 0, 0);
     g.setTransform(this.ratio, 0, 0, this.ratio, 0, 0);
     const selected = new Set(selection);
     if (hovered?.kind === 'mark' && hovered.dancer < n) this.drawRadius(choreography, hovered);
@@ -127,25 +143,17 @@ export class StageView {
     }
   }
 
-  // The layer under everything: the stage, the links at the dots' times, the paths, the formations
-  // other than the one being edited. Redrawn when the piece, the result, that formation or the view
-  // changes.
-  drawLayer(choreography, result, formation) {
+  // Redraws a layer with `paint` when what it shows (`key`, with the view) has changed.
+  drawLayer(layer, key, paint) {
     const { scale, offset, size } = this.view;
-    const key = [choreography, result, formation, scale, offset[0], offset[1], size[0], size[1]];
-    if (this.layerKey && key.every((value, k) => value === this.layerKey[k])) return;
-    this.layerKey = key;
+    const fullKey = [...key, scale, offset[0], offset[1], size[0], size[1]];
+    if (layer.key && fullKey.every((value, k) => value === layer.key[k])) return;
+    layer.key = fullKey;
     const main = this.context;
-    this.context = this.layerContext;
-    const g = this.context;
-    g.setTransform(this.ratio, 0, 0, this.ratio, 0, 0);
-    g.clearRect(0, 0, size[0], size[1]);
-    this.drawStage();
-    if (result) {
-      for (let k = 1; k <= DOTS_PER_TRAJECTORY; ++k) this.drawLinks(choreography, (i) => this.pointAt(result, i, k / (DOTS_PER_TRAJECTORY + 1)), '#cfcfcf', 1);
-      this.drawTrajectories(choreography, result);
-    }
-    for (const f of formationsInOrder(choreography)) if (f !== formation) this.drawFormation(choreography, f, { strong: false, selected: new Set() });
+    this.context = layer.context;
+    this.context.setTransform(this.ratio, 0, 0, this.ratio, 0, 0);
+    this.context.clearRect(0, 0, size[0], size[1]);
+    paint();
     this.context = main;
   }
 

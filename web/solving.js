@@ -1,6 +1,6 @@
 // solving.js: every change of the piece computed and drawn, in two workers. The first answers each
-// change with SAMBA's first pass only (a tenth of the work at 100 dancers), so the paths follow an
-// edit at once; the second computes the steadied choreography to the end, and its answer replaces
+// change with SAMBA's first pass only (at 100 dancers about half the time of the whole computation,
+// which takes 17 passes there), so the paths follow an edit at once; the second computes the steadied choreography to the end, and its answer replaces
 // the first's. It starts once the first answer of a finished edit is drawn (so that the two do not
 // share the processor while the edit's first drawing is made), and for a gesture once it pauses.
 // An answer is drawn only when it is of the newest change drawn so far, or the full answer of the

@@ -4,7 +4,7 @@
 import assert from 'node:assert/strict';
 import { after, before, test } from 'node:test';
 
-import { animationFrames, close, dancerRgb, launch, loadExample, markPixel, mouseDrag, openAdvanced, pixelAt, result, runApp, settle, state, statusText, toScreen } from './harness.mjs';
+import { animationFrames, close, dancerRgb, launch, loadExample, markPixel, mouseDrag, openAdvanced, pixelAt, result, runApp, settle, shiftClick, state, statusText, toScreen } from './harness.mjs';
 
 let session;
 before(async () => {
@@ -155,12 +155,8 @@ test('select two dancers with click and shift-click, then make them hold hands a
     await page.mouse.dblclick(x, y);
     await settle(page);
     assert.deepEqual((await state(page)).links, []);
-    const first = await toScreen(page, (await state(page)).start[0]);
-    const second = await toScreen(page, (await state(page)).start[1]);
-    await page.mouse.click(...first);
-    await page.keyboard.down('Shift');
-    await page.mouse.click(...second);
-    await page.keyboard.up('Shift');
+    await page.mouse.click(...(await toScreen(page, (await state(page)).start[0])));
+    await shiftClick(page, (await state(page)).start[1]);
     await settle(page);
     assert.deepEqual((await page.evaluate(() => window.sambaApp.selection())).dancers, [0, 1]);
     assert.deepEqual((await state(page)).links, [], 'shift-click selects; it links nobody');

@@ -80,6 +80,19 @@ export async function loadExample(page, id) {
   await settle(page);
 }
 
+// Six dancers from a line to a hexagon: the small piece a new user builds.
+export const SIX = Object.freeze({
+  start: [[150, 300], [250, 300], [350, 300], [450, 300], [550, 300], [650, 300]],
+  end: [[400, 120], [520, 180], [520, 320], [400, 380], [280, 320], [280, 180]],
+});
+
+// A shift-click at a stage point.
+export async function shiftClick(page, point) {
+  await page.keyboard.down('Shift');
+  await page.mouse.click(...(await toScreen(page, point)));
+  await page.keyboard.up('Shift');
+}
+
 // The name field of dancer i (from 0) in the roster.
 export const nameField = (page, i) => page.locator('#roster-list .name').nth(i);
 

@@ -5,7 +5,7 @@
 import assert from 'node:assert/strict';
 import { after, before, test } from 'node:test';
 
-import { close, launch, loadExample, mouseDrag, nameField, openAdvanced, openFile, runApp, selection, settle, state, statusText, toScreen } from './harness.mjs';
+import { close, launch, loadExample, mouseDrag, nameField, openAdvanced, openFile, runApp, selection, settle, SIX, state, statusText } from './harness.mjs';
 
 let session;
 before(async () => {
@@ -15,7 +15,6 @@ after(() => session.close());
 
 const withApp = (options, body) => runApp(session, options, body);
 const focused = (page) => page.evaluate(() => document.activeElement?.id || document.activeElement?.getAttribute('aria-label') || document.activeElement?.tagName);
-const six = { start: [[150, 300], [250, 300], [350, 300], [450, 300], [550, 300], [650, 300]], end: [[400, 120], [520, 180], [520, 320], [400, 380], [280, 320], [280, 180]] };
 
 test('Space on a focused button presses the button; elsewhere it plays and pauses', () =>
   withApp({}, async ({ page }) => {
@@ -35,7 +34,7 @@ test('Space on a focused button presses the button; elsewhere it plays and pause
 
 test('the stage takes the focus from Tab; N selects the next dancer, arrows move it (a held key is one step), Enter names it, Delete removes it', () =>
   withApp({}, async ({ page }) => {
-    await openFile(page, six, 'six.json');
+    await openFile(page, SIX, 'six.json');
     await page.locator('#zoom-in').focus();
     // From the zoom buttons Tab goes on to the stage.
     await page.keyboard.press('Tab');
@@ -79,7 +78,7 @@ test('the stage takes the focus from Tab; N selects the next dancer, arrows move
 
 test('after the Delete button removes the selection the focus goes to the stage, not to the page', () =>
   withApp({}, async ({ page }) => {
-    await openFile(page, six, 'six.json');
+    await openFile(page, SIX, 'six.json');
     await page.locator('#roster-list .mark').nth(3).click();
     await page.click('#delete');
     await settle(page);

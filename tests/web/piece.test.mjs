@@ -6,7 +6,7 @@ import { readFile } from 'node:fs/promises';
 import { after, before, test } from 'node:test';
 
 import { fragmentOf } from './fragments.mjs';
-import { launch, loadExample, nameField, openFile, runApp, selection, settle, state, statusText, toScreen } from './harness.mjs';
+import { launch, loadExample, nameField, openFile, runApp, selection, settle, SIX, state, statusText, toScreen } from './harness.mjs';
 
 let session;
 before(async () => {
@@ -15,7 +15,6 @@ before(async () => {
 after(() => session.close());
 
 const withApp = (options, body) => runApp(session, options, body);
-const six = { start: [[150, 300], [250, 300], [350, 300], [450, 300], [550, 300], [650, 300]], end: [[400, 120], [520, 180], [520, 320], [400, 380], [280, 320], [280, 180]] };
 
 async function save(page) {
   const [download] = await Promise.all([page.waitForEvent('download'), page.click('#save')]);
@@ -31,14 +30,14 @@ test('the examples menu names no example once a file or a link is open; the piec
     let saved = await save(page);
     assert.equal(saved.name, 'figure-7.samba.json');
     assert.equal(await statusText(page), 'Saved the piece as “figure-7.samba.json” (in your downloads).');
-    await openFile(page, six, 'rehearsal 3.json');
+    await openFile(page, SIX, 'rehearsal 3.json');
     assert.equal(await page.textContent('#piece'), 'rehearsal 3.json');
     assert.equal(await page.locator('#example option:checked').textContent(), 'Examples…');
     saved = await save(page);
     assert.equal(saved.name, 'rehearsal 3.json', 'saved under the name it was opened with');
     assert.deepEqual(JSON.parse(saved.text), await state(page));
   });
-  await withApp({ fragment: fragmentOf(JSON.stringify(six)) }, async ({ page }) => {
+  await withApp({ fragment: fragmentOf(JSON.stringify(SIX)) }, async ({ page }) => {
     assert.equal(await page.textContent('#piece'), 'Shared piece');
     assert.equal((await save(page)).name, 'shared-piece.samba.json');
   });
@@ -46,7 +45,7 @@ test('the examples menu names no example once a file or a link is open; the piec
 
 test('messages go once they stop being true', () =>
   withApp({}, async ({ page }) => {
-    await openFile(page, six, 'six.json');
+    await openFile(page, SIX, 'six.json');
     await page.locator('#roster-list .remove').nth(2).click();
     await settle(page);
     assert.match(await statusText(page), /Removed Dancer 3 from the piece/);
@@ -57,7 +56,7 @@ test('messages go once they stop being true', () =>
     await page.locator('#stage').focus();
     await page.keyboard.press('Control+v');
     assert.match(await statusText(page), /Nothing was pasted/);
-    await page.mouse.click(...(await toScreen(page, six.start[0])));
+    await page.mouse.click(...(await toScreen(page, SIX.start[0])));
     assert.equal(await statusText(page), '');
     assert.equal(await page.locator('#status.problem').count(), 0);
   }));
@@ -78,7 +77,7 @@ const phone = { viewport: { width: 390, height: 844 }, hasTouch: true, isMobile:
 
 test('on a phone: one toolbar row, the stage as wide as the phone, the roster right under the timeline, names apart', () =>
   withApp({ contextOptions: phone }, async ({ page }) => {
-    await openFile(page, { ...six, dancers: six.start.map((_, i) => ({ name: ['Ana', 'Ben', 'Cleo', 'Dee', 'Eli', 'Fay'][i] })) }, 'six.json');
+    await openFile(page, { ...SIX, dancers: SIX.start.map((_, i) => ({ name: ['Ana', 'Ben', 'Cleo', 'Dee', 'Eli', 'Fay'][i] })) }, 'six.json');
     const layout = await page.evaluate(() => {
       const box = (id) => document.getElementById(id).getBoundingClientRect();
       return {
@@ -113,7 +112,7 @@ test('on a phone: one toolbar row, the stage as wide as the phone, the roster ri
 
 test('on a phone, two fingers pinch to zoom about their middle and a finger drags a dancer', () =>
   withApp({ contextOptions: phone }, async ({ page }) => {
-    await openFile(page, six, 'six.json');
+    await openFile(page, SIX, 'six.json');
     const cdp = await page.context().newCDPSession(page);
     const before = await page.evaluate(() => window.sambaApp.view());
     const [cx, cy] = await toScreen(page, [400, 250]);
@@ -126,14 +125,14 @@ test('on a phone, two fingers pinch to zoom about their middle and a finger drag
     assert.ok(Math.abs(after.scale / before.scale - 3) < 1e-6, `zoomed ${after.scale / before.scale} times (fingers 60 then 180 px apart)`);
     const [mx, my] = await toScreen(page, [400, 250]);
     assert.ok(Math.abs(mx - cx) < 1.5 && Math.abs(my - cy) < 1.5, 'about the fingers’ middle');
-    assert.deepEqual((await state(page)).start, six.start, 'a pinch moves nobody');
+    assert.deepEqual((await state(page)).start, SIX.start, 'a pinch moves nobody');
     assert.deepEqual((await selection(page)).dancers, []);
     // Zoomed in, a finger drags a dancer's start place.
-    const from = await toScreen(page, six.start[3]);
+    const from = await toScreen(page, SIX.start[3]);
     await touch('touchStart', [{ x: from[0], y: from[1], id: 3 }]);
     for (let s = 1; s <= 4; ++s) await touch('touchMove', [{ x: from[0] + 10 * s, y: from[1] + 8 * s, id: 3 }]);
     await touch('touchEnd', []);
     await settle(page);
     const moved = (await state(page)).start[3];
-    assert.ok(Math.abs(moved[0] - (six.start[3][0] + 40 / after.scale)) < 1 && Math.abs(moved[1] - (six.start[3][1] + 32 / after.scale)) < 1, `moved to ${moved}`);
+    assert.ok(Math.abs(moved[0] - (SIX.start[3][0] + 40 / after.scale)) < 1 && Math.abs(moved[1] - (SIX.start[3][1] + 32 / after.scale)) < 1, `moved to ${moved}`);
   }));

@@ -4,7 +4,7 @@
 import assert from 'node:assert/strict';
 import { after, before, test } from 'node:test';
 
-import { close, launch, loadExample, nameField, openFile, runApp, selection, settle, state, statusText, toScreen } from './harness.mjs';
+import { close, launch, loadExample, nameField, openFile, runApp, selection, settle, SIX, state, statusText, toScreen } from './harness.mjs';
 
 let session;
 before(async () => {
@@ -14,11 +14,10 @@ after(() => session.close());
 
 const withApp = (options, body) => runApp(session, options, body);
 const names = async (page) => (await state(page)).dancers.map(({ name }) => name);
-const six = { start: [[150, 300], [250, 300], [350, 300], [450, 300], [550, 300], [650, 300]], end: [[400, 120], [520, 180], [520, 320], [400, 380], [280, 320], [280, 180]] };
 
 test('a name goes to the dancer it was typed for, whether the field is left by a click on another dancer, Enter or the empty stage', () =>
   withApp({}, async ({ page }) => {
-    await openFile(page, six, 'six.json');
+    await openFile(page, SIX, 'six.json');
     const piece = await state(page);
     // Select dancer 1 on the stage, name it from the keyboard (Enter on the stage), click dancer 2.
     await page.mouse.click(...(await toScreen(page, piece.start[0])));
@@ -147,7 +146,7 @@ test('Add dancer puts each new dancer where nobody stands, in every formation; Ã
 
 test('sections: a colour of their own for the selected dancers, selected together from the roster', () =>
   withApp({}, async ({ page }) => {
-    await openFile(page, six, 'six.json');
+    await openFile(page, SIX, 'six.json');
     await page.locator('#roster-list .mark').nth(1).click();
     await page.locator('#roster-list .mark').nth(3).click({ modifiers: ['Shift'] });
     assert.deepEqual((await selection(page)).dancers, [1, 3]);

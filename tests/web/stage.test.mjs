@@ -4,7 +4,7 @@
 import assert from 'node:assert/strict';
 import { after, before, test } from 'node:test';
 
-import { close, dancerRgb, launch, loadExample, mouseDrag, near, openFile, pixelAt, runApp, selection, settle, state, statusText, toScreen } from './harness.mjs';
+import { close, dancerRgb, launch, loadExample, mouseDrag, near, openFile, pixelAt, runApp, selection, settle, shiftClick, SIX, state, statusText, toScreen } from './harness.mjs';
 
 let session;
 before(async () => {
@@ -13,16 +13,15 @@ before(async () => {
 after(() => session.close());
 
 const withApp = (options, body) => runApp(session, options, body);
-const six = { start: [[150, 300], [250, 300], [350, 300], [450, 300], [550, 300], [650, 300]], end: [[400, 120], [520, 180], [520, 320], [400, 380], [280, 320], [280, 180]] };
 const STAGE_FILL = [0xfb, 0xfa, 0xf7];
 
-// Records every text the stage draws (on its canvas and on the layer of the paths and the faint
-// formations copied under it), with where: [{canvas, text, x, y}] since each canvas's last clear.
+// Records every text the stage draws (on its canvas and on the layers copied under it: the paths,
+// the faint formations), with where: [{canvas, text, x, y}] since each canvas's last clear.
 function recordStageTexts() {
   window.stageTexts = [];
   const prototype = CanvasRenderingContext2D.prototype;
   const { fillText, clearRect } = prototype;
-  const ofStage = (context) => context.canvas.id === 'stage' || context.canvas.id === 'stage-layer';
+  const ofStage = (context) => context.canvas.id.startsWith('stage');
   prototype.fillText = function recorded(text, x, y, ...rest) {
     if (ofStage(this)) window.stageTexts.push({ canvas: this.canvas.id, text: String(text), x, y });
     return fillText.call(this, text, x, y, ...rest);
@@ -39,7 +38,7 @@ test('start, end and key formation marks differ in shape as well as fill, and ca
     await page.addInitScript(recordStageTexts);
     await page.reload();
     await settle(page);
-    await openFile(page, { ...six, dancers: [{ name: 'Ana Lopez' }, { name: 'Ben' }, {}, {}, {}, {}], formations: [{ t: 0.5, at: six.start.map(([x, y]) => [x, y - 120]) }] }, 'six.json');
+    await openFile(page, { ...SIX, dancers: [{ name: 'Ana Lopez' }, { name: 'Ben' }, {}, {}, {}, {}], formations: [{ t: 0.5, at: SIX.start.map(([x, y]) => [x, y - 120]) }] }, 'six.json');
     const piece = await state(page);
     // The same dancer in each formation, edited in turn (its marks drawn strong): the corner of a
     // mark's box lies inside a square (end) but outside a circle (start) and a triangle (key). The
@@ -94,7 +93,7 @@ test('24 dancers are drawn in 24 different colours', () =>
 
 test('names are drawn where the dancers are at the time shown, during playback too, and never over each other', () =>
   withApp({}, async ({ page }) => {
-    await openFile(page, { ...six, dancers: six.start.map((_, i) => ({ name: `Dancer number ${i + 1} with a long name to shorten` })) }, 'named.json');
+    await openFile(page, { ...SIX, dancers: SIX.start.map((_, i) => ({ name: `Dancer number ${i + 1} with a long name to shorten` })) }, 'named.json');
     await page.locator('#time').fill('500');
     await settle(page);
     const drawn = await page.evaluate(() => window.sambaApp.drawnNames());
@@ -147,12 +146,10 @@ test('a press 15 px from a dancer’s end mark, on its path, moves the dancer; i
 
 test('click, shift-click and a box select dancers; dragging one of them moves them all, one undo step', () =>
   withApp({}, async ({ page }) => {
-    await openFile(page, six, 'six.json');
+    await openFile(page, SIX, 'six.json');
     const piece = await state(page);
     await page.mouse.click(...(await toScreen(page, piece.start[0])));
-    await page.keyboard.down('Shift');
-    await page.mouse.click(...(await toScreen(page, piece.start[5])));
-    await page.keyboard.up('Shift');
+    await shiftClick(page, piece.start[5]);
     assert.deepEqual((await selection(page)).dancers, [0, 5]);
     // A box around the middle four dancers' start marks, from the empty stage.
     await mouseDrag(page, [210, 340], [590, 265]);
@@ -172,7 +169,7 @@ test('click, shift-click and a box select dancers; dragging one of them moves th
 
 test('arrange the selection in a line, a circle or a block, in the formation being edited', () =>
   withApp({}, async ({ page }) => {
-    await openFile(page, six, 'six.json');
+    await openFile(page, SIX, 'six.json');
     await page.click('#go-end');
     await page.keyboard.press('Control+a');
     await page.click('#arrange-line');
@@ -182,7 +179,7 @@ test('arrange the selection in a line, a circle or a block, in the formation bei
     const xs = end.map(([x]) => x).sort((a, b) => a - b);
     const gaps = xs.slice(1).map((x, i) => x - xs[i]);
     assert.ok(gaps.every((gap) => close(gap, gaps[0], 1e-9) && gap > 0), 'evenly spaced');
-    assert.deepEqual(start, six.start);
+    assert.deepEqual(start, SIX.start);
     assert.match(await statusText(page), /Arranged 6 dancers in a line in the end/);
     await page.click('#arrange-block');
     await settle(page);
@@ -192,12 +189,10 @@ test('arrange the selection in a line, a circle or a block, in the formation bei
 
 test('Ctrl+C and Ctrl+V copy the selected dancers’ places from one formation into another', () =>
   withApp({}, async ({ page }) => {
-    await openFile(page, six, 'six.json');
+    await openFile(page, SIX, 'six.json');
     const piece = await state(page);
     await page.mouse.click(...(await toScreen(page, piece.start[1])));
-    await page.keyboard.down('Shift');
-    await page.mouse.click(...(await toScreen(page, piece.start[2])));
-    await page.keyboard.up('Shift');
+    await shiftClick(page, piece.start[2]);
     await page.keyboard.press('Control+c');
     assert.match(await statusText(page), /Copied the places of Dancer 2 and Dancer 3 in the start/);
     await page.keyboard.press('PageDown');
@@ -212,11 +207,7 @@ test('Ctrl+C and Ctrl+V copy the selected dancers’ places from one formation i
     // Three selected for two copied: nothing is pasted, and the message says why.
     await page.keyboard.press('Control+a');
     await page.keyboard.press('Escape');
-    for (const i of [3, 4, 5]) {
-      await page.keyboard.down('Shift');
-      await page.mouse.click(...(await toScreen(page, pasted.end[i])));
-      await page.keyboard.up('Shift');
-    }
+    for (const i of [3, 4, 5]) await shiftClick(page, pasted.end[i]);
     await page.keyboard.press('Control+v');
     await settle(page);
     assert.deepEqual(await state(page), pasted);

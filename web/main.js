@@ -6,15 +6,13 @@ import { attachAdvanced } from './advanced.js';
 import { positionAt } from './curves.js';
 import { attachDeleteConfirmation, attachKeysDialog, attachNewDialog } from './dialogs.js';
 import { Editor } from './editor.js';
-import { EXAMPLES, example } from './examples.js';
-import { fileNameFor, readChosenFile, readChoreography, saveFile } from './files.js';
 import { SHORTCUTS, attachKeyboard } from './keyboard.js';
+import { Pieces, describe, firstPiece } from './pieces.js';
 import { attachPlayback } from './playback.js';
 import { attachRoster } from './roster.js';
 import { installRules } from './rules.js';
-import { SambaError, createSolver, toResultFormat } from './samba.js';
+import { createSolver, toResultFormat } from './samba.js';
 import { attachSelectionPanel } from './selection-panel.js';
-import { decodeFragment, hasChoreography } from './share.js';
 import { Solving } from './solving.js';
 import { Stage } from './stage.js';
 import { attachStageInput } from './stage-input.js';
@@ -22,39 +20,17 @@ import { EditTimings } from './stats.js';
 import { attachTimeline } from './timeline.js';
 import { attachToolbar } from './toolbar.js';
 
-const DEFAULT_EXAMPLE = 'figure-4';
-
 // Every element with an id, by its id in camelCase (open-file: openFile).
 const elements = Object.fromEntries(
   [...document.querySelectorAll('[id]')].map((element) => [element.id.replace(/-([a-z])/g, (_, letter) => letter.toUpperCase()), element]),
 );
 
-function describe(error) {
-  return error instanceof SambaError ? error.message : `unexpected failure (${error?.message ?? error})`;
-}
-
 async function start() {
   const validator = await createSolver();
   installRules(validator.rules);
-  const exampleNamed = (id) => EXAMPLES.find((entry) => entry.id === id) ?? EXAMPLES[0];
-  let piece = { title: `Example: ${exampleNamed(DEFAULT_EXAMPLE).title}`, fileName: `${DEFAULT_EXAMPLE}.samba.json` };
-  let initial = example(DEFAULT_EXAMPLE);
-  let problem = '';
-  if (hasChoreography(location.hash)) {
-    try {
-      initial = readChoreography(validator, await decodeFragment(location.hash));
-      piece = { title: 'Shared piece', fileName: fileNameFor('shared piece') };
-    } catch (error) {
-      problem = `This link cannot be opened: ${describe(error)}. Showing an example instead; the link stays in the address bar until your next edit.`;
-    }
-  }
-
-  const editor = new Editor(initial);
-  const showPiece = (next) => {
-    piece = next;
-    elements.piece.textContent = piece.title;
-  };
-  showPiece(piece);
+  const first = await firstPiece(validator);
+  const editor = new Editor(first.choreography);
+  const pieces = new Pieces(validator, editor, elements.piece, first);
   editor.listen(({ status }) => {
     if (!status) return;
     elements.status.textContent = editor.status.text;
@@ -64,51 +40,13 @@ async function start() {
   const stage = new Stage(elements.stage, editor);
   const timings = new EditTimings();
   const advanced = attachAdvanced(elements, editor);
-
   const solving = new Solving(editor, stage, timings, (answer) => advanced.showResult(answer));
-
-  // Every dancer's place at time t on the drawn paths (straight from start to end before any).
-  const placesAt = (t) => {
-    const { choreography } = editor;
-    const result = stage.usableResult;
-    if (result) return choreography.start.map((_, i) => positionAt(result.frames, result.n, i, t, result.times));
-    return choreography.start.map(([x, y], i) => [x + (choreography.end[i][0] - x) * t, y + (choreography.end[i][1] - y) * t]);
-  };
-
-  // ---- opening pieces ----
-  function openPiece(next, message, title, fileName = fileNameFor(title)) {
-    editor.open(next, message);
-    showPiece({ title, fileName });
-  }
-  async function openFragment(fragment) {
-    if (!hasChoreography(fragment)) return;
-    try {
-      const next = readChoreography(validator, await decodeFragment(fragment));
-      if (JSON.stringify(next) === JSON.stringify(editor.choreography)) return;
-      openPiece(next, 'Opened the piece in the link.', 'Shared piece');
-    } catch (error) {
-      editor.warn(`This link cannot be opened: ${describe(error)}. Your piece is kept; the link stays in the address bar until your next edit.`, { untilCommit: true });
-    }
-  }
-  const address = attachAddress(editor, { openFragment, describe, drawn: () => solving.settled() });
+  const address = attachAddress(editor, { openFragment: (fragment) => pieces.openFragment(fragment), describe, drawn: () => solving.settled() });
 
   attachToolbar(elements, editor, {
-    openExample(id) {
-      const { title } = exampleNamed(id);
-      openPiece(example(id), `Opened the example “${title}”.`, `Example: ${title}`, `${id}.samba.json`);
-    },
-    async openFile(file) {
-      try {
-        const next = readChoreography(validator, await readChosenFile(file));
-        openPiece(next, `Opened ${file.name}.`, file.name, file.name);
-      } catch (error) {
-        editor.warn(`This file cannot be opened: ${describe(error)}. Your piece is unchanged.`);
-      }
-    },
-    save() {
-      saveFile(editor.choreography, piece.fileName);
-      editor.say(`Saved the piece as “${piece.fileName}” (in your downloads).`);
-    },
+    openExample: (id) => pieces.openExample(id),
+    openFile: (file) => pieces.openFile(file),
+    save: () => pieces.save(),
     async share() {
       await address.follow();
       try {
@@ -121,11 +59,11 @@ async function start() {
     undo: () => editor.undo(),
     redo: () => editor.redo(),
   });
-  attachNewDialog(elements, (next, description) => openPiece(next, `New piece: ${description}. Undo brings back the piece before.`, 'New piece'));
+  attachNewDialog(elements, (choreography, description) => pieces.openNew(choreography, description));
 
   // ---- the stage, the timeline, the roster and the keys ----
   attachStageInput(stage, editor);
-  attachTimeline(elements, editor, placesAt);
+  attachTimeline(elements, editor, (t) => stage.placesAt(t));
   attachPlayback(stage, editor, elements.play);
   const roster = attachRoster(elements, editor, () => solving.settled());
   const deleteSelected = attachDeleteConfirmation(elements, editor);
@@ -150,7 +88,7 @@ async function start() {
 
   stage.fit();
   solving.request();
-  if (problem) editor.warn(problem, { untilCommit: true });
+  if (first.problem) editor.warn(first.problem, { untilCommit: true });
   else address.follow();
 
   Object.assign(window.sambaApp, {

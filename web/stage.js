@@ -1,5 +1,6 @@
 // stage.js: the stage canvas: its view (zoom and pan, fit to the piece), the drawn result, and
 // drawing at most once per animation frame. Input on it is in stage-input.js.
+import { positionAt } from './curves.js';
 import { StageView } from './render.js';
 import { STAGE } from './state.js';
 import { ViewTransform, ZOOM_STEP, contentBox } from './view.js';
@@ -63,6 +64,14 @@ export class Stage {
     this.drawMilliseconds.push(performance.now() - began);
     if (this.drawMilliseconds.length > 500) this.drawMilliseconds.shift();
     this.afterDraw.forEach((hook) => hook(now));
+  }
+
+  // Every dancer's place at time t on the drawn paths (straight from start to end before any).
+  placesAt(t) {
+    const { choreography } = this.editor;
+    const result = this.usableResult;
+    if (result) return choreography.start.map((_, i) => positionAt(result.frames, result.n, i, t, result.times));
+    return choreography.start.map(([x, y], i) => [x + (choreography.end[i][0] - x) * t, y + (choreography.end[i][1] - y) * t]);
   }
 
   get drawnNames() {

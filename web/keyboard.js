@@ -5,6 +5,7 @@
 // took the focus (it has nothing of its own to undo).
 const NUDGE = 5; // stage units an arrow key moves the selection
 const NUDGE_FAR = 25; // with Shift
+const PAN = 40; // CSS pixels Ctrl+arrow moves the view
 
 export const SHORTCUTS = [
   ['Space', 'Play or pause (where no button or field has the focus)'],
@@ -18,6 +19,7 @@ export const SHORTCUTS = [
   ['Delete', 'Delete the selected dancers, the selected pin, or the key formation being edited'],
   ['Escape', 'Unselect'],
   ['+, −, 0', 'Zoom in, zoom out, fit the piece in view (also Ctrl+wheel and pinching)'],
+  ['Ctrl+arrow keys', 'Move the view (also the wheel and two fingers)'],
   ['Ctrl+Z; Ctrl+Shift+Z or Ctrl+Y', 'Undo; redo'],
   ['?', 'This list'],
 ];
@@ -43,8 +45,8 @@ function ownsArrows(target) {
 
 const ARROWS = { ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, -1], ArrowDown: [0, 1] };
 
-// actions: {undo, redo, deleteSelected, showKeys, nameSelected, zoomIn, zoomOut, fit}; the rest are
-// the editor's own.
+// actions: {undo, redo, deleteSelected, showKeys, nameSelected, zoomIn, zoomOut, fit, pan(dx, dy)};
+// the rest are the editor's own.
 export function attachKeyboard(stageCanvas, editor, actions) {
   let nudging = false;
   const valueOnFocus = new WeakMap();
@@ -70,6 +72,10 @@ export function attachKeyboard(stageCanvas, editor, actions) {
       } else if (lower === 'a') {
         event.preventDefault();
         editor.selectAll();
+      } else if (ARROWS[key] && !typing) {
+        event.preventDefault();
+        // The view moves the other way from the stage's content: Ctrl+→ shows what lies right.
+        actions.pan(-ARROWS[key][0] * PAN, -ARROWS[key][1] * PAN);
       }
       return;
     }

@@ -80,6 +80,7 @@ async function start() {
     zoomIn: () => stage.zoomIn(),
     zoomOut: () => stage.zoomOut(),
     fit: () => stage.fit(),
+    pan: (dx, dy) => stage.pan(dx, dy),
   });
   elements.addDancer.addEventListener('click', () => editor.addDancer());
   elements.zoomIn.addEventListener('click', () => stage.zoomIn());

@@ -214,7 +214,7 @@ test('Ctrl+C and Ctrl+V copy the selected dancers’ places from one formation i
     assert.match(await statusText(page), /Nothing was pasted: 2 places were copied but 3 are selected/);
   }));
 
-test('zoom with Ctrl+wheel about the pointer, pan with the wheel, fit with 0; a piece larger than the stage opens fitted', () =>
+test('zoom with Ctrl+wheel about the pointer, pan with the wheel and Ctrl+arrows, fit with 0; a piece larger than the stage opens fitted', () =>
   withApp({}, async ({ page }) => {
     await openFile(page, { start: [[-400, -200], [1200, 700]], end: [[1100, -150], [-300, 650]] }, 'wide.json');
     const box = await page.locator('#stage').boundingBox();
@@ -243,6 +243,9 @@ test('zoom with Ctrl+wheel about the pointer, pan with the wheel, fit with 0; a 
     assert.equal(panned.scale, zoomed.scale);
     assert.ok(close(panned.offset[1], zoomed.offset[1] - 120, 1e-6), 'the wheel pans');
     await page.locator('#stage').focus();
+    await page.keyboard.press('Control+ArrowRight');
+    const right = await page.evaluate(() => window.sambaApp.view());
+    assert.ok(close(right.offset[0], panned.offset[0] - 40, 1e-6) && right.offset[1] === panned.offset[1], 'Ctrl+→ shows what lies to the right');
     await page.keyboard.press('0');
     assert.deepEqual(await page.evaluate(() => window.sambaApp.view()), fitted);
     await page.keyboard.press('+');

@@ -1,15 +1,19 @@
-// solving.js: every change of the piece computed and drawn, in two workers. The first answers each
-// change with SAMBA's first pass only (at 100 dancers about half the time of the whole computation,
-// which takes 17 passes there), so the paths follow an edit at once; the second computes the steadied choreography to the end, and its answer replaces
-// the first's. It starts once the first answer of a finished edit is drawn (so that the two do not
-// share the processor while the edit's first drawing is made), and for a gesture once it pauses.
-// An answer is drawn only when it is of the newest change drawn so far, or the full answer of the
+// solving.js: every change of the piece computed and drawn. While the whole computation takes no
+// longer than a frame (FAST_MS), each change is computed to the end in one worker, as it comes. A
+// piece that takes longer (a hundred dancers) is answered first by a second worker with SAMBA's
+// first pass only (at 100 dancers about half the time of the whole computation, which takes 17
+// passes there), so the paths follow an edit at once; the whole computation follows, once the first
+// answer of a finished edit is drawn (so that the two do not share the processor while the edit's
+// first drawing is made) and for a gesture once it pauses, and its answer replaces the first's. An
+// answer is drawn only when it is of the newest change drawn so far, or the full answer of the
 // change drawn.
 import { SolverClient } from './solver-client.js';
 
 // How long a gesture (a drag) pauses before the full computation of where it is starts; while it
 // moves on, the full answers would be stale before they came.
 const GESTURE_PAUSE_MS = 120;
+// A whole computation at most this long is done for every change, without a first pass before.
+const FAST_MS = 16;
 
 export class Solving {
   // onResult(answer): a full answer was drawn (for the convergence plot and the figures).
@@ -24,6 +28,7 @@ export class Solving {
     this.pauseTimer = null;
     this.awaitingFirst = null; // the change whose first answer the full computation waits for
     this.fullAfterDraw = false; // start the full computation after the next drawing
+    this.fullMilliseconds = 0; // how long the last whole computation took
     this.toRecord = []; // the timings of answers drawn at the next drawing: [{timing, first, full}]
     this.settledWaiters = [];
     this.first = new SolverClient((answer) => this.answered(answer, false));
@@ -45,14 +50,17 @@ export class Solving {
   request({ gesture = false } = {}) {
     const choreography = this.editor.choreography;
     this.requested = choreography;
-    const context = { change: ++this.change, timing: this.timings.now() };
+    this.context = { change: ++this.change, timing: this.timings.now() };
+    if (this.fullMilliseconds <= FAST_MS) {
+      this.requestFull();
+      return;
+    }
     const { settings } = choreography;
-    this.first.request({ ...choreography, settings: { ...settings, maxPasses: Math.min(settings.maxPasses, 1) } }, context);
-    this.context = context;
+    this.first.request({ ...choreography, settings: { ...settings, maxPasses: Math.min(settings.maxPasses, 1) } }, this.context);
     clearTimeout(this.pauseTimer);
     this.pauseTimer = null;
     this.fullAfterDraw = false;
-    this.awaitingFirst = gesture ? null : context.change;
+    this.awaitingFirst = gesture ? null : this.context.change;
     if (gesture) this.pauseTimer = setTimeout(() => this.requestFull(), GESTURE_PAUSE_MS);
   }
 
@@ -69,6 +77,7 @@ export class Solving {
     const shown = stage.result;
     const { change, timing } = answer.context;
     let drawn = false;
+    if (full && answer.ok) this.fullMilliseconds = answer.milliseconds;
     if (!answer.ok) {
       if (full && answer.current) editor.warn(`The paths cannot be computed: ${answer.message}`);
     } else if (answer.n === editor.dancerCount) {

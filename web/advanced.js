@@ -66,23 +66,24 @@ export function attachAdvanced(elements, editor) {
   frames.max = String(limits.maxFrames);
   spread.max = String(limits.maxSpread);
   let history = null;
-  let shown = null; // the settings and group size shown
+  let shown = null; // the settings and the motions' problems shown
 
   function render() {
     const { choreography } = editor;
     const n = choreography.start.length;
     const { settings } = choreography;
-    // Most changes (a dancer dragged) change neither: the panel is left alone then.
-    if (shown && shown.settings === settings && shown.n === n) return;
-    shown = { settings, n };
-    for (const option of motion.options) {
-      const problem = motionProblem(option.value, n);
-      option.disabled = problem !== '';
-      option.title = problem;
-    }
+    const problems = motions.map(({ name }) => motionProblem(name, n));
+    // Most changes (a dancer dragged, one added to a large group) change neither: the panel is left
+    // alone then.
+    if (shown && shown.settings === settings && shown.problems === problems.join('\n')) return;
+    shown = { settings, problems: problems.join('\n') };
+    [...motion.options].forEach((option, k) => {
+      option.disabled = problems[k] !== '';
+      option.title = problems[k];
+    });
     motion.value = settings.motion;
-    const unavailable = motions.map(({ name }) => motionProblem(name, n)).filter(Boolean);
-    motionNote.textContent = unavailable.length ? `With ${n} dancer${n === 1 ? '' : 's'}: ${unavailable.join('; ')}.` : '';
+    const unavailable = problems.filter(Boolean);
+    motionNote.textContent = unavailable.length ? `Not for this group: ${unavailable.join('; ')}.` : '';
     if (document.activeElement !== radius) radius.value = String(settings.radius);
     radiusLabel.textContent = String(settings.radius);
     frames.value = String(settings.frames);

@@ -80,8 +80,15 @@ export function freeSpot(occupied, { near = [STAGE.width / 2, STAGE.height / 2],
   let best = null;
   for (let x = STAGE_MARGIN; x <= STAGE.width - STAGE_MARGIN; x += spacing) {
     for (let y = STAGE_MARGIN; y <= STAGE.height - STAGE_MARGIN; y += spacing) {
-      let clearance = Infinity;
-      for (const [px, py] of occupied) clearance = Math.min(clearance, Math.hypot(px - x, py - y));
+      // Squared distances in a plain loop: a hundred dancers in three formations, two hundred grid
+      // places, at every added dancer.
+      let nearest = Infinity;
+      for (let k = 0; k < occupied.length; ++k) {
+        const dx = occupied[k][0] - x;
+        const dy = occupied[k][1] - y;
+        nearest = Math.min(nearest, dx * dx + dy * dy);
+      }
+      const clearance = Math.sqrt(nearest);
       const free = clearance >= spacing;
       const distance = Math.hypot(x - near[0], y - near[1]);
       const better =

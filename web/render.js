@@ -198,12 +198,15 @@ export class StageView {
       byColor.set(color, [...(byColor.get(color) ?? []), flat]);
     });
     g.lineWidth = 1;
+    // view.toCanvas written out: thousands of points, no array for each.
+    const { scale } = view;
+    const [ox, oy] = view.offset;
     for (const [color, paths] of byColor) {
       g.strokeStyle = pathColor(color);
       g.beginPath();
       for (const flat of paths) {
-        g.moveTo(...view.toCanvas([flat[0], flat[1]]));
-        for (let s = 2; s < flat.length; s += 2) g.lineTo(...view.toCanvas([flat[s], flat[s + 1]]));
+        g.moveTo(ox + flat[0] * scale, oy + flat[1] * scale);
+        for (let s = 2; s < flat.length; s += 2) g.lineTo(ox + flat[s] * scale, oy + flat[s + 1] * scale);
       }
       g.stroke();
     }

@@ -60,12 +60,19 @@ export function attachRoster(elements, editor, drawn) {
   };
   const indexOf = (element) => rows().indexOf(element.closest('.dancer'));
 
+  // The dancer entry each row shows: a row whose entry is the same object (edits share what they
+  // do not change) is up to date, unless a piece of one dancer became one of two or back (the
+  // remove buttons).
+  let shownEntries = [];
+
   function renderRows() {
     const choreography = editor.choreography;
     const n = choreography.start.length;
     while (list.children.length < n) list.append(makeRow());
     while (list.children.length > n) list.lastElementChild.remove();
+    if ((shownEntries.length === 1) !== (n === 1)) shownEntries = [];
     rows().forEach((row, i) => {
+      if (shownEntries[i] === choreography.dancers[i]) return;
       const [mark, name, color, remove] = row.children;
       const shown = dancerName(choreography, i);
       const fill = dancerColor(choreography, i);
@@ -86,6 +93,7 @@ export function attachRoster(elements, editor, drawn) {
       setProperty(remove, 'title', `Remove ${shown} from the piece`);
       setProperty(remove, 'disabled', n === 1);
     });
+    shownEntries = [...choreography.dancers];
     setText(heading, `Dancers (${n})`);
     renderSections();
   }

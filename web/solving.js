@@ -14,6 +14,8 @@ import { SolverClient } from './solver-client.js';
 const GESTURE_PAUSE_MS = 120;
 // A whole computation at most this long is done for every change, without a first pass before.
 const FAST_MS = 16;
+// How long the stage waits for the first pass of a finished edit before it draws the edit without.
+const FIRST_WAIT_MS = 50;
 
 export class Solving {
   // onResult(answer): a full answer was drawn (for the convergence plot and the figures).
@@ -61,6 +63,7 @@ export class Solving {
     this.pauseTimer = null;
     this.fullAfterDraw = false;
     this.awaitingFirst = gesture ? null : this.context.change;
+    if (!gesture) this.stage.hold(FIRST_WAIT_MS);
     if (gesture) this.pauseTimer = setTimeout(() => this.requestFull(), GESTURE_PAUSE_MS);
   }
 

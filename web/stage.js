@@ -15,6 +15,7 @@ export class Stage {
     this.hovered = null;
     this.box = null;
     this.drawRequested = false;
+    this.heldUntil = 0;
     this.beforeDraw = []; // fn(now): runs first in each drawing (playback advances the time there)
     this.afterDraw = []; // fn(now): runs after each drawing
     this.drawMilliseconds = []; // how long each of the last drawings took, for measurements
@@ -31,7 +32,14 @@ export class Stage {
 
   setResult(result) {
     this.result = result;
+    this.heldUntil = 0;
     this.requestDraw();
+  }
+
+  // Draws nothing for up to `milliseconds` or until the next result: a result about to come would
+  // make the drawing made meanwhile stale at once.
+  hold(milliseconds) {
+    this.heldUntil = performance.now() + milliseconds;
   }
 
   // The result when it is of the piece as it stands (a result for another group size belongs to an
@@ -48,6 +56,10 @@ export class Stage {
 
   draw(now) {
     this.drawRequested = false;
+    if (performance.now() < this.heldUntil) {
+      this.requestDraw();
+      return;
+    }
     this.beforeDraw.forEach((hook) => hook(now));
     const { editor } = this;
     const began = performance.now();

@@ -76,13 +76,15 @@ export function attachTimeline(elements, editor, placesAt) {
   previousFormation.addEventListener('click', () => editor.stepFormation(-1));
   nextFormation.addEventListener('click', () => editor.stepFormation(1));
   addFormation.addEventListener('click', () => editor.addFormation(placesAt));
-  deleteFormation.addEventListener('click', () => {
-    if (!Number.isInteger(editor.formation)) return;
-    const k = editor.formation;
+  // Deletes key formation k; the focus goes to the keyframe that took its place (the Delete button is
+  // disabled now), else the one before, else the button that adds one.
+  function deleteAndRefocus(k) {
     editor.deleteFormation(k);
-    // The button is disabled now: the focus goes to the keyframe that took the deleted one's
-    // place, else to the button that adds one.
-    (track.querySelectorAll('.keyframe')[k] ?? track.querySelectorAll('.keyframe')[k - 1] ?? addFormation).focus();
+    const keyframes = track.querySelectorAll('.keyframe');
+    (keyframes[k] ?? keyframes[k - 1] ?? addFormation).focus();
+  }
+  deleteFormation.addEventListener('click', () => {
+    if (Number.isInteger(editor.formation)) deleteAndRefocus(editor.formation);
   });
 
   // The time under a pointer on the track: keyframes are placed in its padding box (inside its
@@ -137,8 +139,7 @@ export function attachTimeline(elements, editor, placesAt) {
     if (event.key === 'Delete' || event.key === 'Backspace') {
       event.preventDefault();
       event.stopPropagation();
-      editor.deleteFormation(k);
-      (track.querySelectorAll('.keyframe')[k] ?? track.querySelectorAll('.keyframe')[k - 1] ?? addFormation).focus();
+      deleteAndRefocus(k);
     } else if (event.key === 'ArrowLeft' || event.key === 'ArrowRight') {
       event.preventDefault();
       event.stopPropagation();

@@ -167,6 +167,8 @@ test('delete a key formation with the button and with the Delete key on its keyf
     assert.equal(await page.locator('.keyframe').count(), 1);
     assert.match(await statusText(page), /Deleted the key formation at t = 0\.75/);
     assert.equal(await page.isDisabled('#delete-formation'), true);
+    // The pressed button is disabled now: the focus went to the keyframe left.
+    assert.equal(await page.evaluate(() => document.activeElement.getAttribute('aria-label')), 'Key formation 1 at t = 0.250');
 
     await page.locator('.keyframe').first().focus();
     await page.keyboard.press('Delete');

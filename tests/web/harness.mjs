@@ -51,6 +51,18 @@ export async function openApp(session, { fragment = '', contextOptions = {}, wai
   return { page, context, problems };
 }
 
+// Resolves after the page has drawn `count` more animation frames.
+export function animationFrames(page, count = 2) {
+  return page.evaluate(
+    (frames) =>
+      new Promise((resolve) => {
+        const step = (left) => (left === 0 ? resolve() : requestAnimationFrame(() => step(left - 1)));
+        step(frames);
+      }),
+    count,
+  );
+}
+
 export async function settle(page) {
   await page.waitForFunction(() => window.sambaApp !== undefined);
   await page.evaluate(() => window.sambaApp.ready);
@@ -58,12 +70,38 @@ export async function settle(page) {
 }
 
 export const state = (page) => page.evaluate(() => window.sambaApp.state());
+export const selection = (page) => page.evaluate(() => window.sambaApp.selection());
 export const result = (page) => page.evaluate(() => window.sambaApp.result());
 export const toScreen = (page, point) => page.evaluate((p) => window.sambaApp.toScreen(p), point);
 export const statusText = (page) => page.locator('#status').textContent();
 
 export async function loadExample(page, id) {
   await page.selectOption('#example', id);
+  await settle(page);
+}
+
+// Six dancers from a line to a hexagon: the small piece a new user builds.
+export const SIX = Object.freeze({
+  start: [[150, 300], [250, 300], [350, 300], [450, 300], [550, 300], [650, 300]],
+  end: [[400, 120], [520, 180], [520, 320], [400, 380], [280, 320], [280, 180]],
+});
+
+// A shift-click at a stage point.
+export async function shiftClick(page, point) {
+  await page.keyboard.down('Shift');
+  await page.mouse.click(...(await toScreen(page, point)));
+  await page.keyboard.up('Shift');
+}
+
+// The name field of dancer i (from 0) in the roster.
+export const nameField = (page, i) => page.locator('#roster-list .name').nth(i);
+
+// Opens a choreography file (text or an object) with the Open button's file input, and waits
+// until it is computed and drawn.
+export async function openFile(page, contents, name = 'piece.json') {
+  const text = typeof contents === 'string' ? contents : JSON.stringify(contents);
+  await page.setInputFiles('#open-file', { name, mimeType: 'application/json', buffer: Buffer.from(text) });
+  await page.waitForFunction((expected) => document.getElementById('status').textContent.includes(expected), name);
   await settle(page);
 }
 
@@ -100,6 +138,31 @@ export async function pixelAt(page, [x, y]) {
     const data = canvas.getContext('2d').getImageData(Math.round((px - box.left) * ratio), Math.round((py - box.top) * ratio), 1, 1).data;
     return [data[0], data[1], data[2]];
   }, [x, y]);
+}
+
+// Where to look for a mark's fill: its label (initials or number) is drawn at its centre, so a point
+// below the label, inside the shape ('start', 'end', 'figure' or 'key'), in CSS pixels.
+const FILL_OFFSETS = { start: [0, 6], end: [0, 6.5], figure: [0, 6.5], key: [-7, 5] };
+
+// The colour of a dancer's mark of `kind` drawn at a stage point, as [r, g, b].
+export async function markPixel(page, point, kind) {
+  const [x, y] = await toScreen(page, point);
+  const [dx, dy] = FILL_OFFSETS[kind];
+  return pixelAt(page, [x + dx, y + dy]);
+}
+
+// The colour the page gives dancer i, as [r, g, b].
+export async function dancerRgb(page, i) {
+  const color = await page.evaluate(async (dancer) => {
+    const { dancerColor } = await import('./dancers.js');
+    return dancerColor(window.sambaApp.state(), dancer);
+  }, i);
+  return color.match(/[0-9a-f]{2}/gi).slice(0, 3).map((hex) => parseInt(hex, 16));
+}
+
+// Opens the "Advanced" panel (the solver's settings and the convergence plot) as a user does.
+export async function openAdvanced(page) {
+  if (!(await page.locator('#advanced').evaluate((details) => details.open))) await page.click('#advanced summary');
 }
 
 // Dancer i's place at time t on the drawn choreography, as the page interpolates it.

@@ -1,6 +1,7 @@
 // advanced.js: the "Advanced" panel: how the paths are computed (the motion of the paper, the
-// kernel radius, the frames, the spread and its schedule) and the convergence plot of the paper's
-// figure 6. The motions, schedules and limits are the core's (rules.js).
+// kernel radius, the frames, the solver, and for the paper's Algorithm 1 the spread and its
+// schedule) and the convergence plot of the paper's figure 6. The motions, solvers, schedules and
+// limits are the core's (rules.js).
 import { motionProblem, rules } from './rules.js';
 
 // The motions in words; the core's name where a motion has none here.
@@ -11,6 +12,16 @@ const MOTION_LABELS = {
   dynamic: 'Dynamic: two dancers',
   spiral: 'Spiral: two dancers',
   sam: 'SAM: three dancers',
+};
+
+const SOLVER_LABELS = {
+  steady: 'Steady: the converged solution (docs/solver.md)',
+  paper: 'The paper’s Algorithm 1 (spread, schedule)',
+};
+
+const SOLVER_NOTES = {
+  steady: 'Every dancer as steady as its neighbours allow, held near the first pass; the same result however the passes run.',
+  paper: 'The passes as the paper writes them, stopped at its error threshold: small edits may swing the group.',
 };
 
 // The convergence plot: steadiness error per pass, log scale.
@@ -59,9 +70,10 @@ function readInteger(input, low, high) {
 }
 
 export function attachAdvanced(elements, editor) {
-  const { motion, motionNote, radius, radiusLabel, frames, spread, schedule, convergence, stats, advanced } = elements;
-  const { motions, schedules, limits } = rules();
+  const { motion, motionNote, radius, radiusLabel, frames, solver, solverNote, spread, schedule, convergence, stats, advanced } = elements;
+  const { motions, solvers, schedules, limits } = rules();
   for (const { name } of motions) motion.add(new Option(MOTION_LABELS[name] ?? name, name));
+  for (const name of solvers) solver.add(new Option(SOLVER_LABELS[name] ?? name, name));
   for (const name of schedules) schedule.add(new Option(name, name));
   frames.max = String(limits.maxFrames);
   spread.max = String(limits.maxSpread);
@@ -87,6 +99,10 @@ export function attachAdvanced(elements, editor) {
     if (document.activeElement !== radius) radius.value = String(settings.radius);
     radiusLabel.textContent = String(settings.radius);
     frames.value = String(settings.frames);
+    solver.value = settings.solver;
+    solverNote.textContent = SOLVER_NOTES[settings.solver] ?? '';
+    // The spread and its schedule steer the paper's passes only.
+    spread.disabled = schedule.disabled = settings.solver !== 'paper';
     spread.value = String(settings.spread);
     schedule.value = settings.schedule;
   }
@@ -96,6 +112,7 @@ export function attachAdvanced(elements, editor) {
   render();
 
   motion.addEventListener('change', () => editor.changeSettings({ motion: motion.value }));
+  solver.addEventListener('change', () => editor.changeSettings({ solver: solver.value }));
   schedule.addEventListener('change', () => editor.changeSettings({ schedule: schedule.value }));
   // The radius is shown and computed while the slider moves, and made one undo step when let go.
   radius.addEventListener('input', () => editor.changeSettings({ radius: Number(radius.value) }, { gesture: true }));

@@ -1,10 +1,10 @@
 // rules.js: what the core allows, read from the WebAssembly module (src/wasm/bindings.cpp, `_rules`)
 // so the page restates none of it: the default settings, the motions and how many dancers each
-// moves, the schedules and the limits of validation.h. installRules(solver.rules) runs once, before
-// anything asks for them:
-//   {defaults: {motion, frames, radius, spread, schedule, step, maxPasses, tolerance},
+// moves, the solvers, the schedules and the limits of validation.h. installRules(solver.rules) runs
+// once, before anything asks for them:
+//   {defaults: {motion, frames, radius, solver, spread, schedule, step, maxPasses, tolerance},
 //    motions: [{name, dancers}]  (dancers: 0 for a motion of any group, else the exact count),
-//    schedules: [name, ...],
+//    solvers: [name, ...], schedules: [name, ...],
 //    limits: {maxDancers, maxCoordinate, maxFrames, maxFormations, maxPins, maxLinks, maxSpread,
 //             maxPasses, minRadius, maxRadius, maxInputBytes}}
 

@@ -192,7 +192,7 @@ int dancersForMotion(samba::Motion motion) {
 
 // {defaults: the Settings of choreography.h as the file format writes them, motions: [{name,
 // dancers}] in the order of samba::Motion (dancers: 0 for any group, else the exact count),
-// schedules: the names of samba::Schedule, limits: the bounds of validation.h and
+// solvers: the names of samba::Solver, schedules: the names of samba::Schedule, limits: the bounds of validation.h and
 // choreography_json.h}.
 val rules() {
   val motions = val::array();
@@ -204,6 +204,12 @@ val rules() {
     motion.set("name", writtenSettings(settings)["motion"]);
     motion.set("dancers", dancersForMotion(settings.motion));
     motions.call<void>("push", motion);
+  }
+  val solvers = val::array();
+  for (samba::Solver solver : {samba::Solver::Steady, samba::Solver::Paper}) {
+    samba::Settings settings;
+    settings.solver = solver;
+    solvers.call<void>("push", writtenSettings(settings)["solver"]);
   }
   val schedules = val::array();
   for (samba::Schedule schedule : {samba::Schedule::Halving, samba::Schedule::Fixed}) {
@@ -226,6 +232,7 @@ val rules() {
   val out = val::object();
   out.set("defaults", writtenSettings(samba::Settings{}));
   out.set("motions", motions);
+  out.set("solvers", solvers);
   out.set("schedules", schedules);
   out.set("limits", limits);
   return out;

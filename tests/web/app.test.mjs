@@ -171,12 +171,23 @@ test('select two dancers with click and shift-click, then make them hold hands a
     assert.equal(await page.textContent('#link'), 'Hold hands');
   }));
 
-test('settings: radius, frames, spread, schedule and motion, with motions a group cannot use disabled', () =>
+test('settings: radius, frames, solver, spread, schedule and motion, with motions a group cannot use disabled', () =>
   withApp({}, async ({ page }) => {
     await openAdvanced(page);
     assert.equal(await page.locator('#motion option[value=spiral]').isDisabled(), true);
     assert.equal(await page.locator('#motion option[value=sam]').isDisabled(), true);
     assert.match(await page.textContent('#motion-note'), /two dancers/);
+    // The spread and its schedule steer the paper's Algorithm 1 only.
+    assert.equal((await state(page)).settings.solver, 'steady');
+    assert.equal(await page.locator('#spread').isDisabled(), true);
+    assert.equal(await page.locator('#schedule').isDisabled(), true);
+    const steadyPasses = (await result(page)).passes;
+    await page.selectOption('#solver', 'paper');
+    await settle(page);
+    assert.equal((await state(page)).settings.solver, 'paper');
+    assert.equal(await page.locator('#spread').isDisabled(), false);
+    assert.match(await page.textContent('#solver-note'), /paper/);
+    assert.notEqual((await result(page)).passes, steadyPasses);
 
     await page.locator('#radius').fill('220');
     await page.locator('#frames').fill('12');
@@ -186,7 +197,7 @@ test('settings: radius, frames, spread, schedule and motion, with motions a grou
     await page.selectOption('#schedule', 'fixed');
     await settle(page);
     const { settings } = await state(page);
-    assert.deepEqual([settings.radius, settings.frames, settings.spread, settings.schedule], [220, 12, 4, 'fixed']);
+    assert.deepEqual([settings.radius, settings.frames, settings.solver, settings.spread, settings.schedule], [220, 12, 'paper', 4, 'fixed']);
     assert.equal((await result(page)).frames.length, 14);
 
     await page.selectOption('#motion', 'linear');

@@ -295,13 +295,15 @@ test('old links and files without formations (or pins) open unchanged', async ()
     settings: { motion: 'samba', frames: 30, radius: 150, spread: 8, schedule: 'halving', step: 0.5, maxPasses: 1000, tolerance: 1e-6 },
   };
   const minimal = { start: old.start, end: old.end };
+  // Settings the file format gained later (the solver) take their defaults.
+  const opensAs = { ...old, settings: { ...old.settings, solver: 'steady' } };
   for (const text of [JSON.stringify(old), JSON.stringify(minimal)]) {
     await withApp({ fragment: fragmentOf(text) }, async ({ page }) => {
       const opened = await state(page);
       assert.equal('formations' in opened, false);
       assert.deepEqual(opened.pins, []);
       assert.deepEqual([opened.start, opened.end], [old.start, old.end]);
-      if (text.includes('Ana')) assert.deepEqual(opened, old);
+      if (text.includes('Ana')) assert.deepEqual(opened, opensAs);
       const computed = await result(page);
       assert.equal(computed.frames.length, opened.settings.frames + 2, 'f + 2 frames as before');
       // Without pins or formations the frames stay evenly spaced (when the result gives times at all).
@@ -314,7 +316,7 @@ test('old links and files without formations (or pins) open unchanged', async ()
     await page.setInputFiles('#open-file', { name: 'old.json', mimeType: 'application/json', buffer: Buffer.from(JSON.stringify(old)) });
     await page.waitForFunction(() => /Opened old\.json/.test(document.getElementById('status').textContent));
     await settle(page);
-    assert.deepEqual(await state(page), old);
+    assert.deepEqual(await state(page), opensAs);
   });
 });
 

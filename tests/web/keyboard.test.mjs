@@ -112,21 +112,21 @@ test('Ctrl+Z undoes while a select has the focus; in a name field it is the fiel
   withApp({}, async ({ page }) => {
     const original = await state(page);
     await openAdvanced(page);
-    await page.locator('#schedule').focus();
-    await page.selectOption('#schedule', 'fixed');
+    await page.locator('#solver').focus();
+    await page.selectOption('#solver', 'paper');
     await settle(page);
-    assert.equal(await focused(page), 'schedule');
+    assert.equal(await focused(page), 'solver');
     await page.keyboard.press('Control+z');
     await settle(page);
     assert.deepEqual(await state(page), original);
     await page.keyboard.press('Control+y');
     await settle(page);
-    assert.equal((await state(page)).settings.schedule, 'fixed');
+    assert.equal((await state(page)).settings.solver, 'paper');
     await nameField(page, 0).click();
     await page.keyboard.type('Ana');
     await page.keyboard.press('Control+z');
     await settle(page);
-    assert.equal((await state(page)).settings.schedule, 'fixed', 'not the app’s undo');
+    assert.equal((await state(page)).settings.solver, 'paper', 'not the app’s undo');
   }));
 
 test('left and right go to the previous and next formation; Page Up and Page Down too', () =>

@@ -14,7 +14,7 @@ PaperPasses runAlgorithm1(Frames& frames, const Settings& s, double size) {
   const double threshold = s.tolerance * size * size;
   PaperPasses run;
   run.history.push_back(steadinessError(p, frames.times, s.radius));
-  Neighbours scratch;
+  FitScratch scratch;
   Formation predictions;
   int spread = s.spread;
   while (run.passes < s.maxPasses) {

@@ -192,7 +192,7 @@ AnchoredSolve solveAnchored(Frames& frames, double radius, double tolerance, int
   std::vector<Point> path(last + 1);
   AndersonMixing mixing(unknowns);
   PathSolver solver(last + 1);
-  Neighbours scratch;
+  FitScratch scratch;
   const double threshold = tolerance * size;
   std::vector<double> corrections;  // the largest correction of each pass of this attempt
 
@@ -203,9 +203,10 @@ AnchoredSolve solveAnchored(Frames& frames, double radius, double tolerance, int
     double error = 0;
     for (int b = 1; b < last; ++b) {
       const double u = fractionBetween(frames.times, b - 1, b, b + 1);
+      scratch.grid.build(p[b], radius);
       for (int i = 0; i < n; ++i) {
-        findNeighbours(p[b], i, radius, scratch);
-        const LocalFit fit = fitLocal(p[b - 1], p[b + 1], i, scratch);
+        scratch.grid.find(i, scratch.neighbours);
+        const LocalFit fit = fitLocal(p[b - 1], p[b + 1], i, scratch.neighbours);
         factors[b * n + i] = predictionFactor(fit, u, frames.sense[b]);
         const Point q = p[b - 1][i] + paperPredictionFactor(fit, u) * (p[b + 1][i] - p[b - 1][i]);
         error += (q - p[b][i]).squaredNorm();

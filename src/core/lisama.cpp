@@ -60,16 +60,6 @@ constexpr double kLeastWeight = 1e-3;
 
 double smoothStep(double x) { return x <= 0 ? 0 : x >= 1 ? 1 : x * x * (3 - 2 * x); }
 
-// Multiplies by 1 / r^2: a division per pair was half the time of a pass. Never negative, as
-// d^2 * (1 / r^2) rounds to at most 1 for d < r.
-double kernelWeight(const Point& center, const Point& other, double radiusSquared,
-                    double inverseRadiusSquared) {
-  const double dx = other.x() - center.x(), dy = other.y() - center.y();
-  const double d2 = dx * dx + dy * dy;
-  const double x = d2 < radiusSquared ? 1 - d2 * inverseRadiusSquared : 0;
-  return x * x * x;
-}
-
 // Eq. 7's sums and the similarity fit's over dancer i's neighbours, in scalars: N is symmetric, and
 // the similarity's sums are M's trace (sum w va . vc) and M(1,0) - M(0,1) (sum w va x vc).
 LocalFit fitWithWeights(const Formation& a, const Formation& c, int i, const int* neighbour,
@@ -161,30 +151,7 @@ LocalFit fitWithWeights(const Formation& a, const Formation& c, int i, const int
   return fit;
 }
 
-// Dancer i's neighbours with weightOf(k) > 0, written branch-free: every dancer is written at the
-// end of the list, which moves past it only if it has a weight (whether a pair is inside the radius
-// is as good as random to a branch predictor).
-template <class Weight>
-void listNeighbours(int dancers, int i, Weight weightOf, Neighbours& out) {
-  out.neighbour.resize(dancers);
-  out.weight.resize(dancers);
-  int count = 0;
-  for (int k = 0; k < dancers; ++k) {
-    const double w = weightOf(k);
-    out.neighbour[count] = k;
-    out.weight[count] = w;
-    count += (w > 0) & (k != i);
-  }
-  out.count = count;
-}
-
 }  // namespace
-
-void findNeighbours(const Formation& b, int dancer, double radius, Neighbours& out) {
-  const double r2 = radius * radius, inverseR2 = 1 / r2;
-  listNeighbours(static_cast<int>(b.size()), dancer,
-                 [&](int k) { return kernelWeight(b[dancer], b[k], r2, inverseR2); }, out);
-}
 
 LocalFit fitLocal(const Formation& a, const Formation& c, int dancer, const Neighbours& weights) {
   return fitWithWeights(a, c, dancer, weights.neighbour.data(), weights.weight.data(), weights.count);
@@ -198,12 +165,8 @@ LocalFit fitLocal(const Formation& a, const Formation& b, const Formation& c, in
 }
 
 LocalFit fitLocalAveraged(const Formation& a, const Formation& c, int dancer, double radius) {
-  const double r2 = radius * radius, inverseR2 = 1 / r2;
   Neighbours weights;
-  listNeighbours(static_cast<int>(a.size()), dancer, [&](int k) {
-    return (kernelWeight(a[dancer], a[k], r2, inverseR2) +
-            kernelWeight(c[dancer], c[k], r2, inverseR2)) / 2;
-  }, weights);
+  findNeighboursAveraged(a, c, dancer, radius, weights);
   return fitLocal(a, c, dancer, weights);
 }
 
@@ -331,11 +294,12 @@ int groupSense(const Formation& a, const Formation& c) {
 }
 
 void predictFormation(const Formation& a, const Formation& b, const Formation& c, double u,
-                      double radius, Neighbours& scratch, Formation& out) {
+                      double radius, FitScratch& scratch, Formation& out) {
   out.resize(b.size());
+  scratch.grid.build(b, radius);
   for (size_t i = 0; i < b.size(); ++i) {
-    findNeighbours(b, static_cast<int>(i), radius, scratch);
-    const LocalFit fit = fitLocal(a, c, static_cast<int>(i), scratch);
+    scratch.grid.find(static_cast<int>(i), scratch.neighbours);
+    const LocalFit fit = fitLocal(a, c, static_cast<int>(i), scratch.neighbours);
     out[i] = a[i] + paperPredictionFactor(fit, u) * (c[i] - a[i]);
   }
 }

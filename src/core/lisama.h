@@ -32,6 +32,7 @@
 #pragma once
 
 #include "choreography.h"
+#include "neighbours.h"
 
 #include <Eigen/Core>
 
@@ -54,16 +55,6 @@ struct LocalFit {
   double affineExplains = 1;  // the same for the affine fit
   double weight = 0;  // the sum of the neighbours' kernel weights (each at most 1)
 };
-
-// One dancer's neighbours in a formation and their kernel weights (eq. 3): neighbour[j] with weight
-// weight[j] > 0 for j < count, in increasing order, the dancer itself left out. findNeighbours
-// reuses out's storage (n entries), so a frame's fits allocate nothing after the first.
-struct Neighbours {
-  std::vector<int> neighbour;
-  std::vector<double> weight;
-  int count = 0;
-};
-void findNeighbours(const Formation& b, int dancer, double radius, Neighbours& out);
 
 // Weights from the dancer's neighbours (found in formation b).
 LocalFit fitLocal(const Formation& a, const Formation& c, int dancer, const Neighbours& weights);
@@ -92,10 +83,16 @@ Eigen::Matrix2d paperPredictionFactor(const LocalFit& fit, double u);
 // as for a line that reverses about its middle.
 int groupSense(const Formation& a, const Formation& c);
 
+// What a formation's fits reuse from one formation to the next: its neighbour grid and one list.
+struct FitScratch {
+  NeighbourGrid grid;
+  Neighbours neighbours;
+};
+
 // The paper's predictions of every dancer at frame b from frames a and c, weights from frame b
 // (eq. 3), at time u: out[i] = a[i] + paperPredictionFactor(fitLocal(a, b, c, i, radius), u)
-// (c[i] - a[i]). scratch is reused.
+// (c[i] - a[i]).
 void predictFormation(const Formation& a, const Formation& b, const Formation& c, double u,
-                      double radius, Neighbours& scratch, Formation& out);
+                      double radius, FitScratch& scratch, Formation& out);
 
 }  // namespace samba

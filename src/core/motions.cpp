@@ -107,8 +107,13 @@ std::vector<Formation> firstPassMotion(const Formation& start, const Formation& 
                                        const Times& times, double radius, Prediction prediction) {
   auto result = endpointFrames(start, end, times);
   const int sense = groupSense(start, end);
+  NeighbourGrid atStart, atEnd;
+  atStart.build(start, radius);
+  atEnd.build(end, radius);
+  Neighbours neighbours;
   for (size_t i = 0; i < start.size(); ++i) {
-    const LocalFit fit = fitLocalAveraged(start, end, static_cast<int>(i), radius);
+    atStart.findAveraged(atEnd, static_cast<int>(i), neighbours);
+    const LocalFit fit = fitLocal(start, end, static_cast<int>(i), neighbours);
     for (int k = 1; k <= intermediateFrames(times); ++k) {
       const Matrix2d factor = prediction == Prediction::Paper ? paperPredictionFactor(fit, times[k])
                                                               : predictionFactor(fit, times[k], sense);

@@ -13,7 +13,7 @@ double steadinessError(const std::vector<Formation>& frames, const std::vector<d
   if (m < 2) return 0;
   const int n = static_cast<int>(frames[0].size());
   double sum = 0;
-  Neighbours scratch;
+  FitScratch scratch;
   for (int b = 1; b < m; ++b) {
     const double u = fractionBetween(times, b - 1, b, b + 1);
     predictFormation(frames[b - 1], frames[b], frames[b + 1], u, radius, scratch, predictions[b]);

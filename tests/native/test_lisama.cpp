@@ -55,34 +55,11 @@ TEST_CASE("the prediction is continuous where the fit loses its real steady powe
   CHECK(predict(fit, Point(0, 0), Point(30, 40), 0.5, 1) == own);
 }
 
-TEST_CASE("a dancer's neighbours are those inside the radius, with eq. 3's weights, in order") {
-  const Formation b{Point(0, 0), Point(100, 0), Point(0, 149.9), Point(0, 150), Point(60, 80),
-                    Point(0, 0)};
-  Neighbours found;
-  for (int i = 0; i < static_cast<int>(b.size()); ++i) {
-    findNeighbours(b, i, 150, found);
-    std::vector<int> expected;
-    for (int k = 0; k < static_cast<int>(b.size()); ++k)
-      if (k != i && (b[k] - b[i]).norm() < 150) expected.push_back(k);
-    CAPTURE(i);
-    CHECK(std::vector<int>(found.neighbour.begin(), found.neighbour.begin() + found.count) == expected);
-    for (int j = 0; j < found.count; ++j) {
-      const double x = 1 - (b[found.neighbour[j]] - b[i]).squaredNorm() / (150.0 * 150.0);
-      CHECK(found.weight[j] == doctest::Approx(x * x * x).epsilon(1e-14));
-    }
-  }
-  // A coincident dancer has weight 1; one at exactly the radius (dancer 3 from dancer 0) has none.
-  findNeighbours(b, 0, 150, found);
-  REQUIRE(found.count == 4);  // dancers 1, 2, 4 and 5
-  CHECK(found.neighbour[3] == 5);
-  CHECK(found.weight[3] == 1);
-}
-
 TEST_CASE("a formation's predictions are its dancers' own fits and predictions") {
   const Formation a{Point(0, 0), Point(50, 5), Point(-10, 40), Point(30, -35), Point(400, 0)};
   const Formation b{Point(5, 3), Point(60, 10), Point(-5, 50), Point(40, -30), Point(420, 10)};
   const Formation c{Point(12, 1), Point(70, 30), Point(-3, 62), Point(44, -20), Point(430, 40)};
-  Neighbours scratch;
+  FitScratch scratch;
   Formation predictions;
   for (double u : {0.5, 0.3}) {
     predictFormation(a, b, c, u, 150, scratch, predictions);

@@ -311,7 +311,7 @@ TEST_CASE("the paper's Algorithm 1: halving and fixed spreads, stopped at its er
     c.settings.maxPasses = 2;
     const Result one = steady(c);
     auto expected = firstPassMotion(base.start, base.end, uniformTimes(30), 150, Prediction::Paper);
-    Neighbours scratch;
+    FitScratch scratch;
     Formation q;
     for (int b = 1; b + 1 < static_cast<int>(expected.size()); ++b) {
       predictFormation(expected[b - 1], expected[b], expected[b + 1], 0.5, 150, scratch, q);

@@ -1,0 +1,60 @@
+// neighbours.h: each dancer's neighbours in a formation and their kernel weights (eq. 3 of the
+// paper): w = (1 - (d / r)^2)^3 for the dancers at a distance d < r, none beyond.
+//
+// A Neighbours list holds neighbour[j] with weight weight[j] > 0 for j < count, in increasing dancer
+// order, the dancer itself left out; its storage is reused, so a frame's fits allocate nothing after
+// the first. findNeighbours weighs every dancer (n per query: the reference). NeighbourGrid sorts a
+// formation's dancers into a uniform grid of cells at least r wide, so a query looks at the 3 x 3
+// cells about the dancer: the same neighbours, with the same weights in the same order (so the fits
+// sum the same terms in the same order: the same bits), in time proportional to the neighbours.
+// build reuses the grid's storage. Averaged weights (SAMBA's first pass) are those of two
+// formations, (w_a + w_c) / 2, over the dancers within the radius in either.
+#pragma once
+
+#include "choreography.h"
+
+#include <vector>
+
+namespace samba {
+
+struct Neighbours {
+  std::vector<int> neighbour;
+  std::vector<double> weight;
+  int count = 0;
+};
+
+// Multiplies by 1 / r^2 (a division per pair was half the time of a pass); never negative, as
+// d^2 * (1 / r^2) rounds to at most 1 for d < r.
+inline double kernelWeight(const Point& center, const Point& other, double radiusSquared,
+                           double inverseRadiusSquared) {
+  const double dx = other.x() - center.x(), dy = other.y() - center.y();
+  const double d2 = dx * dx + dy * dy;
+  const double x = d2 < radiusSquared ? 1 - d2 * inverseRadiusSquared : 0;
+  return x * x * x;
+}
+
+void findNeighbours(const Formation& b, int dancer, double radius, Neighbours& out);
+void findNeighboursAveraged(const Formation& a, const Formation& c, int dancer, double radius,
+                            Neighbours& out);
+
+class NeighbourGrid {
+ public:
+  void build(const Formation& formation, double radius);
+  // The dancer's neighbours in the formation built with.
+  void find(int dancer, Neighbours& out) const;
+  // Averaged over this grid's formation and other's (built over the same dancers and radius).
+  void findAveraged(const NeighbourGrid& other, int dancer, Neighbours& out) const;
+
+ private:
+  // Appends the dancers of the 3 x 3 cells about point p to candidates.
+  void gather(const Point& p, std::vector<int>& candidates) const;
+
+  const Formation* formation_ = nullptr;
+  double radiusSquared_ = 0, inverseRadiusSquared_ = 0, cell_ = 1;
+  Point origin_ = Point::Zero();
+  int columns_ = 1, rows_ = 1;
+  std::vector<int> cellStart_, dancers_;
+  mutable std::vector<int> candidates_;
+};
+
+}  // namespace samba

@@ -1,0 +1,78 @@
+// The grid's neighbours against the brute-force search: the same dancers, weights and order.
+#include "neighbours.h"
+
+#include <doctest/doctest.h>
+
+#include <random>
+
+using namespace samba;
+
+namespace {
+
+void checkSame(const Neighbours& grid, const Neighbours& brute) {
+  REQUIRE(grid.count == brute.count);
+  for (int j = 0; j < grid.count; ++j) {
+    CHECK(grid.neighbour[j] == brute.neighbour[j]);
+    CHECK(grid.weight[j] == brute.weight[j]);
+  }
+}
+
+}  // namespace
+
+TEST_CASE("a dancer's neighbours are those inside the radius, with eq. 3's weights, in order") {
+  const Formation b{Point(0, 0), Point(100, 0), Point(0, 149.9), Point(0, 150), Point(60, 80),
+                    Point(0, 0)};
+  Neighbours found;
+  for (int i = 0; i < static_cast<int>(b.size()); ++i) {
+    findNeighbours(b, i, 150, found);
+    std::vector<int> expected;
+    for (int k = 0; k < static_cast<int>(b.size()); ++k)
+      if (k != i && (b[k] - b[i]).norm() < 150) expected.push_back(k);
+    CAPTURE(i);
+    CHECK(std::vector<int>(found.neighbour.begin(), found.neighbour.begin() + found.count) == expected);
+    for (int j = 0; j < found.count; ++j) {
+      const double x = 1 - (b[found.neighbour[j]] - b[i]).squaredNorm() / (150.0 * 150.0);
+      CHECK(found.weight[j] == doctest::Approx(x * x * x).epsilon(1e-14));
+    }
+  }
+  // A coincident dancer has weight 1; one at exactly the radius (dancer 3 from dancer 0) has none.
+  findNeighbours(b, 0, 150, found);
+  REQUIRE(found.count == 4);  // dancers 1, 2, 4 and 5
+  CHECK(found.neighbour[3] == 5);
+  CHECK(found.weight[3] == 1);
+}
+
+TEST_CASE("the grid finds what the brute-force search finds, bit for bit") {
+  std::mt19937_64 rng(21);
+  std::uniform_real_distribution<double> unit(0, 1);
+  NeighbourGrid grid, other;
+  Neighbours fromGrid, fromAll;
+  for (int trial = 0; trial < 60; ++trial) {
+    const int n = 1 + static_cast<int>(rng() % 400);
+    // Stages from a hundredth of the radius to a thousand radii across, dancers spread or bunched.
+    const double radius = 150, span = radius * std::pow(10.0, 5 * unit(rng) - 2);
+    Formation a, c;
+    for (int i = 0; i < n; ++i) {
+      const bool bunched = trial % 3 == 0 && i % 2 == 0;
+      a.emplace_back(span * unit(rng), bunched ? 7.0 : span * unit(rng));
+      c.emplace_back(span * unit(rng) - span / 2, span * unit(rng));
+    }
+    // Pairs exactly at the radius, and on one spot.
+    if (n > 3) {
+      a[1] = a[0] + Point(radius, 0);
+      a[2] = a[0];
+    }
+    grid.build(a, radius);
+    other.build(c, radius);
+    for (int i = 0; i < n; ++i) {
+      CAPTURE(trial);
+      CAPTURE(i);
+      grid.find(i, fromGrid);
+      findNeighbours(a, i, radius, fromAll);
+      checkSame(fromGrid, fromAll);
+      grid.findAveraged(other, i, fromGrid);
+      findNeighboursAveraged(a, c, i, radius, fromAll);
+      checkSame(fromGrid, fromAll);
+    }
+  }
+}

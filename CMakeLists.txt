@@ -25,6 +25,11 @@ target_include_directories(samba_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src
                                              ${CMAKE_CURRENT_SOURCE_DIR}/src/core)
 target_link_libraries(samba_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
 target_compile_options(samba_core PRIVATE -Wall -Wextra)
+if(NOT EMSCRIPTEN)
+  # The passes share their frames and paths among threads (parallel.h).
+  find_package(Threads REQUIRED)
+  target_link_libraries(samba_core PUBLIC Threads::Threads)
+endif()
 
 if(EMSCRIPTEN)
   add_subdirectory(src/wasm)

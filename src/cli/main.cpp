@@ -7,6 +7,7 @@
 #include "read_input.h"
 
 #include "core/choreography_json.h"
+#include "core/parallel.h"
 #include "core/samba.h"
 #include "core/steadiness.h"
 
@@ -44,6 +45,8 @@ Usage:
                                    (src/samples/samples.h), the steady solver beside the paper's
   samba-choreo bench random [N]    N random dances of every kind (default 600): pass caps, samples
                                    off the stage, convergence, non-finite numbers
+  samba-choreo bench crowds [T]    the crowd cases (250 to 10000 dancers at a constant density), on
+                                   one thread and on T (default: every core)
   samba-choreo bench formations    the turn of the paths at key formations (degrees between the
                                    frame before and after), SAMBA against per-transition LINEAR
   samba-choreo --help | -h         this text
@@ -170,6 +173,31 @@ int runBench() {
         {"paperPasses", paper.passes},
         {"paperError", paper.error},
         {"paperMs", rounded(paperMedian, 1e3)}};
+    int written = writeOutput(line.dump());
+    if (written != 0) return written;
+  }
+  return 0;
+}
+
+// The crowd cases (samples.h) to convergence on one thread and on `threads` (0: every core), and
+// the log-log slope of the time per pass against the dancers over the cases of each kind.
+int runCrowdBench(int threads) {
+  const int many = samba::threadsToUse(threads);
+  for (const samba::BenchCase& crowdCase : samba::crowdCases()) {
+    nlohmann::ordered_json line = {{"case", crowdCase.name},
+                                   {"dancers", crowdCase.choreography.start.size()},
+                                   {"frames", crowdCase.choreography.settings.frames}};
+    for (int t : {1, many}) {
+      using Clock = std::chrono::steady_clock;
+      const Clock::time_point begin = Clock::now();
+      const samba::Result result = samba::steady(crowdCase.choreography, t);
+      const double ms = std::chrono::duration<double, std::milli>(Clock::now() - begin).count();
+      const std::string suffix = t == 1 ? "" : "Threads" + std::to_string(t);
+      line["passes"] = result.passes;
+      line["ms" + suffix] = rounded(ms, 10);
+      line["msPerPass" + suffix] = rounded(ms / std::max(result.passes, 1), 100);
+      if (many == 1) break;
+    }
     int written = writeOutput(line.dump());
     if (written != 0) return written;
   }
@@ -365,13 +393,15 @@ int main(int argc, char** argv) {
       if (args.size() == 2 && args[1] == "formations") return runFormationBench();
       if (args.size() == 2 && args[1] == "digest") return runDigest();
       if (args.size() == 2 && args[1] == "drags") return runDragBench();
+      if ((args.size() == 2 || args.size() == 3) && args[1] == "crowds")
+        return runCrowdBench(args.size() == 3 ? std::atoi(args[2].c_str()) : 0);
       if ((args.size() == 2 || args.size() == 3) && args[1] == "random") {
         const int count = args.size() == 3 ? std::atoi(args[2].c_str()) : 600;
         if (count < 1 || count > 10000000) return fail(kBadInput, "bench random takes a count of 1..10000000");
         return runRandomBench(count);
       }
       if (args.size() > 1)
-        return fail(kBadInput, "bench takes no arguments but formations, digest, drags or random [COUNT]");
+        return fail(kBadInput, "bench takes no arguments but formations, digest, drags, random [COUNT] or crowds [THREADS]");
       return runBench();
     }
   } catch (const std::exception& e) {

@@ -2,6 +2,7 @@
 
 #include "banded.h"
 #include "lisama.h"
+#include "parallel.h"
 #include "timeline.h"
 
 #include <algorithm>
@@ -172,7 +173,7 @@ class PathSolver {
 }  // namespace
 
 AnchoredSolve solveAnchored(Frames& frames, double radius, double tolerance, int maxPasses,
-                            double size) {
+                            double size, int threads) {
   const std::vector<Formation> first = frames.positions;
   const int last = frames.last(), n = frames.dancers;
   AnchoredSolve solve;
@@ -189,44 +190,57 @@ AnchoredSolve solveAnchored(Frames& frames, double radius, double tolerance, int
   const size_t unknowns = 2 * static_cast<size_t>(n) * (last + 1);
   std::vector<Matrix2d> factors((last + 1) * n, Matrix2d::Identity());
   std::vector<double> x(unknowns), f(unknowns), next(unknowns);
-  std::vector<Point> path(last + 1);
+  const int workers = std::min(threadsToUse(threads), std::max(1, std::max(n, last - 1)));
+  std::vector<std::vector<Point>> paths(workers, std::vector<Point>(last + 1));
   AndersonMixing mixing(unknowns);
-  PathSolver solver(last + 1);
-  FitScratch scratch;
+  std::vector<PathSolver> solvers(workers, PathSolver(last + 1));
+  std::vector<FitScratch> scratch(workers);
+  std::vector<double> frameErrors(last + 1, 0.0), largestOf(workers, 0.0);
   const double threshold = tolerance * size;
   std::vector<double> corrections;  // the largest correction of each pass of this attempt
 
   while (true) {
     std::vector<Formation>& p = frames.positions;
     // The factors of the current choreography, and its steadiness error by the paper's prediction
-    // from the same fits.
-    double error = 0;
-    for (int b = 1; b < last; ++b) {
-      const double u = fractionBetween(frames.times, b - 1, b, b + 1);
-      scratch.grid.build(p[b], radius);
-      for (int i = 0; i < n; ++i) {
-        scratch.grid.find(i, scratch.neighbours);
-        const LocalFit fit = fitLocal(p[b - 1], p[b + 1], i, scratch.neighbours);
-        factors[b * n + i] = predictionFactor(fit, u, frames.sense[b]);
-        const Point q = p[b - 1][i] + paperPredictionFactor(fit, u) * (p[b + 1][i] - p[b - 1][i]);
-        error += (q - p[b][i]).squaredNorm();
+    // from the same fits, frame by frame (each frame's sum its own, added in order after).
+    forEachSlice(last - 1, workers, [&](int begin, int end, int worker) {
+      FitScratch& fits = scratch[worker];
+      for (int b = begin + 1; b < end + 1; ++b) {
+        const double u = fractionBetween(frames.times, b - 1, b, b + 1);
+        fits.grid.build(p[b], radius);
+        double frameError = 0;
+        for (int i = 0; i < n; ++i) {
+          fits.grid.find(i, fits.neighbours);
+          const LocalFit fit = fitLocal(p[b - 1], p[b + 1], i, fits.neighbours);
+          factors[b * n + i] = predictionFactor(fit, u, frames.sense[b]);
+          const Point q = p[b - 1][i] + paperPredictionFactor(fit, u) * (p[b + 1][i] - p[b - 1][i]);
+          frameError += (q - p[b][i]).squaredNorm();
+        }
+        frameErrors[b] = frameError;
       }
-    }
+    });
+    double error = 0;
+    for (int b = 1; b < last; ++b) error += frameErrors[b];
     solve.history.push_back(last > 1 ? error / (static_cast<double>(last - 1) * n) : 0);
     if (solve.passes >= maxPasses) break;
 
-    double largest = 0;
-    for (int i = 0; i < n; ++i) {
-      solver.correct(frames, first, factors, anchor, i, path);
-      for (int b = 0; b <= last; ++b) {
-        const size_t j = 2 * (static_cast<size_t>(b) * n + i);
-        x[j] = p[b][i].x();
-        x[j + 1] = p[b][i].y();
-        f[j] = path[b].x();
-        f[j + 1] = path[b].y();
-        largest = std::max(largest, path[b].norm());
+    forEachSlice(n, workers, [&](int begin, int end, int worker) {
+      std::vector<Point>& path = paths[worker];
+      double largest = 0;
+      for (int i = begin; i < end; ++i) {
+        solvers[worker].correct(frames, first, factors, anchor, i, path);
+        for (int b = 0; b <= last; ++b) {
+          const size_t j = 2 * (static_cast<size_t>(b) * n + i);
+          x[j] = p[b][i].x();
+          x[j + 1] = p[b][i].y();
+          f[j] = path[b].x();
+          f[j + 1] = path[b].y();
+          largest = std::max(largest, path[b].norm());
+        }
       }
-    }
+      largestOf[worker] = largest;
+    });
+    const double largest = *std::max_element(largestOf.begin(), largestOf.end());
     ++solve.passes;
     if (largest <= threshold) {
       for (int b = 1; b < last; ++b)

@@ -40,7 +40,8 @@ struct AnchoredSolve {
   double anchor = kAnchor;  // the kappa of the returned solution
 };
 
+// threads: how many share each pass (0: the machine's cores); the same bits for any number.
 AnchoredSolve solveAnchored(Frames& frames, double radius, double tolerance, int maxPasses,
-                            double size);
+                            double size, int threads = 0);
 
 }  // namespace samba

@@ -20,7 +20,7 @@ double stageSize(const Formation& start, const Formation& end) {
   return 2 * farthest;
 }
 
-Result steady(const Choreography& choreography) {
+Result steady(const Choreography& choreography, int threads) {
   const Settings& s = choreography.settings;
   const bool passes = s.motion == Motion::Lisama || s.motion == Motion::Samba;
   const bool paper = s.motion == Motion::Samba && s.solver == Solver::Paper;
@@ -36,7 +36,7 @@ Result steady(const Choreography& choreography) {
         result.passes = run.passes;
         result.history = std::move(run.history);
       } else {
-        AnchoredSolve solve = solveAnchored(frames, s.radius, s.tolerance, s.maxPasses, size);
+        AnchoredSolve solve = solveAnchored(frames, s.radius, s.tolerance, s.maxPasses, size, threads);
         result.passes = solve.passes;
         result.history = std::move(solve.history);
       }

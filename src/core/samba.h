@@ -18,7 +18,8 @@
 
 namespace samba {
 
-Result steady(const Choreography& choreography);
+// threads: how many share the passes (0: the machine's cores); the same bits for any number.
+Result steady(const Choreography& choreography, int threads = 0);
 
 // The diameter of the circle about the centroid of the start and end points that holds them all.
 double stageSize(const Formation& start, const Formation& end);

@@ -17,7 +17,10 @@ double steadinessError(const std::vector<Formation>& frames, const std::vector<d
   for (int b = 1; b < m; ++b) {
     const double u = fractionBetween(times, b - 1, b, b + 1);
     predictFormation(frames[b - 1], frames[b], frames[b + 1], u, radius, scratch, predictions[b]);
-    for (int i = 0; i < n; ++i) sum += (predictions[b][i] - frames[b][i]).squaredNorm();
+    // Each frame's sum on its own, then added in order: the solver sums its frames in parallel so.
+    double frameSum = 0;
+    for (int i = 0; i < n; ++i) frameSum += (predictions[b][i] - frames[b][i]).squaredNorm();
+    sum += frameSum;
   }
   return sum / (static_cast<double>(m - 1) * n);
 }

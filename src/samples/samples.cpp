@@ -2,6 +2,7 @@
 
 #include "core/elementary.h"
 
+#include <cmath>
 #include <random>
 
 namespace samba {
@@ -198,6 +199,40 @@ std::vector<NamedChoreography> dragFamilies() {
   families.push_back({"reversed line 12", reversedLine(12, 100)});
   families.push_back({"reversed line in place 9", reversedLine(9, 0)});
   return families;
+}
+
+Choreography crowd(int dancers, bool turned, std::uint64_t seed) {
+  std::mt19937_64 bits(seed);
+  const double side = std::sqrt(dancers * kPi * kCircleRadius * kCircleRadius / 10);
+  const double spacing = side / std::sqrt(static_cast<double>(dancers));
+  auto place = [&] {
+    const double x = side * unitInterval(bits());
+    return Point(x, side * unitInterval(bits()));
+  };
+  Formation start, end;
+  for (int i = 0; i < dancers; ++i) start.push_back(place());
+  const Point centre(side / 2, side / 2);
+  const double c = 0.7 * elementary::cos(0.6), s = 0.7 * elementary::sin(0.6);
+  for (int i = 0; i < dancers; ++i) {
+    if (!turned) {
+      end.push_back(place());
+      continue;
+    }
+    const Point v = start[i] - centre;
+    const double jitterX = spacing * (0.2 * unitInterval(bits()) - 0.1);
+    const Point jitter(jitterX, spacing * (0.2 * unitInterval(bits()) - 0.1));
+    end.push_back(centre + Point(c * v.x() - s * v.y(), s * v.x() + c * v.y()) + jitter);
+  }
+  return benchChoreography(start, end);
+}
+
+std::vector<BenchCase> crowdCases() {
+  std::vector<BenchCase> cases;
+  for (int dancers : {250, 500, 1000, 2000, 4000, 10000}) {
+    cases.push_back({"crowd-turn", crowd(dancers, true, kBenchSeed + dancers)});
+    cases.push_back({"crowd-random", crowd(dancers, false, kBenchSeed + dancers)});
+  }
+  return cases;
 }
 
 std::vector<BenchCase> benchCases() {

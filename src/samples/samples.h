@@ -72,4 +72,13 @@ std::vector<NamedChoreography> dragFamilies();
 // The cases in the order bench prints them: for 10, 30, 100 and 300 dancers, line-circle then random.
 std::vector<BenchCase> benchCases();
 
+// Crowds at a constant density, about 10 dancers within the radius (150) of each: n dancers drawn
+// uniformly on a square of side sqrt(n pi 150^2 / 10), 30 frames.
+//   "crowd-turn":   the crowd shrunk to 0.7 and turned by 0.6 about the square's centre, each dancer
+//                   then moved by up to a tenth of the spacing at random (so the fits are not exact);
+//   "crowd-random": start and end drawn at random on the square.
+// For 250, 500, 1000, 2000, 4000 and 10,000 dancers, turn then random.
+std::vector<BenchCase> crowdCases();
+Choreography crowd(int dancers, bool turned, std::uint64_t seed);
+
 }  // namespace samba

@@ -321,6 +321,19 @@ TEST_CASE("the paper's Algorithm 1: halving and fixed spreads, stopped at its er
   }
 }
 
+TEST_CASE("one thread and two give the same bits") {
+  for (const Choreography& c : {randomPair(60, 4), lineToCircle(40), randomDance(11)}) {
+    const Result one = steady(c, 1), two = steady(c, 2), three = steady(c, 3);
+    for (const Result* other : {&two, &three}) {
+      REQUIRE(other->frames.size() == one.frames.size());
+      for (size_t k = 0; k < one.frames.size(); ++k)
+        CHECK(std::memcmp(one.frames[k].data(), other->frames[k].data(), one.frames[k].size() * sizeof(Point)) == 0);
+      CHECK(std::memcmp(one.history.data(), other->history.data(), one.history.size() * sizeof(double)) == 0);
+      CHECK(one.passes == other->passes);
+    }
+  }
+}
+
 TEST_CASE("degenerate input is solved with finite output and exact ends") {
   const std::vector<Choreography> cases{
       choreography({Point(10, 10), Point(10, 10), Point(50, 60)},

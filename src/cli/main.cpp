@@ -7,6 +7,7 @@
 #include "read_input.h"
 
 #include "core/choreography_json.h"
+#include "core/printable.h"
 #include "core/samba.h"
 #include "core/steadiness.h"
 
@@ -62,14 +63,10 @@ Choreography file (JSON; only start and end are required):
 Exit status: 0 on success, 2 on bad input or usage (one line on standard error), 1 on failure.
 )";
 
-// Messages quote file names and user text; keep them to the one line the exit-2 contract promises.
-std::string oneLine(std::string text) {
-  std::replace_if(text.begin(), text.end(), [](char c) { return c == '\n' || c == '\r'; }, ' ');
-  return text;
-}
-
+// Messages quote file names and user text: printableText keeps them to the one line of valid UTF-8
+// the exit-2 contract promises, whatever bytes a file name or an input holds.
 int fail(int code, const std::string& message) {
-  std::fprintf(stderr, "samba-choreo: %s\n", oneLine(message).c_str());
+  std::fprintf(stderr, "samba-choreo: %s\n", samba::printableText(message).c_str());
   return code;
 }
 

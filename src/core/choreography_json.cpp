@@ -1,5 +1,6 @@
 #include "choreography_json.h"
 
+#include "printable.h"
 #include "validation.h"
 
 #include <nlohmann/json.hpp>
@@ -21,20 +22,62 @@ struct InputError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// Legitimate files nest 6 levels deep and hold a few million values at most (100 key formations of
-// 10,000 points); the caps keep a hostile 64 MiB file from building a far larger tree in memory.
+// A quoted, shortened copy of a name the user wrote, safe to put in a one-line message.
+std::string quotedName(const std::string& name) {
+  constexpr size_t kLongest = 40;
+  std::string text = json(name.substr(0, kLongest)).dump(-1, ' ', false,
+                                                         json::error_handler_t::replace);
+  return name.size() > kLongest ? text + "..." : text;
+}
+
+// Legitimate files nest 6 levels deep; a choreography holds about 3.5 million values at most (100
+// key formations of 10,000 points); a steadiness input holds what 64 MiB of frames can. The caps
+// keep a hostile 64 MiB file from building a far larger tree in memory.
 constexpr int kMaxDepth = 16;
 constexpr long kMaxValues = 8000000;
 
-// Follows the parser's events to know the JSON path of the value being read. nlohmann refuses a
-// number too big for a double (1e400) with no path; with this it is reported like any other
-// non-finite coordinate, e.g. `start[0][1]: not a finite number`.
+// An array that a valid input keeps to `most` elements, at a place given as its path with every
+// index written [] ("formations[].at"); `what` names its elements in the message.
+struct ArrayLimit {
+  const char* place;
+  size_t most;
+  const char* what;
+};
+
+// What a reader takes from the input, checked while the parser builds the tree so that an input
+// beyond the limits is refused before it is held in memory: the top-level fields it reads, those
+// it ignores (never built), and whether any other top-level field is refused (else ignored too).
+struct InputShape {
+  std::vector<std::string> read;
+  std::vector<std::string> ignored;
+  bool refuseOthers;
+  std::vector<ArrayLimit> arrays;
+};
+
+// Follows the parser's events to know the JSON path of the value being read, to skip the top-level
+// fields a reader ignores, and to refuse an array as soon as it grows past its limit. nlohmann
+// refuses a number too big for a double (1e400) with no path; with this it is reported like any
+// other non-finite coordinate, e.g. `start[0][1]: not a finite number`.
 class PathTracker {
  public:
-  void onEvent(json::parse_event_t event, const json& parsed) {
+  explicit PathTracker(const InputShape& shape) : shape_(shape) {}
+
+  // The parser callback's answer: false drops the value (and, for a key, the field).
+  bool onEvent(int depth, json::parse_event_t event, const json& parsed) {
+    if (depth > kMaxDepth) throw InputError("input nests deeper than 16 levels");
+    if (event == json::parse_event_t::key && depth == 1) {
+      skipping_ = !topLevelFieldIsRead(parsed.get<std::string>());
+      if (skipping_) return false;
+    }
+    // The parser reports no end of a dropped container, so nothing inside one is tracked.
+    if (skipping_ && depth >= 1) return event == json::parse_event_t::value;
+    if (event == json::parse_event_t::value || event == json::parse_event_t::object_start ||
+        event == json::parse_event_t::array_start) {
+      if (++values_ > kMaxValues) throw InputError("input holds more than 8000000 values");
+    }
     switch (event) {
-      case json::parse_event_t::object_start: levels_.push_back({false, 0, ""}); break;
-      case json::parse_event_t::array_start: levels_.push_back({true, 0, ""}); break;
+      case json::parse_event_t::object_start: levels_.push_back({false, 0, "", 0, nullptr}); break;
+      case json::parse_event_t::array_start: startArray(); break;
       case json::parse_event_t::key: levels_.back().key = parsed.get<std::string>(); break;
       case json::parse_event_t::object_end:
       case json::parse_event_t::array_end:
@@ -43,46 +86,78 @@ class PathTracker {
         break;
       case json::parse_event_t::value: countElement(); break;
     }
+    return true;
   }
 
-  std::string path() const {
-    std::string path;
-    for (const Level& level : levels_) {
-      if (level.isArray) path += "[" + std::to_string(level.elements) + "]";
-      else path += (path.empty() ? "" : ".") + level.key;
-    }
-    return path.empty() ? "input" : path;
-  }
+  std::string path() const { return pathOf(levels_.size(), true); }
 
  private:
   struct Level {
     bool isArray;
-    size_t elements;  // elements of an array read so far
-    std::string key;  // key of the object's member being read
+    size_t elements;   // elements of an array read so far
+    std::string key;   // key of the object's member being read
+    size_t most;       // an array's limit, 0 for none
+    const char* what;  // what its elements are
   };
 
-  void countElement() {
-    if (!levels_.empty() && levels_.back().isArray) ++levels_.back().elements;
+  bool topLevelFieldIsRead(const std::string& key) const {
+    for (const std::string& name : shape_.read)
+      if (key == name) return true;
+    for (const std::string& name : shape_.ignored)
+      if (key == name) return false;
+    if (shape_.refuseOthers) throw InputError("input: unknown field " + quotedName(key));
+    return false;
   }
 
+  // The path of the first `count` levels, with the index of the last one's current element or not.
+  std::string pathOf(size_t count, bool lastIndex) const {
+    std::string path;
+    for (size_t k = 0; k < count; ++k) {
+      const Level& level = levels_[k];
+      if (level.isArray) {
+        if (k + 1 < count || lastIndex) path += "[" + std::to_string(level.elements) + "]";
+      } else {
+        path += (path.empty() ? "" : ".") + level.key;
+      }
+    }
+    return path.empty() ? "input" : path;
+  }
+
+  void startArray() {
+    Level level{true, 0, "", 0, nullptr};
+    // Every limited place lies within 3 levels of the top; deeper arrays (points) are not looked up.
+    if (levels_.size() <= 3) {
+      std::string place;
+      for (const Level& outer : levels_)
+        place += outer.isArray ? "[]" : (place.empty() ? "" : ".") + outer.key;
+      for (const ArrayLimit& limit : shape_.arrays)
+        if (place == limit.place) level.most = limit.most, level.what = limit.what;
+    }
+    levels_.push_back(level);
+  }
+
+  void countElement() {
+    if (levels_.empty() || !levels_.back().isArray) return;
+    Level& array = levels_.back();
+    if (++array.elements > array.most && array.most > 0)
+      throw InputError(pathOf(levels_.size(), false) + ": at most " + std::to_string(array.most) +
+                       " " + array.what);
+  }
+
+  const InputShape& shape_;
   std::vector<Level> levels_;
+  long values_ = 0;
+  bool skipping_ = false;
 };
 
-json parseText(const std::string& text) {
+json parseText(const std::string& text, const InputShape& shape) {
   if (text.size() > kMaxInputBytes) throw InputError("input is over 64 MiB");
-  long values = 0;
-  PathTracker tracker;
-  auto limit = [&values, &tracker](int depth, json::parse_event_t event, json& parsed) {
-    if (depth > kMaxDepth) throw InputError("input nests deeper than 16 levels");
-    if (event == json::parse_event_t::value || event == json::parse_event_t::object_start ||
-        event == json::parse_event_t::array_start) {
-      if (++values > kMaxValues) throw InputError("input holds more than 8000000 values");
-    }
-    tracker.onEvent(event, parsed);
-    return true;
+  PathTracker tracker(shape);
+  auto callback = [&tracker](int depth, json::parse_event_t event, json& parsed) {
+    return tracker.onEvent(depth, event, parsed);
   };
   try {
-    return json::parse(text, limit);
+    return json::parse(text, callback);
   } catch (const json::out_of_range& e) {
     if (e.id == 406) throw InputError(tracker.path() + ": not a finite number");
     throw InputError(std::string("malformed JSON: ") + e.what());
@@ -98,15 +173,28 @@ json parseText(const std::string& text) {
   }
 }
 
-std::string at(const std::string& path, size_t i) { return path + "[" + std::to_string(i) + "]"; }
+// The reader of choreographies: a result's own fields are ignored, so a result reads as its
+// choreography.
+const InputShape kChoreographyShape{
+    {"format", "version", "start", "end", "dancers", "links", "pins", "formations", "settings"},
+    {"frames", "times", "passes", "error", "history"},
+    true,
+    {{"start", kMaxDancers, "dancers"},
+     {"end", kMaxDancers, "points"},
+     {"dancers", kMaxDancers, "entries"},
+     {"links", kMaxLinks, "links"},
+     {"pins", kMaxPins, "pins"},
+     {"formations", kMaxFormations, "formations"},
+     {"formations[].at", kMaxDancers, "points"}}};
 
-// A quoted, shortened copy of a name the user wrote, safe to put in a one-line message.
-std::string quotedName(const std::string& name) {
-  constexpr size_t kLongest = 40;
-  std::string text = json(name.substr(0, kLongest)).dump(-1, ' ', false,
-                                                         json::error_handler_t::replace);
-  return name.size() > kLongest ? text + "..." : text;
-}
+// The reader of steadiness inputs: everything but frames and settings is ignored.
+const InputShape kFramesShape{{"frames", "settings"},
+                              {},
+                              false,
+                              {{"frames", kMaxIntermediateFrames + 2, "frames"},
+                               {"frames[]", kMaxDancers, "points"}}};
+
+std::string at(const std::string& path, size_t i) { return path + "[" + std::to_string(i) + "]"; }
 
 void requireObject(const json& j, const std::string& path, const std::vector<std::string>& known,
                    const std::vector<std::string>& ignored = {}) {
@@ -360,10 +448,10 @@ std::string dump(const ordered_json& j) {
 ParsedChoreography parseChoreography(const std::string& text) {
   ParsedChoreography parsed;
   try {
-    parsed.value = readChoreography(parseText(text));
+    parsed.value = readChoreography(parseText(text, kChoreographyShape));
     parsed.error = checkChoreography(parsed.value);
   } catch (const InputError& e) {
-    parsed.error = e.what();
+    parsed.error = printableText(e.what());
   }
   return parsed;
 }
@@ -371,7 +459,7 @@ ParsedChoreography parseChoreography(const std::string& text) {
 ParsedFrames parseFrames(const std::string& text) {
   ParsedFrames parsed;
   try {
-    json j = parseText(text);
+    json j = parseText(text, kFramesShape);
     if (!j.is_object()) throw InputError("input: must be an object");
     if (!j.contains("frames")) throw InputError("frames: missing (it is required)");
     const json& frames = requireArray(j["frames"], "frames", "formations");
@@ -385,7 +473,7 @@ ParsedFrames parseFrames(const std::string& text) {
     }
     parsed.error = checkFrames(parsed.frames, parsed.radius);
   } catch (const InputError& e) {
-    parsed.error = e.what();
+    parsed.error = printableText(e.what());
   }
   return parsed;
 }

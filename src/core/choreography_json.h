@@ -20,10 +20,19 @@
 // position and message), `settings.frames: must be an integer`, `start[2]: must be [x, y]`,
 // `format: must be "samba"`, `version: unsupported version 3`, `settings.motion: unknown motion
 // "fast" ...`, or a message of checkChoreography (validation.h), which every parsed value passes.
+// Every message is valid UTF-8 with no control character (printable.h): bytes of the input that are
+// not UTF-8, quoted by the parser, come out as \xNN.
+//
+// The limits that bound memory are checked while the text is parsed, so an input beyond them is
+// refused before it is held: more than 10,000 dancers (`start: at most 10000 dancers`), points in
+// `end` or a key formation, or `dancers` entries, 100,000 links, 10,000 pins or 100 key formations; an
+// unknown top-level field at its name; nesting deeper than 16 levels; more than 8,000,000 values.
+// The fields a result adds are skipped unbuilt.
 //
 // parseFrames(text) reads the input of a steadiness measurement: {"frames": [formation, ...],
-// "settings": {"radius": r}} with settings and radius optional (radius 150); other fields, and other
-// settings, are ignored so that a result file can be measured as it is. Checked with checkFrames.
+// "settings": {"radius": r}} with settings and radius optional (radius 150); other fields (skipped
+// unbuilt), and other settings, are ignored so that a result file can be measured as it is. Checked
+// with checkFrames; more than 2002 frames or 10,000 points in a frame are refused while parsing.
 //
 // writeChoreography(c) writes every field of the format (dancers written as n entries, empty names
 // and colours when c.dancers is empty). writeResult(c, r) writes c's fields followed by `frames`

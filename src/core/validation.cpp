@@ -196,7 +196,7 @@ std::string checkSettings(const Settings& s, size_t dancers) {
 std::string checkChoreography(const Choreography& c) {
   if (c.start.empty()) return "start: needs at least 1 dancer";
   if (c.start.size() > static_cast<size_t>(kMaxDancers))
-    return "start: at most 10000 dancers (has " + std::to_string(c.start.size()) + ")";
+    return "start: at most 10000 dancers";
   std::string problem = checkFormation(c.start, "start");
   if (problem.empty() && c.end.size() != c.start.size())
     problem = "end has " + std::to_string(c.end.size()) + " points, start has " +

@@ -3,6 +3,8 @@
 // valid choreographies solved to finite frames that start and end exactly where they must.
 #include "core/choreography_json.h"
 
+#include "../native/utf8_oracle.h"
+
 #include <doctest/doctest.h>
 #include <nlohmann/json.hpp>
 
@@ -204,7 +206,37 @@ TEST_CASE("bad choreographies exit 2 naming the file and the field") {
 
   std::vector<std::pair<double, double>> many(10001, {1.0, 2.0});
   checkRefused(steadyText("{\"start\": " + points(many) + ", \"end\": " + points(many) + "}"),
-               "start: at most 10000 dancers (has 10001)");
+               "start: at most 10000 dancers");
+}
+
+TEST_CASE("a message is one line of valid UTF-8 whatever the bytes of the input or its file name") {
+  // Invalid UTF-8 inside a string, where the parser quotes the bytes it last read.
+  Run invalid = steadyText("{\"start\": [[0, 0]], \"end\": [[0, 0]], \"dancers\": [{\"name\": \"\xff\xfe\"}]}");
+  checkRefused(invalid, "malformed JSON at byte ");
+  CHECK(isWellFormedUtf8(invalid.err));
+  CHECK_MESSAGE(invalid.err.find("\\xFF") != std::string::npos, invalid.err);
+
+  // A file name with a line break, an escape sequence and a byte that is not UTF-8.
+  const fs::path named = writeFile("bad\n\x1b[2J\xfe.json", "{\"start\": [[0, 0]]}");
+  Run badName = runTool("steady " + quotedForShell(named.string()));
+  checkRefused(badName, "\\u000a\\u001b[2J\\xFE.json: end: missing");
+  CHECK(isWellFormedUtf8(badName.err));
+
+  // Byte mutations of a valid file: every refusal is one valid line.
+  const std::string valid = "{\"start\": [[0, 0], [10, 0]], \"end\": [[5, 5], [15, 5]], "
+                            "\"dancers\": [{\"name\": \"Zo\xc3\xab\"}, {}], \"settings\": {\"frames\": 4}}";
+  unsigned state = 7;
+  for (int trial = 0; trial < 40; ++trial) {
+    std::string text = valid;
+    for (int k = 0; k < 2; ++k) {
+      state = state * 1103515245u + 12345u;
+      text[(state >> 8) % text.size()] = static_cast<char>(0x80 + (state >> 20) % 128);
+    }
+    Run run = steadyText(text);
+    if (run.exitCode == 0) continue;
+    checkRefused(run, "samba-choreo: ");
+    CHECK_MESSAGE(isWellFormedUtf8(run.err), run.err);
+  }
 }
 
 TEST_CASE("input over 64 MiB is refused without reading an unbounded stream") {

@@ -2,6 +2,8 @@
 // round trips, and a one-line message naming the JSON path for every kind of bad input.
 #include "core/choreography_json.h"
 
+#include "utf8_oracle.h"
+
 #include <doctest/doctest.h>
 #include <nlohmann/json.hpp>
 
@@ -348,7 +350,7 @@ TEST_CASE("non-finite, huge and out-of-range numbers") {
 
 TEST_CASE("size limits") {
   CHECK(errorOf(lineFile(10000)) == "");
-  CHECK(errorOf(lineFile(10001)) == "start: at most 10000 dancers (has 10001)");
+  CHECK(errorOf(lineFile(10001)) == "start: at most 10000 dancers");
   CHECK(errorOf(lineFile(3, R"(,"settings":{"frames":2000})")) == "");
   CHECK(errorOf(lineFile(3, R"(,"settings":{"frames":2001})")) == "settings.frames: must be 1..2000");
 
@@ -363,6 +365,94 @@ TEST_CASE("size limits") {
   for (int i = 0; i < 8000000; ++i) manyValues += ",0";
   manyValues += "]";
   CHECK(errorOf(manyValues) == "input holds more than 8000000 values");
+}
+
+TEST_CASE("arrays past their limit are refused as the parser reaches them") {
+  auto pointList = [](int count) {
+    std::string list = "[";
+    for (int i = 0; i < count; ++i) list += (i ? ",[" : "[") + std::to_string(i) + ",0]";
+    return list + "]";
+  };
+  auto list = [](int count, const std::string& item) {
+    std::string text = "[";
+    for (int i = 0; i < count; ++i) text += (i ? "," : "") + item;
+    return text + "]";
+  };
+  // Each refusal comes before the rest of the file is read: the malformed tail is never reached.
+  const std::string tail = ", \"end\": [[0, 0]], oops";
+  CHECK(errorOf("{\"start\": " + pointList(10001) + tail) == "start: at most 10000 dancers");
+  CHECK(errorOf("{\"start\": [[0, 0]], \"end\": " + pointList(10001) + ", oops") ==
+        "end: at most 10000 points");
+  CHECK(errorOf(lineFile(3, ",\"formations\": [{\"t\": 0.5, \"at\": " + pointList(10001) + "}], oops")) ==
+        "formations[0].at: at most 10000 points");
+  CHECK(errorOf(lineFile(3, ",\"formations\": " + list(101, "{}") + ", oops")) ==
+        "formations: at most 100 formations");
+  CHECK(errorOf(lineFile(3, ",\"links\": " + list(100001, "[0,1]") + ", oops")) ==
+        "links: at most 100000 links");
+  CHECK(errorOf(lineFile(3, ",\"pins\": " + list(10001, "{}") + ", oops")) == "pins: at most 10000 pins");
+  CHECK(errorOf(lineFile(3, ",\"dancers\": " + list(10001, "{}") + ", oops")) ==
+        "dancers: at most 10000 entries");
+  // A field the format does not have is refused at its name, before its value is read.
+  CHECK(errorOf("{\"title\": [1, 2, oops") == "input: unknown field \"title\"");
+
+  // The limits themselves are allowed.
+  CHECK(errorOf(lineFile(2, ",\"links\": " + list(100000, "[0,1]"))) == "");
+  CHECK(errorOf(lineFile(2, ",\"formations\": " + list(100, "{\"t\": 0.5, \"at\": [[0,0],[1,1]]}"))) ==
+        "formations[1].t: must be after formations[0].t");
+
+  std::string frames = "{\"frames\": [[[0, 0]]";
+  for (int k = 1; k < 2003; ++k) frames += ", [[0, 0]]";
+  CHECK(parseFrames(frames + ", oops").error == "frames: at most 2002 frames");
+  CHECK(parseFrames("{\"frames\": [[[0, 0]], " + pointList(10001) + ", oops").error ==
+        "frames[1]: at most 10000 points");
+}
+
+TEST_CASE("the fields a reader ignores are skipped, not refused") {
+  // A result reads as its choreography, whatever its frames hold; a steadiness input ignores all
+  // but frames and settings.
+  ParsedChoreography fromResult = parseChoreography(
+      lineFile(2, ",\"frames\": [[[0, 0]], {\"any\": [\"thing\"]}], \"history\": [1, 2], \"passes\": 3, "
+                  "\"error\": 0.5, \"times\": [0, 1]"));
+  CHECK(fromResult.error == "");
+  CHECK(fromResult.value.start.size() == 2);
+  ParsedFrames frames = parseFrames(
+      "{\"start\": {\"a\": [1, [2, {\"b\": 3}]]}, \"frames\": [[[0, 0]], [[1, 1]]], \"title\": \"x\", "
+      "\"settings\": {\"radius\": 20}}");
+  CHECK(frames.error == "");
+  CHECK(frames.frames.size() == 2);
+  CHECK(frames.radius == 20);
+  // Still parsed: a skipped field must be well-formed JSON, and deeply nested values are refused.
+  CHECK(errorOf(lineFile(2, ",\"history\": [1, 2")).rfind("malformed JSON at byte ", 0) == 0);
+  CHECK(errorOf(lineFile(2, ",\"history\": " + std::string(40, '[') + std::string(40, ']'))) ==
+        "input nests deeper than 16 levels");
+}
+
+TEST_CASE("messages are one line of well-formed UTF-8 whatever the input's bytes") {
+  // nlohmann quotes the bytes it last read; those that are not UTF-8 come out escaped.
+  const std::string invalid = errorOf("{\"start\": [[0, 0]], \"end\": \"\xff\xfe\"}");
+  CHECK(invalid.rfind("malformed JSON at byte ", 0) == 0);
+  CHECK(invalid.find("\\xFF") != std::string::npos);
+  CHECK(isWellFormedUtf8(invalid));
+  const std::string truncated = errorOf("{\"start\": [[0, 0]], \"en\xe2\x82");
+  CHECK(isWellFormedUtf8(truncated));
+  // A key holding a line separator or an escape sequence, quoted in a path.
+  const std::string separator =
+      errorOf(lineFile(2, ",\"settings\": {\"\xe2\x80\xa8x\": 1e400}"));
+  CHECK(separator == "settings.\\u2028x: not a finite number");
+  CHECK(errorOf("{\"\\u001b[2J\": 1}") == "input: unknown field \"\\u001b[2J\"");
+
+  std::mt19937 random(5);
+  const std::string valid = lineFile(3, ",\"dancers\": [{\"name\": \"Ana\"}, {}, {}]");
+  for (int trial = 0; trial < 3000; ++trial) {
+    std::string text = valid;
+    for (int k = 0; k < 3; ++k)
+      text[std::uniform_int_distribution<size_t>(0, text.size() - 1)(random)] =
+          static_cast<char>(std::uniform_int_distribution<int>(0, 255)(random));
+    for (const std::string& message : {errorOf(text), parseFrames(text).error}) {
+      REQUIRE_MESSAGE(isWellFormedUtf8(message), message);
+      for (unsigned char c : message) REQUIRE((c >= 0x20 && c != 0x7f));
+    }
+  }
 }
 
 TEST_CASE("parseFrames: the input of a steadiness measurement") {

@@ -42,7 +42,7 @@ TEST_CASE("dancer counts") {
   CHECK(checkChoreography(c) == "");
   c.start.push_back(Point(1, 1));
   c.end.push_back(Point(2, 2));
-  CHECK(checkChoreography(c) == "start: at most 10000 dancers (has 10001)");
+  CHECK(checkChoreography(c) == "start: at most 10000 dancers");
 
   c = fiveDancers();
   c.end.pop_back();

@@ -45,6 +45,12 @@ else()
   target_compile_options(samba_tests PRIVATE -Wall -Wextra)
   add_test(NAME samba_tests COMMAND samba_tests)
 
+  # Counts every allocation of its own process (tests/memory), so it is a program of its own.
+  add_executable(samba_memory_tests tests/memory/test_memory.cpp tests/native/main.cpp)
+  target_link_libraries(samba_memory_tests PRIVATE samba_core doctest::doctest)
+  target_compile_options(samba_memory_tests PRIVATE -Wall -Wextra)
+  add_test(NAME samba_memory_tests COMMAND samba_memory_tests)
+
   # The command-line tests run the built samba-choreo (exit codes, messages, files, pipes).
   add_executable(samba_cli_tests tests/cli/test_cli.cpp tests/native/main.cpp)
   target_link_libraries(samba_cli_tests PRIVATE samba_core doctest::doctest)

@@ -9,6 +9,7 @@
 #include "core/choreography_json.h"
 #include "core/printable.h"
 #include "core/samba.h"
+#include "core/solve_cost.h"
 #include "core/steadiness.h"
 
 #include <nlohmann/json.hpp>
@@ -16,6 +17,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <exception>
 #include <string>
@@ -34,6 +36,10 @@ Usage:
   samba-choreo steadiness [FILE]   read {"frames": [formation, ...], "settings": {"radius": 150}}
                                    (2..2002 frames of the same 1..10000 points; a result file works
                                    as it is) and print {"error": E}, the paper's steadiness error
+  samba-choreo cost [FILE]         read a choreography as steady does and print what solving it
+                                   takes, before solving it: {"frames", "bytes" (peak memory),
+                                   "pairsBeforePasses", "pairsPerPass", "passCap"} (dancer pairs
+                                   weighed; about 4 ns each natively)
   samba-choreo bench               time the solver: one JSON line per case (line-circle and random,
                                    10, 30, 100, 300 dancers, 30 frames, 400 x 400 stage, radius 150)
   samba-choreo bench formations    the turn of the paths at key formations (degrees between the
@@ -97,6 +103,22 @@ int runSteady(const std::string& file) {
   if (!allFinite(result))
     return fail(kFailure, "internal error: the solver produced a non-finite value");
   return writeOutput(samba::writeResult(parsed.value, result));
+}
+
+int runCost(const std::string& file) {
+  samba::InputText input = samba::readInput(file);
+  if (!input.error.empty()) return fail(kBadInput, input.error);
+  samba::ParsedChoreography parsed = samba::parseChoreography(input.text);
+  if (!parsed.error.empty()) return fail(kBadInput, input.source + ": " + parsed.error);
+  const samba::SolveCost cost = samba::estimateSolveCost(parsed.value);
+  // Whole numbers, each far below 2^53, written as integers.
+  auto whole = [](double x) { return static_cast<std::uint64_t>(x); };
+  return writeOutput(nlohmann::ordered_json{{"frames", whole(cost.frames)},
+                                            {"bytes", whole(cost.bytes)},
+                                            {"pairsBeforePasses", whole(cost.pairsBeforePasses)},
+                                            {"pairsPerPass", whole(cost.pairsPerPass)},
+                                            {"passCap", whole(cost.passCap)}}
+                         .dump());
 }
 
 int runSteadiness(const std::string& file) {
@@ -203,10 +225,11 @@ int main(int argc, char** argv) {
   }
   const std::string& command = args[0];
   try {
-    if (command == "steady" || command == "steadiness") {
+    if (command == "steady" || command == "steadiness" || command == "cost") {
       if (args.size() > 2) return fail(kBadInput, command + " takes at most one FILE");
       std::string file = args.size() == 2 ? args[1] : "";
-      return command == "steady" ? runSteady(file) : runSteadiness(file);
+      if (command == "steady") return runSteady(file);
+      return command == "cost" ? runCost(file) : runSteadiness(file);
     }
     if (command == "bench") {
       if (args.size() == 2 && args[1] == "formations") return runFormationBench();

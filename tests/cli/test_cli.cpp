@@ -239,6 +239,28 @@ TEST_CASE("a message is one line of valid UTF-8 whatever the bytes of the input 
   }
 }
 
+TEST_CASE("cost tells what solving takes, before solving") {
+  const std::string text =
+      "{\"start\": [[0, 0], [100, 0], [200, 0]], \"end\": [[0, 100], [100, 100], [200, 100]], "
+      "\"pins\": [{\"dancer\": 1, \"t\": 0.52, \"at\": [160, 20]}, {\"dancer\": 2, \"t\": 0.49, \"at\": [150, 20]}], "
+      "\"settings\": {\"frames\": 9, \"maxPasses\": 20}}";
+  const fs::path file = writeFile("cost.json", text);
+  Run cost = runTool("cost " + quotedForShell(file.string()));
+  REQUIRE_MESSAGE(cost.exitCode == 0, cost.err);
+  json estimate = json::parse(cost.out);
+  Run solved = runTool("steady " + quotedForShell(file.string()));
+  REQUIRE_MESSAGE(solved.exitCode == 0, solved.err);
+  // Both pins are nearest frame 5: one moves it, the other adds a frame.
+  CHECK(estimate["frames"] == json::parse(solved.out)["frames"].size());
+  CHECK(estimate["frames"] == 12);
+  CHECK(estimate["passCap"] == 19);
+  for (const char* field : {"bytes", "pairsBeforePasses", "pairsPerPass"})
+    CHECK(estimate[field].get<double>() > 0);
+  checkRefused(runTool("cost", writeFile("bad.json", "{\"start\": [[0, 0]]}").string()),
+               "samba-choreo: standard input: end: missing");
+  checkRefused(runTool("cost a.json b.json"), "cost takes at most one FILE");
+}
+
 TEST_CASE("input over 64 MiB is refused without reading an unbounded stream") {
   std::string big = "{\"start\": [[0, 0]], \"end\": [[0, 0]]}";
   big.append(samba::kMaxInputBytes + 1 - big.size(), ' ');

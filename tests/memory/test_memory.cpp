@@ -1,0 +1,127 @@
+// test_memory.cpp: how much memory the reader and the solver hold, measured by counting every
+// allocation of this program (operator new, which the standard containers, Eigen's fixed-size
+// vectors and nlohmann's values all go through): estimateSolveCost's figure against steady()'s
+// peak, and inputs over the limits refused while holding little.
+#include "core/choreography_json.h"
+#include "core/samba.h"
+#include "core/solve_cost.h"
+
+#include <doctest/doctest.h>
+
+#include <malloc.h>
+
+#include <cstdlib>
+#include <new>
+#include <random>
+#include <string>
+
+namespace {
+
+size_t heldBytes = 0, peakBytes = 0;
+
+// The most bytes held at once while `work` runs, beyond those held before it.
+template <class Work>
+size_t peakOf(Work&& work) {
+  const size_t before = heldBytes;
+  peakBytes = heldBytes;
+  work();
+  return peakBytes - before;
+}
+
+}  // namespace
+
+void* operator new(size_t size) {
+  void* block = std::malloc(size == 0 ? 1 : size);
+  if (block == nullptr) throw std::bad_alloc();
+  heldBytes += malloc_usable_size(block);
+  if (heldBytes > peakBytes) peakBytes = heldBytes;
+  return block;
+}
+void operator delete(void* block) noexcept {
+  if (block != nullptr) heldBytes -= malloc_usable_size(block);
+  std::free(block);
+}
+void operator delete(void* block, size_t) noexcept { operator delete(block); }
+
+using namespace samba;
+
+namespace {
+
+Choreography randomDance(int n, int frames, Motion motion, unsigned seed) {
+  std::mt19937 random(seed);
+  std::uniform_real_distribution<double> coordinate(0, 400);
+  Choreography c;
+  for (int i = 0; i < n; ++i) {
+    c.start.emplace_back(coordinate(random), coordinate(random));
+    c.end.emplace_back(coordinate(random), coordinate(random));
+  }
+  c.settings.frames = frames;
+  c.settings.motion = motion;
+  c.settings.maxPasses = 4;
+  return c;
+}
+
+}  // namespace
+
+TEST_CASE("estimateSolveCost's bytes bound steady()'s peak, within 1.5 times it") {
+  struct Case {
+    int dancers, frames;
+    Motion motion;
+    bool pinsAndFormations;
+  };
+  const Case cases[] = {{1, 1, Motion::Samba, false},     {3, 1, Motion::Sam, false},
+                        {10, 30, Motion::Samba, false},   {200, 30, Motion::Samba, false},
+                        {40, 400, Motion::Samba, false},  {1000, 4, Motion::Samba, false},
+                        {200, 30, Motion::Lisama, false}, {200, 30, Motion::Linear, false},
+                        {60, 40, Motion::Samba, true},    {60, 40, Motion::Lisama, true}};
+  for (const Case& test : cases) {
+    Choreography c = randomDance(test.dancers, test.frames, test.motion, 3);
+    if (test.pinsAndFormations) {
+      c.formations.push_back({0.3, c.end});
+      c.pins.push_back({0, 0.55, Point(200, 200)});
+      c.pins.push_back({1, 0.551, Point(100, 200)});
+    }
+    const SolveCost cost = estimateSolveCost(c);
+    const double peak = static_cast<double>(peakOf([&] { steady(c); }));
+    CAPTURE(test.dancers);
+    CAPTURE(test.frames);
+    CAPTURE(static_cast<int>(test.motion));
+    CHECK(cost.bytes >= peak);
+    CHECK(cost.bytes <= 1.5 * peak + 8192);
+  }
+}
+
+TEST_CASE("an input over the limits is refused holding little memory") {
+  // 5 million dancers (about 30 MiB of text): refused at the 10,001st, about 0.5 MiB read.
+  std::string start = "{\"start\": [[0,0]";
+  for (int i = 1; i < 5000000; ++i) start += ",[0,0]";
+  start += "], \"end\": []}";
+  std::string error;
+  size_t peak = peakOf([&] { error = parseChoreography(start).error; });
+  CHECK(error == "start: at most 10000 dancers");
+  CHECK(peak < (size_t{4} << 20));
+
+  // A field the format does not have, holding 30 MiB of numbers: refused at its name.
+  std::string unknown = "{\"start\": [[0,0]], \"end\": [[0,0]], \"notes\": [0";
+  for (int i = 1; i < 10000000; ++i) unknown += ",0";
+  unknown += "]}";
+  peak = peakOf([&] { error = parseChoreography(unknown).error; });
+  CHECK(error == "input: unknown field \"notes\"");
+  CHECK(peak < (size_t{1} << 20));
+
+  // A result's frames are not built when it is read as a choreography.
+  std::string result = "{\"start\": [[0,0]], \"end\": [[0,0]], \"frames\": [[[0,0]]";
+  for (int i = 1; i < 2000000; ++i) result += ",[[0,0]]";
+  result += "]}";
+  peak = peakOf([&] { error = parseChoreography(result).error; });
+  CHECK(error == "");
+  CHECK(peak < (size_t{1} << 20));
+
+  // 3000 frames for a steadiness measurement: refused at the 2003rd.
+  std::string frames = "{\"frames\": [[[0,0]]";
+  for (int k = 1; k < 3000; ++k) frames += ",[[0,0]]";
+  frames += "]}";
+  peak = peakOf([&] { error = parseFrames(frames).error; });
+  CHECK(error == "frames: at most 2002 frames");
+  CHECK(peak < (size_t{1} << 20));
+}

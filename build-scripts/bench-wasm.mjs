@@ -3,9 +3,10 @@
 //
 //   node build-scripts/bench-wasm.mjs [path/to/samba-choreo]   (default build/native/samba-choreo)
 //
-// Each case is timed like the native bench: the median wall time of one _solve call, to
-// convergence, over at least 5 runs and about 0.5 s. Prints one JSON line per case, then a
-// Markdown table with the WebAssembly-to-native ratio when the native tool is there.
+// Each case is timed like the native bench: the median wall time of one _solve call (the JSON text
+// read by the core, then solved to convergence), over at least 5 runs and about 0.5 s. Prints one
+// JSON line per case, then a Markdown table with the WebAssembly-to-native ratio when the native
+// tool is there.
 import { execFileSync } from 'node:child_process';
 import { existsSync, readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
@@ -19,7 +20,6 @@ const root = fileURLToPath(new URL('../', import.meta.url));
 const nativeTool = process.argv[2] ?? `${root}build/native/samba-choreo`;
 const solver = await createSolver({ wasmBinary: readFileSync(`${root}web/wasm/samba-core.wasm`) });
 
-const flat = (points) => Float64Array.from(points.flat());
 const median = (values) => {
   const sorted = [...values].sort((a, b) => a - b);
   const middle = Math.floor(sorted.length / 2);
@@ -29,12 +29,11 @@ const median = (values) => {
 const wasmLines = [];
 for (const { name, json } of solver.module._benchCases()) {
   const { choreography } = solver.validate(json);
-  const args = [flat(choreography.start), flat(choreography.end), new Float64Array(), new Float64Array(), new Float64Array(), choreography.settings];
   const milliseconds = [];
   let answer;
   while (milliseconds.length < MIN_RUNS || milliseconds.reduce((a, b) => a + b, 0) < MIN_MILLISECONDS_PER_CASE) {
     const began = performance.now();
-    answer = solver.module._solve(...args);
+    answer = solver.module._solve(json);
     milliseconds.push(performance.now() - began);
   }
   if (answer.message) throw new Error(`${name}: ${answer.message}`);

@@ -22,15 +22,6 @@ export async function createSolver({ wasmBinary } = {}) {
   return new Solver(module);
 }
 
-function flatPoints(points) {
-  const flat = new Float64Array(points.length * 2);
-  points.forEach(([x, y], i) => {
-    flat[2 * i] = x;
-    flat[2 * i + 1] = y;
-  });
-  return flat;
-}
-
 // The flat (f + 2) * n * 2 frames as f + 2 arrays of n [x, y] points.
 export function framesToPoints(frames, n) {
   const count = n === 0 ? 0 : frames.length / (2 * n);
@@ -63,22 +54,10 @@ class Solver {
   // history: Float64Array, times?: Float64Array (each frame's time, when the solver gives them)}. Throws SambaError when the core rejects the input or (never expected) a
   // coordinate comes out non-finite, so no NaN reaches a drawing.
   solveFlat(choreography) {
-    const n = choreography.start.length;
-    const pins = choreography.pins ?? [];
-    const formations = choreography.formations ?? [];
-    const pinValues = new Float64Array(pins.length * 4);
-    pins.forEach((pin, p) => pinValues.set([pin.dancer, pin.t, pin.at[0], pin.at[1]], 4 * p));
-    const formationPoints = new Float64Array(formations.length * n * 2);
-    formations.forEach((formation, k) => formationPoints.set(flatPoints(formation.at), k * n * 2));
-    const answer = this.module._solve(
-      flatPoints(choreography.start),
-      flatPoints(choreography.end),
-      pinValues,
-      Float64Array.from(formations, (formation) => formation.t),
-      formationPoints,
-      choreography.settings ?? {},
-    );
+    // As JSON text, so that the core's one reader checks it, with the messages samba-choreo gives.
+    const answer = this.module._solve(JSON.stringify(choreography));
     if (answer.message) throw new SambaError(answer.message);
+    const n = choreography.start.length;
     if (!answer.frames.every(Number.isFinite)) throw new SambaError('the solver produced a non-finite coordinate');
     const out = { n, frames: answer.frames, passes: answer.passes, error: answer.error, history: answer.history };
     // The solver gives each frame's time when pins or key formations fall between evenly spaced

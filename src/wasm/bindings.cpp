@@ -1,9 +1,10 @@
 // bindings.cpp: the one Embind file over the SAMBA core, for the browser and Node.
 //
-// Numbers cross as typed arrays (one copy each way, no per-point JS objects). Every entry point
-// returns an object whose `message` is "" on success and otherwise the core's explanation; the JS
-// wrapper (web/samba.js) turns a message into a thrown SambaError. Nothing is thrown across the
-// boundary: with this Emscripten a C++ exception reaching JS would arrive as a bare number.
+// A choreography crosses as its JSON text, read by the core's one reader (the same checks and
+// messages as samba-choreo); results cross as typed arrays. Every entry point returns an object
+// whose `message` is "" on success and otherwise the core's explanation; the JS wrapper
+// (web/samba.js) turns a message into a thrown SambaError. Nothing is thrown across the boundary:
+// with this Emscripten a C++ exception reaching JS would arrive as a bare number.
 #include <emscripten/bind.h>
 #include <emscripten/val.h>
 
@@ -14,16 +15,12 @@
 #include "cli/bench_cases.h"
 #include "choreography.h"
 #include "choreography_json.h"
+#include "choreography_text.h"
 #include "samba.h"
-#include "validation.h"
 
 using emscripten::val;
 
 namespace {
-
-std::vector<double> numbers(const val& array) {
-  return emscripten::convertJSArrayToNumberVector<double>(array);
-}
 
 val failure(const std::string& message) {
   val out = val::object();
@@ -36,79 +33,36 @@ val float64Array(const std::vector<double>& values) {
   return val(emscripten::typed_memory_view(values.size(), values.data())).call<val>("slice");
 }
 
-samba::Formation formation(const std::vector<double>& flat, size_t first, size_t count) {
-  samba::Formation points(count);
-  for (size_t i = 0; i < count; ++i) points[i] = samba::Point(flat[first + 2 * i], flat[first + 2 * i + 1]);
-  return points;
-}
-
-// Reads the settings object ({motion, frames, radius, spread, schedule, step, maxPasses, tolerance});
-// a missing field keeps the core's default. Returns "" or a message naming the bad field.
-std::string readSettings(const val& object, samba::Settings& settings) {
-  auto has = [&](const char* key) { return !object[key].isUndefined() && !object[key].isNull(); };
-  if (has("motion")) {
-    static const std::pair<const char*, samba::Motion> motions[] = {
-        {"linear", samba::Motion::Linear}, {"dynamic", samba::Motion::Dynamic},
-        {"spiral", samba::Motion::Spiral}, {"sam", samba::Motion::Sam},
-        {"lisama", samba::Motion::Lisama}, {"samba", samba::Motion::Samba}};
-    const std::string name = object["motion"].as<std::string>();
-    bool known = false;
-    for (const auto& [motionName, motion] : motions)
-      if (name == motionName) settings.motion = motion, known = true;
-    if (!known) return "settings.motion: unknown motion \"" + name + "\"";
-  }
-  if (has("schedule")) {
-    const std::string name = object["schedule"].as<std::string>();
-    if (name == "halving") settings.schedule = samba::Schedule::Halving;
-    else if (name == "fixed") settings.schedule = samba::Schedule::Fixed;
-    else return "settings.schedule: unknown schedule \"" + name + "\"";
-  }
-  if (has("frames")) settings.frames = object["frames"].as<int>();
-  if (has("radius")) settings.radius = object["radius"].as<double>();
-  if (has("spread")) settings.spread = object["spread"].as<int>();
-  if (has("step")) settings.step = object["step"].as<double>();
-  if (has("maxPasses")) settings.maxPasses = object["maxPasses"].as<int>();
-  if (has("tolerance")) settings.tolerance = object["tolerance"].as<double>();
+// The text a JS caller passed, copied into the module's memory only when it can be a choreography:
+// a string, and no longer than the core reads (a UTF-16 unit is at least one UTF-8 byte, so a longer
+// string is over the limit), so a huge string never grows the WebAssembly heap; and Unicode text,
+// since this Emscripten's UTF-8 encoder pairs a lone surrogate with whatever follows it (a quote
+// included) and the core would read other text than the caller's. "" or a message.
+std::string textArgument(const val& text, std::string& bytes) {
+  if (!text.isString()) return "a choreography must be given as JSON text";
+  if (text["length"].as<double>() > static_cast<double>(samba::kMaxInputBytes)) return "input is over 64 MiB";
+  // String.prototype.isWellFormed is in every browser the page supports; where it is missing the
+  // check is left to the reader.
+  if (!text["isWellFormed"].isUndefined() && !text.call<bool>("isWellFormed"))
+    return "input: not Unicode text (a lone UTF-16 surrogate)";
+  bytes = text.as<std::string>();
   return "";
 }
 
-// start, end: n (x, y) pairs; pins: (dancer, t, x, y) quadruples; formationTimes: k times;
-// formationPoints: k formations of n (x, y) pairs. Returns {message, frames, times, passes, error,
-// history} with frames flat: one formation of n (x, y) pairs per time (f + 2 of them, more when pins
-// or key formations add frames, see src/core/timeline.h).
-val solve(const val& startArray, const val& endArray, const val& pinArray, const val& formationTimeArray,
-          const val& formationPointArray, const val& settingsObject) {
+// Reads a choreography's JSON text (a file, a link, or the page's own state) with the core's one
+// reader and solves it. Returns {message, frames, times, passes, error, history} with frames flat:
+// one formation of n (x, y) pairs per time (f + 2 of them, more when pins or key formations add
+// frames, see src/core/timeline.h).
+val solve(const val& text) {
   try {
-    const std::vector<double> start = numbers(startArray), end = numbers(endArray), pins = numbers(pinArray),
-                              formationTimes = numbers(formationTimeArray),
-                              formationPoints = numbers(formationPointArray);
-    if (start.size() % 2 != 0) return failure("start: an odd count of coordinates");
-    if (end.size() % 2 != 0) return failure("end: an odd count of coordinates");
-    if (pins.size() % 4 != 0) return failure("pins: not (dancer, t, x, y) quadruples");
-    const size_t n = start.size() / 2;
-    if (formationPoints.size() != formationTimes.size() * 2 * n)
-      return failure("formations: each key formation needs one point per dancer");
+    std::string bytes;
+    if (std::string message = textArgument(text, bytes); !message.empty()) return failure(message);
+    const samba::ParsedChoreography parsed = samba::parseChoreography(bytes);
+    if (!parsed.error.empty()) return failure(parsed.error);
 
-    samba::Choreography choreography;
-    choreography.start = formation(start, 0, n);
-    choreography.end = formation(end, 0, end.size() / 2);
-    for (size_t p = 0; p < pins.size(); p += 4) {
-      samba::Pin pin;
-      pin.dancer = static_cast<int>(pins[p]);
-      if (pin.dancer != pins[p]) return failure("pins: a dancer index is not an integer");
-      pin.t = pins[p + 1];
-      pin.at = samba::Point(pins[p + 2], pins[p + 3]);
-      choreography.pins.push_back(pin);
-    }
-    for (size_t k = 0; k < formationTimes.size(); ++k)
-      choreography.formations.push_back({formationTimes[k], formation(formationPoints, k * 2 * n, n)});
-    if (std::string message = readSettings(settingsObject, choreography.settings); !message.empty())
-      return failure(message);
-    if (std::string message = samba::checkChoreography(choreography); !message.empty()) return failure(message);
-
-    const samba::Result result = samba::steady(choreography);
+    const samba::Result result = samba::steady(parsed.value);
     std::vector<double> frames;
-    frames.reserve(result.frames.size() * n * 2);
+    frames.reserve(result.frames.size() * parsed.value.start.size() * 2);
     for (const samba::Formation& frame : result.frames)
       for (const samba::Point& point : frame) frames.push_back(point.x()), frames.push_back(point.y());
 
@@ -125,16 +79,25 @@ val solve(const val& startArray, const val& endArray, const val& pinArray, const
   }
 }
 
-// Parses and checks a choreography file's text with the core's one validator. Returns
-// {message, json}: json is the normalized choreography (every default filled in) when message is "".
-val validate(const std::string& text) {
+// Reads a choreography file's or link's text with the core (choreography_text.h). Returns {message,
+// json, cost}: json is the normalized choreography (every default filled in) and cost what solving
+// it takes ({frames, bytes, pairsBeforePasses, pairsPerPass, passCap}, solve_cost.h) when message is "".
+val validate(const val& text) {
   try {
-    auto parsed = samba::parseChoreography(text);
-    if (!parsed.error.empty()) return failure(parsed.error);
-    if (std::string message = samba::checkChoreography(parsed.value); !message.empty()) return failure(message);
+    std::string bytes;
+    if (std::string message = textArgument(text, bytes); !message.empty()) return failure(message);
+    const samba::ChoreographyText read = samba::readChoreographyText(bytes);
+    if (!read.error.empty()) return failure(read.error);
+    val cost = val::object();
+    cost.set("frames", read.cost.frames);
+    cost.set("bytes", read.cost.bytes);
+    cost.set("pairsBeforePasses", read.cost.pairsBeforePasses);
+    cost.set("pairsPerPass", read.cost.pairsPerPass);
+    cost.set("passCap", read.cost.passCap);
     val out = val::object();
     out.set("message", std::string());
-    out.set("json", samba::writeChoreography(parsed.value));
+    out.set("json", read.normalized);
+    out.set("cost", cost);
     return out;
   } catch (const std::exception& exception) {
     return failure(std::string("validation failed: ") + exception.what());

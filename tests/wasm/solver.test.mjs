@@ -133,15 +133,16 @@ describe('results', () => {
   }
 });
 
+const rejects = (run, pattern) => {
+  assert.throws(run, (error) => {
+    assert.ok(error instanceof SambaError, `not a SambaError: ${error}`);
+    assert.ok(error instanceof Error);
+    assert.match(error.message, pattern);
+    return true;
+  });
+};
+
 describe('errors cross as SambaError with the core message', () => {
-  const rejects = (run, pattern) => {
-    assert.throws(run, (error) => {
-      assert.ok(error instanceof SambaError, `not a SambaError: ${error}`);
-      assert.ok(error instanceof Error);
-      assert.match(error.message, pattern);
-      return true;
-    });
-  };
 
   test('malformed JSON', () => rejects(() => solver.validate('{"start": [[1, 2]'), /malformed JSON/));
   test('a field the format does not have', () =>
@@ -155,10 +156,88 @@ describe('errors cross as SambaError with the core message', () => {
   });
   test('text over 1 MiB is refused before parsing', () =>
     rejects(() => solver.validate(`{"start": [[1, 2]], "end": [[3, 4]]}${' '.repeat(MAX_TEXT_BYTES)}`), /larger than 1 MiB/));
-  test('NaN handed to solve', () => rejects(() => solver.solve({ start: [[NaN, 0]], end: [[0, 0]] }), /start\[0\]\[0\]: not a finite number/));
+  // solve hands the choreography to the core's reader as JSON text, where NaN is written null.
+  test('NaN handed to solve', () => rejects(() => solver.solve({ start: [[NaN, 0]], end: [[0, 0]] }), /^start\[0\]\[0\]: must be a number$/));
   test('a motion for another group size', () =>
     rejects(() => solver.solve({ start: [[0, 0], [1, 0], [2, 2]], end: [[0, 0], [1, 0], [2, 2]], settings: { motion: 'spiral' } }), /settings\.motion/));
   test('an unknown motion', () => rejects(() => solver.solve({ start: [[0, 0]], end: [[1, 1]], settings: { motion: 'tango' } }), /unknown motion "tango"/));
+});
+
+// The choreography that solve receives (the page's own state, after edits) goes through the same
+// reader as a file: the very messages samba-choreo prints for the same input.
+describe('solve reads its input with the core reader, as samba-choreo steady does', () => {
+  const base = { start: [[0, 0], [100, 0], [200, 50]], end: [[50, 100], [150, 100], [250, 150]] };
+  const refusals = {
+    'frames 30.7': [{ ...base, settings: { frames: 30.7 } }, 'settings.frames: must be an integer'],
+    'frames as a string': [{ ...base, settings: { frames: '30' } }, 'settings.frames: must be an integer'],
+    'frames over the limit': [{ ...base, settings: { frames: 2001 } }, 'settings.frames: must be 1..2000'],
+    'spread 2.5': [{ ...base, settings: { spread: 2.5 } }, 'settings.spread: must be an integer'],
+    'maxPasses true': [{ ...base, settings: { maxPasses: true } }, 'settings.maxPasses: must be an integer'],
+    'radius as a string': [{ ...base, settings: { radius: '150' } }, 'settings.radius: must be a number'],
+    'a NaN pin dancer': [{ ...base, pins: [{ dancer: NaN, t: 0.5, at: [1, 2] }] }, 'pins[0].dancer: must be an integer'],
+    'a huge pin dancer': [{ ...base, pins: [{ dancer: 1e300, t: 0.5, at: [1, 2] }] }, 'pins[0].dancer: no dancer 2147483647'],
+    'a fractional pin dancer': [{ ...base, pins: [{ dancer: 1.5, t: 0.5, at: [1, 2] }] }, 'pins[0].dancer: must be an integer'],
+    'a pin dancer as a string': [{ ...base, pins: [{ dancer: '1', t: 0.5, at: [1, 2] }] }, 'pins[0].dancer: must be an integer'],
+    'an Infinity pin time': [{ ...base, pins: [{ dancer: 1, t: Infinity, at: [1, 2] }] }, 'pins[0].t: must be a number'],
+    'a setting the format does not have': [{ ...base, settings: { frame: 30 } }, 'settings: unknown field "frame"'],
+  };
+  for (const [name, [choreography, message]] of Object.entries(refusals)) {
+    test(name, () => {
+      assert.throws(() => solver.solve(choreography), (error) => {
+        assert.ok(error instanceof SambaError, `not a SambaError: ${error}`);
+        assert.equal(error.message, message);
+        return true;
+      });
+      // samba-choreo refuses the same file with the same message.
+      const file = join(scratch, 'refused.json');
+      writeFileSync(file, JSON.stringify(choreography));
+      assert.throws(() => execFileSync(nativeTool, ['steady', file], { encoding: 'utf8', stdio: 'pipe' }), (error) => {
+        assert.equal(error.status, 2);
+        assert.equal(error.stderr, `samba-choreo: ${file}: ${message}\n`);
+        return true;
+      });
+    });
+  }
+
+  test('a choreography that is not JSON text is refused by the module', () => {
+    assert.equal(solver.module._solve(undefined).message, 'a choreography must be given as JSON text');
+    assert.equal(solver.module._validate(42).message, 'a choreography must be given as JSON text');
+  });
+
+  test('text over 64 MiB is refused before it is copied into the module', () => {
+    const grown = () => solver.module.HEAPU8.length;
+    const before = grown();
+    const huge = ' '.repeat(64 * 1024 * 1024 + 1);
+    assert.equal(solver.module._solve(huge).message, 'input is over 64 MiB');
+    assert.equal(solver.module._validate(huge).message, 'input is over 64 MiB');
+    assert.equal(grown(), before);
+  });
+
+  test('over the limits, refused with the field named', () => {
+    const many = Array.from({ length: 10001 }, (_, i) => [i, 0]);
+    rejects(() => solver.solve({ start: many, end: many }), /^start: at most 10000 dancers$/);
+    rejects(() => solver.validate(JSON.stringify({ start: [[0, 0]], end: [[1, 1]], pins: Array(10001).fill({}) })), /^pins: at most 10000 pins$/);
+  });
+
+  test('text that is not Unicode is refused, never read as other text', () => {
+    // A lone surrogate is text JS can hold and UTF-8 cannot encode.
+    const lone = '{"start": [[0, 0]], "end": [[0, 0]], "dancers": [{"name": "\ud800"}]}';
+    rejects(() => solver.validate(lone), /^input: not Unicode text \(a lone UTF-16 surrogate\)$/);
+    // JSON's own escape for one (JSON.stringify writes a lone surrogate so) is refused by the reader.
+    rejects(() => solver.solve({ start: [[0, 0]], end: [[0, 0]], settings: { motion: '\udc00' } }), /surrogate U\+DC00\.\.U\+DFFF must follow/);
+    rejects(() => solver.validate('{"start": [[0, 0]], "end": [[0, 0]], "dancers": [{"name": "\\ud800"}]}'), /malformed JSON at byte \d+: .*surrogate/);
+  });
+});
+
+test('validate gives the cost of solving, as samba-choreo cost does', () => {
+  const choreography = { start: randomPoints(40, 3), end: randomPoints(40, 5), pins: [{ dancer: 2, t: 0.52, at: [400, 250] }], settings: { frames: 60 } };
+  const answer = solver.module._validate(JSON.stringify(choreography));
+  assert.equal(answer.message, '');
+  const file = join(scratch, 'cost.json');
+  writeFileSync(file, JSON.stringify(choreography));
+  const native = JSON.parse(execFileSync(nativeTool, ['cost', file], { encoding: 'utf8' }));
+  assert.deepEqual({ ...answer.cost }, native);
+  assert.equal(answer.cost.frames, solver.solve(choreography).frames.length);
 });
 
 test('validate returns the normalized choreography with the same number bits', () => {

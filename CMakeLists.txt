@@ -16,6 +16,28 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 # they compute the same bits.
 add_compile_options(-ffp-contract=off)
 
+# SAMBA_SANITIZE: everything built with AddressSanitizer and UndefinedBehaviorSanitizer, stopping at
+# the first report (build-scripts/test.sh builds it in build/asan). With clang the core is also
+# instrumented for libFuzzer and the fuzz targets of tests/fuzz are built.
+# The test programs' own code is built without optimisation there: it halves their build time, and
+# the work they test runs in the core, optimised.
+option(SAMBA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+set(SAMBA_FUZZ OFF)
+set(SAMBA_TEST_OPTIONS -Wall -Wextra)
+if(SAMBA_SANITIZE)
+  add_compile_options(-O1 -fno-omit-frame-pointer -fsanitize=address,undefined
+                      -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+  list(APPEND SAMBA_TEST_OPTIONS -O0)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    set(SAMBA_FUZZ ON)
+    # File and line in reports at a fraction of the build time of full debug information.
+    add_compile_options(-gline-tables-only)
+  else()
+    add_compile_options(-g1)
+  endif()
+endif()
+
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)
 
@@ -39,24 +61,33 @@ else()
   target_link_libraries(samba-choreo PRIVATE samba_core samba_bench_cases)
   target_compile_options(samba-choreo PRIVATE -Wall -Wextra)
 
-  file(GLOB SAMBA_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/native/*.cpp)
+  # doctest's main, compiled once for the three test programs.
+  add_library(samba_doctest_main OBJECT tests/native/main.cpp)
+  target_link_libraries(samba_doctest_main PUBLIC doctest::doctest)
+  target_compile_options(samba_doctest_main PRIVATE ${SAMBA_TEST_OPTIONS})
+
+  file(GLOB SAMBA_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/native/test_*.cpp)
   add_executable(samba_tests ${SAMBA_TEST_SOURCES})
-  target_link_libraries(samba_tests PRIVATE samba_core samba_bench_cases doctest::doctest)
-  target_compile_options(samba_tests PRIVATE -Wall -Wextra)
+  target_link_libraries(samba_tests PRIVATE samba_core samba_bench_cases samba_doctest_main)
+  target_compile_options(samba_tests PRIVATE ${SAMBA_TEST_OPTIONS})
   add_test(NAME samba_tests COMMAND samba_tests)
 
   # Counts every allocation of its own process (tests/memory), so it is a program of its own.
-  add_executable(samba_memory_tests tests/memory/test_memory.cpp tests/native/main.cpp)
-  target_link_libraries(samba_memory_tests PRIVATE samba_core doctest::doctest)
-  target_compile_options(samba_memory_tests PRIVATE -Wall -Wextra)
+  add_executable(samba_memory_tests tests/memory/test_memory.cpp)
+  target_link_libraries(samba_memory_tests PRIVATE samba_core samba_doctest_main)
+  target_compile_options(samba_memory_tests PRIVATE ${SAMBA_TEST_OPTIONS})
   add_test(NAME samba_memory_tests COMMAND samba_memory_tests)
 
   # The command-line tests run the built samba-choreo (exit codes, messages, files, pipes).
-  add_executable(samba_cli_tests tests/cli/test_cli.cpp tests/native/main.cpp)
-  target_link_libraries(samba_cli_tests PRIVATE samba_core doctest::doctest)
-  target_compile_options(samba_cli_tests PRIVATE -Wall -Wextra)
+  add_executable(samba_cli_tests tests/cli/test_cli.cpp)
+  target_link_libraries(samba_cli_tests PRIVATE samba_core samba_doctest_main)
+  target_compile_options(samba_cli_tests PRIVATE ${SAMBA_TEST_OPTIONS})
   target_compile_definitions(samba_cli_tests PRIVATE
                              SAMBA_CHOREO_PATH="$<TARGET_FILE:samba-choreo>")
   add_dependencies(samba_cli_tests samba-choreo)
   add_test(NAME samba_cli_tests COMMAND samba_cli_tests)
+
+  if(SAMBA_FUZZ)
+    add_subdirectory(tests/fuzz)
+  endif()
 endif()

@@ -8,6 +8,7 @@ cd "$(dirname "$0")/.."
 # tool came from elsewhere (for example Node.js and npm from NodeSource instead of Debian).
 required=(
   cmake:cmake g++:g++ make:make git:git
+  clang:clang++ libclang-rt-14-dev
   libeigen3-dev doctest-dev nlohmann-json3-dev
   emscripten:emcc nodejs:node npm:npm chromium:chromium
 )

@@ -30,6 +30,8 @@ size_t peakOf(Work&& work) {
 
 }  // namespace
 
+// Every replaceable form but the over-aligned ones (nothing here asks for more than 16 bytes'
+// alignment), so that no allocation escapes the count and each block is freed by its own kind.
 void* operator new(size_t size) {
   void* block = std::malloc(size == 0 ? 1 : size);
   if (block == nullptr) throw std::bad_alloc();
@@ -37,15 +39,37 @@ void* operator new(size_t size) {
   if (heldBytes > peakBytes) peakBytes = heldBytes;
   return block;
 }
+void* operator new[](size_t size) { return operator new(size); }
+void* operator new(size_t size, const std::nothrow_t&) noexcept {
+  try {
+    return operator new(size);
+  } catch (const std::bad_alloc&) {
+    return nullptr;
+  }
+}
+void* operator new[](size_t size, const std::nothrow_t&) noexcept { return operator new(size, std::nothrow); }
 void operator delete(void* block) noexcept {
   if (block != nullptr) heldBytes -= malloc_usable_size(block);
   std::free(block);
 }
+void operator delete[](void* block) noexcept { operator delete(block); }
 void operator delete(void* block, size_t) noexcept { operator delete(block); }
+void operator delete[](void* block, size_t) noexcept { operator delete(block); }
+void operator delete(void* block, const std::nothrow_t&) noexcept { operator delete(block); }
+void operator delete[](void* block, const std::nothrow_t&) noexcept { operator delete(block); }
 
 using namespace samba;
 
 namespace {
+
+// `item` written `count` times, built by doubling (a few appends, even unoptimised).
+std::string repeated(const std::string& item, size_t count) {
+  std::string text;
+  std::string power = item;
+  for (; count > 0; count /= 2, power += power)
+    if (count % 2 == 1) text += power;
+  return text;
+}
 
 Choreography randomDance(int n, int frames, Motion motion, unsigned seed) {
   std::mt19937 random(seed);
@@ -93,34 +117,28 @@ TEST_CASE("estimateSolveCost's bytes bound steady()'s peak, within 1.5 times it"
 
 TEST_CASE("an input over the limits is refused holding little memory") {
   // 5 million dancers (about 30 MiB of text): refused at the 10,001st, about 0.5 MiB read.
-  std::string start = "{\"start\": [[0,0]";
-  for (int i = 1; i < 5000000; ++i) start += ",[0,0]";
-  start += "], \"end\": []}";
+  const std::string start = "{\"start\": [[0,0]" + repeated(",[0,0]", 4999999) + "], \"end\": []}";
   std::string error;
   size_t peak = peakOf([&] { error = parseChoreography(start).error; });
   CHECK(error == "start: at most 10000 dancers");
   CHECK(peak < (size_t{4} << 20));
 
   // A field the format does not have, holding 30 MiB of numbers: refused at its name.
-  std::string unknown = "{\"start\": [[0,0]], \"end\": [[0,0]], \"notes\": [0";
-  for (int i = 1; i < 10000000; ++i) unknown += ",0";
-  unknown += "]}";
+  const std::string unknown =
+      "{\"start\": [[0,0]], \"end\": [[0,0]], \"notes\": [0" + repeated(",0", 9999999) + "]}";
   peak = peakOf([&] { error = parseChoreography(unknown).error; });
   CHECK(error == "input: unknown field \"notes\"");
   CHECK(peak < (size_t{1} << 20));
 
   // A result's frames are not built when it is read as a choreography.
-  std::string result = "{\"start\": [[0,0]], \"end\": [[0,0]], \"frames\": [[[0,0]]";
-  for (int i = 1; i < 2000000; ++i) result += ",[[0,0]]";
-  result += "]}";
+  const std::string result =
+      "{\"start\": [[0,0]], \"end\": [[0,0]], \"frames\": [[[0,0]]" + repeated(",[[0,0]]", 1999999) + "]}";
   peak = peakOf([&] { error = parseChoreography(result).error; });
   CHECK(error == "");
   CHECK(peak < (size_t{1} << 20));
 
   // 3000 frames for a steadiness measurement: refused at the 2003rd.
-  std::string frames = "{\"frames\": [[[0,0]]";
-  for (int k = 1; k < 3000; ++k) frames += ",[[0,0]]";
-  frames += "]}";
+  const std::string frames = "{\"frames\": [[[0,0]]" + repeated(",[[0,0]]", 2999) + "]}";
   peak = peakOf([&] { error = parseFrames(frames).error; });
   CHECK(error == "frames: at most 2002 frames");
   CHECK(peak < (size_t{1} << 20));

@@ -385,12 +385,13 @@ TEST_CASE("arrays past their limit are refused as the parser reaches them") {
         "end: at most 10000 points");
   CHECK(errorOf(lineFile(3, ",\"formations\": [{\"t\": 0.5, \"at\": " + pointList(10001) + "}], oops")) ==
         "formations[0].at: at most 10000 points");
-  CHECK(errorOf(lineFile(3, ",\"formations\": " + list(101, "{}") + ", oops")) ==
+  CHECK(errorOf(lineFile(3, ",\"formations\": " + list(101, "0") + ", oops")) ==
         "formations: at most 100 formations");
   CHECK(errorOf(lineFile(3, ",\"links\": " + list(100001, "[0,1]") + ", oops")) ==
         "links: at most 100000 links");
-  CHECK(errorOf(lineFile(3, ",\"pins\": " + list(10001, "{}") + ", oops")) == "pins: at most 10000 pins");
-  CHECK(errorOf(lineFile(3, ",\"dancers\": " + list(10001, "{}") + ", oops")) ==
+  // The count is checked before the entries are: numbers in place of objects are refused by count.
+  CHECK(errorOf(lineFile(3, ",\"pins\": " + list(10001, "0") + ", oops")) == "pins: at most 10000 pins");
+  CHECK(errorOf(lineFile(3, ",\"dancers\": " + list(10001, "0") + ", oops")) ==
         "dancers: at most 10000 entries");
   // A field the format does not have is refused at its name, before its value is read.
   CHECK(errorOf("{\"title\": [1, 2, oops") == "input: unknown field \"title\"");

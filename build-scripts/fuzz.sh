@@ -1,0 +1,49 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer targets of tests/fuzz in the sanitizer build (build/asan: clang,
+# AddressSanitizer, UndefinedBehaviorSanitizer) and runs each for SECONDS seconds (default 60), one
+# after the other:
+#   fuzz_choreography  the choreography reader and validation (samba-choreo steady's input)
+#   fuzz_frames        the result reader (samba-choreo steadiness's input) and the steadiness error
+#   fuzz_link          the WebAssembly module's reader of a file or link's text (readChoreographyText)
+# Seeds: the web examples and their results (build-scripts/fuzz-seeds.mjs) and the tests' bad inputs
+# (tests/fuzz/seeds/bad). Inputs found to reach new code are kept in build/fuzz/corpus/TARGET, so a
+# later run goes on from there; a crash, a sanitizer report or a failed check stops the run with the
+# input saved as build/fuzz/artifacts/TARGET-crash-*, and the script fails. Each run's figures
+# (executions, coverage) are in build/fuzz/TARGET.log and summed up on standard output.
+#
+#   build-scripts/fuzz.sh [SECONDS]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+seconds=${1:-60}
+targets=(fuzz_choreography fuzz_frames fuzz_link)
+
+cmake -S . -B build/asan -DCMAKE_BUILD_TYPE=Sanitize -DCMAKE_CXX_COMPILER=clang++ -DSAMBA_SANITIZE=ON >/dev/null
+cmake --build build/asan -j2 --target "${targets[@]}" samba-choreo
+
+seeds=build/fuzz/seeds
+node build-scripts/fuzz-seeds.mjs build/asan/samba-choreo "$seeds"
+mkdir -p build/fuzz/artifacts
+
+for target in "${targets[@]}"; do
+  case $target in
+    fuzz_choreography) inputs=("$seeds/examples" "$seeds/results" tests/fuzz/seeds/bad) ;;
+    fuzz_frames) inputs=("$seeds/results" tests/fuzz/seeds/bad) ;;
+    fuzz_link) inputs=("$seeds/examples" tests/fuzz/seeds/bad) ;;
+  esac
+  corpus=build/fuzz/corpus/$target
+  mkdir -p "$corpus"
+  log=build/fuzz/$target.log
+  # -max_len 16384: room for every seed and for a few hundred dancers; -timeout: an input that takes
+  # longer than 10 s counts as a hang.
+  if ! "build/asan/tests/fuzz/$target" -max_total_time="$seconds" -max_len=16384 -timeout=10 -rss_limit_mb=2048 \
+      -dict=tests/fuzz/json.dict -print_final_stats=1 -artifact_prefix="build/fuzz/artifacts/$target-" \
+      "$corpus" "${inputs[@]}" >"$log" 2>&1; then
+    tail -n 40 "$log" >&2
+    echo "fuzz.sh: $target failed; the input is in build/fuzz/artifacts/ (log: $log)" >&2
+    exit 1
+  fi
+  executions=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log")
+  coverage=$(grep -o 'cov: [0-9]* ft: [0-9]*' "$log" | tail -n 1)
+  echo "fuzz.sh: $target: $executions executions in ${seconds} s, $coverage, corpus $(ls "$corpus" | wc -l) inputs, no crash"
+done

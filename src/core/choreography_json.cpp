@@ -175,35 +175,35 @@ json parseText(const std::string& text, const InputShape& shape) {
 
 // The reader of choreographies: a result's own fields are ignored, so a result reads as its
 // choreography.
-const InputShape kChoreographyShape{
-    {"format", "version", "start", "end", "dancers", "links", "pins", "formations", "settings"},
-    {"frames", "times", "passes", "error", "history"},
-    true,
-    {{"start", kMaxDancers, "dancers"},
-     {"end", kMaxDancers, "points"},
-     {"dancers", kMaxDancers, "entries"},
-     {"links", kMaxLinks, "links"},
-     {"pins", kMaxPins, "pins"},
-     {"formations", kMaxFormations, "formations"},
-     {"formations[].at", kMaxDancers, "points"}}};
+InputShape choreographyShape() {
+  return {{"format", "version", "start", "end", "dancers", "links", "pins", "formations", "settings"},
+          {"frames", "times", "passes", "error", "history"},
+          true,
+          {{"start", kMaxDancers, "dancers"},
+           {"end", kMaxDancers, "points"},
+           {"dancers", kMaxDancers, "entries"},
+           {"links", kMaxLinks, "links"},
+           {"pins", kMaxPins, "pins"},
+           {"formations", kMaxFormations, "formations"},
+           {"formations[].at", kMaxDancers, "points"}}};
+}
 
 // The reader of steadiness inputs: everything but frames and settings is ignored.
-const InputShape kFramesShape{{"frames", "settings"},
-                              {},
-                              false,
-                              {{"frames", kMaxIntermediateFrames + 2, "frames"},
-                               {"frames[]", kMaxDancers, "points"}}};
+InputShape framesShape() {
+  return {{"frames", "settings"},
+          {},
+          false,
+          {{"frames", kMaxIntermediateFrames + 2, "frames"}, {"frames[]", kMaxDancers, "points"}}};
+}
 
 std::string at(const std::string& path, size_t i) { return path + "[" + std::to_string(i) + "]"; }
 
-void requireObject(const json& j, const std::string& path, const std::vector<std::string>& known,
-                   const std::vector<std::string>& ignored = {}) {
+void requireObject(const json& j, const std::string& path, const std::vector<std::string>& known) {
   if (!j.is_object()) throw InputError((path.empty() ? "input" : path) + ": must be an object");
   for (auto item = j.begin(); item != j.end(); ++item) {
     const std::string& key = item.key();
     bool listed = false;
     for (const std::string& name : known) listed = listed || key == name;
-    for (const std::string& name : ignored) listed = listed || key == name;
     if (!listed) throw InputError((path.empty() ? "input" : path) + ": unknown field " + quotedName(key));
   }
 }
@@ -355,11 +355,9 @@ std::vector<KeyFormation> readFormations(const json& j) {
   return formations;
 }
 
-Choreography readChoreography(const json& j) {
-  requireObject(j, "",
-                {"format", "version", "start", "end", "dancers", "links", "pins", "formations",
-                 "settings"},
-                {"frames", "times", "passes", "error", "history"});
+Choreography readChoreography(const json& j, const std::vector<std::string>& fields) {
+  // The parser has refused unknown fields already and skipped those of a result.
+  requireObject(j, "", fields);
   if (j.contains("format") && j["format"] != "samba") throw InputError("format: must be \"samba\"");
   if (j.contains("version")) {
     int version = readInteger(j["version"], "version");
@@ -448,7 +446,8 @@ std::string dump(const ordered_json& j) {
 ParsedChoreography parseChoreography(const std::string& text) {
   ParsedChoreography parsed;
   try {
-    parsed.value = readChoreography(parseText(text, kChoreographyShape));
+    const InputShape shape = choreographyShape();
+    parsed.value = readChoreography(parseText(text, shape), shape.read);
     parsed.error = checkChoreography(parsed.value);
   } catch (const InputError& e) {
     parsed.error = printableText(e.what());
@@ -459,7 +458,7 @@ ParsedChoreography parseChoreography(const std::string& text) {
 ParsedFrames parseFrames(const std::string& text) {
   ParsedFrames parsed;
   try {
-    json j = parseText(text, kFramesShape);
+    json j = parseText(text, framesShape());
     if (!j.is_object()) throw InputError("input: must be an object");
     if (!j.contains("frames")) throw InputError("frames: missing (it is required)");
     const json& frames = requireArray(j["frames"], "frames", "formations");

@@ -123,6 +123,15 @@ TEST_CASE("an input over the limits is refused holding little memory") {
   CHECK(error == "start: at most 10000 dancers");
   CHECK(peak < (size_t{4} << 20));
 
+  // 10,000 dancers and 2001 frames: refused by validation before a frame is allocated (a solve of
+  // 2000 frames would hold 1.2 GiB).
+  const std::string points = "[[0,0]" + repeated(",[0,0]", 9999) + "]";
+  const std::string longDance =
+      "{\"start\": " + points + ", \"end\": " + points + ", \"settings\": {\"frames\": 2001}}";
+  peak = peakOf([&] { error = parseChoreography(longDance).error; });
+  CHECK(error == "settings.frames: must be 1..2000");
+  CHECK(peak < (size_t{4} << 20));
+
   // A field the format does not have, holding 30 MiB of numbers: refused at its name.
   const std::string unknown =
       "{\"start\": [[0,0]], \"end\": [[0,0]], \"notes\": [0" + repeated(",0", 9999999) + "]}";

@@ -37,9 +37,9 @@ Usage:
                                    (2..2002 frames of the same 1..10000 points; a result file works
                                    as it is) and print {"error": E}, the paper's steadiness error
   samba-choreo cost [FILE]         read a choreography as steady does and print what solving it
-                                   takes, before solving it: {"frames", "bytes" (peak memory),
-                                   "pairsBeforePasses", "pairsPerPass", "passCap"} (dancer pairs
-                                   weighed; about 4 ns each natively)
+                                   takes, before solving it: {"frames", "bytes" (the solver's peak
+                                   memory), "pairsBeforePasses", "pairsPerPass", "passCap"} (dancer
+                                   pairs weighed; 8 to 22 ns each, docs/benchmarks.md)
   samba-choreo bench               time the solver: one JSON line per case (line-circle and random,
                                    10, 30, 100, 300 dancers, 30 frames, 400 x 400 stage, radius 150)
   samba-choreo bench formations    the turn of the paths at key formations (degrees between the

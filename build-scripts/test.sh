@@ -17,7 +17,7 @@ ctest --test-dir build/native --output-on-failure
 cmake -S . -B build/asan -DCMAKE_BUILD_TYPE=Sanitize -DCMAKE_CXX_COMPILER=clang++ -DSAMBA_SANITIZE=ON
 cmake --build build/asan -j2 --target samba_tests samba_memory_tests samba_cli_tests samba-choreo
 ASAN_OPTIONS=detect_leaks=1:check_initialization_order=1 UBSAN_OPTIONS=print_stacktrace=1 \
-  ctest --test-dir build/asan --output-on-failure
+  ctest --test-dir build/asan --output-on-failure -j2
 
 # Each fuzz target for 20 seconds (build-scripts/fuzz.sh; the long run is in docs/reliability.md).
 bash build-scripts/fuzz.sh 20

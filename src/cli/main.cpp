@@ -33,9 +33,11 @@ const char* const kUsage = R"(samba-choreo: steadied group choreographies (SAMBA
 Usage:
   samba-choreo steady [FILE]       read a choreography from FILE (or standard input when FILE is
                                    absent or -), write the steadied result as JSON to standard output
-  samba-choreo steadiness [FILE]   read {"frames": [formation, ...], "settings": {"radius": 150}}
-                                   (2..2002 frames of the same 1..10000 points; a result file works
-                                   as it is) and print {"error": E}, the paper's steadiness error
+  samba-choreo steadiness [FILE]   read {"frames": [formation, ...], "times": [t, ...],
+                                   "settings": {"radius": 150}} (2..12102 frames of the same
+                                   1..10000 points; times optional, each frame's, uniform without;
+                                   a result file works as it is) and print {"error": E}, the
+                                   paper's steadiness error
   samba-choreo cost [FILE]         read a choreography as steady does and print what solving it
                                    takes, before solving it: {"frames", "bytes" (the solver's peak
                                    memory), "pairsBeforePasses", "pairsPerPass", "passCap"} (dancer
@@ -126,7 +128,7 @@ int runSteadiness(const std::string& file) {
   if (!input.error.empty()) return fail(kBadInput, input.error);
   samba::ParsedFrames parsed = samba::parseFrames(input.text);
   if (!parsed.error.empty()) return fail(kBadInput, input.source + ": " + parsed.error);
-  double error = samba::steadinessError(parsed.frames, parsed.radius);
+  double error = samba::steadinessError(parsed.frames, parsed.times, parsed.radius);
   if (!std::isfinite(error))
     return fail(kFailure, "internal error: the steadiness error is not a finite number");
   return writeOutput(nlohmann::json{{"error", error}}.dump());

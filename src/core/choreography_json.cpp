@@ -1,5 +1,6 @@
 #include "choreography_json.h"
 
+#include "motions.h"
 #include "printable.h"
 #include "validation.h"
 
@@ -188,12 +189,14 @@ InputShape choreographyShape() {
            {"formations[].at", kMaxDancers, "points"}}};
 }
 
-// The reader of steadiness inputs: everything but frames and settings is ignored.
+// The reader of steadiness inputs: everything but frames, times and settings is ignored.
 InputShape framesShape() {
-  return {{"frames", "settings"},
+  return {{"frames", "times", "settings"},
           {},
           false,
-          {{"frames", kMaxIntermediateFrames + 2, "frames"}, {"frames[]", kMaxDancers, "points"}}};
+          {{"frames", kMaxResultFrames, "frames"},
+           {"frames[]", kMaxDancers, "points"},
+           {"times", kMaxResultFrames, "times"}}};
 }
 
 std::string at(const std::string& path, size_t i) { return path + "[" + std::to_string(i) + "]"; }
@@ -464,13 +467,19 @@ ParsedFrames parseFrames(const std::string& text) {
     const json& frames = requireArray(j["frames"], "frames", "formations");
     for (size_t k = 0; k < frames.size(); ++k)
       parsed.frames.push_back(readFormation(frames[k], at("frames", k)));
+    if (j.contains("times")) {
+      const json& times = requireArray(j["times"], "times", "numbers");
+      for (size_t k = 0; k < times.size(); ++k) parsed.times.push_back(readNumber(times[k], at("times", k)));
+    }
     if (j.contains("settings")) {
       const json& settings = j["settings"];
       if (!settings.is_object()) throw InputError("settings: must be an object");
       if (settings.contains("radius"))
         parsed.radius = readNumber(settings["radius"], "settings.radius");
     }
-    parsed.error = checkFrames(parsed.frames, parsed.radius);
+    parsed.error = checkFrames(parsed.frames, parsed.radius, parsed.times);
+    if (parsed.error.empty() && parsed.times.empty())
+      parsed.times = uniformTimes(static_cast<int>(parsed.frames.size()) - 2);
   } catch (const InputError& e) {
     parsed.error = printableText(e.what());
   }

@@ -30,9 +30,11 @@
 // The fields a result adds are skipped unbuilt.
 //
 // parseFrames(text) reads the input of a steadiness measurement: {"frames": [formation, ...],
-// "settings": {"radius": r}} with settings and radius optional (radius 150); other fields (skipped
-// unbuilt), and other settings, are ignored so that a result file can be measured as it is. Checked
-// with checkFrames; more than 2002 frames or 10,000 points in a frame are refused while parsing.
+// "times": [t, ...], "settings": {"radius": r}} with times (each frame's, as a result gives them;
+// without, `times` is filled with the uniform k / (m - 1), motions.h), settings and radius optional
+// (radius 150); other fields (skipped unbuilt), and other settings, are ignored so that a result file can be
+// measured as it is. Checked with checkFrames; more than 12,102 frames or 10,000 points in a frame
+// are refused while parsing.
 //
 // writeChoreography(c) writes every field of the format (dancers written as n entries, empty names
 // and colours when c.dancers is empty). writeResult(c, r) writes c's fields followed by `frames`
@@ -58,6 +60,7 @@ struct ParsedChoreography {
 
 struct ParsedFrames {
   std::vector<Formation> frames;
+  std::vector<double> times;  // one per frame
   double radius = 150;
   std::string error;  // "" on success
 };

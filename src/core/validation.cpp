@@ -211,10 +211,10 @@ std::string checkChoreography(const Choreography& c) {
   return problem;
 }
 
-std::string checkFrames(const std::vector<Formation>& frames, double radius) {
+std::string checkFrames(const std::vector<Formation>& frames, double radius,
+                        const std::vector<double>& times) {
   if (frames.size() < 2) return "frames: needs at least 2 frames";
-  if (frames.size() > static_cast<size_t>(kMaxIntermediateFrames + 2))
-    return "frames: at most 2002 frames";
+  if (frames.size() > static_cast<size_t>(kMaxResultFrames)) return "frames: at most 12102 frames";
   const size_t n = frames[0].size();
   if (n == 0) return "frames[0]: needs at least 1 point";
   if (n > static_cast<size_t>(kMaxDancers)) return "frames[0]: at most 10000 points";
@@ -225,6 +225,18 @@ std::string checkFrames(const std::vector<Formation>& frames, double radius) {
              std::to_string(n);
     std::string problem = checkFormation(frames[k], path);
     if (!problem.empty()) return problem;
+  }
+  if (!times.empty()) {
+    if (times.size() != frames.size())
+      return "times has " + std::to_string(times.size()) + " entries, frames has " +
+             std::to_string(frames.size());
+    for (size_t k = 0; k < times.size(); ++k) {
+      const std::string path = "times" + index(static_cast<int>(k));
+      if (!std::isfinite(times[k])) return path + ": not a finite number";
+      if (k == 0 && times[k] != 0) return path + ": must be 0";
+      if (k + 1 == times.size() && times[k] != 1) return path + ": must be 1";
+      if (k > 0 && !(times[k] > times[k - 1])) return path + ": must be after times" + index(static_cast<int>(k - 1));
+    }
   }
   return checkRadius(radius, "settings.radius");
 }

@@ -16,8 +16,10 @@
 //   tolerance finite and >= 0; DYNAMIC and SPIRAL need exactly 2 dancers, SAM exactly 3.
 //
 // checkFrames(frames, radius) checks the input of a steadiness measurement (steadiness.h) the same
-// way: 2..2002 frames of 1..10,000 points each, all the same size, coordinates as above, radius as
-// above. Paths are frames[k][i][j] and settings.radius.
+// way: 2..12,102 frames (as many as a result can have: f + 2, and one more for each pin or key
+// formation time, timeline.h) of 1..10,000 points each, all the same size, coordinates as above,
+// radius as above; times, when given (a result's), one per frame, finite, increasing strictly from
+// 0 to 1. Paths are frames[k][i][j], times[k] and settings.radius.
 //
 // Both functions throw no exception (the WebAssembly build calls them at its boundary).
 #pragma once
@@ -39,9 +41,11 @@ constexpr int kMaxSpread = 2000;
 constexpr int kMaxPassCap = 100000;
 constexpr double kMinRadius = 1e-6;
 constexpr double kMaxRadius = 1e8;
+constexpr int kMaxResultFrames = kMaxIntermediateFrames + 2 + kMaxPins + kMaxFormations;
 
 std::string checkChoreography(const Choreography& choreography);
 
-std::string checkFrames(const std::vector<Formation>& frames, double radius);
+std::string checkFrames(const std::vector<Formation>& frames, double radius,
+                        const std::vector<double>& times = {});
 
 }  // namespace samba

@@ -293,6 +293,32 @@ TEST_CASE("steadiness measures frames, and agrees with the error steady reports"
   CHECK(json::parse(remeasured.out)["error"] == json::parse(solved.out)["error"]);
 }
 
+TEST_CASE("steadiness measures a result with pins as steady did: its frame times, its extra frames") {
+  // 2000 frames and two pins nearest the same frame: the result has 2003 frames, not evenly spaced.
+  Run solved = steadyText(
+      "{\"start\": [[0, 0], [100, 0], [200, 0]], \"end\": [[0, 100], [100, 150], [200, 100]], "
+      "\"pins\": [{\"dancer\": 0, \"t\": 0.5, \"at\": [10, 40]}, {\"dancer\": 2, \"t\": 0.5001, \"at\": [190, 70]}], "
+      "\"settings\": {\"frames\": 2000, \"maxPasses\": 3}}");
+  REQUIRE_MESSAGE(solved.exitCode == 0, solved.err);
+  const json result = json::parse(solved.out);
+  REQUIRE(result["frames"].size() == 2003);
+  Run measured = runTool("steadiness", writeFile("pinned-result.json", solved.out).string());
+  REQUIRE_MESSAGE(measured.exitCode == 0, measured.err);
+  CHECK(json::parse(measured.out)["error"] == result["error"]);
+
+  // Times that do not fit their frames.
+  auto steadiness = [](const std::string& text) {
+    return runTool("steadiness " + quotedForShell(writeFile("frames.json", text).string()));
+  };
+  const std::string frames = "\"frames\": [[[0, 0]], [[1, 1]], [[2, 0]]]";
+  checkRefused(steadiness("{" + frames + ", \"times\": [0, 1]}"), "times has 2 entries, frames has 3");
+  checkRefused(steadiness("{" + frames + ", \"times\": [0, 0.7, 0.6]}"), "times[2]: must be 1");
+  checkRefused(steadiness("{" + frames + ", \"times\": [0, 1, 1]}"), "times[2]: must be after times[1]");
+  checkRefused(steadiness("{" + frames + ", \"times\": [0.1, 0.5, 1]}"), "times[0]: must be 0");
+  checkRefused(steadiness("{" + frames + ", \"times\": [0, \"half\", 1]}"), "times[1]: must be a number");
+  CHECK(steadiness("{" + frames + ", \"times\": [0, 0.25, 1]}").exitCode == 0);
+}
+
 TEST_CASE("steadiness refuses bad frames") {
   auto steadiness = [](const std::string& text) {
     return runTool("steadiness " + quotedForShell(writeFile("frames.json", text).string()));
@@ -305,8 +331,8 @@ TEST_CASE("steadiness refuses bad frames") {
                "settings.radius: must be > 0");
   checkRefused(steadiness("{\"frames\": [[[0, 0]], [[0, NaN]]]}"), "malformed JSON at byte ");
   std::string tooMany = "{\"frames\": [[[0, 0]]";
-  for (int k = 1; k < 2003; ++k) tooMany += ", [[0, 0]]";
-  checkRefused(steadiness(tooMany + "]}"), "frames: at most 2002 frames");
+  for (int k = 1; k < 12103; ++k) tooMany += ", [[0, 0]]";
+  checkRefused(steadiness(tooMany + "]}"), "frames: at most 12102 frames");
 }
 
 TEST_CASE("degenerate but valid choreographies are solved to finite frames") {

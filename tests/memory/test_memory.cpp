@@ -146,9 +146,10 @@ TEST_CASE("an input over the limits is refused holding little memory") {
   CHECK(error == "");
   CHECK(peak < (size_t{1} << 20));
 
-  // 3000 frames for a steadiness measurement: refused at the 2003rd.
-  const std::string frames = "{\"frames\": [[[0,0]]" + repeated(",[[0,0]]", 2999) + "]}";
+  // 200,000 frames for a steadiness measurement: refused at the 12,103rd, holding the 12,102 before
+  // it (about 2 MiB for frames of one point).
+  const std::string frames = "{\"frames\": [[[0,0]]" + repeated(",[[0,0]]", 199999) + "]}";
   peak = peakOf([&] { error = parseFrames(frames).error; });
-  CHECK(error == "frames: at most 2002 frames");
-  CHECK(peak < (size_t{1} << 20));
+  CHECK(error == "frames: at most 12102 frames");
+  CHECK(peak < (size_t{4} << 20));
 }

@@ -402,8 +402,8 @@ TEST_CASE("arrays past their limit are refused as the parser reaches them") {
         "formations[1].t: must be after formations[0].t");
 
   std::string frames = "{\"frames\": [[[0, 0]]";
-  for (int k = 1; k < 2003; ++k) frames += ", [[0, 0]]";
-  CHECK(parseFrames(frames + ", oops").error == "frames: at most 2002 frames");
+  for (int k = 1; k < 12103; ++k) frames += ", [[0, 0]]";
+  CHECK(parseFrames(frames + ", oops").error == "frames: at most 12102 frames");
   CHECK(parseFrames("{\"frames\": [[[0, 0]], " + pointList(10001) + ", oops").error ==
         "frames[1]: at most 10000 points");
 }
@@ -462,6 +462,13 @@ TEST_CASE("parseFrames: the input of a steadiness measurement") {
   CHECK(parsed.frames.size() == 2);
   CHECK(parsed.frames[1][1] == Point(1, 1));
   CHECK(parsed.radius == 150);
+  CHECK(parsed.times == std::vector<double>{0, 1});
+  CHECK(parseFrames(R"({"frames": [[[0, 0]], [[1, 1]], [[0, 2]]], "times": [0, 0.25, 1]})").times ==
+        std::vector<double>{0, 0.25, 1});
+  CHECK(parseFrames(R"({"frames": [[[0, 0]], [[1, 1]], [[0, 2]]], "times": {}})").error ==
+        "times: must be an array of numbers");
+  CHECK(parseFrames(R"({"frames": [[[0, 0]], [[1, 1]], [[0, 2]]], "times": [0, 1]})").error ==
+        "times has 2 entries, frames has 3");
   CHECK(parseFrames(R"({"frames": [[[0, 0]], [[0, 1]]], "settings": {"radius": 20, "frames": 3}})")
             .radius == 20);
   CHECK(parseFrames("{}").error == "frames: missing (it is required)");

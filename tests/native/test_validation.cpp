@@ -245,8 +245,8 @@ TEST_CASE("frames for a steadiness measurement") {
   std::vector<Formation> frames(3, Formation{Point(0, 0), Point(1, 1)});
   CHECK(checkFrames(frames, 150) == "");
   CHECK(checkFrames({frames[0]}, 150) == "frames: needs at least 2 frames");
-  CHECK(checkFrames(std::vector<Formation>(2003, frames[0]), 150) == "frames: at most 2002 frames");
-  CHECK(checkFrames(std::vector<Formation>(2002, frames[0]), 150) == "");
+  CHECK(checkFrames(std::vector<Formation>(12103, frames[0]), 150) == "frames: at most 12102 frames");
+  CHECK(checkFrames(std::vector<Formation>(12102, frames[0]), 150) == "");
   CHECK(checkFrames(std::vector<Formation>(2, Formation{}), 150) ==
         "frames[0]: needs at least 1 point");
   CHECK(checkFrames(std::vector<Formation>(2, Formation(10001, Point(0, 0))), 150) ==
@@ -262,4 +262,22 @@ TEST_CASE("frames for a steadiness measurement") {
   changed[1][0][1] = 1e308;
   CHECK(checkFrames(changed, 150) == "frames[1][0][1]: out of range (|x| <= 1e7)");
   CHECK(checkFrames(frames, 0) == "settings.radius: must be > 0");
+
+  const size_t m = frames.size();
+  std::vector<double> times(m);
+  for (size_t k = 0; k < m; ++k) times[k] = static_cast<double>(k) / (m - 1);
+  CHECK(checkFrames(frames, 150, times) == "");
+  CHECK(checkFrames(frames, 150, {0, 1}) == "times has 2 entries, frames has " + std::to_string(m));
+  std::vector<double> bad = times;
+  bad[1] = kNaN;
+  CHECK(checkFrames(frames, 150, bad) == "times[1]: not a finite number");
+  bad = times;
+  bad[0] = -0.5;
+  CHECK(checkFrames(frames, 150, bad) == "times[0]: must be 0");
+  bad = times;
+  bad.back() = 0.99;
+  CHECK(checkFrames(frames, 150, bad) == "times[" + std::to_string(m - 1) + "]: must be 1");
+  bad = times;
+  bad[1] = bad[2];
+  CHECK(checkFrames(frames, 150, bad) == "times[2]: must be after times[1]");
 }

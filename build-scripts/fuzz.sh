@@ -11,12 +11,19 @@
 # input saved as build/fuzz/artifacts/TARGET-crash-*, and the script fails. Each run's figures
 # (executions, coverage) are in build/fuzz/TARGET.log and summed up on standard output.
 #
-#   build-scripts/fuzz.sh [SECONDS]
+#   build-scripts/fuzz.sh [SECONDS [TARGET...]]      (every target when none is named)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 seconds=${1:-60}
 targets=(fuzz_choreography fuzz_frames fuzz_link)
+if [ $# -gt 1 ]; then targets=("${@:2}"); fi
+for target in "${targets[@]}"; do
+  case $target in
+    fuzz_choreography | fuzz_frames | fuzz_link) ;;
+    *) echo "fuzz.sh: no fuzz target $target (fuzz_choreography, fuzz_frames, fuzz_link)" >&2; exit 2 ;;
+  esac
+done
 
 cmake -S . -B build/asan -DCMAKE_BUILD_TYPE=Sanitize -DCMAKE_CXX_COMPILER=clang++ -DSAMBA_SANITIZE=ON >/dev/null
 cmake --build build/asan -j2 --target "${targets[@]}" samba-choreo

@@ -41,8 +41,8 @@ val float64Array(const std::vector<double>& values) {
 std::string textArgument(const val& text, std::string& bytes) {
   if (!text.isString()) return "a choreography must be given as JSON text";
   if (text["length"].as<double>() > static_cast<double>(samba::kMaxInputBytes)) return "input is over 64 MiB";
-  // String.prototype.isWellFormed is in every browser the page supports; where it is missing the
-  // check is left to the reader.
+  // String.prototype.isWellFormed is in Chromium 111, Firefox 119, Safari 16.4 and Node 20 on;
+  // where it is missing the check is left to the reader.
   if (!text["isWellFormed"].isUndefined() && !text.call<bool>("isWellFormed"))
     return "input: not Unicode text (a lone UTF-16 surrogate)";
   bytes = text.as<std::string>();

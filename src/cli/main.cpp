@@ -8,7 +8,9 @@
 
 #include "core/choreography_json.h"
 #include "core/parallel.h"
+#include "core/printable.h"
 #include "core/samba.h"
+#include "core/solve_cost.h"
 #include "core/steadiness.h"
 
 #include <nlohmann/json.hpp>
@@ -34,9 +36,14 @@ Usage:
   samba-choreo steady [FILE]       read a choreography from FILE (or standard input when FILE is
                                    absent or -), write the steadied result as JSON to standard output
   samba-choreo steadiness [FILE]   read {"frames": [formation, ...], "times": [t, ...],
-                                   "settings": {"radius": 150}} (times optional, evenly spaced)
-                                   (2..2002 frames of the same 1..10000 points; a result file works
-                                   as it is) and print {"error": E}, the paper's steadiness error
+                                   "settings": {"radius": 150}} (2..12102 frames of the same
+                                   1..10000 points; times optional, each frame's, uniform without;
+                                   a result file works as it is) and print {"error": E}, the
+                                   paper's steadiness error
+  samba-choreo cost [FILE]         read a choreography as steady does and print what solving it
+                                   takes, before solving it: {"frames", "bytes" (the solver's peak
+                                   memory), "pairsBeforePasses", "pairsPerPass", "passCap"} (dancer
+                                   pairs weighed; 8 to 22 ns each, docs/benchmarks.md)
   samba-choreo bench               time the solver: one JSON line per case (line-circle and random,
                                    10, 30, 100, 300 dancers, 30 frames, 400 x 400 stage, radius 150)
   samba-choreo bench digest        one hash of every bench case's result bits (tests/data holds the
@@ -76,14 +83,10 @@ Choreography file (JSON; only start and end are required):
 Exit status: 0 on success, 2 on bad input or usage (one line on standard error), 1 on failure.
 )";
 
-// Messages quote file names and user text; keep them to the one line the exit-2 contract promises.
-std::string oneLine(std::string text) {
-  std::replace_if(text.begin(), text.end(), [](char c) { return c == '\n' || c == '\r'; }, ' ');
-  return text;
-}
-
+// Messages quote file names and user text: printableText keeps them to the one line of valid UTF-8
+// the exit-2 contract promises, whatever bytes a file name or an input holds.
 int fail(int code, const std::string& message) {
-  std::fprintf(stderr, "samba-choreo: %s\n", oneLine(message).c_str());
+  std::fprintf(stderr, "samba-choreo: %s\n", samba::printableText(message).c_str());
   return code;
 }
 
@@ -116,14 +119,28 @@ int runSteady(const std::string& file) {
   return writeOutput(samba::writeResult(parsed.value, result));
 }
 
+int runCost(const std::string& file) {
+  samba::InputText input = samba::readInput(file);
+  if (!input.error.empty()) return fail(kBadInput, input.error);
+  samba::ParsedChoreography parsed = samba::parseChoreography(input.text);
+  if (!parsed.error.empty()) return fail(kBadInput, input.source + ": " + parsed.error);
+  const samba::SolveCost cost = samba::estimateSolveCost(parsed.value);
+  // Whole numbers, each far below 2^53, written as integers.
+  auto whole = [](double x) { return static_cast<std::uint64_t>(x); };
+  return writeOutput(nlohmann::ordered_json{{"frames", whole(cost.frames)},
+                                            {"bytes", whole(cost.bytes)},
+                                            {"pairsBeforePasses", whole(cost.pairsBeforePasses)},
+                                            {"pairsPerPass", whole(cost.pairsPerPass)},
+                                            {"passCap", whole(cost.passCap)}}
+                         .dump());
+}
+
 int runSteadiness(const std::string& file) {
   samba::InputText input = samba::readInput(file);
   if (!input.error.empty()) return fail(kBadInput, input.error);
   samba::ParsedFrames parsed = samba::parseFrames(input.text);
   if (!parsed.error.empty()) return fail(kBadInput, input.source + ": " + parsed.error);
-  double error = parsed.times.empty()
-                     ? samba::steadinessError(parsed.frames, parsed.radius)
-                     : samba::steadinessError(parsed.frames, parsed.times, parsed.radius);
+  double error = samba::steadinessError(parsed.frames, parsed.times, parsed.radius);
   if (!std::isfinite(error))
     return fail(kFailure, "internal error: the steadiness error is not a finite number");
   return writeOutput(nlohmann::json{{"error", error}}.dump());
@@ -384,10 +401,11 @@ int main(int argc, char** argv) {
   }
   const std::string& command = args[0];
   try {
-    if (command == "steady" || command == "steadiness") {
+    if (command == "steady" || command == "steadiness" || command == "cost") {
       if (args.size() > 2) return fail(kBadInput, command + " takes at most one FILE");
       std::string file = args.size() == 2 ? args[1] : "";
-      return command == "steady" ? runSteady(file) : runSteadiness(file);
+      if (command == "steady") return runSteady(file);
+      return command == "cost" ? runCost(file) : runSteadiness(file);
     }
     if (command == "bench") {
       if (args.size() == 2 && args[1] == "formations") return runFormationBench();

@@ -3,6 +3,8 @@
 // valid choreographies solved to finite frames that start and end exactly where they must.
 #include "core/choreography_json.h"
 
+#include "../native/utf8_oracle.h"
+
 #include <doctest/doctest.h>
 #include <nlohmann/json.hpp>
 
@@ -204,7 +206,59 @@ TEST_CASE("bad choreographies exit 2 naming the file and the field") {
 
   std::vector<std::pair<double, double>> many(10001, {1.0, 2.0});
   checkRefused(steadyText("{\"start\": " + points(many) + ", \"end\": " + points(many) + "}"),
-               "start: at most 10000 dancers (has 10001)");
+               "start: at most 10000 dancers");
+}
+
+TEST_CASE("a message is one line of valid UTF-8 whatever the bytes of the input or its file name") {
+  // Invalid UTF-8 inside a string, where the parser quotes the bytes it last read.
+  Run invalid = steadyText("{\"start\": [[0, 0]], \"end\": [[0, 0]], \"dancers\": [{\"name\": \"\xff\xfe\"}]}");
+  checkRefused(invalid, "malformed JSON at byte ");
+  CHECK(isWellFormedUtf8(invalid.err));
+  CHECK_MESSAGE(invalid.err.find("\\xFF") != std::string::npos, invalid.err);
+
+  // A file name with a line break, an escape sequence and a byte that is not UTF-8.
+  const fs::path named = writeFile("bad\n\x1b[2J\xfe.json", "{\"start\": [[0, 0]]}");
+  Run badName = runTool("steady " + quotedForShell(named.string()));
+  checkRefused(badName, "\\u000a\\u001b[2J\\xFE.json: end: missing");
+  CHECK(isWellFormedUtf8(badName.err));
+
+  // Byte mutations of a valid file: every refusal is one valid line.
+  const std::string valid = "{\"start\": [[0, 0], [10, 0]], \"end\": [[5, 5], [15, 5]], "
+                            "\"dancers\": [{\"name\": \"Zo\xc3\xab\"}, {}], \"settings\": {\"frames\": 4}}";
+  unsigned state = 7;
+  for (int trial = 0; trial < 40; ++trial) {
+    std::string text = valid;
+    for (int k = 0; k < 2; ++k) {
+      state = state * 1103515245u + 12345u;
+      text[(state >> 8) % text.size()] = static_cast<char>(0x80 + (state >> 20) % 128);
+    }
+    Run run = steadyText(text);
+    if (run.exitCode == 0) continue;
+    checkRefused(run, "samba-choreo: ");
+    CHECK_MESSAGE(isWellFormedUtf8(run.err), run.err);
+  }
+}
+
+TEST_CASE("cost tells what solving takes, before solving") {
+  const std::string text =
+      "{\"start\": [[0, 0], [100, 0], [200, 0]], \"end\": [[0, 100], [100, 100], [200, 100]], "
+      "\"pins\": [{\"dancer\": 1, \"t\": 0.52, \"at\": [160, 20]}, {\"dancer\": 2, \"t\": 0.49, \"at\": [150, 20]}], "
+      "\"settings\": {\"frames\": 9, \"maxPasses\": 20}}";
+  const fs::path file = writeFile("cost.json", text);
+  Run cost = runTool("cost " + quotedForShell(file.string()));
+  REQUIRE_MESSAGE(cost.exitCode == 0, cost.err);
+  json estimate = json::parse(cost.out);
+  Run solved = runTool("steady " + quotedForShell(file.string()));
+  REQUIRE_MESSAGE(solved.exitCode == 0, solved.err);
+  // Both pins are nearest frame 5: one moves it, the other adds a frame.
+  CHECK(estimate["frames"] == json::parse(solved.out)["frames"].size());
+  CHECK(estimate["frames"] == 12);
+  CHECK(estimate["passCap"] == 19);
+  for (const char* field : {"bytes", "pairsBeforePasses", "pairsPerPass"})
+    CHECK(estimate[field].get<double>() > 0);
+  checkRefused(runTool("cost", writeFile("bad.json", "{\"start\": [[0, 0]]}").string()),
+               "samba-choreo: standard input: end: missing");
+  checkRefused(runTool("cost a.json b.json"), "cost takes at most one FILE");
 }
 
 TEST_CASE("input over 64 MiB is refused without reading an unbounded stream") {
@@ -282,6 +336,32 @@ TEST_CASE("the same input gives the same bytes in another process, and the bench
   CHECK(json::parse(digest.out) == json::parse(readWhole(fs::path(SAMBA_TEST_DATA) / "solver-digest.json")));
 }
 
+TEST_CASE("steadiness measures a result with pins as steady did: its frame times, its extra frames") {
+  // 2000 frames and two pins nearest the same frame: the result has 2003 frames, not evenly spaced.
+  Run solved = steadyText(
+      "{\"start\": [[0, 0], [100, 0], [200, 0]], \"end\": [[0, 100], [100, 150], [200, 100]], "
+      "\"pins\": [{\"dancer\": 0, \"t\": 0.5, \"at\": [10, 40]}, {\"dancer\": 2, \"t\": 0.5001, \"at\": [190, 70]}], "
+      "\"settings\": {\"frames\": 2000, \"maxPasses\": 3}}");
+  REQUIRE_MESSAGE(solved.exitCode == 0, solved.err);
+  const json result = json::parse(solved.out);
+  REQUIRE(result["frames"].size() == 2003);
+  Run measured = runTool("steadiness", writeFile("pinned-result.json", solved.out).string());
+  REQUIRE_MESSAGE(measured.exitCode == 0, measured.err);
+  CHECK(json::parse(measured.out)["error"] == result["error"]);
+
+  // Times that do not fit their frames.
+  auto steadiness = [](const std::string& text) {
+    return runTool("steadiness " + quotedForShell(writeFile("frames.json", text).string()));
+  };
+  const std::string frames = "\"frames\": [[[0, 0]], [[1, 1]], [[2, 0]]]";
+  checkRefused(steadiness("{" + frames + ", \"times\": [0, 1]}"), "times has 2 entries, frames has 3");
+  checkRefused(steadiness("{" + frames + ", \"times\": [0, 0.7, 0.6]}"), "times[2]: must be 1");
+  checkRefused(steadiness("{" + frames + ", \"times\": [0, 1, 1]}"), "times[2]: must be after times[1]");
+  checkRefused(steadiness("{" + frames + ", \"times\": [0.1, 0.5, 1]}"), "times[0]: must be 0");
+  checkRefused(steadiness("{" + frames + ", \"times\": [0, \"half\", 1]}"), "times[1]: must be a number");
+  CHECK(steadiness("{" + frames + ", \"times\": [0, 0.25, 1]}").exitCode == 0);
+}
+
 TEST_CASE("steadiness refuses bad frames") {
   auto steadiness = [](const std::string& text) {
     return runTool("steadiness " + quotedForShell(writeFile("frames.json", text).string()));
@@ -294,14 +374,8 @@ TEST_CASE("steadiness refuses bad frames") {
                "settings.radius: must be > 0");
   checkRefused(steadiness("{\"frames\": [[[0, 0]], [[0, NaN]]]}"), "malformed JSON at byte ");
   std::string tooMany = "{\"frames\": [[[0, 0]]";
-  for (int k = 1; k < 2003; ++k) tooMany += ", [[0, 0]]";
-  checkRefused(steadiness(tooMany + "]}"), "frames: at most 2002 frames");
-  const std::string three = "{\"frames\": [[[0, 0]], [[1, 1]], [[2, 0]]], \"times\": ";
-  checkRefused(steadiness(three + "[0, 1]}"), "times: has 2 entries, frames has 3");
-  checkRefused(steadiness(three + "[0, 0.5, 0.9]}"), "times[2]: must be 1");
-  checkRefused(steadiness(three + "[0.1, 0.5, 1]}"), "times[0]: must be 0");
-  checkRefused(steadiness(three + "[0, 1, 1]}"), "times[2]: must be greater than the time before it");
-  checkRefused(steadiness(three + "[0, \"x\", 1]}"), "times[1]: ");
+  for (int k = 1; k < 12103; ++k) tooMany += ", [[0, 0]]";
+  checkRefused(steadiness(tooMany + "]}"), "frames: at most 12102 frames");
 }
 
 TEST_CASE("degenerate but valid choreographies are solved to finite frames") {

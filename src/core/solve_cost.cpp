@@ -1,0 +1,81 @@
+#include "solve_cost.h"
+
+#include "neighbours.h"
+#include "parallel.h"
+#include "timeline.h"
+
+#include <algorithm>
+
+namespace samba {
+namespace {
+
+// Bytes of the bookkeeping around the frames, as samba.cpp allocates it: per frame a formation's own
+// header and allocation overhead, its time, held formations before and after (8 bytes each, with
+// room for the allocator's rounding); per dancer the neighbour search's scratch and the pins' lists;
+// and a fixed part for the small vectors of a solve.
+constexpr double kPerFrame = 32 + 3 * 8;
+constexpr double kPerDancer = 64;
+constexpr double kFixed = 4096;
+
+// The steady solver (anchored.cpp) holds 20 copies of the frames: the frames and the first pass, the
+// fitted factors (two points' worth), the unknowns, their images and the next iterate, Anderson's
+// 5 + 5 differences and the last iterate and image, and the result; per worker a path, its band
+// and the neighbour grid's cells and lists.
+constexpr double kSteadyCopies = 20;
+constexpr double kSteadyPerWorkerFrame = 64;
+constexpr double kSteadyPerWorkerDancer = 80;
+
+// Ordered pairs (i, j), i itself included, within r of each other in a formation: the kernel's work
+// for one frame like it.
+double pairsWithin(const Formation& formation, double radius) {
+  NeighbourGrid grid;
+  grid.build(formation, radius);
+  Neighbours neighbours;
+  double pairs = 0;
+  for (int i = 0; i < static_cast<int>(formation.size()); ++i) {
+    grid.find(i, neighbours);
+    pairs += neighbours.count;
+  }
+  return pairs;
+}
+
+}  // namespace
+
+SolveCost estimateSolveCost(const Choreography& c, int threads) {
+  const Settings& s = c.settings;
+  const double n = static_cast<double>(c.start.size());
+  const double frames = static_cast<double>(buildTimeline(c).times.size());
+  const double intermediate = frames - 2;
+  const bool firstPass = s.motion == Motion::Lisama || s.motion == Motion::Samba;
+  const bool passes = s.motion == Motion::Samba && s.maxPasses > 1;
+  const bool sambaCopies = s.motion == Motion::Samba && s.maxPasses > 0;
+  const bool anchored = sambaCopies && s.solver == Solver::Steady;
+
+  SolveCost cost;
+  cost.frames = frames;
+  const double copies = sambaCopies ? 4 : 2;
+  // Each copy of the frames, plus one byte per sample saying whether it is held.
+  cost.bytes = copies * frames * (n * sizeof(Point) + kPerFrame) + frames * n + n * kPerDancer + kFixed;
+  if (anchored) {
+    const double workers = std::min(threadsToUse(threads), std::max({1, static_cast<int>(n), static_cast<int>(frames) - 2}));
+    cost.bytes = kSteadyCopies * frames * (n * sizeof(Point) + kPerFrame) + frames * n + n * kPerDancer +
+                 workers * (frames * kSteadyPerWorkerFrame + n * kSteadyPerWorkerDancer) + kFixed;
+  }
+  // The kernel weighs only dancers within r (neighbours.h): the pairs of a frame are taken as the
+  // most of the held formations' and of the halfway formation's, where a crowd that shrinks is
+  // densest.
+  Formation halfway(c.start.size());
+  for (size_t i = 0; i < c.start.size(); ++i) halfway[i] = (c.start[i] + c.end[i]) / 2;
+  double framePairs = std::max({pairsWithin(c.start, s.radius), pairsWithin(c.end, s.radius),
+                                pairsWithin(halfway, s.radius)});
+  for (const KeyFormation& formation : c.formations)
+    framePairs = std::max(framePairs, pairsWithin(formation.at, s.radius));
+  const double transitions = static_cast<double>(c.formations.size()) + 1;
+  cost.pairsBeforePasses =
+      (firstPass && s.maxPasses > 0 ? transitions * framePairs : 0) + intermediate * framePairs;
+  cost.pairsPerPass = passes ? (anchored ? 1 : 2) * intermediate * framePairs : 0;
+  cost.passCap = passes ? s.maxPasses - 1 : 0;
+  return cost;
+}
+
+}  // namespace samba

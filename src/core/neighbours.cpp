@@ -75,44 +75,68 @@ void NeighbourGrid::build(const Formation& formation, double radius) {
   for (const Point& p : formation) ++cellStart_[cellOf(p) + 1];
   for (size_t cell = 1; cell < cellStart_.size(); ++cell) cellStart_[cell] += cellStart_[cell - 1];
   // Counting sort: each cell lists its dancers in increasing order.
-  std::vector<int>& next = candidates_;
-  next.assign(cellStart_.begin(), cellStart_.end() - 1);
-  for (int i = 0; i < n; ++i) dancers_[next[cellOf(formation[i])]++] = i;
+  next_.assign(cellStart_.begin(), cellStart_.end() - 1);
+  places_.resize(n);
+  for (int i = 0; i < n; ++i) {
+    const int s = next_[cellOf(formation[i])]++;
+    dancers_[s] = i;
+    places_[s] = formation[i];
+  }
 }
 
-void NeighbourGrid::gather(const Point& p, std::vector<int>& candidates) const {
+template <class Visit>
+void NeighbourGrid::forEachNear(const Point& p, Visit visit) const {
   const int column = static_cast<int>((p.x() - origin_.x()) / cell_);
   const int row = static_cast<int>((p.y() - origin_.y()) / cell_);
-  for (int r = std::max(0, row - 1); r <= std::min(rows_ - 1, row + 1); ++r)
-    for (int c = std::max(0, column - 1); c <= std::min(columns_ - 1, column + 1); ++c) {
-      const int cell = r * columns_ + c;
-      candidates.insert(candidates.end(), dancers_.begin() + cellStart_[cell],
-                        dancers_.begin() + cellStart_[cell + 1]);
-    }
+  for (int r = std::max(0, row - 1); r <= std::min(rows_ - 1, row + 1); ++r) {
+    // The three cells of a row are adjacent slots.
+    const int first = r * columns_ + std::max(0, column - 1);
+    const int last = r * columns_ + std::min(columns_ - 1, column + 1);
+    for (int s = cellStart_[first]; s < cellStart_[last + 1]; ++s) visit(s);
+  }
+}
+
+void NeighbourGrid::writeKept(Neighbours& out) const {
+  std::sort(kept_.begin(), kept_.end(),
+            [](const std::pair<int, double>& x, const std::pair<int, double>& y) { return x.first < y.first; });
+  const int count = static_cast<int>(kept_.size());
+  if (static_cast<int>(out.neighbour.size()) < count) {
+    out.neighbour.resize(count);
+    out.weight.resize(count);
+  }
+  int written = 0;
+  for (int j = 0; j < count; ++j) {
+    // A dancer near both places of an averaged query comes twice, with the same weight.
+    if (written > 0 && out.neighbour[written - 1] == kept_[j].first) continue;
+    out.neighbour[written] = kept_[j].first;
+    out.weight[written] = kept_[j].second;
+    ++written;
+  }
+  out.count = written;
 }
 
 void NeighbourGrid::find(int dancer, Neighbours& out) const {
-  const Formation& b = *formation_;
-  candidates_.clear();
-  gather(b[dancer], candidates_);
-  std::sort(candidates_.begin(), candidates_.end());
-  listNeighbours(candidates_.data(), static_cast<int>(candidates_.size()), dancer, [&](int k) {
-    return kernelWeight(b[dancer], b[k], radiusSquared_, inverseRadiusSquared_);
-  }, out);
+  const Point center = (*formation_)[dancer];
+  kept_.clear();
+  forEachNear(center, [&](int s) {
+    const double w = kernelWeight(center, places_[s], radiusSquared_, inverseRadiusSquared_);
+    if (w > 0 && dancers_[s] != dancer) kept_.emplace_back(dancers_[s], w);
+  });
+  writeKept(out);
 }
 
 void NeighbourGrid::findAveraged(const NeighbourGrid& other, int dancer, Neighbours& out) const {
   const Formation& a = *formation_;
   const Formation& c = *other.formation_;
-  candidates_.clear();
-  gather(a[dancer], candidates_);
-  other.gather(c[dancer], candidates_);
-  std::sort(candidates_.begin(), candidates_.end());
-  candidates_.erase(std::unique(candidates_.begin(), candidates_.end()), candidates_.end());
-  listNeighbours(candidates_.data(), static_cast<int>(candidates_.size()), dancer, [&](int k) {
-    return (kernelWeight(a[dancer], a[k], radiusSquared_, inverseRadiusSquared_) +
-            kernelWeight(c[dancer], c[k], radiusSquared_, inverseRadiusSquared_)) / 2;
-  }, out);
+  kept_.clear();
+  auto weigh = [&](int k) {
+    const double w = (kernelWeight(a[dancer], a[k], radiusSquared_, inverseRadiusSquared_) +
+                      kernelWeight(c[dancer], c[k], radiusSquared_, inverseRadiusSquared_)) / 2;
+    if (w > 0 && k != dancer) kept_.emplace_back(k, w);
+  };
+  forEachNear(a[dancer], [&](int s) { weigh(dancers_[s]); });
+  other.forEachNear(c[dancer], [&](int s) { weigh(other.dancers_[s]); });
+  writeKept(out);
 }
 
 }  // namespace samba

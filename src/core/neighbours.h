@@ -6,8 +6,9 @@
 // the first. findNeighbours weighs every dancer (n per query: the reference). NeighbourGrid sorts a
 // formation's dancers into a uniform grid of cells at least r wide, so a query looks at the 3 x 3
 // cells about the dancer: the same neighbours, with the same weights in the same order (so the fits
-// sum the same terms in the same order: the same bits), in time proportional to the neighbours.
-// build reuses the grid's storage. Averaged weights (SAMBA's first pass) are those of two
+// sum the same terms in the same order: the same bits), in time proportional to the neighbours. It
+// weighs the cells' dancers from a copy of their places in cell order (memory read in sequence) and
+// sorts only those kept into dancer order. build reuses the grid's storage. Averaged weights (SAMBA's first pass) are those of two
 // formations, (w_a + w_c) / 2, over the dancers within the radius in either.
 #pragma once
 
@@ -46,15 +47,20 @@ class NeighbourGrid {
   void findAveraged(const NeighbourGrid& other, int dancer, Neighbours& out) const;
 
  private:
-  // Appends the dancers of the 3 x 3 cells about point p to candidates.
-  void gather(const Point& p, std::vector<int>& candidates) const;
+  // Calls visit(s) for every slot s (an index into dancers_ and places_) of the 3 x 3 cells about p.
+  template <class Visit>
+  void forEachNear(const Point& p, Visit visit) const;
+  // Writes kept_ (dancer, weight) pairs, sorted by dancer and without repeats, to out.
+  void writeKept(Neighbours& out) const;
 
   const Formation* formation_ = nullptr;
   double radiusSquared_ = 0, inverseRadiusSquared_ = 0, cell_ = 1;
   Point origin_ = Point::Zero();
   int columns_ = 1, rows_ = 1;
   std::vector<int> cellStart_, dancers_;
-  mutable std::vector<int> candidates_;
+  std::vector<Point> places_;  // places_[s] = formation[dancers_[s]]
+  std::vector<int> next_;      // build's counting sort
+  mutable std::vector<std::pair<int, double>> kept_;
 };
 
 }  // namespace samba

@@ -3,6 +3,10 @@
 # builds the native core, tool and test suites in build/native and runs them with CTest, runs them
 # again under the sanitizers (build/asan), runs each fuzz target briefly, then the WebAssembly and
 # browser tests.
+#
+#   build-scripts/test.sh               everything, the solver's property test on 100 random dances
+#   build-scripts/test.sh --property    also the property test's full run: 100,000 dances
+#                                       (tests/native/test_property.cpp; hours on two cores)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -11,6 +15,9 @@ bash build-scripts/setup.sh
 cmake -S . -B build/native -DCMAKE_BUILD_TYPE=Release
 cmake --build build/native -j2
 ctest --test-dir build/native --output-on-failure
+if [[ "${1:-}" == "--property" ]]; then
+  SAMBA_PROPERTY_DANCES=100000 build/native/samba_tests --test-case='property*'
+fi
 
 # The same core, tool and test suites once more with AddressSanitizer and UndefinedBehaviorSanitizer
 # (clang, build/asan): any report stops its program and fails the run; leaks are reported too.

@@ -1,6 +1,7 @@
 #include "samples.h"
 
 #include "core/elementary.h"
+#include "core/validation.h"
 
 #include <cmath>
 #include <random>
@@ -102,14 +103,76 @@ Choreography gridToTurnedGrid(double angle) {
   return benchChoreography(start, end);
 }
 
-Choreography randomDance(std::uint64_t seed) {
+namespace {
+
+Choreography randomDanceOf(std::uint64_t seed, int mostDancers);
+
+}  // namespace
+
+Choreography randomDance(std::uint64_t seed) { return randomDanceOf(seed, 60); }
+
+Choreography propertyDance(std::uint64_t seed) {
+  Choreography dance = randomDanceOf(seed, 200);
+  // Another stream than the dance's own, so that these choices do not repeat its first draws.
+  std::mt19937_64 bits(seed ^ 0x9E3779B97F4A7C15ULL);
+  auto unit = [&bits] { return unitInterval(bits()); };
+  const size_t n = dance.start.size();
+  if (bits() % 4 == 0) {
+    const int count = 1 + static_cast<int>(bits() % 3);
+    double t = 0;
+    for (int k = 0; k < count; ++k) {
+      t += (1 - t) * (0.1 + 0.8 * unit()) / (count - k);
+      KeyFormation formation{t, Formation(n)};
+      const bool between = bits() % 2 == 0;
+      for (size_t i = 0; i < n; ++i) {
+        const Point random(kStage * unit(), kStage * unit());
+        formation.at[i] = between ? dance.start[i] + t * (dance.end[i] - dance.start[i]) +
+                                        0.1 * (random - Point(kCentre, kCentre))
+                                  : random;
+      }
+      dance.formations.push_back(std::move(formation));
+    }
+    // A pin at a key formation's time must agree with it; none is left there.
+    std::vector<Pin> pins;
+    for (const Pin& pin : dance.pins) {
+      bool atFormation = false;
+      for (const KeyFormation& formation : dance.formations) atFormation = atFormation || formation.t == pin.t;
+      if (!atFormation) pins.push_back(pin);
+    }
+    dance.pins = pins;
+  }
+  auto transform = [&](double scale, const Point& offset, bool scaleRadius) {
+    auto move = [&](Point& p) { p = scale * p + offset; };
+    for (Point& p : dance.start) move(p);
+    for (Point& p : dance.end) move(p);
+    for (Pin& pin : dance.pins) move(pin.at);
+    for (KeyFormation& formation : dance.formations)
+      for (Point& p : formation.at) move(p);
+    if (scaleRadius) dance.settings.radius *= scale;
+  };
+  switch (bits() % 8) {
+    case 0: transform(kMaxCoordinate / kStage * (0.5 + 0.4 * unit()), Point::Zero(), bits() % 2 == 0); break;
+    case 1: transform(1e-6, Point::Zero(), bits() % 2 == 0); break;
+    case 2: {
+      const double offset = (kMaxCoordinate - 2 * kStage) * (bits() % 2 == 0 ? 1 : -1);
+      transform(1, Point(offset, -offset), false);
+      break;
+    }
+    default: break;
+  }
+  return dance;
+}
+
+namespace {
+
+Choreography randomDanceOf(std::uint64_t seed, int mostDancers) {
   std::mt19937_64 bits(seed);
   auto unit = [&bits] { return unitInterval(bits()); };
   auto place = [&](double size) {
     const double x = size * unit();
     return Point(x, size * unit());
   };
-  const int n = 1 + static_cast<int>(bits() % 60);
+  const int n = 1 + static_cast<int>(bits() % mostDancers);
   auto onLine = [&](int i) { return n == 1 ? kCentre : kLineLeft + (kLineRight - kLineLeft) * i / (n - 1); };
   Formation start, end;
   switch (bits() % 7) {
@@ -178,6 +241,8 @@ Choreography randomDance(std::uint64_t seed) {
   }
   return dance;
 }
+
+}  // namespace
 
 std::vector<NamedChoreography> dragFamilies() {
   std::vector<NamedChoreography> families{{"line below circle 11", lineBesideCircle(11, 70, 200, 270, 105)}};

@@ -190,7 +190,7 @@ AnchoredSolve solveAnchored(Frames& frames, double radius, double tolerance, int
   const size_t unknowns = 2 * static_cast<size_t>(n) * (last + 1);
   std::vector<Matrix2d> factors((last + 1) * n, Matrix2d::Identity());
   std::vector<double> x(unknowns), f(unknowns), next(unknowns);
-  const int workers = std::min(threadsToUse(threads), std::max(1, std::max(n, last - 1)));
+  const int workers = std::min(threadsFor(threads, static_cast<double>(n) * (last + 1)), std::max(1, std::max(n, last - 1)));
   std::vector<std::vector<Point>> paths(workers, std::vector<Point>(last + 1));
   AndersonMixing mixing(unknowns);
   std::vector<PathSolver> solvers(workers, PathSolver(last + 1));

@@ -40,7 +40,7 @@ struct AnchoredSolve {
   double anchor = kAnchor;  // the kappa of the returned solution
 };
 
-// threads: how many share each pass (0: the machine's cores); the same bits for any number.
+// threads: how many share each pass (0: as parallel.h threadsFor chooses); the same bits for any number.
 AnchoredSolve solveAnchored(Frames& frames, double radius, double tolerance, int maxPasses,
                             double size, int threads = 0);
 

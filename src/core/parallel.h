@@ -4,7 +4,10 @@
 // slices of [0, count) (t = threads, at most count; the last slices one shorter), on t threads when
 // t > 1, and waits for all. The callers make every index's work independent of the others and write
 // it to its own place, so the result is the same bits for any number of threads. threadsToUse(0) is
-// the machine's cores; a WebAssembly build without threads always runs one.
+// the machine's cores; a WebAssembly build without threads always runs one. threadsFor(asked, samples)
+// is the threads of a solve over that many samples (dancers x frames): `asked` when given, else one
+// below kThreadedSamples (a pass then takes a few milliseconds, less than starting threads costs on a
+// busy machine), else the machine's cores.
 #pragma once
 
 #include <algorithm>
@@ -21,6 +24,13 @@ inline int threadsToUse(int asked) {
   if (asked > 0) return asked;
   return std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
 #endif
+}
+
+constexpr double kThreadedSamples = 10000;
+
+inline int threadsFor(int asked, double samples) {
+  if (asked > 0) return threadsToUse(asked);
+  return samples < kThreadedSamples ? 1 : threadsToUse(0);
 }
 
 template <class Body>

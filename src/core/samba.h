@@ -18,7 +18,8 @@
 
 namespace samba {
 
-// threads: how many share the passes (0: the machine's cores); the same bits for any number.
+// threads: how many share the passes (0: one for a small dance, else the machine's cores, parallel.h
+// threadsFor); the same bits for any number.
 Result steady(const Choreography& choreography, int threads = 0);
 
 // The diameter of the circle about the centroid of the start and end points that holds them all.

@@ -57,7 +57,7 @@ SolveCost estimateSolveCost(const Choreography& c, int threads) {
   // Each copy of the frames, plus one byte per sample saying whether it is held.
   cost.bytes = copies * frames * (n * sizeof(Point) + kPerFrame) + frames * n + n * kPerDancer + kFixed;
   if (anchored) {
-    const double workers = std::min(threadsToUse(threads), std::max({1, static_cast<int>(n), static_cast<int>(frames) - 2}));
+    const double workers = std::min(threadsFor(threads, n * frames), std::max({1, static_cast<int>(n), static_cast<int>(frames) - 2}));
     cost.bytes = kSteadyCopies * frames * (n * sizeof(Point) + kPerFrame) + frames * n + n * kPerDancer +
                  workers * (frames * kSteadyPerWorkerFrame + n * kSteadyPerWorkerDancer) + kFixed;
   }

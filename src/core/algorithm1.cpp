@@ -8,12 +8,14 @@
 
 namespace samba {
 
-PaperPasses runAlgorithm1(Frames& frames, const Settings& s, double size) {
+PaperPasses runAlgorithm1(Frames& frames, const Settings& s, double size,
+                          const PassObserver& onPass) {
   std::vector<Formation>& p = frames.positions;
   const int last = frames.last(), n = frames.dancers;
   const double threshold = s.tolerance * size * size;
   PaperPasses run;
   run.history.push_back(steadinessError(p, frames.times, s.radius));
+  if (onPass) onPass(run.passes, run.history.back());
   FitScratch scratch;
   Formation predictions;
   int spread = s.spread;
@@ -29,6 +31,7 @@ PaperPasses runAlgorithm1(Frames& frames, const Settings& s, double size) {
     }
     ++run.passes;
     run.history.push_back(steadinessError(p, frames.times, s.radius));
+    if (onPass) onPass(run.passes, run.history.back());
     if (s.schedule == Schedule::Halving) spread = std::max(1, spread / 2);
     if (settled && run.history.back() <= threshold) break;
   }

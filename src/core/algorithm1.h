@@ -26,6 +26,8 @@ struct PaperPasses {
   std::vector<double> history;
 };
 
-PaperPasses runAlgorithm1(Frames& frames, const Settings& settings, double size);
+// onPass is told each entry of history as it is made.
+PaperPasses runAlgorithm1(Frames& frames, const Settings& settings, double size,
+                          const PassObserver& onPass = {});
 
 }  // namespace samba

@@ -173,7 +173,7 @@ class PathSolver {
 }  // namespace
 
 AnchoredSolve solveAnchored(Frames& frames, double radius, double tolerance, int maxPasses,
-                            double size, int threads) {
+                            double size, int threads, const PassObserver& onPass) {
   const std::vector<Formation> first = frames.positions;
   const int last = frames.last(), n = frames.dancers;
   AnchoredSolve solve;
@@ -222,6 +222,7 @@ AnchoredSolve solveAnchored(Frames& frames, double radius, double tolerance, int
     double error = 0;
     for (int b = 1; b < last; ++b) error += frameErrors[b];
     solve.history.push_back(last > 1 ? error / (static_cast<double>(last - 1) * n) : 0);
+    if (onPass) onPass(solve.passes, solve.history.back());
     if (solve.passes >= maxPasses) break;
 
     forEachSlice(n, workers, [&](int begin, int end, int worker) {

@@ -40,8 +40,9 @@ struct AnchoredSolve {
   double anchor = kAnchor;  // the kappa of the returned solution
 };
 
-// threads: how many share each pass (0: the machine's cores); the same bits for any number.
+// threads: how many share each pass (0: the machine's cores); the same bits for any number. onPass is
+// told each entry of history as it is made.
 AnchoredSolve solveAnchored(Frames& frames, double radius, double tolerance, int maxPasses,
-                            double size, int threads = 0);
+                            double size, int threads = 0, const PassObserver& onPass = {});
 
 }  // namespace samba

@@ -13,6 +13,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -65,6 +66,10 @@ struct Choreography {
   std::vector<KeyFormation> formations;
   Settings settings;
 };
+
+// Told after each pass of SAMBA (the first pass's number is 1) the steadiness error it left, so that
+// a caller can show the progress of a long solve; empty: nobody listens.
+using PassObserver = std::function<void(int pass, double error)>;
 
 struct Result {
   std::vector<Formation> frames;  // f + 2 formations of n points (more with pins, see timeline.h)

@@ -20,7 +20,7 @@ double stageSize(const Formation& start, const Formation& end) {
   return 2 * farthest;
 }
 
-Result steady(const Choreography& choreography, int threads) {
+Result steady(const Choreography& choreography, int threads, const PassObserver& onPass) {
   const Settings& s = choreography.settings;
   const bool passes = s.motion == Motion::Lisama || s.motion == Motion::Samba;
   const bool paper = s.motion == Motion::Samba && s.solver == Solver::Paper;
@@ -32,11 +32,11 @@ Result steady(const Choreography& choreography, int threads) {
     if (s.motion == Motion::Samba) {
       const double size = stageSize(choreography.start, choreography.end);
       if (paper) {
-        PaperPasses run = runAlgorithm1(frames, s, size);
+        PaperPasses run = runAlgorithm1(frames, s, size, onPass);
         result.passes = run.passes;
         result.history = std::move(run.history);
       } else {
-        AnchoredSolve solve = solveAnchored(frames, s.radius, s.tolerance, s.maxPasses, size, threads);
+        AnchoredSolve solve = solveAnchored(frames, s.radius, s.tolerance, s.maxPasses, size, threads, onPass);
         result.passes = solve.passes;
         result.history = std::move(solve.history);
       }

@@ -18,8 +18,10 @@
 
 namespace samba {
 
-// threads: how many share the passes (0: the machine's cores); the same bits for any number.
-Result steady(const Choreography& choreography, int threads = 0);
+// threads: how many share the passes (0: the machine's cores); the same bits for any number. onPass
+// (frames.h) is told each entry of history as the passes make it (the converged last pass's entry
+// is made after them, and comes only with the result).
+Result steady(const Choreography& choreography, int threads = 0, const PassObserver& onPass = {});
 
 // The diameter of the circle about the centroid of the start and end points that holds them all.
 double stageSize(const Formation& start, const Formation& end);

@@ -9,6 +9,7 @@
 #include <emscripten/val.h>
 
 #include <exception>
+#include <new>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,7 @@
 #include "choreography_json.h"
 #include "choreography_text.h"
 #include "samba.h"
+#include "validation.h"
 
 using emscripten::val;
 
@@ -25,6 +27,16 @@ namespace {
 val failure(const std::string& message) {
   val out = val::object();
   out.set("message", message);
+  return out;
+}
+
+// When the WebAssembly memory cannot grow, the heap stays at its largest: the caller should start
+// a fresh module (web/worker.js says so to the page, which restarts the worker). Built of JS values
+// only: a std::string of the message would need memory there is none of.
+val outOfMemory() {
+  val out = val::object();
+  out.set("message", val("the solver ran out of memory"));
+  out.set("outOfMemory", true);
   return out;
 }
 
@@ -52,15 +64,20 @@ std::string textArgument(const val& text, std::string& bytes) {
 // Reads a choreography's JSON text (a file, a link, or the page's own state) with the core's one
 // reader and solves it. Returns {message, frames, times, passes, error, history} with frames flat:
 // one formation of n (x, y) pairs per time (f + 2 of them, more when pins or key formations add
-// frames, see src/core/timeline.h).
-val solve(const val& text) {
+// frames, see src/core/timeline.h). onPass, when a function, is called (pass, error) after each
+// SAMBA pass (samba.h), on this thread, while the solve runs; {message, outOfMemory: true} when the
+// memory ran out.
+val solve(const val& text, const val& onPass) {
   try {
     std::string bytes;
     if (std::string message = textArgument(text, bytes); !message.empty()) return failure(message);
     const samba::ParsedChoreography parsed = samba::parseChoreography(bytes);
     if (!parsed.error.empty()) return failure(parsed.error);
 
-    const samba::Result result = samba::steady(parsed.value);
+    samba::PassObserver observer;
+    if (onPass.typeOf().as<std::string>() == "function")
+      observer = [&onPass](int pass, double error) { onPass(pass, error); };
+    const samba::Result result = samba::steady(parsed.value, 0, observer);
     std::vector<double> frames;
     frames.reserve(result.frames.size() * parsed.value.start.size() * 2);
     for (const samba::Formation& frame : result.frames)
@@ -74,10 +91,14 @@ val solve(const val& text) {
     out.set("error", result.error);
     out.set("history", float64Array(result.history));
     return out;
+  } catch (const std::bad_alloc&) {
+    return outOfMemory();
   } catch (const std::exception& exception) {
     return failure(std::string("solver failed: ") + exception.what());
   }
 }
+
+val solveUnobserved(const val& text) { return solve(text, val::undefined()); }
 
 // Reads a choreography file's or link's text with the core (choreography_text.h). Returns {message,
 // json, cost}: json is the normalized choreography (every default filled in) and cost what solving
@@ -197,6 +218,8 @@ val rules() {
 }  // namespace
 
 EMSCRIPTEN_BINDINGS(samba) {
+  // _solve(text) and _solve(text, onPass): Embind tells them apart by their number of arguments.
+  emscripten::function("_solve", &solveUnobserved);
   emscripten::function("_solve", &solve);
   emscripten::function("_validate", &validate);
   emscripten::function("_benchCases", &benchCases);

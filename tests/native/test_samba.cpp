@@ -15,6 +15,8 @@
 
 #include <algorithm>
 #include <cstring>
+#include <utility>
+#include <vector>
 
 using namespace samba;
 using namespace samba::testing;
@@ -318,6 +320,28 @@ TEST_CASE("the paper's Algorithm 1: halving and fixed spreads, stopped at its er
       for (size_t i = 0; i < q.size(); ++i) expected[b][i] += 0.5 * (q[i] - expected[b][i]);
     }
     CHECK(largestDistance(one.frames, expected) == 0);
+  }
+}
+
+TEST_CASE("the pass observer hears each pass as it ends, with the error history records") {
+  for (const Solver solver : {Solver::Steady, Solver::Paper}) {
+    Choreography c = lineToCircle(12);
+    c.settings.solver = solver;
+    std::vector<std::pair<int, double>> heard;
+    const Result result = steady(c, 1, [&heard](int pass, double error) { heard.emplace_back(pass, error); });
+    REQUIRE(!heard.empty());
+    // One call a pass, numbered from the first pass on, each with its entry of the history; the
+    // converged last pass's entry may be made after the passes.
+    CHECK(heard.size() + 1 >= result.history.size());
+    CHECK(heard.size() <= result.history.size());
+    for (size_t p = 0; p < heard.size(); ++p) {
+      CHECK(heard[p].first == static_cast<int>(p) + 1);
+      CHECK(heard[p].second == result.history[p]);
+    }
+    // Listening changes nothing.
+    const Result unheard = steady(c, 1);
+    CHECK(unheard.passes == result.passes);
+    CHECK(largestDistance(unheard.frames, result.frames) == 0);
   }
 }
 

@@ -40,7 +40,20 @@ async function start() {
   const stage = new Stage(elements.stage, editor);
   const timings = new EditTimings();
   const advanced = attachAdvanced(elements, editor);
-  const solving = new Solving(editor, stage, timings, (answer) => advanced.showResult(answer));
+  const progressView = {
+    show(text) {
+      elements.progressText.textContent = text;
+      elements.progress.hidden = false;
+    },
+    hide() {
+      elements.progress.hidden = true;
+    },
+  };
+  const solving = new Solving(editor, stage, timings, (answer) => advanced.showResult(answer), progressView);
+  elements.cancelSolve.addEventListener('click', () => {
+    solving.cancel();
+    elements.stage.focus();
+  });
   const address = attachAddress(editor, { openFragment: (fragment) => pieces.openFragment(fragment), describe, drawn: () => solving.settled() });
 
   attachToolbar(elements, editor, {
@@ -116,6 +129,19 @@ async function start() {
       solveMilliseconds: stage.result?.milliseconds ?? null,
       passes: stage.result?.passes ?? null,
     }),
+    // The size of the drawn answer's solver module memory, in bytes.
+    solverMemoryBytes: () => stage.result?.memoryBytes ?? null,
+    // Hooks for the tests: both workers fail as asked (worker.js) until forceSolverFault(null), a
+    // worker's silence budget, how many times the workers were replaced.
+    forceSolverFault: (fault) => {
+      solving.first.fault = fault;
+      solving.full.fault = fault;
+    },
+    setSolverBudget: (milliseconds) => {
+      solving.first.budgetMs = milliseconds;
+      solving.full.budgetMs = milliseconds;
+    },
+    solverRestarts: () => solving.first.restarts + solving.full.restarts,
   });
   await solving.settled();
 }

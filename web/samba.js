@@ -5,15 +5,33 @@
 //   const solver = await createSolver();
 //   const { choreography } = solver.validate(text);   // throws SambaError with the core's message
 //   const result = solver.solve(choreography);         // {frames: [[[x, y], ...], ...], times?, passes, error, history}
+//   solver.solveFlat(choreography, onPass)             // typed arrays; onPass(pass, error) after each pass
+//   solver.memoryBytes                                 // the size of the module's memory now
 //   solver.rules                                       // the core's defaults, motions and limits (rules.js)
 
 // Untrusted text (a file, a link) larger than this is refused before it is parsed.
 export const MAX_TEXT_BYTES = 1024 * 1024;
 
+// The most memory the module may grow to: Emscripten's limit for a growing memory (2 GiB).
+export const MAX_MODULE_BYTES = 2 * 1024 * 1024 * 1024;
+// Within this much of the limit, a failure of the module is its memory running out: where the
+// memory is all taken, Embind's copy of a string into the module fails before the core can catch
+// the failure and say so.
+const NEARLY_FULL_BYTES = 64 * 1024 * 1024;
+
 export class SambaError extends Error {
   constructor(message) {
     super(message);
     this.name = 'SambaError';
+  }
+}
+
+// The module's memory could not grow for a solve: it stays at its largest, so whoever holds the
+// module should drop it and start a fresh one (web/worker.js does).
+export class OutOfMemoryError extends SambaError {
+  constructor(message) {
+    super(message);
+    this.name = 'OutOfMemoryError';
   }
 }
 
@@ -58,12 +76,27 @@ class Solver {
     return { choreography: JSON.parse(answer.json) };
   }
 
+  // The size of the module's WebAssembly memory in bytes (it grows, never shrinks).
+  get memoryBytes() {
+    return this.module.HEAPU8.buffer.byteLength;
+  }
+
   // The choreography's frames with flat typed arrays: {n, frames: Float64Array, passes, error,
-  // history: Float64Array, times?: Float64Array (each frame's time, when the solver gives them)}. Throws SambaError when the core rejects the input or (never expected) a
-  // coordinate comes out non-finite, so no NaN reaches a drawing.
-  solveFlat(choreography) {
+  // history: Float64Array, times?: Float64Array (each frame's time, when the solver gives them)}.
+  // onPass(pass, error), when given, is called after each SAMBA pass while the solve runs. Throws
+  // SambaError when the core rejects the input or (never expected) a coordinate comes out
+  // non-finite, so no NaN reaches a drawing; OutOfMemoryError when the module's memory ran out.
+  solveFlat(choreography, onPass) {
     // As JSON text, so that the core's one reader checks it, with the messages samba-choreo gives.
-    const answer = this.module._solve(JSON.stringify(choreography));
+    const text = JSON.stringify(choreography);
+    let answer;
+    try {
+      answer = onPass ? this.module._solve(text, onPass) : this.module._solve(text);
+    } catch (error) {
+      if (this.memoryBytes > MAX_MODULE_BYTES - NEARLY_FULL_BYTES) throw new OutOfMemoryError('the solver ran out of memory');
+      throw error;
+    }
+    if (answer.outOfMemory) throw new OutOfMemoryError(answer.message);
     if (answer.message) throw new SambaError(answer.message);
     const n = choreography.start.length;
     if (!answer.frames.every(Number.isFinite)) throw new SambaError('the solver produced a non-finite coordinate');

@@ -7,6 +7,11 @@
 // first drawing is made) and for a gesture once it pauses, and its answer replaces the first's. An
 // answer is drawn only when it is of the newest change drawn so far, or the full answer of the
 // change drawn.
+//
+// A computation running longer than PROGRESS_AFTER_MS shows its progress (SAMBA's passes and
+// error) with a Cancel button, until both workers are idle. A failed, stopped or cancelled
+// computation leaves the last drawn paths in place, with a message; its worker is replaced
+// (solver-client.js) and the next edit is computed as usual.
 import { SolverClient } from './solver-client.js';
 
 // How long a gesture (a drag) pauses before the full computation of where it is starts; while it
@@ -16,10 +21,15 @@ const GESTURE_PAUSE_MS = 120;
 const FAST_MS = 16;
 // How long the stage waits for the first pass of a finished edit before it draws the edit without.
 const FIRST_WAIT_MS = 50;
+// How long a computation runs before its progress is shown.
+export const PROGRESS_AFTER_MS = 200;
+
+const NO_PROGRESS_VIEW = { show() {}, hide() {} };
 
 export class Solving {
   // onResult(answer): a full answer was drawn (for the convergence plot and the figures).
-  constructor(editor, stage, timings, onResult) {
+  // progressView: {show(text), hide()}, the progress line (progress.js).
+  constructor(editor, stage, timings, onResult, progressView = NO_PROGRESS_VIEW) {
     this.editor = editor;
     this.stage = stage;
     this.timings = timings;
@@ -33,8 +43,13 @@ export class Solving {
     this.fullMilliseconds = 0; // how long the last whole computation took
     this.toRecord = []; // the timings of answers drawn at the next drawing: [{timing, first, full}]
     this.settledWaiters = [];
-    this.first = new SolverClient((answer) => this.answered(answer, false));
-    this.full = new SolverClient((answer) => this.answered(answer, true));
+    this.progressView = progressView;
+    this.progressTimer = null;
+    this.progressShown = false;
+    this.lastPass = null; // {pass, error} of the newest progress heard
+    const onProgress = (progress) => this.progressed(progress);
+    this.first = new SolverClient((answer) => this.answered(answer, false), { onProgress });
+    this.full = new SolverClient((answer) => this.answered(answer, true), { onProgress });
     editor.listen(({ choreography, gesture, committed }) => {
       if (choreography && editor.choreography !== this.requested) this.request({ gesture });
       // A gesture's end commits the piece it last showed: compute it to the end now.
@@ -65,6 +80,7 @@ export class Solving {
     this.awaitingFirst = gesture ? null : this.context.change;
     if (!gesture) this.stage.hold(FIRST_WAIT_MS);
     if (gesture) this.pauseTimer = setTimeout(() => this.requestFull(), GESTURE_PAUSE_MS);
+    this.followProgress();
   }
 
   requestFull() {
@@ -73,6 +89,7 @@ export class Solving {
     this.awaitingFirst = null;
     this.fullAfterDraw = false;
     this.full.request(this.requested, this.context);
+    this.followProgress();
   }
 
   answered(answer, full) {
@@ -82,7 +99,11 @@ export class Solving {
     let drawn = false;
     if (full && answer.ok) this.fullMilliseconds = answer.milliseconds;
     if (!answer.ok) {
-      if (full && answer.current) editor.warn(`The paths cannot be computed: ${answer.message}`);
+      // A cancel says so itself (cancel()); a replaced worker's failure is told even when a newer
+      // edit waits, since that edit may fail the same way.
+      if (answer.restarted && !answer.cancelled)
+        editor.warn(`The paths cannot be computed: ${answer.message}. The paths drawn are the last that could be; your next edit is computed afresh.`);
+      else if (!answer.restarted && full && answer.current) editor.warn(`The paths cannot be computed: ${answer.message}`);
     } else if (answer.n === editor.dancerCount) {
       // Drawn even when superseded (a drag in progress): it is the newest computed choreography.
       drawn = !shown || change > shown.change || (change === shown.change && full && !shown.full);
@@ -97,7 +118,51 @@ export class Solving {
       if (drawn) this.fullAfterDraw = true;
       else this.requestFull();
     }
+    this.followProgress();
     this.resolveIfIdle();
+  }
+
+  // Stops every computation under way (their workers are replaced); the paths drawn stay.
+  cancel() {
+    if (!this.first.busy && !this.full.busy) return;
+    clearTimeout(this.pauseTimer);
+    this.pauseTimer = null;
+    this.awaitingFirst = null;
+    this.fullAfterDraw = false;
+    this.first.cancel();
+    this.full.cancel();
+    this.editor.warn('Computing stopped: the paths drawn are of the piece before your last edits. Your next edit is computed again.');
+    this.followProgress();
+    this.resolveIfIdle();
+  }
+
+  progressed(progress) {
+    this.lastPass = progress;
+    if (this.progressShown) this.showProgress();
+  }
+
+  showProgress() {
+    const pass = this.lastPass;
+    this.progressView.show(pass ? `Computing the paths: pass ${pass.pass}, steadiness error ${pass.error.toPrecision(3)}` : 'Computing the paths…');
+  }
+
+  // Shows the progress once a computation has run PROGRESS_AFTER_MS, hides it once none runs.
+  followProgress() {
+    clearTimeout(this.progressTimer);
+    this.progressTimer = null;
+    const running = [this.first.inFlight, this.full.inFlight].filter(Boolean);
+    if (running.length === 0) {
+      this.progressShown = false;
+      this.lastPass = null;
+      this.progressView.hide();
+      return;
+    }
+    if (this.progressShown) return;
+    const ranFor = performance.now() - Math.min(...running.map((job) => job.postedAt));
+    if (ranFor >= PROGRESS_AFTER_MS) {
+      this.progressShown = true;
+      this.showProgress();
+    } else this.progressTimer = setTimeout(() => this.followProgress(), PROGRESS_AFTER_MS - ranFor);
   }
 
   get idle() {

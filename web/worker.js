@@ -1,21 +1,59 @@
 // worker.js: the solver in a Web Worker, so a long computation never blocks drawing or input.
-// Receives {id, choreography}; answers {id, ok: true, n, frames, times?, passes, error, history,
-// milliseconds} (frames, times and history as transferred Float64Arrays) or {id, ok: false, message}.
-import { createSolver, SambaError } from './samba.js';
+// Receives {id, choreography}. While solving, posts {id, progress: {pass, error}} at most every
+// PROGRESS_MS (SAMBA's passes, error after each); answers {id, ok: true, n, frames, times?, passes,
+// error, history, milliseconds, memoryBytes} (frames, times and history as transferred
+// Float64Arrays) or {id, ok: false, message, restart?}. restart: the module is not fit for another
+// solve (its memory ran out and stays grown, or it trapped): the page terminates this worker and
+// starts a fresh one (solver-client.js). memoryBytes: the module's memory after the solve.
+//
+// For the browser tests a request may carry `fault`, which makes this worker fail as a real one
+// can: 'throw' (an error escapes the worker), 'hang' (it never answers), 'memory' (the module's
+// memory is taken until it can grow no more, then the solve runs in what is left).
+import { OutOfMemoryError, SambaError, createSolver } from './samba.js';
+
+const PROGRESS_MS = 100;
 
 const solverReady = createSolver();
 
-self.onmessage = async ({ data: { id, choreography } }) => {
+const FAULTS = {
+  throw() {
+    throw new Error('a failure forced by a test');
+  },
+  hang() {
+    for (;;);
+  },
+};
+
+async function takeAllMemory() {
+  const { module } = await solverReady;
+  for (let size = 64 * 1024 * 1024; size >= 8; size /= 2) while (module._malloc(size) !== 0);
+}
+
+async function solve(id, choreography) {
   try {
     const solver = await solverReady;
     const began = performance.now();
-    const result = solver.solveFlat(choreography);
+    let told = began;
+    const result = solver.solveFlat(choreography, (pass, error) => {
+      const now = performance.now();
+      if (now - told < PROGRESS_MS) return;
+      told = now;
+      self.postMessage({ id, progress: { pass, error } });
+    });
     const milliseconds = performance.now() - began;
     const transfer = [result.frames.buffer, result.history.buffer];
     if (result.times) transfer.push(result.times.buffer);
-    self.postMessage({ id, ok: true, ...result, milliseconds }, transfer);
+    self.postMessage({ id, ok: true, ...result, milliseconds, memoryBytes: solver.memoryBytes }, transfer);
   } catch (error) {
-    const message = error instanceof SambaError ? error.message : `the solver failed: ${error?.message ?? error}`;
-    self.postMessage({ id, ok: false, message });
+    const known = error instanceof SambaError;
+    const message = known ? error.message : `the solver failed: ${error?.message ?? error}`;
+    self.postMessage({ id, ok: false, message, restart: !known || error instanceof OutOfMemoryError });
   }
+}
+
+self.onmessage = ({ data: { id, choreography, fault } }) => {
+  // Thrown here, outside any promise, an error reaches the page's worker.onerror as a real one does.
+  FAULTS[fault]?.();
+  if (fault === 'memory') takeAllMemory().then(() => solve(id, choreography));
+  else solve(id, choreography);
 };

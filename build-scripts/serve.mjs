@@ -4,7 +4,7 @@
 //
 // Also importable: `startServer({root, port, host})` resolves to {server, url}, used by the browser
 // tests. Serves only files below root, with the MIME types the browser insists on for ES modules
-// and streaming WebAssembly compilation.
+// and streaming WebAssembly compilation, and the page's Content-Security-Policy.
 import { createServer } from 'node:http';
 import { readFile, stat } from 'node:fs/promises';
 import { extname, join, normalize, resolve, sep } from 'node:path';
@@ -22,6 +22,15 @@ const MIME_TYPES = {
   '.ico': 'image/x-icon',
 };
 
+// The page runs its own scripts and module only: no inline script or style, no eval (the module
+// needs 'wasm-unsafe-eval' to be compiled), nothing from another origin. web/index.html carries the
+// same policy in a meta tag for static hosts that send no header; frame-ancestors works only as a
+// header.
+export const PAGE_POLICY =
+  "default-src 'none'; script-src 'self' 'wasm-unsafe-eval'; style-src 'self'; img-src 'self' data:; " +
+  "connect-src 'self'; worker-src 'self'; manifest-src 'self'; base-uri 'none'; form-action 'none'";
+export const CONTENT_SECURITY_POLICY = `${PAGE_POLICY}; frame-ancestors 'none'`;
+
 export const WEB_ROOT = fileURLToPath(new URL('../web/', import.meta.url));
 
 export function startServer({ root = WEB_ROOT, port = 8080, host = '127.0.0.1' } = {}) {
@@ -36,6 +45,8 @@ export function startServer({ root = WEB_ROOT, port = 8080, host = '127.0.0.1' }
       response.writeHead(200, {
         'Content-Type': MIME_TYPES[extname(path)] ?? 'application/octet-stream',
         'Cache-Control': 'no-cache',
+        'Content-Security-Policy': CONTENT_SECURITY_POLICY,
+        'X-Content-Type-Options': 'nosniff',
       });
       response.end(request.method === 'HEAD' ? undefined : body);
     } catch {

@@ -9,13 +9,15 @@ target_link_libraries(samba_wasm PRIVATE samba_core)
 # multiply-add, so the arithmetic matches the native build bit for bit. No "node" environment: this
 # Emscripten's Node loader assumes CommonJS (__dirname, require) and fails inside an ES module; Node
 # runs the web build as it is when given the .wasm bytes as wasmBinary (see web/samba.js).
+# -sDYNAMIC_EXECUTION=0: Embind's JS glue builds its function wrappers without eval or new Function,
+# so the page's Content-Security-Policy allows no 'unsafe-eval' (only 'wasm-unsafe-eval').
 set(SAMBA_WASM_COMPILE_OPTIONS -O2 -fexceptions -ffp-contract=off)
 target_compile_options(samba_wasm PRIVATE ${SAMBA_WASM_COMPILE_OPTIONS})
 target_compile_options(samba_core PRIVATE ${SAMBA_WASM_COMPILE_OPTIONS})
 target_link_options(samba_wasm PRIVATE
   -O2 -fexceptions --bind
   -sMODULARIZE=1 -sEXPORT_ES6=1 -sEXPORT_NAME=createSambaModule
-  -sALLOW_MEMORY_GROWTH=1 -sENVIRONMENT=web,worker)
+  -sALLOW_MEMORY_GROWTH=1 -sENVIRONMENT=web,worker -sDYNAMIC_EXECUTION=0)
 
 set_target_properties(samba_wasm PROPERTIES
   OUTPUT_NAME samba-core

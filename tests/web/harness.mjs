@@ -36,8 +36,8 @@ function guardCanvas() {
 
 // Opens the app (optionally with a fragment) in a fresh browser context and waits until its first
 // choreography is computed and drawn. Returns {page, context, problems}: problems lists page errors
-// and console errors.
-export async function openApp(session, { fragment = '', contextOptions = {}, waitReady = true } = {}) {
+// and console errors. initScript: a function run in the page before its own scripts.
+export async function openApp(session, { fragment = '', contextOptions = {}, waitReady = true, initScript } = {}) {
   const context = await session.browser.newContext({ viewport: { width: 1200, height: 800 }, ...contextOptions });
   const page = await context.newPage();
   const problems = [];
@@ -46,6 +46,7 @@ export async function openApp(session, { fragment = '', contextOptions = {}, wai
     if (message.type() === 'error') problems.push(`console error: ${message.text()}`);
   });
   await page.addInitScript(guardCanvas);
+  if (initScript) await page.addInitScript(initScript);
   await page.goto(session.url + fragment);
   if (waitReady) await settle(page);
   return { page, context, problems };

@@ -1,6 +1,8 @@
 // share.js: a choreography as a URL fragment, "#c=" + base64url(deflate-raw(JSON text)), with the
-// browser's own CompressionStream and Uint8Array base64 methods. Decoding is bounded: the text may
-// decompress to at most MAX_TEXT_BYTES, and the caller validates it with the core before use.
+// browser's own CompressionStream and Uint8Array base64 methods (Chromium 140, Firefox 133, Safari
+// 18.2 on); where those are missing, with btoa and atob, which give the same text and bytes.
+// Decoding is bounded: the text may decompress to at most MAX_TEXT_BYTES, and the caller validates
+// it with the core before use.
 import { MAX_TEXT_BYTES, SambaError } from './samba.js';
 
 const PREFIX = '#c=';
@@ -8,11 +10,28 @@ const PREFIX = '#c=';
 // A deflated 1 MiB choreography is far smaller than this; a longer fragment is refused undecoded.
 const MAX_FRAGMENT_CHARS = 2 * MAX_TEXT_BYTES;
 
+// base64url without padding.
+function toBase64Url(bytes) {
+  if (typeof bytes.toBase64 === 'function') return bytes.toBase64({ alphabet: 'base64url', omitPadding: true });
+  // btoa takes a string of byte values; built in pieces so no argument list grows too long.
+  let binary = '';
+  for (let i = 0; i < bytes.length; i += 0x8000) binary += String.fromCharCode(...bytes.subarray(i, i + 0x8000));
+  return btoa(binary).replace(/\+/g, '-').replace(/\//g, '_').replace(/=+$/, '');
+}
+
+// The bytes of base64url text, padded or not; throws on any other text.
+function fromBase64Url(text) {
+  if (typeof Uint8Array.fromBase64 === 'function') return Uint8Array.fromBase64(text, { alphabet: 'base64url', lastChunkHandling: 'loose' });
+  if (!/^[A-Za-z0-9_-]*={0,2}$/.test(text)) throw new SyntaxError('not base64url');
+  const binary = atob(text.replace(/-/g, '+').replace(/_/g, '/'));
+  return Uint8Array.from(binary, (character) => character.charCodeAt(0));
+}
+
 export async function encodeFragment(choreography) {
   const bytes = new TextEncoder().encode(JSON.stringify(choreography));
   const stream = new Blob([bytes]).stream().pipeThrough(new CompressionStream('deflate-raw'));
   const compressed = new Uint8Array(await new Response(stream).arrayBuffer());
-  return PREFIX + compressed.toBase64({ alphabet: 'base64url', omitPadding: true });
+  return PREFIX + toBase64Url(compressed);
 }
 
 export function hasChoreography(fragment) {
@@ -27,7 +46,7 @@ export async function decodeFragment(fragment) {
   if (encoded.length > MAX_FRAGMENT_CHARS) throw new SambaError('the link is too long');
   let compressed;
   try {
-    compressed = Uint8Array.fromBase64(encoded, { alphabet: 'base64url', lastChunkHandling: 'loose' });
+    compressed = fromBase64Url(encoded);
   } catch {
     throw new SambaError('the link is damaged: it is not base64url text');
   }

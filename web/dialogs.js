@@ -1,6 +1,6 @@
 // dialogs.js: the page's dialogs (native <dialog>: Escape closes them, the focus returns where it
-// was): a new piece, the question before removing dancers while a key formation is edited, and the
-// list of keyboard shortcuts.
+// was): a new piece, the question before removing dancers while a key formation is edited, the
+// question before opening a large piece, and the list of keyboard shortcuts.
 import { ARRANGEMENTS, newPiece } from './arrange.js';
 import { dancersPhrase } from './dancers.js';
 import { formationName } from './editor.js';
@@ -46,6 +46,19 @@ export function attachDeleteConfirmation(elements, editor) {
     }
     if (document.activeElement?.disabled || document.activeElement === document.body) stage.focus();
   };
+}
+
+// The question before opening a piece over the page's budget (budget.js). Returns confirm(reason),
+// which resolves to whether the user chose to open it.
+export function attachCostDialog(elements) {
+  const { costDialog: dialog, costText: text } = elements;
+  return (reason) =>
+    new Promise((resolve) => {
+      text.textContent = `This piece is large: ${reason}. While it is computed the page stays usable, shows the progress and can stop it.`;
+      dialog.returnValue = '';
+      dialog.addEventListener('close', () => resolve(dialog.returnValue === 'open'), { once: true });
+      dialog.showModal();
+    });
 }
 
 export function attachKeysDialog(elements, shortcuts) {

@@ -4,7 +4,7 @@
 import { attachAddress } from './address.js';
 import { attachAdvanced } from './advanced.js';
 import { positionAt } from './curves.js';
-import { attachDeleteConfirmation, attachKeysDialog, attachNewDialog } from './dialogs.js';
+import { attachCostDialog, attachDeleteConfirmation, attachKeysDialog, attachNewDialog } from './dialogs.js';
 import { Editor } from './editor.js';
 import { SHORTCUTS, attachKeyboard } from './keyboard.js';
 import { Pieces, describe, firstPiece } from './pieces.js';
@@ -15,6 +15,7 @@ import { createSolver, toResultFormat } from './samba.js';
 import { attachSelectionPanel } from './selection-panel.js';
 import { Solving } from './solving.js';
 import { Stage } from './stage.js';
+import { ValidatorClient } from './validator-client.js';
 import { attachStageInput } from './stage-input.js';
 import { EditTimings } from './stats.js';
 import { attachTimeline } from './timeline.js';
@@ -26,11 +27,14 @@ const elements = Object.fromEntries(
 );
 
 async function start() {
-  const validator = await createSolver();
-  installRules(validator.rules);
-  const first = await firstPiece(validator);
+  const core = await createSolver();
+  installRules(core.rules);
+  const confirmLarge = attachCostDialog(elements);
+  // Links and files are read away from the page's thread; the page's own module gives the rules.
+  const reader = new ValidatorClient();
+  const first = await firstPiece(reader, confirmLarge);
   const editor = new Editor(first.choreography);
-  const pieces = new Pieces(validator, editor, elements.piece, first);
+  const pieces = new Pieces(reader, editor, elements.piece, first, confirmLarge);
   editor.listen(({ status }) => {
     if (!status) return;
     elements.status.textContent = editor.status.text;

@@ -66,14 +66,16 @@ class Solver {
   }
 
   // Parses and checks a choreography file's text with the core's validator. Returns
-  // {choreography}: the normalized choreography (every default filled in) as a plain object.
+  // {choreography, cost}: the normalized choreography (every default filled in) as a plain object,
+  // and what solving it takes (src/core/solve_cost.h: frames, bytes, pairsBeforePasses,
+  // pairsPerPass, passCap).
   validate(text) {
     if (typeof text !== 'string') throw new SambaError('a choreography must be given as JSON text');
     if (new TextEncoder().encode(text).length > MAX_TEXT_BYTES)
       throw new SambaError(`the choreography is larger than ${MAX_TEXT_BYTES / 1024 / 1024} MiB`);
     const answer = this.module._validate(text);
     if (answer.message) throw new SambaError(answer.message);
-    return { choreography: JSON.parse(answer.json) };
+    return { choreography: JSON.parse(answer.json), cost: answer.cost };
   }
 
   // The size of the module's WebAssembly memory in bytes (it grows, never shrinks).

@@ -6,6 +6,10 @@
 // solve (its memory ran out and stays grown, or it trapped): the page terminates this worker and
 // starts a fresh one (solver-client.js). memoryBytes: the module's memory after the solve.
 //
+// Also receives {id, validate: text} (the text of a link or a file): answers {id, ok: true,
+// choreography, cost} (samba.js's validate) or {id, ok: false, message}; reading 10,000 dancers takes
+// seconds, which the page's own thread must not spend.
+//
 // For the browser tests a request may carry `fault`, which makes this worker fail as a real one
 // can: 'throw' (an error escapes the worker), 'hang' (it never answers), 'memory' (the module's
 // memory is taken until it can grow no more, then the solve runs in what is left).
@@ -51,7 +55,20 @@ async function solve(id, choreography) {
   }
 }
 
-self.onmessage = ({ data: { id, choreography, fault } }) => {
+async function validate(id, text) {
+  try {
+    const solver = await solverReady;
+    self.postMessage({ id, ok: true, ...solver.validate(text) });
+  } catch (error) {
+    self.postMessage({ id, ok: false, message: error instanceof SambaError ? error.message : `the reader failed: ${error?.message ?? error}` });
+  }
+}
+
+self.onmessage = ({ data: { id, choreography, fault, validate: text } }) => {
+  if (text !== undefined) {
+    validate(id, text);
+    return;
+  }
   // Thrown here, outside any promise, an error reaches the page's worker.onerror as a real one does.
   FAULTS[fault]?.();
   if (fault === 'memory') takeAllMemory().then(() => solve(id, choreography));

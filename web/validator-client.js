@@ -1,0 +1,45 @@
+// validator-client.js: the core's validator (samba.js's validate) in a worker of its own, so that
+// reading a large link or file (seconds at 10,000 dancers) never blocks the page. validate(text)
+// resolves to {choreography, cost} or rejects with a SambaError saying what is wrong; a worker that
+// fails is replaced and its requests refused.
+import { SambaError } from './samba.js';
+
+const startWorker = () => new Worker(new URL('./worker.js', import.meta.url), { type: 'module' });
+
+export class ValidatorClient {
+  constructor(createWorker = startWorker) {
+    this.createWorker = createWorker;
+    this.pending = new Map(); // id: {resolve, reject}
+    this.nextId = 1;
+    this.start();
+  }
+
+  start() {
+    const worker = this.createWorker();
+    worker.onmessage = ({ data: { id, ok, message, choreography, cost } }) => {
+      const request = this.pending.get(id);
+      if (!request) return;
+      this.pending.delete(id);
+      if (ok) request.resolve({ choreography, cost });
+      else request.reject(new SambaError(message));
+    };
+    worker.onerror = (event) => {
+      event.preventDefault?.();
+      const failed = [...this.pending.values()];
+      this.pending.clear();
+      worker.terminate();
+      this.start();
+      failed.forEach(({ reject }) => reject(new SambaError(`the reader stopped with an error (${event.message || 'no message'})`)));
+    };
+    this.worker = worker;
+  }
+
+  validate(text) {
+    if (typeof text !== 'string') return Promise.reject(new SambaError('a choreography must be given as JSON text'));
+    const id = this.nextId++;
+    return new Promise((resolve, reject) => {
+      this.pending.set(id, { resolve, reject });
+      this.worker.postMessage({ id, validate: text });
+    });
+  }
+}

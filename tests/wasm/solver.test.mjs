@@ -259,9 +259,7 @@ test('the bench cases give the stored digest of the native bits (tests/data/solv
   };
   const doubles = (values) => new Uint8Array(Float64Array.from(values).buffer);
   for (const { name, json } of solver.module._benchCases()) {
-    const { choreography } = solver.validate(json);
-    const flat = (points) => Float64Array.from(points.flat());
-    const answer = solver.module._solve(flat(choreography.start), flat(choreography.end), new Float64Array(), new Float64Array(), new Float64Array(), choreography.settings);
+    const answer = solver.module._solve(json);
     assert.equal(answer.message, '', name);
     mix(doubles(answer.frames));
     mix(doubles(answer.times));

@@ -133,8 +133,8 @@ async function start() {
       solveMilliseconds: stage.result?.milliseconds ?? null,
       passes: stage.result?.passes ?? null,
     }),
-    // The size of the drawn answer's solver module memory, in bytes.
-    solverMemoryBytes: () => stage.result?.memoryBytes ?? null,
+    // The drawn answer's solver module: its memory in bytes, the JS values it holds.
+    solverMemory: () => ({ bytes: stage.result?.memoryBytes ?? null, handles: stage.result?.liveHandles ?? null }),
     // Hooks for the tests: both workers fail as asked (worker.js) until forceSolverFault(null), a
     // worker's silence budget, how many times the workers were replaced.
     forceSolverFault: (fault) => {

@@ -4,7 +4,9 @@
 // error, history, milliseconds, memoryBytes} (frames, times and history as transferred
 // Float64Arrays) or {id, ok: false, message, restart?}. restart: the module is not fit for another
 // solve (its memory ran out and stays grown, or it trapped): the page terminates this worker and
-// starts a fresh one (solver-client.js). memoryBytes: the module's memory after the solve.
+// starts a fresh one (solver-client.js). memoryBytes: the module's memory after the solve;
+// liveHandles: the JS values the module holds (Embind's handles), which must not grow from solve to
+// solve (tests/web/leaks.test.mjs).
 //
 // Also receives {id, validate: text} (the text of a link or a file): answers {id, ok: true,
 // choreography, cost} (samba.js's validate) or {id, ok: false, message}; reading 10,000 dancers takes
@@ -47,7 +49,8 @@ async function solve(id, choreography) {
     const milliseconds = performance.now() - began;
     const transfer = [result.frames.buffer, result.history.buffer];
     if (result.times) transfer.push(result.times.buffer);
-    self.postMessage({ id, ok: true, ...result, milliseconds, memoryBytes: solver.memoryBytes }, transfer);
+    const liveHandles = solver.module.count_emval_handles();
+    self.postMessage({ id, ok: true, ...result, milliseconds, memoryBytes: solver.memoryBytes, liveHandles }, transfer);
   } catch (error) {
     const known = error instanceof SambaError;
     const message = known ? error.message : `the solver failed: ${error?.message ?? error}`;

@@ -24,6 +24,8 @@ bash build-scripts/fuzz.sh 20
 
 # --- WebAssembly and browser tests (added by the web front end) go below this line. ---
 bash build-scripts/build-wasm.sh
+# dist/, the page packaged as static files, which tests/web/offline.test.mjs serves.
+bash build-scripts/package.sh
 # The wasm tests compare against build/native/samba-choreo, built above; the unit tests of the
 # page's pure modules (tests/unit) run under Node with the WebAssembly core as their oracle.
 node --test tests/wasm/ tests/unit/ tests/web/

@@ -152,3 +152,7 @@ async function start() {
 
 window.sambaApp = {};
 window.sambaApp.ready = start();
+// Offline after the first visit (service-worker.js); a page opened from a file has no worker.
+if ('serviceWorker' in navigator && location.protocol.startsWith('http')) {
+  window.sambaApp.offlineReady = navigator.serviceWorker.register('service-worker.js').then(() => navigator.serviceWorker.ready);
+}

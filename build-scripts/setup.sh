@@ -10,7 +10,7 @@ required=(
   cmake:cmake g++:g++ make:make git:git
   clang:clang++ libclang-rt-14-dev
   libeigen3-dev doctest-dev nlohmann-json3-dev
-  emscripten:emcc nodejs:node npm:npm chromium:chromium
+  emscripten:emcc nodejs:node npm:npm chromium:chromium firefox-esr:firefox-esr
 )
 
 missing=()

@@ -1,0 +1,103 @@
+// A second engine: Debian's Firefox ESR, driven by puppeteer-core over WebDriver BiDi, opens the
+// page, computes the default example and an edit made with the keyboard (arrow keys, so that both
+// engines make the very same piece whatever their layout), and its frames match Chromium's bit for
+// bit; a link written in one engine opens the same piece in the other.
+import assert from 'node:assert/strict';
+import { after, before, test } from 'node:test';
+
+import puppeteer from 'puppeteer-core';
+
+import { launch } from './harness.mjs';
+
+let session;
+let firefox;
+before(async () => {
+  session = await launch();
+  firefox = await puppeteer.launch({ browser: 'firefox', executablePath: process.env.FIREFOX ?? '/usr/bin/firefox-esr', headless: true });
+});
+after(async () => {
+  await firefox?.close();
+  await session.close();
+});
+
+const settled = (page) =>
+  page.evaluate(async () => {
+    await window.sambaApp.ready;
+    await window.sambaApp.settled();
+  });
+
+// The piece, its drawn frames as text (JSON writes every double so that it reads back to the same
+// bits), and the link, after opening `url` and pressing `keys` on the stage.
+async function run(page, url, keys) {
+  const problems = [];
+  page.on('pageerror', (error) => problems.push(String(error)));
+  await page.goto(url);
+  await page.waitForFunction(() => window.sambaApp !== undefined);
+  await settled(page);
+  const opened = await page.evaluate(() => JSON.stringify(window.sambaApp.result().frames));
+  await page.focus('#stage');
+  for (const key of keys) await page.keyboard.press(key);
+  await settled(page);
+  return {
+    opened,
+    piece: await page.evaluate(() => JSON.stringify(window.sambaApp.state())),
+    frames: await page.evaluate(() => JSON.stringify(window.sambaApp.result().frames)),
+    link: await page.evaluate(() => location.hash),
+    problems,
+  };
+}
+
+const KEYS = ['n', 'n', 'ArrowRight', 'ArrowRight', 'ArrowDown', 'ArrowRight'];
+
+test('Firefox computes the default example and an edit with the same bits as Chromium', async () => {
+  const chromiumContext = await session.browser.newContext({ viewport: { width: 1200, height: 800 } });
+  const inChromium = await run(await chromiumContext.newPage(), session.url, KEYS);
+  const firefoxContext = await firefox.createBrowserContext();
+  const firefoxPage = await firefoxContext.newPage();
+  await firefoxPage.setViewport({ width: 1200, height: 800 });
+  const inFirefox = await run(firefoxPage, session.url, KEYS);
+  try {
+    assert.deepEqual(inFirefox.problems, []);
+    assert.equal(inFirefox.opened, inChromium.opened, 'the default example');
+    assert.equal(inFirefox.piece, inChromium.piece, 'the same edit');
+    assert.notEqual(inFirefox.frames, inFirefox.opened, 'the edit changed the paths');
+    assert.equal(inFirefox.frames, inChromium.frames, 'the edited piece');
+    // Chromium's link opened in Firefox.
+    const linked = await firefoxContext.newPage();
+    await linked.goto(session.url + inChromium.link);
+    await linked.waitForFunction(() => window.sambaApp !== undefined);
+    await settled(linked);
+    assert.equal(await linked.evaluate(() => JSON.stringify(window.sambaApp.state())), inChromium.piece);
+    assert.equal(await linked.evaluate(() => JSON.stringify(window.sambaApp.result().frames)), inChromium.frames);
+  } finally {
+    await firefoxContext.close();
+    await chromiumContext.close();
+  }
+});
+
+test('in Firefox a broken link is told and the piece kept, and a failing worker recovers', async () => {
+  const context = await firefox.createBrowserContext();
+  try {
+    const page = await context.newPage();
+    await page.goto(`${session.url}#c=AAAA-broken`);
+    await page.waitForFunction(() => window.sambaApp !== undefined);
+    await settled(page);
+    const status = () => page.evaluate(() => document.getElementById('status').textContent);
+    assert.match(await status(), /This link cannot be opened: the link is damaged/);
+    await page.focus('#stage');
+    await page.keyboard.press('n');
+    const good = await page.evaluate(() => JSON.stringify(window.sambaApp.result()));
+    await page.evaluate(() => window.sambaApp.forceSolverFault('throw'));
+    await page.keyboard.press('ArrowRight');
+    await settled(page);
+    assert.match(await status(), /The paths cannot be computed: the solver stopped with an error/);
+    assert.equal(await page.evaluate(() => JSON.stringify(window.sambaApp.result())), good, 'the drawing is kept');
+    await page.evaluate(() => window.sambaApp.forceSolverFault(null));
+    await page.keyboard.press('ArrowRight');
+    await settled(page);
+    const { end, frames } = await page.evaluate(() => ({ end: window.sambaApp.state().end, frames: window.sambaApp.result().frames }));
+    assert.deepEqual(frames.at(-1), end, 'the next edit is computed');
+  } finally {
+    await context.close();
+  }
+});

@@ -46,7 +46,10 @@ for (const [fault, message] of Object.entries(FAULTS)) {
         window.sambaApp.forceSolverFault(kind);
       }, { kind: fault });
       await dragEnd(page, [30, 20]);
-      await page.evaluate(() => window.sambaApp.forceSolverFault(null));
+      await page.evaluate(() => {
+        window.sambaApp.forceSolverFault(null);
+        window.sambaApp.setSolverBudget(30000);
+      });
       assert.match(await statusText(page), message);
       assert.ok(await page.locator('#status.problem').isVisible());
       assert.deepEqual(await drawn(page), good, 'the last good paths stay drawn');

@@ -28,7 +28,7 @@ const NO_PROGRESS_VIEW = { show() {}, hide() {} };
 
 export class Solving {
   // onResult(answer): a full answer was drawn (for the convergence plot and the figures).
-  // progressView: {show(text), hide()}, the progress line (progress.js).
+  // progressView: {show(text), hide()}: the progress line and its Cancel button (main.js).
   constructor(editor, stage, timings, onResult, progressView = NO_PROGRESS_VIEW) {
     this.editor = editor;
     this.stage = stage;

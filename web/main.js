@@ -4,7 +4,7 @@
 import { attachAddress } from './address.js';
 import { attachAdvanced } from './advanced.js';
 import { positionAt } from './curves.js';
-import { attachDeleteConfirmation, attachKeysDialog, attachNewDialog } from './dialogs.js';
+import { attachCostDialog, attachDeleteConfirmation, attachKeysDialog, attachNewDialog } from './dialogs.js';
 import { Editor } from './editor.js';
 import { SHORTCUTS, attachKeyboard } from './keyboard.js';
 import { Pieces, describe, firstPiece } from './pieces.js';
@@ -15,6 +15,7 @@ import { createSolver, toResultFormat } from './samba.js';
 import { attachSelectionPanel } from './selection-panel.js';
 import { Solving } from './solving.js';
 import { Stage } from './stage.js';
+import { ValidatorClient } from './validator-client.js';
 import { attachStageInput } from './stage-input.js';
 import { EditTimings } from './stats.js';
 import { attachTimeline } from './timeline.js';
@@ -26,11 +27,14 @@ const elements = Object.fromEntries(
 );
 
 async function start() {
-  const validator = await createSolver();
-  installRules(validator.rules);
-  const first = await firstPiece(validator);
+  const core = await createSolver();
+  installRules(core.rules);
+  const confirmLarge = attachCostDialog(elements);
+  // Links and files are read away from the page's thread; the page's own module gives the rules.
+  const reader = new ValidatorClient();
+  const first = await firstPiece(reader, confirmLarge);
   const editor = new Editor(first.choreography);
-  const pieces = new Pieces(validator, editor, elements.piece, first);
+  const pieces = new Pieces(reader, editor, elements.piece, first, confirmLarge);
   editor.listen(({ status }) => {
     if (!status) return;
     elements.status.textContent = editor.status.text;
@@ -40,7 +44,20 @@ async function start() {
   const stage = new Stage(elements.stage, editor);
   const timings = new EditTimings();
   const advanced = attachAdvanced(elements, editor);
-  const solving = new Solving(editor, stage, timings, (answer) => advanced.showResult(answer));
+  const progressView = {
+    show(text) {
+      elements.progressText.textContent = text;
+      elements.progress.hidden = false;
+    },
+    hide() {
+      elements.progress.hidden = true;
+    },
+  };
+  const solving = new Solving(editor, stage, timings, (answer) => advanced.showResult(answer), progressView);
+  elements.cancelSolve.addEventListener('click', () => {
+    solving.cancel();
+    elements.stage.focus();
+  });
   const address = attachAddress(editor, { openFragment: (fragment) => pieces.openFragment(fragment), describe, drawn: () => solving.settled() });
 
   attachToolbar(elements, editor, {
@@ -116,9 +133,26 @@ async function start() {
       solveMilliseconds: stage.result?.milliseconds ?? null,
       passes: stage.result?.passes ?? null,
     }),
+    // The drawn answer's solver module: its memory in bytes, the JS values it holds.
+    solverMemory: () => ({ bytes: stage.result?.memoryBytes ?? null, handles: stage.result?.liveHandles ?? null }),
+    // Hooks for the tests: both workers fail as asked (worker.js) until forceSolverFault(null), a
+    // worker's silence budget, how many times the workers were replaced.
+    forceSolverFault: (fault) => {
+      solving.first.fault = fault;
+      solving.full.fault = fault;
+    },
+    setSolverBudget: (milliseconds) => {
+      solving.first.budgetMs = milliseconds;
+      solving.full.budgetMs = milliseconds;
+    },
+    solverRestarts: () => solving.first.restarts + solving.full.restarts,
   });
   await solving.settled();
 }
 
 window.sambaApp = {};
 window.sambaApp.ready = start();
+// Offline after the first visit (service-worker.js); a page opened from a file has no worker.
+if ('serviceWorker' in navigator && location.protocol.startsWith('http')) {
+  window.sambaApp.offlineReady = navigator.serviceWorker.register('service-worker.js').then(() => navigator.serviceWorker.ready);
+}

@@ -41,7 +41,8 @@ struct AnchoredSolve {
 };
 
 // threads: how many share each pass (0: as parallel.h threadsFor chooses); the same bits for any number.
+// onPass is told each entry of history as it is made.
 AnchoredSolve solveAnchored(Frames& frames, double radius, double tolerance, int maxPasses,
-                            double size, int threads = 0);
+                            double size, int threads = 0, const PassObserver& onPass = {});
 
 }  // namespace samba

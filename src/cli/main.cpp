@@ -6,6 +6,7 @@
 #include "samples/samples.h"
 #include "read_input.h"
 
+#include "core/assignment.h"
 #include "core/choreography_json.h"
 #include "core/parallel.h"
 #include "core/printable.h"
@@ -22,6 +23,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -44,6 +46,14 @@ Usage:
                                    takes, before solving it: {"frames", "bytes" (the solver's peak
                                    memory), "pairsBeforePasses", "pairsPerPass", "passCap"} (dancer
                                    pairs weighed; 8 to 22 ns each, docs/benchmarks.md)
+  samba-choreo assign [--keep LIST] [FILE]
+                                   read a choreography as steady does and write it back as JSON
+                                   with the places of end and of every key formation given to the
+                                   dancers so that the total squared travel from held formation to
+                                   held formation is the least; the start, the dancers, links, pins
+                                   and settings stay. LIST: dancer indices (from 0) that keep their
+                                   own places, comma-separated, e.g. --keep 0,4; a dancer with a pin
+                                   keeps its places too
   samba-choreo bench               time the solver: one JSON line per case (line-circle and random,
                                    10, 30, 100, 300 dancers, 30 frames, 400 x 400 stage, radius 150)
   samba-choreo bench digest        one hash of every bench case's result bits (tests/data holds the
@@ -54,6 +64,9 @@ Usage:
                                    off the stage, convergence, non-finite numbers
   samba-choreo bench crowds [T]    the crowd cases (250 to 10000 dancers at a constant density), on
                                    one thread and on T (default: every core)
+  samba-choreo bench assign        the assignment's time (250 to 2000 dancers) and what it does to
+                                   SAMBA (passes, error, closest approach of two dancers, travel)
+                                   on lines to circles and random pairs, before and after
   samba-choreo bench formations    the turn of the paths at key formations (degrees between the
                                    frame before and after), SAMBA against per-transition LINEAR
   samba-choreo --help | -h         this text
@@ -144,6 +157,46 @@ int runSteadiness(const std::string& file) {
   if (!std::isfinite(error))
     return fail(kFailure, "internal error: the steadiness error is not a finite number");
   return writeOutput(nlohmann::json{{"error", error}}.dump());
+}
+
+// Reads "0,4,7" into dancer indices; "" on success, else what is wrong.
+std::string parseKeepList(const std::string& list, std::vector<int>& kept) {
+  size_t begin = 0;
+  while (begin <= list.size()) {
+    const size_t comma = std::min(list.find(',', begin), list.size());
+    const std::string item = list.substr(begin, comma - begin);
+    const bool digits = !item.empty() && item.size() <= 9 &&
+                        std::all_of(item.begin(), item.end(), [](char ch) { return ch >= '0' && ch <= '9'; });
+    if (!digits) return "--keep: \"" + item + "\" is not a dancer index (expected e.g. --keep 0,4)";
+    kept.push_back(std::atoi(item.c_str()));
+    begin = comma + 1;
+  }
+  return "";
+}
+
+int runAssign(const std::vector<std::string>& args) {
+  std::vector<int> kept;
+  std::string file;
+  bool haveFile = false;
+  for (size_t k = 1; k < args.size(); ++k) {
+    if (args[k] == "--keep") {
+      if (k + 1 == args.size()) return fail(kBadInput, "--keep needs a list of dancer indices, e.g. --keep 0,4");
+      const std::string error = parseKeepList(args[++k], kept);
+      if (!error.empty()) return fail(kBadInput, error);
+    } else if (haveFile || (args[k].size() > 1 && args[k][0] == '-')) {
+      return fail(kBadInput, "assign takes [--keep LIST] [FILE], not \"" + args[k] + "\"");
+    } else {
+      file = args[k];
+      haveFile = true;
+    }
+  }
+  samba::InputText input = samba::readInput(file);
+  if (!input.error.empty()) return fail(kBadInput, input.error);
+  samba::ParsedChoreography parsed = samba::parseChoreography(input.text);
+  if (!parsed.error.empty()) return fail(kBadInput, input.source + ": " + parsed.error);
+  const samba::AssignedChoreography assigned = samba::assignEndPlaces(parsed.value, kept);
+  if (!assigned.error.empty()) return fail(kBadInput, input.source + ": " + assigned.error);
+  return writeOutput(samba::writeChoreography(assigned.value));
 }
 
 // Rounds to 1 / scale (scale a power of ten). Dividing the integer by the exact scale gives the double
@@ -369,6 +422,61 @@ int runRandomBench(int count) {
   return writeOutput(line.dump());
 }
 
+// The least distance between two dancers over the frames of a result.
+double closestApproach(const samba::Result& result) {
+  double closest = std::numeric_limits<double>::infinity();
+  for (const samba::Formation& frame : result.frames)
+    for (size_t i = 0; i < frame.size(); ++i)
+      for (size_t j = i + 1; j < frame.size(); ++j) closest = std::min(closest, (frame[i] - frame[j]).squaredNorm());
+  return std::sqrt(closest);
+}
+
+// The assignment's median time on the crowds (samples.h) of 250 to 2000 dancers, then for lines to
+// circles and random pairs the solve before and after assignment: passes, steadiness error, closest
+// approach of two dancers, total squared travel.
+int runAssignBench() {
+  using Clock = std::chrono::steady_clock;
+  for (int dancers : {250, 500, 1000, 2000}) {
+    const samba::Choreography c = samba::crowd(dancers, false, samba::kBenchSeed);
+    std::vector<double> milliseconds;
+    for (int run = 0; run < 5; ++run) {
+      const Clock::time_point begin = Clock::now();
+      const samba::AssignedChoreography assigned = samba::assignEndPlaces(c, {});
+      milliseconds.push_back(std::chrono::duration<double, std::milli>(Clock::now() - begin).count());
+      if (!assigned.error.empty()) return fail(kFailure, "internal error: " + assigned.error);
+    }
+    std::sort(milliseconds.begin(), milliseconds.end());
+    const int written = writeOutput(nlohmann::ordered_json{{"case", "crowd-random"},
+                                                           {"dancers", dancers},
+                                                           {"assignMs", rounded(milliseconds[2], 10)}}
+                                        .dump());
+    if (written != 0) return written;
+  }
+  std::vector<samba::NamedChoreography> dances;
+  for (int n : {8, 12, 30, 100}) dances.push_back({"line-circle", samba::lineToCircle(n)});
+  for (int n : {10, 30, 100})
+    for (std::uint64_t seed = 1; seed <= 3; ++seed) dances.push_back({"random", samba::randomPair(n, seed)});
+  for (const samba::NamedChoreography& dance : dances) {
+    const samba::Choreography& before = dance.choreography;
+    const samba::Choreography after = samba::assignEndPlaces(before, {}).value;
+    const samba::Result solvedBefore = samba::steady(before), solvedAfter = samba::steady(after);
+    nlohmann::ordered_json line = {{"case", dance.name}, {"dancers", before.start.size()}};
+    struct Side {
+      const char* name;
+      const samba::Choreography* dance;
+      const samba::Result* result;
+    };
+    for (const Side& side : {Side{"before", &before, &solvedBefore}, Side{"after", &after, &solvedAfter}})
+      line[side.name] = {{"passes", side.result->passes},
+                         {"error", rounded(side.result->error, 1e6)},
+                         {"closest", rounded(closestApproach(*side.result), 100)},
+                         {"travel", rounded(samba::totalSquaredTravel(*side.dance), 1)}};
+    const int written = writeOutput(line.dump());
+    if (written != 0) return written;
+  }
+  return 0;
+}
+
 int runFormationBench() {
   for (const samba::BenchCase& dance : samba::formationDances()) {
     samba::Choreography linear = dance.choreography;
@@ -407,9 +515,11 @@ int main(int argc, char** argv) {
       if (command == "steady") return runSteady(file);
       return command == "cost" ? runCost(file) : runSteadiness(file);
     }
+    if (command == "assign") return runAssign(args);
     if (command == "bench") {
       if (args.size() == 2 && args[1] == "formations") return runFormationBench();
       if (args.size() == 2 && args[1] == "digest") return runDigest();
+      if (args.size() == 2 && args[1] == "assign") return runAssignBench();
       if (args.size() == 2 && args[1] == "drags") return runDragBench();
       if ((args.size() == 2 || args.size() == 3) && args[1] == "crowds")
         return runCrowdBench(args.size() == 3 ? std::atoi(args[2].c_str()) : 0);
@@ -419,7 +529,7 @@ int main(int argc, char** argv) {
         return runRandomBench(count);
       }
       if (args.size() > 1)
-        return fail(kBadInput, "bench takes no arguments but formations, digest, drags, random [COUNT] or crowds [THREADS]");
+        return fail(kBadInput, "bench takes no arguments but assign, formations, digest, drags, random [COUNT] or crowds [THREADS]");
       return runBench();
     }
   } catch (const std::exception& e) {

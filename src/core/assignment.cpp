@@ -115,6 +115,11 @@ AssignedChoreography assignEndPlaces(const Choreography& choreography, const std
   for (int i = 0; i < n; ++i)
     if (!isKept[i]) free.push_back(i);
   const int m = static_cast<int>(free.size());
+  if (m > kMaxAssignedDancers) {
+    out.error = "start: at most " + std::to_string(kMaxAssignedDancers) + " dancers can be assigned places (" +
+                std::to_string(m) + " would move; keep some)";
+    return out;
+  }
 
   std::vector<Formation*> held = heldFormations(out.value);
   std::vector<double> cost(size_t(m) * m);

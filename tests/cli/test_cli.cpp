@@ -132,7 +132,7 @@ TEST_CASE("help") {
     CHECK(run.exitCode == 0);
     CHECK(run.err == "");
     for (const char* word : {"steady [FILE]", "steadiness [FILE]", "bench", "\"start\"", "\"settings\"",
-                             "\"pins\"", "\"formations\"", "history"})
+                             "\"pins\"", "\"formations\"", "history", "assign [--keep LIST] [FILE]"})
       CHECK_MESSAGE(run.out.find(word) != std::string::npos, word);
   }
 }
@@ -438,4 +438,54 @@ TEST_CASE("steady honours pins, at their own time, and key formations") {
   const auto k = std::find(times.begin(), times.end(), json(0.25)) - times.begin();
   REQUIRE(k < static_cast<long>(times.size()));
   CHECK(result["frames"][k] == json::parse("[[10, 40], [110, 30], [210, 40]]"));
+}
+
+TEST_CASE("assign gives the end places to the nearest dancers, keeps --keep dancers, and reads back") {
+  // Three dancers on a line whose end places are listed in the reverse order: each has a place
+  // straight ahead of it, so the least total travel sends every dancer straight up.
+  const std::string text = "{\"start\": [[0, 0], [100, 0], [200, 0]], "
+                           "\"end\": [[200, 100], [100, 100], [0, 100]], "
+                           "\"dancers\": [{\"name\": \"Ana\", \"color\": \"#d33\"}, {\"name\": \"Bo\", \"color\": \"\"}, "
+                           "{\"name\": \"Cy\", \"color\": \"\"}]}";
+  const fs::path file = writeFile("reversed.json", text);
+  Run run = runTool("assign " + quotedForShell(file.string()));
+  REQUIRE_MESSAGE(run.exitCode == 0, run.err);
+  CHECK(run.err == "");
+  json assigned = json::parse(run.out);
+  CHECK(assigned["start"] == json::parse(text)["start"]);
+  CHECK(assigned["end"] == json::parse("[[0, 100], [100, 100], [200, 100]]"));
+  CHECK(assigned["dancers"][0]["name"] == "Ana");
+  // The output is a choreography the tool reads: assigned again (from standard input) it stays.
+  const fs::path again = writeFile("assigned.json", run.out);
+  Run second = runTool("assign -", again.string());
+  REQUIRE(second.exitCode == 0);
+  CHECK(json::parse(second.out) == assigned);
+  CHECK(steadyText(run.out).exitCode == 0);
+
+  // Ana kept in her place (the far right end): the other two share the two places that are left.
+  Run kept = runTool("assign --keep 0 " + quotedForShell(file.string()));
+  REQUIRE_MESSAGE(kept.exitCode == 0, kept.err);
+  CHECK(json::parse(kept.out)["end"] == json::parse("[[200, 100], [0, 100], [100, 100]]"));
+  Run keptAfter = runTool("assign " + quotedForShell(file.string()) + " --keep 0,0");
+  CHECK(keptAfter.out == kept.out);
+  Run all = runTool("assign --keep 2,1,0 " + quotedForShell(file.string()));
+  CHECK(json::parse(all.out)["end"] == json::parse(text)["end"]);
+}
+
+TEST_CASE("assign refuses bad input with one line naming the field") {
+  const fs::path file = writeFile("three-assign.json", "{\"start\": [[0, 0], [1, 0], [2, 0]], \"end\": [[0, 1], [1, 1], [2, 1]]}");
+  const std::string name = quotedForShell(file.string());
+  checkRefused(runTool("assign --keep 3 " + name), file.string() + ": keep[0]: no dancer 3 (dancers are 0..2)");
+  checkRefused(runTool("assign --keep 0,7 " + name), "keep[1]: no dancer 7");
+  checkRefused(runTool("assign --keep 0,x " + name), "--keep: \"x\" is not a dancer index");
+  checkRefused(runTool("assign --keep -1 " + name), "--keep: \"-1\" is not a dancer index");
+  checkRefused(runTool("assign --keep 1, " + name), "--keep: \"\" is not a dancer index");
+  checkRefused(runTool("assign " + name + " --keep"), "--keep needs a list of dancer indices");
+  checkRefused(runTool("assign " + name + " " + name), "assign takes [--keep LIST] [FILE]");
+  checkRefused(runTool("assign --fast " + name), "assign takes [--keep LIST] [FILE], not \"--fast\"");
+  const fs::path uneven = writeFile("uneven.json", "{\"start\": [[0, 0], [1, 0]], \"end\": [[0, 1], [1, 1]], "
+                                                   "\"formations\": [{\"t\": 0.5, \"at\": [[0, 0]]}]}");
+  checkRefused(runTool("assign " + quotedForShell(uneven.string())), "formations[0].at");
+  const fs::path shortEnd = writeFile("short-end.json", "{\"start\": [[0, 0], [1, 0]], \"end\": [[0, 1]]}");
+  checkRefused(runTool("assign " + quotedForShell(shortEnd.string())), "end has 1 points, start has 2");
 }

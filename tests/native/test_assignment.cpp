@@ -190,4 +190,8 @@ TEST_CASE("assignEndPlaces: bad input names the field") {
   shortFormation.formations.push_back({0.3, c.end});
   shortFormation.formations.push_back({0.6, Formation(3, Point(1, 1))});
   CHECK(assignEndPlaces(shortFormation, {}).error == "formations[1].at has 3 points, start has 5");
+  // Too many dancers to move: refused before the costs are allocated.
+  const Choreography large = randomPair(kMaxAssignedDancers + 2, 1);
+  CHECK(assignEndPlaces(large, {}).error ==
+        "start: at most 3000 dancers can be assigned places (3002 would move; keep some)");
 }

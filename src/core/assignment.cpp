@@ -94,6 +94,37 @@ std::string sizeError(const Choreography& c) {
   return "";
 }
 
+// Whether the segments pq and rs cross at a point inside both.
+bool cross(const Point& p, const Point& q, const Point& r, const Point& s) {
+  auto side = [](const Point& a, const Point& b, const Point& c) {
+    const double det = (b - a).x() * (c - a).y() - (b - a).y() * (c - a).x();
+    return (det > 0) - (det < 0);
+  };
+  return side(p, q, r) * side(p, q, s) < 0 && side(r, s, p) * side(r, s, q) < 0;
+}
+
+// Among places of equal squared travel, those whose straight paths do not cross: two dancers whose
+// paths cross swap places when that leaves their squared travel the same (to a relative 1e-12).
+// A line to the circle above it has such ties (two places of a circle straight above one another
+// are equally far, squared, from two places of a line), and the assignment alone may take the
+// crossing one. Each swap shortens the total (unsquared) length, so the rounds end.
+void uncrossTies(const Formation& from, Formation& to, const std::vector<int>& free) {
+  for (bool swapped = true; swapped;) {
+    swapped = false;
+    for (size_t a = 0; a < free.size(); ++a)
+      for (size_t b = a + 1; b < free.size(); ++b) {
+        const int i = free[a], j = free[b];
+        if (!cross(from[i], to[i], from[j], to[j])) continue;
+        const double kept = (from[i] - to[i]).squaredNorm() + (from[j] - to[j]).squaredNorm();
+        const double exchanged = (from[i] - to[j]).squaredNorm() + (from[j] - to[i]).squaredNorm();
+        if (exchanged <= kept * (1 + 1e-12)) {
+          std::swap(to[i], to[j]);
+          swapped = true;
+        }
+      }
+  }
+}
+
 }  // namespace
 
 AssignedChoreography assignEndPlaces(const Choreography& choreography, const std::vector<int>& kept) {
@@ -131,6 +162,7 @@ AssignedChoreography assignEndPlaces(const Choreography& choreography, const std
     const std::vector<int> place = linearAssignment(cost, m);
     const Formation places = to;
     for (int a = 0; a < m; ++a) to[free[a]] = places[free[place[a]]];
+    uncrossTies(from, to, free);
   }
   return out;
 }

@@ -20,7 +20,10 @@
 // consistent with the key formations). Each transition's permutation can be chosen independently of
 // the others (only the pairing of consecutive formations' places enters the total), so the transitions
 // are solved one after another in time order, each a linear assignment of the dancers that are not
-// kept to the places that are not kept, and the total is the least over all reassignments. Squared
+// kept to the places that are not kept, and the total is the least over all reassignments. Where two
+// choices tie (a line facing a circle has many: two places one above the other are equally far,
+// squared, from two places on a horizontal line), the one whose straight paths do not cross is taken:
+// two dancers whose paths cross swap places when that leaves their squared travel the same. Squared
 // travel is the criterion of drone-show planners (Turpin, Michael, Kumar, "CAPT", 2014): on straight
 // constant-speed paths it keeps any two dancers apart at every time.
 //

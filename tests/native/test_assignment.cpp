@@ -151,19 +151,46 @@ TEST_CASE("assignEndPlaces: least total travel over every joint reassignment, ke
   }
 }
 
-TEST_CASE("assignEndPlaces: a line to a circle has no crossing paths after, and is stable") {
-  for (int n : {8, 12, 30}) {
+// Pairs of dancers whose straight paths cross although exchanging their end places would not add
+// squared travel.
+int needlessCrossings(const Choreography& c) {
+  int count = 0;
+  for (size_t i = 0; i < c.start.size(); ++i)
+    for (size_t j = i + 1; j < c.start.size(); ++j) {
+      const double kept = (c.start[i] - c.end[i]).squaredNorm() + (c.start[j] - c.end[j]).squaredNorm();
+      const double exchanged = (c.start[i] - c.end[j]).squaredNorm() + (c.start[j] - c.end[i]).squaredNorm();
+      count += cross(c.start[i], c.end[i], c.start[j], c.end[j]) && exchanged <= kept * (1 + 1e-12);
+    }
+  return count;
+}
+
+TEST_CASE("assignEndPlaces: a line through a circle's centre to the circle crosses no path after") {
+  for (int n : {8, 12, 30, 100}) {
     const Choreography c = lineToCircle(n);
     REQUIRE(crossings(c) > 0);
     const AssignedChoreography assigned = assignEndPlaces(c, {});
     REQUIRE(assigned.error == "");
     CHECK(crossings(assigned.value) == 0);
     CHECK(totalSquaredTravel(assigned.value) < totalSquaredTravel(c));
-    // Optimal already: assigning again finds no less travel (it may pick another of equal travel:
-    // the line and the circle are symmetric); and the same input gives the same output.
+    // Optimal already: assigning again finds no less travel; the same input gives the same output.
     CHECK(totalSquaredTravel(assignEndPlaces(assigned.value, {}).value) ==
           doctest::Approx(totalSquaredTravel(assigned.value)).epsilon(1e-12));
     CHECK(assignEndPlaces(c, {}).value.end == assigned.value.end);
+  }
+}
+
+TEST_CASE("assignEndPlaces: a line below a circle: crossings only where the least squared travel needs them") {
+  // Two places of the circle straight above one another are equally far, squared, from two places of
+  // the line: the tie goes to the uncrossed pair. Near the line's ends the least squared travel
+  // itself crosses a few paths (exchanging two of them would add about 2% to their squared travel).
+  for (int n : {8, 12, 30}) {
+    for (const Choreography& c : {lineBesideCircle(n, 380, 200, 180, 150), lineBesideCircle(n, 300, 200, 150, 100)}) {
+      const Choreography a = assignEndPlaces(c, {}).value;
+      CAPTURE(n);
+      CHECK(needlessCrossings(a) == 0);
+      CAPTURE(crossings(c));
+      CHECK(crossings(a) * 10 <= crossings(c));
+    }
   }
 }
 

@@ -3,6 +3,7 @@
 // measurements.
 import { attachAddress } from './address.js';
 import { attachAdvanced } from './advanced.js';
+import { attachAssign } from './assign.js';
 import { positionAt } from './curves.js';
 import { attachDeleteConfirmation, attachKeysDialog, attachNewDialog } from './dialogs.js';
 import { Editor } from './editor.js';
@@ -83,6 +84,7 @@ async function start() {
     pan: (dx, dy) => stage.pan(dx, dy),
   });
   elements.addDancer.addEventListener('click', () => editor.addDancer());
+  attachAssign(elements.assignPlaces, editor, validator);
   elements.zoomIn.addEventListener('click', () => stage.zoomIn());
   elements.zoomOut.addEventListener('click', () => stage.zoomOut());
   elements.zoomFit.addEventListener('click', () => stage.fit());

@@ -5,6 +5,7 @@
 //   const solver = await createSolver();
 //   const { choreography } = solver.validate(text);   // throws SambaError with the core's message
 //   const result = solver.solve(choreography);         // {frames: [[[x, y], ...], ...], times?, passes, error, history}
+//   const { choreography: assigned } = solver.assign(choreography, [0, 4]);  // who goes where
 //   solver.rules                                       // the core's defaults, motions and limits (rules.js)
 
 // Untrusted text (a file, a link) larger than this is refused before it is parsed.
@@ -56,6 +57,20 @@ class Solver {
     const answer = this.module._validate(text);
     if (answer.message) throw new SambaError(answer.message);
     return { choreography: JSON.parse(answer.json) };
+  }
+
+  // The choreography with the places of its end and of every key formation given to the dancers so
+  // that the total squared travel from held formation to held formation is the least; the dancers
+  // of `kept` (indices) and every pinned dancer keep their own places (src/core/assignment.h).
+  // Returns {choreography (as a file: every default filled in), travelBefore, travelAfter}. Throws
+  // SambaError naming the field: keep[1]: no dancer 9 (dancers are 0..4).
+  assign(choreography, kept = []) {
+    if (!Array.isArray(kept)) throw new SambaError('keep: must be a list of dancer indices');
+    const bad = kept.findIndex((k) => !Number.isInteger(k) || Math.abs(k) >= 2 ** 31);
+    if (bad >= 0) throw new SambaError(`keep[${bad}]: not a dancer index`);
+    const answer = this.module._assign(JSON.stringify(choreography), kept);
+    if (answer.message) throw new SambaError(answer.message);
+    return { choreography: JSON.parse(answer.json), travelBefore: answer.travelBefore, travelAfter: answer.travelAfter };
   }
 
   // The choreography's frames with flat typed arrays: {n, frames: Float64Array, passes, error,

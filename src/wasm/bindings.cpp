@@ -13,10 +13,12 @@
 #include <vector>
 
 #include "samples/samples.h"
+#include "assignment.h"
 #include "choreography.h"
 #include "choreography_json.h"
 #include "choreography_text.h"
 #include "samba.h"
+#include "validation.h"
 
 using emscripten::val;
 
@@ -104,11 +106,35 @@ val validate(const val& text) {
   }
 }
 
-// The cases `samba-choreo bench` times (src/samples/samples.h), built by the same code, so the
-// WebAssembly timings are of bit-identical inputs. Returns [{name, json}] with json a choreography file.
-val benchCases() {
+// Reads a choreography's JSON text as solve does and gives the places of its end and key formations
+// to the dancers with the least total squared travel (assignment.h), the dancers of `kept` (an array
+// of integers, checked by the JS wrapper) in their own places. Returns {message, json, travelBefore,
+// travelAfter}: json the reassigned choreography as a file, and the total squared travel before and
+// after.
+val assign(const val& text, const val& kept) {
+  try {
+    std::string bytes;
+    if (std::string message = textArgument(text, bytes); !message.empty()) return failure(message);
+    const samba::ParsedChoreography parsed = samba::parseChoreography(bytes);
+    if (!parsed.error.empty()) return failure(parsed.error);
+    const samba::AssignedChoreography assigned =
+        samba::assignEndPlaces(parsed.value, emscripten::vecFromJSArray<int>(kept));
+    if (!assigned.error.empty()) return failure(assigned.error);
+    val out = val::object();
+    out.set("message", std::string());
+    out.set("json", samba::writeChoreography(assigned.value));
+    out.set("travelBefore", samba::totalSquaredTravel(parsed.value));
+    out.set("travelAfter", samba::totalSquaredTravel(assigned.value));
+    return out;
+  } catch (const std::exception& exception) {
+    return failure(std::string("assignment failed: ") + exception.what());
+  }
+}
+
+// Sample cases as [{name, json}] with json a choreography file.
+val casesAsFiles(const std::vector<samba::BenchCase>& cases) {
   val out = val::array();
-  for (const samba::BenchCase& benchCase : samba::benchCases()) {
+  for (const samba::BenchCase& benchCase : cases) {
     val entry = val::object();
     entry.set("name", benchCase.name);
     entry.set("json", samba::writeChoreography(benchCase.choreography));
@@ -116,6 +142,11 @@ val benchCases() {
   }
   return out;
 }
+
+// The cases `samba-choreo bench` times (src/samples/samples.h), built by the same code, so the
+// WebAssembly timings are of bit-identical inputs; and those of `samba-choreo bench crowds`.
+val benchCases() { return casesAsFiles(samba::benchCases()); }
+val crowdCases() { return casesAsFiles(samba::crowdCases()); }
 
 // ---- the core's rules, for the page to restate none of them ----
 
@@ -199,6 +230,8 @@ val rules() {
 EMSCRIPTEN_BINDINGS(samba) {
   emscripten::function("_solve", &solve);
   emscripten::function("_validate", &validate);
+  emscripten::function("_assign", &assign);
   emscripten::function("_benchCases", &benchCases);
+  emscripten::function("_crowdCases", &crowdCases);
   emscripten::function("_rules", &rules);
 }

@@ -272,3 +272,27 @@ test('the bench cases give the stored digest of the native bits (tests/data/solv
   const stored = JSON.parse(readFileSync(join(root, 'tests/data/solver-digest.json'), 'utf8'));
   assert.equal(hash.toString(16).padStart(16, '0'), stored.digest);
 });
+
+test('assign gives the places samba-choreo assign gives, keeps the kept, and refuses bad input as a SambaError', () => {
+  const count = 40;
+  const piece = { start: Array.from({ length: count }, (_, i) => [20 * i, 300]), end: ring(count, 400, 200, 150), settings: { frames: 10 } };
+  const file = join(scratch, 'assign.json');
+  writeFileSync(file, JSON.stringify(piece));
+  for (const kept of [[], [0, 17]]) {
+    const args = kept.length ? ['assign', '--keep', kept.join(','), file] : ['assign', file];
+    const native = JSON.parse(execFileSync(nativeTool, args, { encoding: 'utf8' }));
+    const { choreography, travelBefore, travelAfter } = solver.assign(piece, kept);
+    assert.deepEqual(bits(choreography.end.flat()), bits(native.end.flat()));
+    for (const i of kept) assert.deepEqual(choreography.end[i], piece.end[i]);
+    const travel = ({ start, end }) => start.reduce((sum, p, i) => sum + (p[0] - end[i][0]) ** 2 + (p[1] - end[i][1]) ** 2, 0);
+    assert.ok(Math.abs(travelBefore - travel(piece)) <= 1e-9 * travelBefore);
+    assert.ok(Math.abs(travelAfter - travel(choreography)) <= 1e-9 * travelBefore);
+    assert.ok(travelAfter < travelBefore);
+  }
+  const refused = (kept, message) => assert.throws(() => solver.assign(piece, kept), (error) => error instanceof SambaError && error.message === message);
+  refused([40], 'keep[0]: no dancer 40 (dancers are 0..39)');
+  refused([1, 2.5], 'keep[1]: not a dancer index');
+  refused([2 ** 40], 'keep[0]: not a dancer index');
+  refused('0,1', 'keep: must be a list of dancer indices');
+  assert.throws(() => solver.assign({ start: [[0, 0]], end: [] }), (error) => error instanceof SambaError && /end/.test(error.message));
+});

@@ -1,12 +1,15 @@
 // bench-wasm.mjs: times the WebAssembly solver on the cases of `samba-choreo bench` (the same
-// generator, src/cli/bench_cases.cpp, is built into the module) and compares with the native tool.
+// generator, src/samples/samples.cpp, is built into the module) and compares with the native tool.
 //
 //   node build-scripts/bench-wasm.mjs [path/to/samba-choreo]   (default build/native/samba-choreo)
+//   node build-scripts/bench-wasm.mjs crowds [path/to/samba-choreo]
 //
 // Each case is timed like the native bench: the median wall time of one _solve call (the JSON text
 // read by the core, then solved to convergence), over at least 5 runs and about 0.5 s. Prints one
 // JSON line per case, then a Markdown table with the WebAssembly-to-native ratio when the native
-// tool is there.
+// tool is there. With `crowds`: the crowd cases of `samba-choreo bench crowds` (250 to 10,000
+// dancers at a constant density, src/samples/samples.h), each solved once (they take seconds), beside
+// the native tool's one-thread figures.
 import { execFileSync } from 'node:child_process';
 import { existsSync, readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
@@ -17,7 +20,8 @@ const MIN_RUNS = 5;
 const MIN_MILLISECONDS_PER_CASE = 500;
 
 const root = fileURLToPath(new URL('../', import.meta.url));
-const nativeTool = process.argv[2] ?? `${root}build/native/samba-choreo`;
+const crowds = process.argv[2] === 'crowds';
+const nativeTool = process.argv[crowds ? 3 : 2] ?? `${root}build/native/samba-choreo`;
 const solver = await createSolver({ wasmBinary: readFileSync(`${root}web/wasm/samba-core.wasm`) });
 
 const median = (values) => {
@@ -27,11 +31,11 @@ const median = (values) => {
 };
 
 const wasmLines = [];
-for (const { name, json } of solver.module._benchCases()) {
+for (const { name, json } of crowds ? solver.module._crowdCases() : solver.module._benchCases()) {
   const { choreography } = solver.validate(json);
   const milliseconds = [];
   let answer;
-  while (milliseconds.length < MIN_RUNS || milliseconds.reduce((a, b) => a + b, 0) < MIN_MILLISECONDS_PER_CASE) {
+  while (milliseconds.length < (crowds ? 1 : MIN_RUNS) || milliseconds.reduce((a, b) => a + b, 0) < (crowds ? 0 : MIN_MILLISECONDS_PER_CASE)) {
     const began = performance.now();
     answer = solver.module._solve(json);
     milliseconds.push(performance.now() - began);
@@ -53,7 +57,7 @@ for (const { name, json } of solver.module._benchCases()) {
 }
 
 if (existsSync(nativeTool)) {
-  const nativeLines = execFileSync(nativeTool, ['bench'], { encoding: 'utf8' }).trim().split('\n').map((text) => JSON.parse(text));
+  const nativeLines = execFileSync(nativeTool, crowds ? ['bench', 'crowds', '1'] : ['bench'], { encoding: 'utf8' }).trim().split('\n').map((text) => JSON.parse(text));
   console.log('\n| case | dancers | passes (wasm / native) | native ms | wasm ms | wasm / native |');
   console.log('| --- | ---: | ---: | ---: | ---: | ---: |');
   wasmLines.forEach((wasm, k) => {

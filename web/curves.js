@@ -6,28 +6,40 @@
 // would divide by zero.
 const MIN_KNOT_INTERVAL = 1e-6;
 
-function knotInterval(p, q) {
-  return Math.max(Math.sqrt(Math.hypot(q[0] - p[0], q[1] - p[1])), MIN_KNOT_INTERVAL);
+// Plain numbers throughout, no array per point: a crowd's paths are hundreds of thousands of them.
+function knotInterval(px, py, qx, qy) {
+  return Math.max(Math.sqrt(Math.hypot(qx - px, qy - py)), MIN_KNOT_INTERVAL);
 }
 
-function lerp(p, q, ta, tb, t) {
-  const u = (t - ta) / (tb - ta);
-  return [p[0] + (q[0] - p[0]) * u, p[1] + (q[1] - p[1]) * u];
+function lerp(a, b, ta, tb, t) {
+  return a + (b - a) * ((t - ta) / (tb - ta));
 }
 
 // The point at s in [0, 1] between p1 and p2, with p0 and p3 their outer neighbours
-// (Barry and Goldman's pyramidal form).
-export function catmullRom(p0, p1, p2, p3, s) {
-  const t1 = knotInterval(p0, p1);
-  const t2 = t1 + knotInterval(p1, p2);
-  const t3 = t2 + knotInterval(p2, p3);
+// (Barry and Goldman's pyramidal form), written into out[at], out[at + 1].
+function catmullRomInto(p0x, p0y, p1x, p1y, p2x, p2y, p3x, p3y, s, out, at) {
+  const t1 = knotInterval(p0x, p0y, p1x, p1y);
+  const t2 = t1 + knotInterval(p1x, p1y, p2x, p2y);
+  const t3 = t2 + knotInterval(p2x, p2y, p3x, p3y);
   const t = t1 + (t2 - t1) * s;
-  const a1 = lerp(p0, p1, 0, t1, t);
-  const a2 = lerp(p1, p2, t1, t2, t);
-  const a3 = lerp(p2, p3, t2, t3, t);
-  const b1 = lerp(a1, a2, 0, t2, t);
-  const b2 = lerp(a2, a3, t1, t3, t);
-  return lerp(b1, b2, t1, t2, t);
+  const a1x = lerp(p0x, p1x, 0, t1, t);
+  const a1y = lerp(p0y, p1y, 0, t1, t);
+  const a2x = lerp(p1x, p2x, t1, t2, t);
+  const a2y = lerp(p1y, p2y, t1, t2, t);
+  const a3x = lerp(p2x, p3x, t2, t3, t);
+  const a3y = lerp(p2y, p3y, t2, t3, t);
+  const b1x = lerp(a1x, a2x, 0, t2, t);
+  const b1y = lerp(a1y, a2y, 0, t2, t);
+  const b2x = lerp(a2x, a3x, t1, t3, t);
+  const b2y = lerp(a2y, a3y, t1, t3, t);
+  out[at] = lerp(b1x, b2x, t1, t2, t);
+  out[at + 1] = lerp(b1y, b2y, t1, t2, t);
+}
+
+export function catmullRom(p0, p1, p2, p3, s) {
+  const out = [0, 0];
+  catmullRomInto(...p0, ...p1, ...p2, ...p3, s, out, 0);
+  return out;
 }
 
 // The time of each frame: `times` when the solver gives them (it inserts frames at the times of pins
@@ -55,12 +67,16 @@ function segmentAt(times, t) {
 // between evenly spaced frames is met at its own time). Past the first and last frames the curve
 // continues by reflection, so it ends with the speed the samples have there.
 export function positionAt(frames, n, i, t, times = null) {
+  const out = [0, 0];
+  positionInto(frames, n, i, t, times, out, 0);
+  return out;
+}
+
+// positionAt written into out[at], out[at + 1].
+function positionInto(frames, n, i, t, times, out, at) {
   const last = frames.length / (2 * n) - 1;
-  const point = (k) => [frames[2 * (k * n + i)], frames[2 * (k * n + i) + 1]];
-  const reflect = (k, toward) => {
-    const [p, q] = [point(k), point(toward)];
-    return [2 * p[0] - q[0], 2 * p[1] - q[1]];
-  };
+  const x = (frame) => frames[2 * (frame * n + i)];
+  const y = (frame) => frames[2 * (frame * n + i) + 1];
   const clamped = Math.min(Math.max(t, 0), 1);
   let k;
   let s;
@@ -72,12 +88,23 @@ export function positionAt(frames, n, i, t, times = null) {
     k = Math.min(Math.floor(u), last - 1);
     s = u - k;
   }
-  if (s <= 0) return point(k);
-  if (s >= 1) return point(k + 1);
-  if (last === 1) return lerp(point(0), point(1), 0, 1, s);
-  const p0 = k === 0 ? reflect(0, 1) : point(k - 1);
-  const p3 = k + 1 === last ? reflect(last, last - 1) : point(k + 2);
-  return catmullRom(p0, point(k), point(k + 1), p3, s);
+  if (s <= 0 || s >= 1) {
+    const frame = s <= 0 ? k : k + 1;
+    out[at] = x(frame);
+    out[at + 1] = y(frame);
+    return;
+  }
+  if (last === 1) {
+    out[at] = lerp(x(0), x(1), 0, 1, s);
+    out[at + 1] = lerp(y(0), y(1), 0, 1, s);
+    return;
+  }
+  // Past the ends, the reflection of the neighbouring frame.
+  const p0x = k === 0 ? 2 * x(0) - x(1) : x(k - 1);
+  const p0y = k === 0 ? 2 * y(0) - y(1) : y(k - 1);
+  const p3x = k + 1 === last ? 2 * x(last) - x(last - 1) : x(k + 2);
+  const p3y = k + 1 === last ? 2 * y(last) - y(last - 1) : y(k + 2);
+  catmullRomInto(p0x, p0y, x(k), y(k), x(k + 1), y(k + 1), p3x, p3y, s, out, at);
 }
 
 // The times at which a trajectory is drawn (and hit-tested): every frame's time and `steps` - 1
@@ -96,15 +123,18 @@ const sampled = new WeakMap();
 
 // Each dancer's path at the times of sampleTimes, in stage units: {times, points: one Float64Array
 // of (x, y) pairs per dancer}. Computed once per result (results are never changed once made). Two
-// steps per frame draw a smooth curve at the default 30 frames and cost half of four.
-export function sampleTrajectories(result, steps = 2) {
+// steps per frame draw a smooth curve at the default 30 frames and cost half of four; a crowd's
+// paths (more than CROWD_DANCERS dancers, drawn one pixel wide as a texture) take one, the frames.
+export const CROWD_DANCERS = 300;
+
+export function sampleTrajectories(result, steps = result.n > CROWD_DANCERS ? 1 : 2) {
   const cached = sampled.get(result);
   if (cached && cached.steps === steps) return cached;
   const frameCount = result.frames.length / (2 * result.n);
   const times = sampleTimes(frameCount, result.times, steps);
   const points = Array.from({ length: result.n }, (_, i) => {
     const flat = new Float64Array(2 * times.length);
-    times.forEach((time, s) => flat.set(positionAt(result.frames, result.n, i, time, result.times), 2 * s));
+    times.forEach((time, s) => positionInto(result.frames, result.n, i, time, result.times, flat, 2 * s));
     return flat;
   });
   const samples = { steps, times, points };

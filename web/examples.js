@@ -69,6 +69,31 @@ function lineCircleV() {
   return withDefaults({ start, end, formations: [{ t: 0.5, at: circle }] });
 }
 
+// A drone show: 1000 drones (no hands held) rise from a grid of 40 x 25 on the ground to a heart in
+// the sky, five nested outlines of it. Both formations are listed from left to right, so each drone
+// flies to a place above or near its own; "Assign end places" then gives them the least travel.
+// Radius 40: about thirty neighbours each, as dense a crowd steadies in its own swirls.
+function droneShow() {
+  const columns = 40;
+  const rows = 25;
+  const grid = [];
+  for (let c = 0; c < columns; ++c) for (let r = 0; r < rows; ++r) grid.push([160 + (480 * c) / (columns - 1), 360 + (120 * r) / (rows - 1)]);
+  const heart = [];
+  const outlines = [1, 0.8, 0.6, 0.4, 0.2];
+  const total = outlines.reduce((sum, scale) => sum + scale, 0);
+  outlines.forEach((scale, k) => {
+    const count = k === outlines.length - 1 ? grid.length - heart.length : Math.round((grid.length * scale) / total);
+    for (let j = 0; j < count; ++j) {
+      const t = (2 * Math.PI * j) / count;
+      const x = 16 * Math.sin(t) ** 3;
+      const y = 13 * Math.cos(t) - 5 * Math.cos(2 * t) - 2 * Math.cos(3 * t) - Math.cos(4 * t);
+      heart.push([400 + 9 * scale * x, 160 - 9 * scale * y]);
+    }
+  });
+  const leftToRight = (a, b) => a[0] - b[0] || a[1] - b[1];
+  return withDefaults({ start: grid, end: heart.sort(leftToRight), links: [], settings: { radius: 40 } });
+}
+
 export const EXAMPLES = [
   { id: 'figure-4', title: 'Figure 4: a group', make: figure4 },
   { id: 'line-to-circle', title: 'A line to a circle', make: lineToCircle },
@@ -110,6 +135,7 @@ export const EXAMPLES = [
   },
   { id: 'figure-7', title: 'Figure 7: two clusters', make: figure7 },
   { id: 'line-circle-v', title: 'Three formations: a line, a circle, a V', make: lineCircleV },
+  { id: 'drone-show', title: 'A drone show: 1000 drones, a grid to a heart', make: droneShow },
 ];
 
 export function example(id) {

@@ -5,12 +5,18 @@
 //   pin: a diamond              the dancer at the time shown (between formations): a filled disc
 // The formation being edited is drawn strong, with its links and the dancers' names beside the
 // marks (names that would overlap one already drawn are left out); the other formations faint.
-import { positionAt, sampleTrajectories } from './curves.js';
+import { CROWD_DANCERS, positionAt, sampleTrajectories } from './curves.js';
 import { dancerColor, dancerLabel } from './dancers.js';
 import { PIN_RADIUS, markRadius } from './hit-test.js';
+import { PixelLayer, rgba } from './pixels.js';
 import { STAGE, formationsInOrder, placesOf } from './state.js';
 
 const DOTS_PER_TRAJECTORY = 5; // evenly spaced times, as the paper's figure 4 shows
+const DOT_SPACING = 9; // CSS pixels: time dots closer than this on average would merge, fewer are drawn
+// Above CROWD_DANCERS (curves.js) the piece is a crowd: its marks are unlabelled squares and its paths
+// one-pixel lines, written straight into pixels (pixels.js; a canvas path per mark or of all the
+// paths costs more than a frame at thousands), the ends and key formations' marks larger than the
+// start's; names are still drawn beside them; no links are drawn at the time dots.
 const FAINT = 0.5; // the opacity of formations other than the one being edited
 const NAME_FONT = '12px system-ui, sans-serif';
 const NAME_HEIGHT = 14;
@@ -44,17 +50,26 @@ function shortName(name) {
   return characters.length > NAME_MAX_CHARACTERS ? characters.slice(0, NAME_MAX_CHARACTERS - 1).join('') + '…' : name;
 }
 
-// A dancer's colour 85% of the way from the stage's: how its path is drawn.
+// The red, green and blue (0..255) of a #rgb, #rgba, #rrggbb or #rrggbbaa colour.
+const channels = (hex) => (hex.length <= 5 ? [...hex.slice(1, 4)].map((d) => parseInt(d + d, 16)) : [1, 3, 5].map((k) => parseInt(hex.slice(k, k + 2), 16)));
+
+// A dancer's colour 85% of the way from the stage's: how its path is drawn; as CSS and as a pixel.
 const pathColors = new Map();
-function pathColor(color) {
+function pathColor(color, { pixel = false } = {}) {
   if (!pathColors.has(color)) {
-    const channels = (hex) => (hex.length <= 5 ? [...hex.slice(1, 4)].map((d) => parseInt(d + d, 16)) : [1, 3, 5].map((k) => parseInt(hex.slice(k, k + 2), 16)));
     const stage = channels(STAGE_FILL);
     const mixed = channels(color).map((c, k) => Math.round(stage[k] + (c - stage[k]) * 0.85));
-    pathColors.set(color, `rgb(${mixed.join(', ')})`);
+    pathColors.set(color, { css: `rgb(${mixed.join(', ')})`, pixel: rgba(...mixed) });
   }
-  return pathColors.get(color);
+  return pathColors.get(color)[pixel ? 'pixel' : 'css'];
 }
+
+const markPixels = new Map();
+function markPixel(color) {
+  if (!markPixels.has(color)) markPixels.set(color, rgba(...channels(color)));
+  return markPixels.get(color);
+}
+const DOT_PIXEL = rgba(0x33, 0x33, 0x33);
 
 const overlaps = (a, b) => a.x < b.x + b.width && b.x < a.x + a.width && a.y < b.y + b.height && b.y < a.y + a.height;
 
@@ -73,6 +88,7 @@ export class StageView {
       layer.id = `stage-${name}`;
       return { canvas: layer, context: layer.getContext('2d'), key: null };
     });
+    this.pixels = new PixelLayer(document.createElement('canvas')); // a crowd's marks and paths
     this.nameWidths = new Map();
     this.drawnNames = []; // [{dancer, text, rect}] of the last drawing, for tests and measurements
   }
@@ -83,7 +99,7 @@ export class StageView {
     const ratio = window.devicePixelRatio || 1;
     this.canvas.width = Math.max(1, Math.round(width * ratio));
     this.canvas.height = Math.max(1, Math.round(height * ratio));
-    for (const layer of this.layers) {
+    for (const layer of [...this.layers, this.pixels]) {
       layer.canvas.width = this.canvas.width;
       layer.canvas.height = this.canvas.height;
       layer.key = null;
@@ -103,8 +119,13 @@ export class StageView {
     this.drawLayer(paths, [usable ? result : null, choreography.links, choreography.dancers], () => {
       this.drawStage();
       if (!usable) return;
-      for (let k = 1; k <= DOTS_PER_TRAJECTORY; ++k) this.drawLinks(choreography, (i) => this.pointAt(result, i, k / (DOTS_PER_TRAJECTORY + 1)), '#cfcfcf', 1);
-      this.drawTrajectories(choreography, result);
+      const dots = this.dotsPerTrajectory(n);
+      if (n > CROWD_DANCERS) {
+        this.drawCrowdTrajectories(choreography, result, dots);
+        return;
+      }
+      for (let k = 1; k <= dots; ++k) this.drawLinks(choreography, (i) => this.pointAt(result, i, k / (dots + 1)), '#cfcfcf', 1);
+      this.drawTrajectories(choreography, result, dots);
     });
     this.drawLayer(formations, [choreography, formation], () => {
       for (const f of formationsInOrder(choreography)) if (f !== formation) this.drawFormation(choreography, f, { strong: false, selected: new Set() });
@@ -126,10 +147,8 @@ export class StageView {
     } else if (usable) {
       const at = Array.from({ length: n }, (_, i) => this.pointAt(result, i, time));
       this.drawLinks(choreography, (i) => at[i], '#6f6f6f', 2);
-      for (let i = 0; i < n; ++i) {
-        this.drawMark(choreography, 'figure', at[i], i, selected.has(i));
-        names.push([i, at[i]]);
-      }
+      this.drawMarks(choreography, 'figure', at, selected);
+      at.forEach((point, i) => names.push([i, point]));
     }
     this.drawNames(choreography, names);
     if (box) {
@@ -184,18 +203,27 @@ export class StageView {
     g.stroke();
   }
 
+  // How many time dots each path gets: five, fewer when the dots of all the paths would lie closer
+  // than DOT_SPACING on average over the stage shown (a crowd), none when even one would.
+  dotsPerTrajectory(n) {
+    const { scale } = this.view;
+    const area = STAGE.width * STAGE.height * scale * scale;
+    return Math.min(DOTS_PER_TRAJECTORY, Math.floor(area / (n * DOT_SPACING * DOT_SPACING)));
+  }
+
   // Every dancer's path in its colour, lightened towards the stage (not drawn translucent), one
   // stroke per colour, one pixel wide: a software renderer draws thin opaque lines several times
-  // faster than wider ones (2 against 11 to 17 ms for a hundred paths). Then the dots of five evenly
-  // spaced times on each.
-  drawTrajectories(choreography, result) {
+  // faster than wider ones (2 against 11 to 17 ms for a hundred paths). Then the dots of `dots`
+  // evenly spaced times on each.
+  drawTrajectories(choreography, result, dots) {
     const g = this.context;
     const { view } = this;
     const { points } = sampleTrajectories(result);
     const byColor = new Map();
     points.forEach((flat, i) => {
       const color = dancerColor(choreography, i);
-      byColor.set(color, [...(byColor.get(color) ?? []), flat]);
+      if (!byColor.has(color)) byColor.set(color, []);
+      byColor.get(color).push(flat);
     });
     g.lineWidth = 1;
     // view.toCanvas written out: thousands of points, no array for each.
@@ -213,13 +241,52 @@ export class StageView {
     g.fillStyle = '#333';
     g.beginPath();
     for (let i = 0; i < points.length; ++i) {
-      for (let k = 1; k <= DOTS_PER_TRAJECTORY; ++k) {
-        const [x, y] = this.pointAt(result, i, k / (DOTS_PER_TRAJECTORY + 1));
+      for (let k = 1; k <= dots; ++k) {
+        const [x, y] = this.pointAt(result, i, k / (dots + 1));
         g.moveTo(x + 2, y);
         g.arc(x, y, 2, 0, 2 * Math.PI);
       }
     }
     g.fill();
+  }
+
+  // A crowd's paths and time dots, written into pixels and drawn onto the layer.
+  drawCrowdTrajectories(choreography, result, dots) {
+    const { points } = sampleTrajectories(result);
+    const { scale } = this.view;
+    const [ox, oy] = this.view.offset;
+    const { ratio, pixels } = this;
+    pixels.clear();
+    points.forEach((flat, i) => {
+      const color = pathColor(dancerColor(choreography, i), { pixel: true });
+      let x = (ox + flat[0] * scale) * ratio;
+      let y = (oy + flat[1] * scale) * ratio;
+      for (let s = 2; s < flat.length; s += 2) {
+        const nextX = (ox + flat[s] * scale) * ratio;
+        const nextY = (oy + flat[s + 1] * scale) * ratio;
+        pixels.line(x, y, nextX, nextY, color);
+        x = nextX;
+        y = nextY;
+      }
+    });
+    for (let i = 0; i < points.length; ++i)
+      for (let k = 1; k <= dots; ++k) {
+        const [x, y] = this.pointAt(result, i, k / (dots + 1));
+        pixels.square(x * ratio, y * ratio, Math.round(ratio), DOT_PIXEL);
+      }
+    this.drawPixels();
+  }
+
+  // The pixel layer put and drawn over what the context holds.
+  drawPixels() {
+    const written = this.pixels.put();
+    if (!written) return;
+    const { x, y, width, height } = written;
+    const g = this.context;
+    g.save();
+    g.setTransform(1, 0, 0, 1, 0, 0);
+    g.drawImage(this.pixels.canvas, x, y, width, height, x, y, width, height);
+    g.restore();
   }
 
   // One formation's marks; the one being edited strong, with its links and (into `names`) the places
@@ -230,9 +297,35 @@ export class StageView {
     const kind = formation === 'start' || formation === 'end' ? formation : 'key';
     g.globalAlpha = strong ? 1 : FAINT;
     if (strong) this.drawLinks(choreography, (i) => places[i], '#555', 2);
-    places.forEach((point, i) => this.drawMark(choreography, kind, point, i, strong && selected.has(i)));
+    this.drawMarks(choreography, kind, places, strong ? selected : new Set());
     g.globalAlpha = 1;
     if (names) places.forEach((point, i) => names.push([i, point]));
+  }
+
+  // Every dancer's mark of `kind` at its canvas point: each with its label, or for a crowd in one
+  // path per colour without labels (the selected ones ringed).
+  drawMarks(choreography, kind, points, selected) {
+    if (points.length <= CROWD_DANCERS) {
+      points.forEach((point, i) => this.drawMark(choreography, kind, point, i, selected.has(i)));
+      return;
+    }
+    const g = this.context;
+    const r = markRadius(this.view.scale) / 2;
+    const { ratio, pixels } = this;
+    const half = Math.max(1, Math.round((kind === 'start' ? r / 2 : r) * ratio));
+    pixels.clear();
+    points.forEach(([x, y], i) => pixels.square(x * ratio, y * ratio, half, markPixel(dancerColor(choreography, i))));
+    this.drawPixels();
+    if (selected.size === 0) return;
+    g.strokeStyle = INK;
+    g.lineWidth = 2;
+    g.beginPath();
+    for (const i of selected) {
+      const [x, y] = points[i];
+      g.moveTo(x + r + 3, y);
+      g.arc(x, y, r + 3, 0, 2 * Math.PI);
+    }
+    g.stroke();
   }
 
   // A mark of `kind` ('start', 'end', 'key' or 'figure') at a canvas point, with the dancer's label.

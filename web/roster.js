@@ -98,7 +98,12 @@ export function attachRoster(elements, editor, drawn) {
     renderSections();
   }
 
+  // The selection the rows show: playback and other changes that keep the selection (the editor
+  // replaces the array when it changes) leave thousands of rows untouched.
+  let shownSelection = null;
   function renderSelection() {
+    if (editor.selection === shownSelection) return;
+    shownSelection = editor.selection;
     const selected = new Set(editor.selection);
     rows().forEach((row, i) => {
       if (row.classList.contains('selected') !== selected.has(i)) row.classList.toggle('selected', selected.has(i));
@@ -187,6 +192,7 @@ export function attachRoster(elements, editor, drawn) {
     if (changes.choreography && editor.choreography.dancers !== shownDancers) {
       shownDancers = editor.choreography.dancers;
       renderRows();
+      shownSelection = null;
       renderSelection();
     }
     if (changes.committed) schedulePlaces();

@@ -1,0 +1,34 @@
+// crowd.test.mjs: the app with a crowd, as a person uses it. A piece of 5000 dancers opens from a
+// file and plays (from the keyboard) with the time moving forward drawing after drawing; a drone of
+// the 1000-drone example is dragged with the mouse and its place follows. How fast (drawings a
+// second, the main thread's long tasks) is measured by build-scripts/bench-crowd.mjs
+// (docs/benchmarks.md), not asserted here: timings on a shared machine are not a test's to judge.
+import assert from 'node:assert/strict';
+import { after, before, test } from 'node:test';
+
+import { dragDrone, measurePlayback, openBlock5000 } from './crowds.mjs';
+import { launch, runApp } from './harness.mjs';
+
+let session;
+before(async () => {
+  session = await launch();
+});
+after(() => session.close());
+
+test('a piece of 5000 dancers opens and plays', { timeout: 300000 }, () =>
+  runApp(session, {}, async ({ page }) => {
+    await openBlock5000(page);
+    const result = await page.evaluate(() => window.sambaApp.result());
+    assert.equal(result.frames[0].length, 5000);
+    const { drawings, times } = await measurePlayback(page);
+    assert.ok(drawings >= 1, 'the dancers are drawn in motion');
+    assert.ok(times.every((t, k) => (k === 0 ? t > 0 : t > times[k - 1])), 'the time moves forward');
+  }));
+
+test('a drone of the 1000-drone example follows a drag', { timeout: 300000 }, () =>
+  runApp(session, {}, async ({ page }) => {
+    const { piece, dancer, moved } = await dragDrone(page);
+    assert.equal(piece.start.length, 1000);
+    const start = piece.end[dancer];
+    assert.ok(Math.hypot(moved[0] - (start[0] - 40), moved[1] - (start[1] - 20)) < 3, `dragged to ${moved}`);
+  }));

@@ -1,0 +1,86 @@
+// pixels.js: lines and squares written straight into an image's pixels, for crowds. A canvas path of
+// a thousand dancers' paths (60,000 segments) takes a software renderer a tenth of a second or more
+// to fill in; writing the same one-pixel lines into an ImageData takes a few milliseconds, and the
+// result is copied onto the stage at once. Lines are not antialiased: at a crowd's density the paths
+// read as a texture, and each pixel a line crosses is simply set to its colour.
+//
+// PixelLayer(canvas): the canvas the pixels are put on (sized by its owner, in device pixels).
+// clear() empties the image; line(x0, y0, x1, y1, color) and square(x, y, half, color) take device
+// pixels and a colour from rgba(); put() puts the pixels on the canvas and returns the rectangle
+// written since the clear ({x, y, width, height}, or null), the only part to be drawn with drawImage:
+// a formation or a crowd in motion often covers a small part of the stage, and a copy of the whole
+// canvas costs a software renderer milliseconds.
+
+// A colour as one 32-bit pixel of an ImageData (bytes r, g, b, a in memory order).
+export function rgba(r, g, b, a = 255) {
+  return new Uint32Array(Uint8ClampedArray.of(r, g, b, a).buffer)[0];
+}
+
+export class PixelLayer {
+  constructor(canvas) {
+    this.canvas = canvas;
+    this.context = canvas.getContext('2d');
+    this.image = null;
+  }
+
+  clear() {
+    const { width, height } = this.canvas;
+    if (!this.image || this.image.width !== width || this.image.height !== height) {
+      this.image = this.context.createImageData(width, height);
+      this.pixels = new Uint32Array(this.image.data.buffer);
+    } else if (this.dirty) {
+      const { x, y, width: w, height: h } = this.dirty;
+      for (let row = y; row < y + h; ++row) this.pixels.fill(0, row * width + x, row * width + x + w);
+    }
+    this.bounds = [Infinity, Infinity, -Infinity, -Infinity];
+    this.dirty = null;
+  }
+
+  touch(x0, y0, x1, y1) {
+    const b = this.bounds;
+    b[0] = Math.min(b[0], x0);
+    b[1] = Math.min(b[1], y0);
+    b[2] = Math.max(b[2], x1);
+    b[3] = Math.max(b[3], y1);
+  }
+
+  // A one-pixel line by steps along its longer axis (a digital differential analyser), clipped to
+  // the image pixel by pixel.
+  line(x0, y0, x1, y1, color) {
+    const { width, height } = this.image;
+    const steps = Math.ceil(Math.max(Math.abs(x1 - x0), Math.abs(y1 - y0)));
+    if (!(steps < 1e5)) return; // off any sensible view (or not finite): nothing to draw
+    const dx = steps > 0 ? (x1 - x0) / steps : 0;
+    const dy = steps > 0 ? (y1 - y0) / steps : 0;
+    this.touch(Math.floor(Math.min(x0, x1)) - 1, Math.floor(Math.min(y0, y1)) - 1, Math.floor(Math.max(x0, x1)) + 1, Math.floor(Math.max(y0, y1)) + 1);
+    let x = x0;
+    let y = y0;
+    for (let k = 0; k <= steps; ++k, x += dx, y += dy) {
+      const px = Math.floor(x);
+      const py = Math.floor(y);
+      if (px >= 0 && py >= 0 && px < width && py < height) this.pixels[py * width + px] = color;
+    }
+  }
+
+  // A filled square of side 2 * half + 1 pixels about (x, y).
+  square(x, y, half, color) {
+    const { width, height } = this.image;
+    const cx = Math.floor(x);
+    const cy = Math.floor(y);
+    const left = Math.max(cx - half, 0);
+    const right = Math.min(cx + half, width - 1);
+    this.touch(cx - half, cy - half, cx + half, cy + half);
+    for (let py = Math.max(cy - half, 0); py <= Math.min(cy + half, height - 1); ++py) this.pixels.fill(color, py * width + left, py * width + right + 1);
+  }
+
+  put() {
+    const { width, height } = this.image;
+    const [left, top] = [Math.max(this.bounds[0], 0), Math.max(this.bounds[1], 0)];
+    const [right, bottom] = [Math.min(this.bounds[2], width - 1), Math.min(this.bounds[3], height - 1)];
+    if (right < left || bottom < top) return null;
+    this.dirty = { x: left, y: top, width: right - left + 1, height: bottom - top + 1 };
+    const { x, y, width: w, height: h } = this.dirty;
+    this.context.putImageData(this.image, 0, 0, x, y, w, h);
+    return this.dirty;
+  }
+}

@@ -1,7 +1,6 @@
 #include "solve_cost.h"
 
 #include "neighbours.h"
-#include "parallel.h"
 #include "timeline.h"
 
 #include <algorithm>
@@ -22,8 +21,8 @@ constexpr double kFixed = 4096;
 // 5 + 5 differences and the last iterate and image, and the result; per worker a path, its band
 // and the neighbour grid's cells and lists.
 constexpr double kSteadyCopies = 20;
-constexpr double kSteadyPerWorkerFrame = 64;
-constexpr double kSteadyPerWorkerDancer = 80;
+constexpr double kSteadyWorkerPerFrame = 64;
+constexpr double kSteadyWorkerPerDancer = 80;
 
 // Ordered pairs (i, j), i itself included, within r of each other in a formation: the kernel's work
 // for one frame like it.
@@ -41,7 +40,7 @@ double pairsWithin(const Formation& formation, double radius) {
 
 }  // namespace
 
-SolveCost estimateSolveCost(const Choreography& c, int threads) {
+SolveCost estimateSolveCost(const Choreography& c) {
   const Settings& s = c.settings;
   const double n = static_cast<double>(c.start.size());
   const double frames = static_cast<double>(buildTimeline(c).times.size());
@@ -57,9 +56,10 @@ SolveCost estimateSolveCost(const Choreography& c, int threads) {
   // Each copy of the frames, plus one byte per sample saying whether it is held.
   cost.bytes = copies * frames * (n * sizeof(Point) + kPerFrame) + frames * n + n * kPerDancer + kFixed;
   if (anchored) {
-    const double workers = std::min(threadsFor(threads, n * frames), std::max({1, static_cast<int>(n), static_cast<int>(frames) - 2}));
+    // One worker: the figure is the same for every build (WebAssembly has one thread); each further
+    // thread holds another path, band and grid, a few kilobytes beside the frames.
     cost.bytes = kSteadyCopies * frames * (n * sizeof(Point) + kPerFrame) + frames * n + n * kPerDancer +
-                 workers * (frames * kSteadyPerWorkerFrame + n * kSteadyPerWorkerDancer) + kFixed;
+                 frames * kSteadyWorkerPerFrame + n * kSteadyWorkerPerDancer + kFixed;
   }
   // The kernel weighs only dancers within r (neighbours.h): the pairs of a frame are taken as the
   // most of the held formations' and of the halfway formation's, where a crowd that shrinks is

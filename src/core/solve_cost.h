@@ -1,15 +1,15 @@
 // solve_cost.h: what solving a choreography will take, known before solving it, so that a caller can
 // refuse or confirm a large dance instead of running out of memory or time.
 //
-// estimateSolveCost(c, threads), for a choreography that passed checkChoreography (validation.h) and
-// a solve on `threads` threads (0: every core, parallel.h), returns:
+// estimateSolveCost(c), for a choreography that passed checkChoreography (validation.h), returns:
 //   frames             the frames of the result: f + 2, and one more for each pin or key formation time
 //                      that found its nearest frame taken (timeline.h); exact.
-//   bytes              the most memory steady() (samba.h) holds at once, result included: an upper
+//   bytes              the most memory steady() (samba.h) holds at once on one thread, result
+//                      included (each further thread adds about 80 bytes a dancer): an upper
 //                      estimate (tests/memory measures it within 1.5x). The steady solver keeps 20
-//                      copies of the frames (solve_cost.cpp lists them), the paper's Algorithm 1 four,
-//                      the other motions two, 16 bytes a point. A caller that copies the result (a text writer, the
-//                      WebAssembly bindings) needs its copies on top.
+//                      copies of the frames (solve_cost.cpp lists them), the paper's Algorithm 1
+//                      four, the other motions two, 16 bytes a point. A caller that copies the result
+//                      (a text writer, the WebAssembly bindings) needs its copies on top.
 //   pairsBeforePasses  dancer pairs weighed by the kernel (eq. 3) before any SAMBA pass: the first pass
 //                      (a frame's pairs per transition between held formations, lisama and samba only)
 //                      and the steadiness error of the frames (a frame's pairs per intermediate frame,
@@ -38,6 +38,6 @@ struct SolveCost {
   double passCap = 0;
 };
 
-SolveCost estimateSolveCost(const Choreography& choreography, int threads = 0);
+SolveCost estimateSolveCost(const Choreography& choreography);
 
 }  // namespace samba

@@ -105,8 +105,8 @@ TEST_CASE("estimateSolveCost's bytes bound steady()'s peak, within 1.5 times it"
       c.pins.push_back({0, 0.55, Point(200, 200)});
       c.pins.push_back({1, 0.551, Point(100, 200)});
     }
-    // One thread: the counters above are not shared between threads.
-    const SolveCost cost = estimateSolveCost(c, 1);
+    // One thread, as the estimate (and the counters above are not shared between threads).
+    const SolveCost cost = estimateSolveCost(c);
     const double peak = static_cast<double>(peakOf([&] { steady(c, 1); }));
     CAPTURE(test.dancers);
     CAPTURE(test.frames);

@@ -101,7 +101,7 @@ async function start() {
     pan: (dx, dy) => stage.pan(dx, dy),
   });
   elements.addDancer.addEventListener('click', () => editor.addDancer());
-  attachAssign(elements.assignPlaces, editor, validator);
+  attachAssign(elements.assignPlaces, editor, core);
   elements.zoomIn.addEventListener('click', () => stage.zoomIn());
   elements.zoomOut.addEventListener('click', () => stage.zoomOut());
   elements.zoomFit.addEventListener('click', () => stage.fit());

@@ -6,6 +6,7 @@
 #include "samples/samples.h"
 #include "read_input.h"
 
+#include "core/checks.h"
 #include "core/choreography_json.h"
 #include "core/parallel.h"
 #include "core/printable.h"
@@ -44,6 +45,13 @@ Usage:
                                    takes, before solving it: {"frames", "bytes" (the solver's peak
                                    memory), "pairsBeforePasses", "pairsPerPass", "passCap"} (dancer
                                    pairs weighed; 8 to 22 ns each, docs/benchmarks.md)
+  samba-choreo check [FILE]        read a choreography as steady does, solve it and print its
+                                   spacing and speed checks over the whole dance as JSON:
+                                   {"limits", "spacing": [pairs closer than limits.spacing metres,
+                                   each at its closest: dancers, distance, t, seconds, count],
+                                   "speed": [dancers faster than limits.speed m/s, at their fastest:
+                                   dancer, speed, perCount, t, seconds, count], "fastest"}; exit
+                                   status 1 when a limit is broken
   samba-choreo bench               time the solver: one JSON line per case (line-circle and random,
                                    10, 30, 100, 300 dancers, 30 frames, 400 x 400 stage, radius 150)
   samba-choreo bench digest        one hash of every bench case's result bits (tests/data holds the
@@ -67,7 +75,14 @@ Choreography file (JSON; only start and end are required):
     "formations": [{"t": 0.4, "at": [[x, y], ...]}],       every dancer at a place at 0 < t < 1
     "settings": {"motion": "samba", "frames": 30, "radius": 150, "solver": "steady",
                  "spread": 8, "schedule": "halving", "step": 0.5, "maxPasses": 1000,
-                 "tolerance": 1e-6} }
+                 "tolerance": 1e-6},
+    "stage": {"width": 12, "depth": 8, "unit": "m", "audience": "bottom",
+              "scale": 50, "corner": [0, 0]},                default: the stage that fits
+    "timing": {"tempo": 120, "counts": 8, "offset": 0, "audio": ""},
+    "limits": {"spacing": 0.75, "speed": 3} }               metres, metres per second
+  stage: file units are scale per metre (m) or foot (ft) from the corner (least x and y);
+  audience: bottom, top, left, right or none; width, depth 0.5..100000; time t is count
+  1 + t * counts at tempo 20..400 counts a minute, counts 1..100000;
   motion: linear, dynamic (2 dancers), spiral (2), sam (3), lisama (first pass only) or samba;
   solver: steady (the anchored steadiness problem's solution) or paper (Algorithm 1, which
   spread, schedule (halving or fixed) and step steer); frames 1..2000; radius > 0;
@@ -117,6 +132,20 @@ int runSteady(const std::string& file) {
   if (!allFinite(result))
     return fail(kFailure, "internal error: the solver produced a non-finite value");
   return writeOutput(samba::writeResult(parsed.value, result));
+}
+
+// Exit 1 when a limit is broken, so a script can stop on it.
+int runCheck(const std::string& file) {
+  samba::InputText input = samba::readInput(file);
+  if (!input.error.empty()) return fail(kBadInput, input.error);
+  samba::ParsedChoreography parsed = samba::parseChoreography(input.text);
+  if (!parsed.error.empty()) return fail(kBadInput, input.source + ": " + parsed.error);
+  samba::Result result = samba::steady(parsed.value);
+  if (!allFinite(result))
+    return fail(kFailure, "internal error: the solver produced a non-finite value");
+  const samba::DanceChecks checks = samba::checkDance(parsed.value, result.frames, result.times);
+  if (int written = writeOutput(samba::writeChecks(parsed.value, checks)); written != 0) return written;
+  return checks.spacing.empty() && checks.speed.empty() ? 0 : kFailure;
 }
 
 int runCost(const std::string& file) {
@@ -401,10 +430,11 @@ int main(int argc, char** argv) {
   }
   const std::string& command = args[0];
   try {
-    if (command == "steady" || command == "steadiness" || command == "cost") {
+    if (command == "steady" || command == "steadiness" || command == "cost" || command == "check") {
       if (args.size() > 2) return fail(kBadInput, command + " takes at most one FILE");
       std::string file = args.size() == 2 ? args[1] : "";
       if (command == "steady") return runSteady(file);
+      if (command == "check") return runCheck(file);
       return command == "cost" ? runCost(file) : runSteadiness(file);
     }
     if (command == "bench") {

@@ -19,6 +19,7 @@ import { attachStageInput } from './stage-input.js';
 import { EditTimings } from './stats.js';
 import { attachTimeline } from './timeline.js';
 import { attachToolbar } from './toolbar.js';
+import { attachWarnings } from './warnings.js';
 
 // Every element with an id, by its id in camelCase (open-file: openFile).
 const elements = Object.fromEntries(
@@ -65,6 +66,7 @@ async function start() {
   attachStageInput(stage, editor);
   attachTimeline(elements, editor, (t) => stage.placesAt(t));
   attachPlayback(stage, editor, elements.play);
+  const warnings = attachWarnings(elements, editor, stage, validator);
   const roster = attachRoster(elements, editor, () => solving.settled());
   const deleteSelected = attachDeleteConfirmation(elements, editor);
   attachSelectionPanel(elements, editor, deleteSelected);
@@ -99,6 +101,8 @@ async function start() {
     positionAt: (i, t) => (stage.result ? positionAt(stage.result.frames, stage.result.n, i, t, stage.result.times) : null),
     selection: () => ({ dancer: editor.lead, dancers: [...editor.selection], pin: editor.pin, formation: editor.formation, time: editor.time, playing: editor.playing }),
     toScreen: (point) => stage.toPage(point),
+    // The core's spacing and speed checks of the result drawn (warnings.js), or null.
+    checks: () => structuredClone(warnings.report()),
     view: () => ({ scale: stage.view.scale, offset: [...stage.view.offset] }),
     // The names drawn beside the marks at the last drawing: [{dancer, text, rect}] in canvas pixels.
     drawnNames: () => structuredClone(stage.drawnNames),

@@ -47,7 +47,7 @@ Usage:
                                    pairs weighed; 8 to 22 ns each, docs/benchmarks.md)
   samba-choreo check [FILE]        read a choreography as steady does, solve it and print its
                                    spacing and speed checks over the whole dance as JSON:
-                                   {"limits", "spacing": [pairs closer than limits.spacing metres,
+                                   {"limits", "units", "spacing": [pairs closer than limits.spacing metres,
                                    each at its closest: dancers, distance, t, seconds, count],
                                    "speed": [dancers faster than limits.speed m/s, at their fastest:
                                    dancer, speed, perCount, t, seconds, count], "fastest"}; exit

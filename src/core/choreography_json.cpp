@@ -604,6 +604,7 @@ std::string writeChecks(const Choreography& c, const DanceChecks& checks) {
   const double seconds = secondsPerTime(c.timing);
   ordered_json j;
   j["limits"] = {{"spacing", c.limits.spacing}, {"speed", c.limits.speed}};
+  j["units"] = {{"metresPerFileUnit", metresPerFileUnit(c.stage)}, {"secondsPerTime", seconds}};
   ordered_json spacing = ordered_json::array();
   for (const SpacingWarning& w : checks.spacing)
     spacing.push_back({{"dancers", {w.a, w.b}},

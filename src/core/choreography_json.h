@@ -51,6 +51,7 @@
 // writeChecks(c, checks) writes the spacing and speed checks of c's result (checks.h), with each
 // time also in seconds and counts of c.timing (count 1 + t * counts):
 //   {"limits": {"spacing": 0.75, "speed": 3},
+//    "units": {"metresPerFileUnit": 0.02, "secondsPerTime": 4}  (stage.h),
 //    "spacing": [{"dancers": [a, b], "distance": m, "t": t, "seconds": s, "count": k}, ...],
 //    "speed": [{"dancer": i, "speed": m/s, "perCount": m, "t": [t0, t1], "seconds": [s0, s1],
 //               "count": [k0, k1]}, ...],

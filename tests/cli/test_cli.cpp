@@ -451,6 +451,8 @@ TEST_CASE("check: the spacing and speed warnings as JSON, exit 1 when a limit is
   CHECK(run.err == "");
   json out = json::parse(run.out);
   CHECK(out["limits"] == json::parse(R"({"spacing": 0.75, "speed": 3})"));
+  CHECK(out["units"]["metresPerFileUnit"].get<double>() == doctest::Approx(0.02).epsilon(1e-15));
+  CHECK(out["units"]["secondsPerTime"].get<double>() == doctest::Approx(4).epsilon(1e-15));
   REQUIRE(out["spacing"].size() == 1);
   CHECK(out["spacing"][0]["dancers"] == json::parse("[0, 1]"));
   CHECK(out["spacing"][0]["distance"].get<double>() == doctest::Approx(0.4).epsilon(1e-12));

@@ -16,8 +16,10 @@ import { attachSelectionPanel } from './selection-panel.js';
 import { Solving } from './solving.js';
 import { Stage } from './stage.js';
 import { attachStageInput } from './stage-input.js';
+import { attachStageUnits } from './stage-units.js';
 import { EditTimings } from './stats.js';
 import { attachTimeline } from './timeline.js';
+import { attachTiming } from './timing.js';
 import { attachToolbar } from './toolbar.js';
 import { attachWarnings } from './warnings.js';
 
@@ -39,6 +41,7 @@ async function start() {
   });
 
   const stage = new Stage(elements.stage, editor);
+  attachStageUnits(elements, editor, stage, validator);
   const timings = new EditTimings();
   const advanced = attachAdvanced(elements, editor);
   const solving = new Solving(editor, stage, timings, (answer) => advanced.showResult(answer));
@@ -65,7 +68,8 @@ async function start() {
   // ---- the stage, the timeline, the roster and the keys ----
   attachStageInput(stage, editor);
   attachTimeline(elements, editor, (t) => stage.placesAt(t));
-  attachPlayback(stage, editor, elements.play);
+  const timing = attachTiming(elements, editor, validator);
+  attachPlayback(stage, editor, elements.play, timing.duration);
   const warnings = attachWarnings(elements, editor, stage, validator);
   const roster = attachRoster(elements, editor, () => solving.settled());
   const deleteSelected = attachDeleteConfirmation(elements, editor);

@@ -75,6 +75,10 @@ export class StageView {
     });
     this.nameWidths = new Map();
     this.drawnNames = []; // [{dancer, text, rect}] of the last drawing, for tests and measurements
+    // What is drawn under everything (stage-units.js sets both): paintFloor(context, view) draws it,
+    // `floor` is what it shows (a new value redraws it). Without, the plain stage rectangle.
+    this.paintFloor = null;
+    this.floor = null;
   }
 
   // Matches the canvas's backing store to its CSS size times devicePixelRatio.
@@ -100,8 +104,9 @@ export class StageView {
     const n = choreography.start.length;
     const usable = result && result.n === n;
     const [paths, formations] = this.layers;
-    this.drawLayer(paths, [usable ? result : null, choreography.links, choreography.dancers], () => {
-      this.drawStage();
+    this.drawLayer(paths, [usable ? result : null, choreography.links, choreography.dancers, this.floor], () => {
+      if (this.paintFloor) this.paintFloor(this.context, this.view);
+      else this.drawStage();
       if (!usable) return;
       for (let k = 1; k <= DOTS_PER_TRAJECTORY; ++k) this.drawLinks(choreography, (i) => this.pointAt(result, i, k / (DOTS_PER_TRAJECTORY + 1)), '#cfcfcf', 1);
       this.drawTrajectories(choreography, result);

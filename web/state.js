@@ -5,9 +5,10 @@ import { motionProblem, rules } from './rules.js';
 
 export const STAGE = { width: 800, height: 500 };
 
-// A choreography with every optional field present, the settings' defaults those of the core (the
-// links default to a chain in dancer order, as in the file format).
-export function withDefaults({ start, end, dancers, links, pins, formations, settings }) {
+// A choreography with every optional field present, the settings', timing's and limits' defaults
+// those of the core (the links default to a chain in dancer order, as in the file format). The stage
+// is kept when given; without one the core fits one to the places (src/core/stage.h).
+export function withDefaults({ start, end, dancers, links, pins, formations, settings, stage, timing, limits }) {
   const n = start.length;
   return {
     format: 'samba',
@@ -19,6 +20,9 @@ export function withDefaults({ start, end, dancers, links, pins, formations, set
     pins: pins ? structuredClone(pins) : [],
     ...(formations?.length ? { formations: structuredClone(formations) } : {}),
     settings: { ...rules().defaults, ...settings },
+    ...(stage ? { stage: structuredClone(stage) } : {}),
+    timing: { ...rules().defaultTiming, ...timing },
+    limits: { ...rules().defaultLimits, ...limits },
   };
 }
 

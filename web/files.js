@@ -32,8 +32,13 @@ export async function readChosenFile(file) {
 
 // The choreography in untrusted text, checked by the core's validator and against the roster's rules
 // (names of at most 100 characters, no control characters); throws SambaError saying what is wrong.
+// The core's reader fills in a stage, timing and limits for a file without them; a piece opens
+// without what its file did not have, as it was written (the core fills them in again each time).
 export function readChoreography(validator, text) {
-  const choreography = withDefaults(validator.validate(text).choreography);
+  const normalized = validator.validate(text).choreography;
+  const given = JSON.parse(text);
+  for (const field of ['stage', 'timing', 'limits']) if (!(field in given)) delete normalized[field];
+  const choreography = withDefaults(normalized);
   const problem = rosterProblem(choreography);
   if (problem) throw new SambaError(problem);
   return choreography;

@@ -21,6 +21,7 @@ const CLI = new URL('../../build/native/samba-choreo', import.meta.url).pathname
 
 // On a 12 x 18 m stage (50 units to the metre), 8 counts at 120 bpm (4 s), in straight lines: Ana
 // and Bo cross 20 units (0.4 m) apart halfway (2 s, count 1-5); Cy runs 800 units (16 m) in 4 s.
+// Dancers closer than 3 m are warned of (a ring 3 m across, wider than the marks, shows it).
 const CROSSING = {
   start: [[0, 0], [200, 20], [500, 0]],
   end: [[200, 0], [0, 20], [500, 800]],
@@ -28,6 +29,7 @@ const CROSSING = {
   settings: { motion: 'linear' },
   stage: { width: 12, depth: 18 },
   timing: { tempo: 120, counts: 8 },
+  limits: { spacing: 3 },
 };
 
 function cliCheck(choreography, directory) {
@@ -66,11 +68,10 @@ test('a pair too close and a dancer too fast are listed, marked and shown when c
     const shown = await selection(page);
     assert.deepEqual(shown.dancers, [0, 1]);
     assert.ok(Math.abs(shown.time - 0.5) < 1e-9, `the time of the closest approach: ${shown.time}`);
-    // A red ring about the pair's midpoint (100, 10), of the limit's diameter (0.75 m = 37.5 units).
+    // A red ring about the pair's midpoint (100, 10), of the limit's diameter (3 m = 150 units).
     const unit = (await toScreen(page, [1, 0]))[0] - (await toScreen(page, [0, 0]))[0];
     const [cx, cy] = await toScreen(page, [100, 10]);
-    const ringRadius = Math.max(18.75 * unit, 10);
-    const [r, g, b] = await pixelAt(page, [cx, cy - ringRadius]);
+    const [r, g, b] = await pixelAt(page, [cx - 75 * unit, cy]);
     assert.ok(r > 150 && g < 110 && b < 110, `red on the ring: ${[r, g, b]}`);
   }));
 

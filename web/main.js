@@ -6,6 +6,7 @@ import { attachAdvanced } from './advanced.js';
 import { positionAt } from './curves.js';
 import { attachDeleteConfirmation, attachKeysDialog, attachNewDialog } from './dialogs.js';
 import { Editor } from './editor.js';
+import { attachExports } from './exports.js';
 import { SHORTCUTS, attachKeyboard } from './keyboard.js';
 import { Pieces, describe, firstPiece } from './pieces.js';
 import { attachPlayback } from './playback.js';
@@ -41,7 +42,7 @@ async function start() {
   });
 
   const stage = new Stage(elements.stage, editor);
-  attachStageUnits(elements, editor, stage, validator);
+  const floor = attachStageUnits(elements, editor, stage, validator);
   const timings = new EditTimings();
   const advanced = attachAdvanced(elements, editor);
   const solving = new Solving(editor, stage, timings, (answer) => advanced.showResult(answer));
@@ -71,6 +72,7 @@ async function start() {
   const timing = attachTiming(elements, editor, validator);
   attachPlayback(stage, editor, elements.play, timing.duration);
   const warnings = attachWarnings(elements, editor, stage, validator);
+  attachExports(elements, editor, stage, floor.current);
   const roster = attachRoster(elements, editor, () => solving.settled());
   const deleteSelected = attachDeleteConfirmation(elements, editor);
   attachSelectionPanel(elements, editor, deleteSelected);

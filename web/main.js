@@ -3,6 +3,7 @@
 // measurements.
 import { attachAddress } from './address.js';
 import { attachAdvanced } from './advanced.js';
+import { attachAudio } from './audio.js';
 import { positionAt } from './curves.js';
 import { attachDeleteConfirmation, attachKeysDialog, attachNewDialog } from './dialogs.js';
 import { Editor } from './editor.js';
@@ -71,6 +72,7 @@ async function start() {
   attachTimeline(elements, editor, (t) => stage.placesAt(t));
   const timing = attachTiming(elements, editor, validator);
   attachPlayback(stage, editor, elements.play, timing.duration);
+  const audio = attachAudio(elements, editor, stage, validator);
   const warnings = attachWarnings(elements, editor, stage, validator);
   attachExports(elements, editor, stage, floor.current);
   const roster = attachRoster(elements, editor, () => solving.settled());
@@ -109,6 +111,8 @@ async function start() {
     toScreen: (point) => stage.toPage(point),
     // The core's spacing and speed checks of the result drawn (warnings.js), or null.
     checks: () => structuredClone(warnings.report()),
+    // Seconds into the music now while it plays, else null (audio.js).
+    audioPosition: () => audio.position(),
     view: () => ({ scale: stage.view.scale, offset: [...stage.view.offset] }),
     // The names drawn beside the marks at the last drawing: [{dancer, text, rect}] in canvas pixels.
     drawnNames: () => structuredClone(stage.drawnNames),

@@ -60,6 +60,8 @@ Usage:
                                    (src/samples/samples.h), the steady solver beside the paper's
   samba-choreo bench random [N]    N random dances of every kind (default 600): pass caps, samples
                                    off the stage, convergence, non-finite numbers
+  samba-choreo bench checks        the spacing and speed checks' time on the crowd cases (250 to
+                                   10000 dancers) moved in straight lines, median of five runs
   samba-choreo bench crowds [T]    the crowd cases (250 to 10000 dancers at a constant density), on
                                    one thread and on T (default: every core)
   samba-choreo bench formations    the turn of the paths at key formations (degrees between the
@@ -246,6 +248,33 @@ int runCrowdBench(int threads) {
     }
     int written = writeOutput(line.dump());
     if (written != 0) return written;
+  }
+  return 0;
+}
+
+// The spacing and speed checks on the crowd cases moved in straight lines (the motion is not what
+// is timed): the checks' time, median of five runs, and the warnings found, per crowd size.
+int runChecksBench() {
+  for (const samba::BenchCase& crowdCase : samba::crowdCases()) {
+    samba::Choreography c = crowdCase.choreography;
+    c.settings.motion = samba::Motion::Linear;
+    const samba::Result result = samba::steady(c);
+    std::vector<double> times;
+    samba::DanceChecks checks;
+    for (int run = 0; run < 5; ++run) {
+      using Clock = std::chrono::steady_clock;
+      const Clock::time_point begin = Clock::now();
+      checks = samba::checkDance(c, result.frames, result.times);
+      times.push_back(std::chrono::duration<double, std::milli>(Clock::now() - begin).count());
+    }
+    std::sort(times.begin(), times.end());
+    nlohmann::ordered_json line = {{"case", crowdCase.name},
+                                   {"dancers", c.start.size()},
+                                   {"frames", result.frames.size()},
+                                   {"ms", rounded(times[2], 100)},
+                                   {"tooClose", checks.spacing.size()},
+                                   {"tooFast", checks.speed.size()}};
+    if (int written = writeOutput(line.dump()); written != 0) return written;
   }
   return 0;
 }
@@ -440,6 +469,7 @@ int main(int argc, char** argv) {
     if (command == "bench") {
       if (args.size() == 2 && args[1] == "formations") return runFormationBench();
       if (args.size() == 2 && args[1] == "digest") return runDigest();
+      if (args.size() == 2 && args[1] == "checks") return runChecksBench();
       if (args.size() == 2 && args[1] == "drags") return runDragBench();
       if ((args.size() == 2 || args.size() == 3) && args[1] == "crowds")
         return runCrowdBench(args.size() == 3 ? std::atoi(args[2].c_str()) : 0);
@@ -449,7 +479,7 @@ int main(int argc, char** argv) {
         return runRandomBench(count);
       }
       if (args.size() > 1)
-        return fail(kBadInput, "bench takes no arguments but formations, digest, drags, random [COUNT] or crowds [THREADS]");
+        return fail(kBadInput, "bench takes no arguments but formations, digest, drags, checks, random [COUNT] or crowds [THREADS]");
       return runBench();
     }
   } catch (const std::exception& e) {

@@ -14,9 +14,10 @@
 //   fastest: the fastest dancer of all, as a speed warning (dancer 0 at speed 0 when nobody moves).
 // The closest approach between two frames is exact for the straight-line motion: the pair's
 // relative position a + s (b - a), s in [0, 1], is nearest the origin at s = -a.(b - a) / |b - a|^2,
-// clamped. Pairs are found with a uniform grid (neighbours.h) of the frames' midpoints with cells of
-// the limit plus the largest step between the two frames, so the cost is linear in the dancers for
-// a crowd at a bounded density moving a bounded step per frame.
+// clamped. A step between frames longer than the limit is cut into equal parts no longer than it
+// (at most 1000); pairs are found with a uniform grid (neighbours.h) of each part's midpoints with
+// cells of the limit plus the part's longest step, so the cost grows with the dancers times their
+// paths' length over the limit (for a crowd at a bounded density), not with the pairs.
 // Inputs must be valid (validation.h: checkChoreography, and frames and times as checkFrames
 // takes them, with c's n dancers); nothing is thrown.
 #pragma once

@@ -1,7 +1,7 @@
 // Spacing and speed warnings: a pair that passes closer than the limit and a dancer who runs too
 // fast are listed with names and times, clicking one shows that time with those dancers selected,
 // each is marked on the stage and the timeline, the limits are set by typing, and the app's checks
-// are the ones `samba-choreo check` prints for the same file.
+// are the ones `samba-choreo check` prints for the same file; at phone width all of it is in reach.
 import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
 import { mkdtemp, writeFile } from 'node:fs/promises';
@@ -102,4 +102,22 @@ test('the limits are typed in; a bad one is refused with the core’s message an
     assert.equal(await statusText(page), 'limits.spacing: must be in (0, 1000] metres. The limit stays at 0.3.');
     assert.equal(await page.inputValue('#spacing-limit'), '0.3');
     assert.deepEqual(await state(page), before);
+  }));
+
+test('at phone width (390 px) the timeline, the warnings and the exports are in reach and work', () =>
+  runApp(session, { contextOptions: { viewport: { width: 390, height: 844 }, hasTouch: true } }, async ({ page }) => {
+    await openFile(page, CROSSING, 'crossing.json');
+    await page.waitForFunction(() => document.querySelectorAll('#warning-list .warning').length === 2);
+    const width = await page.evaluate(() => document.documentElement.scrollWidth);
+    assert.ok(width <= 390, `nothing wider than the phone (${width} px)`);
+    for (const selector of ['#count-label', '#keyframes', '#tempo', '#warning-list .warning', '#export-csv', '#export-cues']) {
+      const box = await page.locator(selector).first().boundingBox();
+      assert.ok(box && box.x >= 0 && box.x + box.width <= 390 && box.width > 0, `${selector} inside the phone's width: ${JSON.stringify(box)}`);
+    }
+    await page.locator('#warning-list .warning').first().tap();
+    await settle(page);
+    assert.deepEqual((await selection(page)).dancers, [0, 1]);
+    assert.match(await page.textContent('#count-label'), /^1-5 · 2\.0 s$/);
+    const [download] = await Promise.all([page.waitForEvent('download'), page.locator('#export-csv').tap()]);
+    assert.equal(download.suggestedFilename(), 'crossing-places.csv');
   }));

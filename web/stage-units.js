@@ -182,7 +182,11 @@ export function attachStageUnits(elements, editor, stage, validator) {
   stage.floorBox = () => (current() ? stageBox(current()) : null);
 
   editor.listen((changes) => {
-    if (changes.opened) fitted = editor.choreography.stage ? null : fittedStage();
+    if (changes.opened) {
+      fitted = editor.choreography.stage ? null : fittedStage();
+      // The stage fitted the view before this piece's stage was known.
+      stage.fit();
+    }
     if (changes.choreography) show();
   });
   fitted = editor.choreography.stage ? null : fittedStage();

@@ -1,8 +1,8 @@
 // warnings.js: the spacing and speed warnings of the dance drawn (the core's checks, src/core/checks.h,
 // the same as `samba-choreo check` gives): every pair closer than the spacing limit at its closest,
 // every dancer faster than the speed limit at its fastest, listed with the dancers and the time;
-// clicking one shows that time and selects those dancers. Each is marked on the stage (a red ring
-// of the limit's size about the place) and on the timeline (a red tick). The limits are the piece's
+// clicking one shows that time and selects those dancers, and marks the place on the stage (a red
+// ring of the limit's size, dashed for a speed). Each is marked on the timeline (a red tick). The limits are the piece's
 // (`limits`, metres and metres per second), set here; the core checks a limit typed in.
 import { positionAt } from './curves.js';
 import { dancerName } from './dancers.js';
@@ -96,7 +96,8 @@ export function attachWarnings(elements, editor, stage, validator) {
     renderList();
   }
 
-  // The marks on the stage, drawn over each drawing.
+  // The mark of the warning clicked on the stage, drawn over each drawing (marks of every warning
+  // would hide the dancers' own in a crowded piece).
   function drawMarks() {
     const result = stage.usableResult;
     if (!report || !result) return;
@@ -107,13 +108,14 @@ export function attachWarnings(elements, editor, stage, validator) {
     context.setTransform(ratio, 0, 0, ratio, 0, 0);
     context.strokeStyle = MARK_COLOR;
     warnings().forEach((warning, k) => {
+      if (k !== chosen) return;
       const dancers = warningDancers(warning);
       const t = warningTime(warning);
       const places = dancers.map((i) => positionAt(result.frames, result.n, i, t, result.times));
       const centre = [places.reduce((sum, p) => sum + p[0], 0) / places.length, places.reduce((sum, p) => sum + p[1], 0) / places.length];
       const [x, y] = view.toCanvas(centre);
       const radius = Math.max((limitsOf(editor.choreography).spacing / metresPerUnit / 2) * view.scale, 10);
-      context.lineWidth = k === chosen ? 3 : 1.5;
+      context.lineWidth = 3;
       context.setLineDash(warning.dancers ? [] : [4, 3]);
       context.beginPath();
       context.arc(x, y, radius, 0, 2 * Math.PI);

@@ -75,7 +75,11 @@ else()
   add_executable(samba_tests ${SAMBA_TEST_SOURCES})
   target_link_libraries(samba_tests PRIVATE samba_core samba_samples samba_doctest_main)
   target_compile_options(samba_tests PRIVATE ${SAMBA_TEST_OPTIONS})
-  add_test(NAME samba_tests COMMAND samba_tests)
+  # The solver's property tests (random dances by the hundred) as a test of their own, so that CTest
+  # runs them beside the rest, on the other core.
+  set(SAMBA_PROPERTY_TESTS "property*,on the stage and converged: 400*")
+  add_test(NAME samba_tests COMMAND samba_tests "--test-case-exclude=${SAMBA_PROPERTY_TESTS}")
+  add_test(NAME samba_property_tests COMMAND samba_tests "--test-case=${SAMBA_PROPERTY_TESTS}")
 
   # Counts every allocation of its own process (tests/memory), so it is a program of its own.
   add_executable(samba_memory_tests tests/memory/test_memory.cpp)

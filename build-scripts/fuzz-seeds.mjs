@@ -4,11 +4,19 @@
 //   OUT/results/ID.json   its steadied result, a few frames, written by samba-choreo steady
 //
 //   node build-scripts/fuzz-seeds.mjs path/to/samba-choreo OUT
+//
+// The examples take the core's defaults from the WebAssembly module, as the page does (needs
+// build-scripts/build-wasm.sh).
 import { execFileSync } from 'node:child_process';
-import { mkdirSync, writeFileSync } from 'node:fs';
+import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 
 import { EXAMPLES } from '../web/examples.js';
+import { installRules } from '../web/rules.js';
+import { createSolver } from '../web/samba.js';
+
+const wasmBinary = readFileSync(new URL('../web/wasm/samba-core.wasm', import.meta.url));
+installRules((await createSolver({ wasmBinary })).rules);
 
 const [tool, out] = process.argv.slice(2);
 if (!tool || !out) throw new Error('usage: node build-scripts/fuzz-seeds.mjs path/to/samba-choreo OUT');

@@ -28,6 +28,8 @@ done
 cmake -S . -B build/asan -DCMAKE_BUILD_TYPE=Sanitize -DCMAKE_CXX_COMPILER=clang++ -DSAMBA_SANITIZE=ON >/dev/null
 cmake --build build/asan -j2 --target "${targets[@]}" samba-choreo
 
+# The example seeds are made with the WebAssembly module's rules (quick when it is up to date).
+bash build-scripts/build-wasm.sh >/dev/null
 seeds=build/fuzz/seeds
 node build-scripts/fuzz-seeds.mjs build/asan/samba-choreo "$seeds"
 mkdir -p build/fuzz/artifacts

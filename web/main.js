@@ -48,7 +48,7 @@ async function start() {
   });
 
   const stage = new Stage(elements.stage, editor);
-  const floor = attachStageUnits(elements, editor, stage, core);
+  const floor = attachStageUnits(elements, editor, stage, validator);
   const timings = new EditTimings();
   const advanced = attachAdvanced(elements, editor);
   const progressView = {
@@ -88,10 +88,10 @@ async function start() {
   // ---- the stage, the timeline, the roster and the keys ----
   attachStageInput(stage, editor);
   attachTimeline(elements, editor, (t) => stage.placesAt(t));
-  const timing = attachTiming(elements, editor, core);
+  const timing = attachTiming(elements, editor, validator);
   attachPlayback(stage, editor, elements.play, timing.duration);
-  const audio = attachAudio(elements, editor, stage, core);
-  const warnings = attachWarnings(elements, editor, stage, core);
+  const audio = attachAudio(elements, editor, stage, validator);
+  const warnings = attachWarnings(elements, editor, stage, validator);
   attachExports(elements, editor, stage, floor.current);
   const roster = attachRoster(elements, editor, () => solving.settled());
   const deleteSelected = attachDeleteConfirmation(elements, editor);

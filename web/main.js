@@ -4,11 +4,9 @@
 import { attachAddress } from './address.js';
 import { attachAdvanced } from './advanced.js';
 import { attachAssign } from './assign.js';
-import { attachAudio } from './audio.js';
 import { positionAt } from './curves.js';
 import { attachCostDialog, attachDeleteConfirmation, attachKeysDialog, attachNewDialog } from './dialogs.js';
 import { Editor } from './editor.js';
-import { attachExports } from './exports.js';
 import { SHORTCUTS, attachKeyboard } from './keyboard.js';
 import { Pieces, describe, firstPiece } from './pieces.js';
 import { attachPlayback } from './playback.js';
@@ -20,12 +18,9 @@ import { Solving } from './solving.js';
 import { Stage } from './stage.js';
 import { ValidatorClient } from './validator-client.js';
 import { attachStageInput } from './stage-input.js';
-import { attachStageUnits } from './stage-units.js';
 import { EditTimings } from './stats.js';
 import { attachTimeline } from './timeline.js';
-import { attachTiming } from './timing.js';
 import { attachToolbar } from './toolbar.js';
-import { attachWarnings } from './warnings.js';
 
 // Every element with an id, by its id in camelCase (open-file: openFile).
 const elements = Object.fromEntries(
@@ -48,7 +43,6 @@ async function start() {
   });
 
   const stage = new Stage(elements.stage, editor);
-  const floor = attachStageUnits(elements, editor, stage, validator);
   const timings = new EditTimings();
   const advanced = attachAdvanced(elements, editor);
   const progressView = {
@@ -88,11 +82,7 @@ async function start() {
   // ---- the stage, the timeline, the roster and the keys ----
   attachStageInput(stage, editor);
   attachTimeline(elements, editor, (t) => stage.placesAt(t));
-  const timing = attachTiming(elements, editor, validator);
-  attachPlayback(stage, editor, elements.play, timing.duration);
-  const audio = attachAudio(elements, editor, stage, validator);
-  const warnings = attachWarnings(elements, editor, stage, validator);
-  attachExports(elements, editor, stage, floor.current);
+  attachPlayback(stage, editor, elements.play);
   const roster = attachRoster(elements, editor, () => solving.settled());
   const deleteSelected = attachDeleteConfirmation(elements, editor);
   attachSelectionPanel(elements, editor, deleteSelected);
@@ -128,10 +118,6 @@ async function start() {
     positionAt: (i, t) => (stage.result ? positionAt(stage.result.frames, stage.result.n, i, t, stage.result.times) : null),
     selection: () => ({ dancer: editor.lead, dancers: [...editor.selection], pin: editor.pin, formation: editor.formation, time: editor.time, playing: editor.playing }),
     toScreen: (point) => stage.toPage(point),
-    // The core's spacing and speed checks of the result drawn (warnings.js), or null.
-    checks: () => structuredClone(warnings.report()),
-    // Seconds into the music now while it plays, else null (audio.js).
-    audioPosition: () => audio.position(),
     view: () => ({ scale: stage.view.scale, offset: [...stage.view.offset] }),
     // The names drawn beside the marks at the last drawing: [{dancer, text, rect}] in canvas pixels.
     drawnNames: () => structuredClone(stage.drawnNames),

@@ -64,6 +64,9 @@ export class Editor {
     this.playing = false;
     this.status = { text: '', problem: false, untilCommit: false };
     this.listeners = [];
+    // Where a key formation added or retimed at time t goes: the timeline's grid, or the nearest
+    // count when formations snap to counts (timing.js).
+    this.snapTime = roundTime;
   }
 
   get choreography() {
@@ -458,13 +461,13 @@ export class Editor {
       this.warn(`A piece has at most ${rules().limits.maxFormations} key formations.`);
       return;
     }
-    let t = roundTime(this.time);
+    let t = this.snapTime(this.time);
     if (this.formation !== null || t < FORMATION_TIME_STEP || t > 1 - FORMATION_TIME_STEP) {
       const times = formationsInOrder(choreography).map((formation) => formationTime(choreography, formation));
       const from = this.formation !== null ? formationTime(choreography, this.formation) : Math.min(Math.max(t, 0), 1);
       const next = times.find((time) => time > from);
       const previous = times.findLast((time) => time < from);
-      t = roundTime(next !== undefined ? (from + next) / 2 : (from + previous) / 2);
+      t = this.snapTime(next !== undefined ? (from + next) / 2 : (from + previous) / 2);
     }
     const existing = formationAt(choreography, t);
     if (existing !== null && this.formation === null) {
@@ -490,7 +493,7 @@ export class Editor {
 
   // Retimes key formation k as a preview (a keyframe being dragged) or as one step (`commit`).
   retime(k, t, { commit = false } = {}) {
-    const next = retimeFormation(this.choreography, k, roundTime(t));
+    const next = retimeFormation(this.choreography, k, this.snapTime(t));
     if (commit) this.commit(next);
     else this.preview(next);
     this.formation = k;

@@ -4,9 +4,11 @@
 import { attachAddress } from './address.js';
 import { attachAdvanced } from './advanced.js';
 import { attachAssign } from './assign.js';
+import { attachAudio } from './audio.js';
 import { positionAt } from './curves.js';
 import { attachCostDialog, attachDeleteConfirmation, attachKeysDialog, attachNewDialog } from './dialogs.js';
 import { Editor } from './editor.js';
+import { attachExports } from './exports.js';
 import { SHORTCUTS, attachKeyboard } from './keyboard.js';
 import { Pieces, describe, firstPiece } from './pieces.js';
 import { attachPlayback } from './playback.js';
@@ -18,9 +20,12 @@ import { Solving } from './solving.js';
 import { Stage } from './stage.js';
 import { ValidatorClient } from './validator-client.js';
 import { attachStageInput } from './stage-input.js';
+import { attachStageUnits } from './stage-units.js';
 import { EditTimings } from './stats.js';
 import { attachTimeline } from './timeline.js';
+import { attachTiming } from './timing.js';
 import { attachToolbar } from './toolbar.js';
+import { attachWarnings } from './warnings.js';
 
 // Every element with an id, by its id in camelCase (open-file: openFile).
 const elements = Object.fromEntries(
@@ -43,6 +48,7 @@ async function start() {
   });
 
   const stage = new Stage(elements.stage, editor);
+  const floor = attachStageUnits(elements, editor, stage, core);
   const timings = new EditTimings();
   const advanced = attachAdvanced(elements, editor);
   const progressView = {
@@ -82,7 +88,11 @@ async function start() {
   // ---- the stage, the timeline, the roster and the keys ----
   attachStageInput(stage, editor);
   attachTimeline(elements, editor, (t) => stage.placesAt(t));
-  attachPlayback(stage, editor, elements.play);
+  const timing = attachTiming(elements, editor, core);
+  attachPlayback(stage, editor, elements.play, timing.duration);
+  const audio = attachAudio(elements, editor, stage, core);
+  const warnings = attachWarnings(elements, editor, stage, core);
+  attachExports(elements, editor, stage, floor.current);
   const roster = attachRoster(elements, editor, () => solving.settled());
   const deleteSelected = attachDeleteConfirmation(elements, editor);
   attachSelectionPanel(elements, editor, deleteSelected);
@@ -118,6 +128,10 @@ async function start() {
     positionAt: (i, t) => (stage.result ? positionAt(stage.result.frames, stage.result.n, i, t, stage.result.times) : null),
     selection: () => ({ dancer: editor.lead, dancers: [...editor.selection], pin: editor.pin, formation: editor.formation, time: editor.time, playing: editor.playing }),
     toScreen: (point) => stage.toPage(point),
+    // The core's spacing and speed checks of the result drawn (warnings.js), or null.
+    checks: () => structuredClone(warnings.report()),
+    // Seconds into the music now while it plays, else null (audio.js).
+    audioPosition: () => audio.position(),
     view: () => ({ scale: stage.view.scale, offset: [...stage.view.offset] }),
     // The names drawn beside the marks at the last drawing: [{dancer, text, rect}] in canvas pixels.
     drawnNames: () => structuredClone(stage.drawnNames),

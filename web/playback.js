@@ -1,9 +1,10 @@
 // playback.js: plays the piece. While the editor is playing, every drawing of the stage first moves
-// the time on by the time passed since the previous drawing; the whole piece lasts PLAY_MILLISECONDS
-// and playback stops at the end.
+// the time on by the time passed since the previous drawing; the whole piece lasts duration()
+// milliseconds (its counts at its tempo, timing.js; PLAY_MILLISECONDS unless told) and playback
+// stops at the end.
 export const PLAY_MILLISECONDS = 4000;
 
-export function attachPlayback(stage, editor, button) {
+export function attachPlayback(stage, editor, button, duration = () => PLAY_MILLISECONDS) {
   let clock = null; // the animation frame time of the previous step, null before the first
   editor.listen(({ playing }) => {
     if (!playing) return;
@@ -18,7 +19,7 @@ export function attachPlayback(stage, editor, button) {
       stage.requestDraw();
       return;
     }
-    const next = editor.time + (now - clock) / PLAY_MILLISECONDS;
+    const next = editor.time + (now - clock) / duration();
     clock = now;
     editor.setTime(Math.min(next, 1), { playback: true });
     if (next >= 1) editor.pause();

@@ -91,6 +91,10 @@ export class StageView {
     this.pixels = new PixelLayer(document.createElement('canvas')); // a crowd's marks and paths
     this.nameWidths = new Map();
     this.drawnNames = []; // [{dancer, text, rect}] of the last drawing, for tests and measurements
+    // What is drawn under everything (stage-units.js sets both): paintFloor(context, view) draws it,
+    // `floor` is what it shows (a new value redraws it). Without, the plain stage rectangle.
+    this.paintFloor = null;
+    this.floor = null;
   }
 
   // Matches the canvas's backing store to its CSS size times devicePixelRatio.
@@ -116,8 +120,9 @@ export class StageView {
     const n = choreography.start.length;
     const usable = result && result.n === n;
     const [paths, formations] = this.layers;
-    this.drawLayer(paths, [usable ? result : null, choreography.links, choreography.dancers], () => {
-      this.drawStage();
+    this.drawLayer(paths, [usable ? result : null, choreography.links, choreography.dancers, this.floor], () => {
+      if (this.paintFloor) this.paintFloor(this.context, this.view);
+      else this.drawStage();
       if (!usable) return;
       const dots = this.dotsPerTrajectory(n);
       if (n > CROWD_DANCERS) {

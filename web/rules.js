@@ -6,7 +6,9 @@
 //    motions: [{name, dancers}]  (dancers: 0 for a motion of any group, else the exact count),
 //    solvers: [name, ...], schedules: [name, ...],
 //    limits: {maxDancers, maxCoordinate, maxFrames, maxFormations, maxPins, maxLinks, maxSpread,
-//             maxPasses, minRadius, maxRadius, maxInputBytes}}
+//             maxPasses, minRadius, maxRadius, maxInputBytes, minTempo, maxTempo, maxCounts,
+//             minStageSize, maxStageSize},
+//    defaultTiming: {tempo, counts, offset, audio}, defaultLimits: {spacing, speed}}
 
 let installed = null;
 

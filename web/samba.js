@@ -131,6 +131,17 @@ class Solver {
     return out;
   }
 
+  // The spacing and speed checks (src/core/checks.h) of a result of solveFlat for this
+  // choreography: {limits, units, spacing: [{dancers, distance, t, seconds, count}], speed: [{dancer,
+  // speed, perCount, t, seconds, count}], fastest}, as `samba-choreo check` prints them.
+  check(choreography, { frames, times }) {
+    const count = frames.length / (2 * choreography.start.length);
+    const frameTimes = times ?? Float64Array.from({ length: count }, (_, k) => k / (count - 1));
+    const answer = this.module._check(JSON.stringify(choreography), frames, frameTimes);
+    if (answer.message) throw new SambaError(answer.message);
+    return JSON.parse(answer.json);
+  }
+
   // The result in the file format's result shape: frames as f + 2 arrays of n [x, y] points.
   solve(choreography) {
     return toResultFormat(this.solveFlat(choreography));

@@ -19,6 +19,7 @@ export class Stage {
     this.beforeDraw = []; // fn(now): runs first in each drawing (playback advances the time there)
     this.afterDraw = []; // fn(now): runs after each drawing
     this.drawMilliseconds = []; // how long each of the last drawings took, for measurements
+    this.floorBox = null; // () => the real stage as a box in file units (stage-units.js), or null
     new ResizeObserver(() => {
       this.renderer.resize();
       this.requestDraw();
@@ -93,7 +94,7 @@ export class Stage {
   // ---- the view ----
 
   fit() {
-    this.view.fit(contentBox(this.editor.choreography, STAGE));
+    this.view.fit(contentBox(this.editor.choreography, this.floorBox?.() ?? STAGE));
     this.requestDraw();
   }
 

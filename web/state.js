@@ -6,8 +6,11 @@ import { motionProblem, rules } from './rules.js';
 export const STAGE = { width: 800, height: 500 };
 
 // A choreography with every optional field present, the settings' defaults those of the core (the
-// links default to a chain in dancer order, as in the file format).
-export function withDefaults({ start, end, dancers, links, pins, formations, settings }) {
+// links default to a chain in dancer order, as in the file format). The stage, timing and limits are
+// kept when given (timing and limits completed with the core's defaults); a piece without them is
+// left without, as files before them were: the core then fits a stage to the places
+// (src/core/stage.h) and takes its default timing and limits.
+export function withDefaults({ start, end, dancers, links, pins, formations, settings, stage, timing, limits }) {
   const n = start.length;
   return {
     format: 'samba',
@@ -19,6 +22,9 @@ export function withDefaults({ start, end, dancers, links, pins, formations, set
     pins: pins ? structuredClone(pins) : [],
     ...(formations?.length ? { formations: structuredClone(formations) } : {}),
     settings: { ...rules().defaults, ...settings },
+    ...(stage ? { stage: structuredClone(stage) } : {}),
+    ...(timing ? { timing: { ...rules().defaultTiming, ...timing } } : {}),
+    ...(limits ? { limits: { ...rules().defaultLimits, ...limits } } : {}),
   };
 }
 
@@ -153,10 +159,12 @@ export function addFormation(choreography, t, places) {
   });
   const formations = [...(choreography.formations ?? [])];
   formations.splice(index, 0, { t, at });
-  // The first key formation goes where withDefaults puts the field (before `settings`), so a
-  // choreography reads the same whether it was edited here or opened from its link.
-  const { settings, ...rest } = choreography;
-  return { choreography: { ...rest, formations, settings }, index };
+  // The first key formation goes where withDefaults puts the field (just before `settings`, the
+  // fields after it staying after it), so a choreography reads the same whether it was edited here
+  // or opened from its link.
+  if (choreography.formations) return { choreography: { ...choreography, formations }, index };
+  const fields = Object.entries(choreography).flatMap(([key, value]) => (key === 'settings' ? [['formations', formations], [key, value]] : [[key, value]]));
+  return { choreography: Object.fromEntries(fields), index };
 }
 
 // The times formation k may take: strictly after the one before, before the one after, inside (0, 1).

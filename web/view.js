@@ -57,10 +57,11 @@ export class ViewTransform {
   }
 }
 
-// The box to fit for a choreography: the stage and every place of it (start, end, key formations,
-// pins), so nothing opens out of view.
+// The box to fit for a choreography: the stage ({width, height} from the origin, or a box {left,
+// top, right, bottom}) and every place of it (start, end, key formations, pins), so nothing opens
+// out of view.
 export function contentBox(choreography, stage) {
-  const box = { left: 0, top: 0, right: stage.width, bottom: stage.height };
+  const box = { left: stage.left ?? 0, top: stage.top ?? 0, right: stage.right ?? stage.width, bottom: stage.bottom ?? stage.height };
   const include = ([x, y]) => {
     box.left = Math.min(box.left, x);
     box.right = Math.max(box.right, x);

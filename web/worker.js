@@ -9,8 +9,9 @@
 // solve (tests/web/leaks.test.mjs).
 //
 // Also receives {id, validate: text} (the text of a link or a file): answers {id, ok: true,
-// choreography, cost} (samba.js's validate) or {id, ok: false, message}; reading 10,000 dancers takes
-// seconds, which the page's own thread must not spend.
+// choreography, cost} (samba.js's validate, without the stage, timing and limits the text did not
+// give) or {id, ok: false, message}; reading 10,000 dancers takes seconds, which the page's own
+// thread must not spend.
 //
 // For the browser tests a request may carry `fault`, which makes this worker fail as a real one
 // can: 'throw' (an error escapes the worker), 'hang' (it never answers), 'memory' (the module's
@@ -61,7 +62,12 @@ async function solve(id, choreography) {
 async function validate(id, text) {
   try {
     const solver = await solverReady;
-    self.postMessage({ id, ok: true, ...solver.validate(text) });
+    const { choreography, cost } = solver.validate(text);
+    // The core's reader fills in a stage, timing and limits for a file without them; a piece opens
+    // without what its file did not have, as it was written (the core fills them in again each time).
+    const given = JSON.parse(text);
+    for (const field of ['stage', 'timing', 'limits']) if (!(field in given)) delete choreography[field];
+    self.postMessage({ id, ok: true, choreography, cost });
   } catch (error) {
     self.postMessage({ id, ok: false, message: error instanceof SambaError ? error.message : `the reader failed: ${error?.message ?? error}` });
   }

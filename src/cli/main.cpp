@@ -7,6 +7,7 @@
 #include "read_input.h"
 
 #include "core/assignment.h"
+#include "core/checks.h"
 #include "core/choreography_json.h"
 #include "core/parallel.h"
 #include "core/printable.h"
@@ -54,6 +55,13 @@ Usage:
                                    and settings stay. LIST: dancer indices (from 0) that keep their
                                    own places, comma-separated, e.g. --keep 0,4; a dancer with a pin
                                    keeps its places too
+  samba-choreo check [FILE]        read a choreography as steady does, solve it and print its
+                                   spacing and speed checks over the whole dance as JSON:
+                                   {"limits", "units", "spacing": [pairs closer than limits.spacing metres,
+                                   each at its closest: dancers, distance, t, seconds, count],
+                                   "speed": [dancers faster than limits.speed m/s, at their fastest:
+                                   dancer, speed, perCount, t, seconds, count], "fastest"}; exit
+                                   status 1 when a limit is broken
   samba-choreo bench               time the solver: one JSON line per case (line-circle and random,
                                    10, 30, 100, 300 dancers, 30 frames, 400 x 400 stage, radius 150)
   samba-choreo bench digest        one hash of every bench case's result bits (tests/data holds the
@@ -62,6 +70,8 @@ Usage:
                                    (src/samples/samples.h), the steady solver beside the paper's
   samba-choreo bench random [N]    N random dances of every kind (default 600): pass caps, samples
                                    off the stage, convergence, non-finite numbers
+  samba-choreo bench checks        the spacing and speed checks' time on the crowd cases (250 to
+                                   10000 dancers) moved in straight lines, median of five runs
   samba-choreo bench crowds [T]    the crowd cases (250 to 10000 dancers at a constant density), on
                                    one thread and on T (default: every core)
   samba-choreo bench assign        the assignment's time (250 to 2000 dancers) and what it does to
@@ -80,7 +90,14 @@ Choreography file (JSON; only start and end are required):
     "formations": [{"t": 0.4, "at": [[x, y], ...]}],       every dancer at a place at 0 < t < 1
     "settings": {"motion": "samba", "frames": 30, "radius": 150, "solver": "steady",
                  "spread": 8, "schedule": "halving", "step": 0.5, "maxPasses": 1000,
-                 "tolerance": 1e-6} }
+                 "tolerance": 1e-6},
+    "stage": {"width": 12, "depth": 8, "unit": "m", "audience": "bottom",
+              "scale": 50, "corner": [0, 0]},                default: the stage that fits
+    "timing": {"tempo": 120, "counts": 8, "offset": 0, "audio": ""},
+    "limits": {"spacing": 0.75, "speed": 3} }               metres, metres per second
+  stage: file units are scale per metre (m) or foot (ft) from the corner (least x and y);
+  audience: bottom, top, left, right or none; width, depth 0.5..100000; time t is count
+  1 + t * counts at tempo 20..400 counts a minute, counts 1..100000;
   motion: linear, dynamic (2 dancers), spiral (2), sam (3), lisama (first pass only) or samba;
   solver: steady (the anchored steadiness problem's solution) or paper (Algorithm 1, which
   spread, schedule (halving or fixed) and step steer); frames 1..2000; radius > 0;
@@ -130,6 +147,20 @@ int runSteady(const std::string& file) {
   if (!allFinite(result))
     return fail(kFailure, "internal error: the solver produced a non-finite value");
   return writeOutput(samba::writeResult(parsed.value, result));
+}
+
+// Exit 1 when a limit is broken, so a script can stop on it.
+int runCheck(const std::string& file) {
+  samba::InputText input = samba::readInput(file);
+  if (!input.error.empty()) return fail(kBadInput, input.error);
+  samba::ParsedChoreography parsed = samba::parseChoreography(input.text);
+  if (!parsed.error.empty()) return fail(kBadInput, input.source + ": " + parsed.error);
+  samba::Result result = samba::steady(parsed.value);
+  if (!allFinite(result))
+    return fail(kFailure, "internal error: the solver produced a non-finite value");
+  const samba::DanceChecks checks = samba::checkDance(parsed.value, result.frames, result.times);
+  if (int written = writeOutput(samba::writeChecks(parsed.value, checks)); written != 0) return written;
+  return checks.spacing.empty() && checks.speed.empty() ? 0 : kFailure;
 }
 
 int runCost(const std::string& file) {
@@ -270,6 +301,33 @@ int runCrowdBench(int threads) {
     }
     int written = writeOutput(line.dump());
     if (written != 0) return written;
+  }
+  return 0;
+}
+
+// The spacing and speed checks on the crowd cases moved in straight lines (the motion is not what
+// is timed): the checks' time, median of five runs, and the warnings found, per crowd size.
+int runChecksBench() {
+  for (const samba::BenchCase& crowdCase : samba::crowdCases()) {
+    samba::Choreography c = crowdCase.choreography;
+    c.settings.motion = samba::Motion::Linear;
+    const samba::Result result = samba::steady(c);
+    std::vector<double> times;
+    samba::DanceChecks checks;
+    for (int run = 0; run < 5; ++run) {
+      using Clock = std::chrono::steady_clock;
+      const Clock::time_point begin = Clock::now();
+      checks = samba::checkDance(c, result.frames, result.times);
+      times.push_back(std::chrono::duration<double, std::milli>(Clock::now() - begin).count());
+    }
+    std::sort(times.begin(), times.end());
+    nlohmann::ordered_json line = {{"case", crowdCase.name},
+                                   {"dancers", c.start.size()},
+                                   {"frames", result.frames.size()},
+                                   {"ms", rounded(times[2], 100)},
+                                   {"tooClose", checks.spacing.size()},
+                                   {"tooFast", checks.speed.size()}};
+    if (int written = writeOutput(line.dump()); written != 0) return written;
   }
   return 0;
 }
@@ -509,10 +567,11 @@ int main(int argc, char** argv) {
   }
   const std::string& command = args[0];
   try {
-    if (command == "steady" || command == "steadiness" || command == "cost") {
+    if (command == "steady" || command == "steadiness" || command == "cost" || command == "check") {
       if (args.size() > 2) return fail(kBadInput, command + " takes at most one FILE");
       std::string file = args.size() == 2 ? args[1] : "";
       if (command == "steady") return runSteady(file);
+      if (command == "check") return runCheck(file);
       return command == "cost" ? runCost(file) : runSteadiness(file);
     }
     if (command == "assign") return runAssign(args);
@@ -520,6 +579,7 @@ int main(int argc, char** argv) {
       if (args.size() == 2 && args[1] == "formations") return runFormationBench();
       if (args.size() == 2 && args[1] == "digest") return runDigest();
       if (args.size() == 2 && args[1] == "assign") return runAssignBench();
+      if (args.size() == 2 && args[1] == "checks") return runChecksBench();
       if (args.size() == 2 && args[1] == "drags") return runDragBench();
       if ((args.size() == 2 || args.size() == 3) && args[1] == "crowds")
         return runCrowdBench(args.size() == 3 ? std::atoi(args[2].c_str()) : 0);
@@ -529,7 +589,7 @@ int main(int argc, char** argv) {
         return runRandomBench(count);
       }
       if (args.size() > 1)
-        return fail(kBadInput, "bench takes no arguments but assign, formations, digest, drags, random [COUNT] or crowds [THREADS]");
+        return fail(kBadInput, "bench takes no arguments but assign, checks, formations, digest, drags, random [COUNT] or crowds [THREADS]");
       return runBench();
     }
   } catch (const std::exception& e) {

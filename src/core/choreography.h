@@ -5,6 +5,15 @@
 // links, pins (a dancer at a place at a time), key formations (every dancer at a place at a time) and
 // the solver settings. Times run from 0 (start) to 1 (end).
 //
+// The stage says what the numbers mean on a real floor: file coordinates are stage units; the
+// stage's corner of least x and y (its back-left corner as drawn, audience at the bottom) is at
+// `corner`, and one metre or foot (`unit`) is `scale` file units, so a point (x, y) of the file lies
+// (x - corner.x) / scale units from the stage's left edge and (y - corner.y) / scale from its top
+// edge. `audience` names the edge the audience faces as drawn (y down), or none (drones, in the
+// round). Timing places the dance in counts and seconds: time t in [0, 1] is count 1 + t * counts,
+// a count lasts 60 / tempo seconds, and count 1 falls `offset` seconds into the audio file named
+// `audio` (kept by name only). Limits are what the spacing and speed checks warn against (checks.h).
+//
 // A result holds f + 2 frames of n points: frame 0 is `start` and frame f + 1 is `end`, exactly; frame
 // k is at time times[k], k / (f + 1) unless a pin or key formation between frames moved a frame to
 // its time or added one there (timeline.h). `history[p]` is the steadiness error (steadiness.h) after
@@ -41,6 +50,30 @@ struct Settings {
                               // paper: a steadiness error <= tolerance * size^2 (samba.h)
 };
 
+enum class Unit { Metre, Foot };
+enum class Audience { Bottom, Top, Left, Right, None };
+
+struct Stage {
+  double width = 16;           // along x, in `unit`, 0.5..100000
+  double depth = 10;           // along y, in `unit`, 0.5..100000
+  Unit unit = Unit::Metre;
+  Audience audience = Audience::Bottom;
+  double scale = 50;           // file units per metre or foot, 1e-6..1e6
+  Point corner = Point::Zero();  // file coordinates of the stage's corner of least x and y
+};
+
+struct Timing {
+  double tempo = 120;  // beats (counts) per minute, 20..400
+  int counts = 8;      // counts from the start (count 1) to the end (count 1 + counts), 1..100000
+  double offset = 0;   // seconds into the audio at count 1, |offset| <= 86400
+  std::string audio;   // the audio file's name, "" for none, at most 255 bytes
+};
+
+struct Limits {
+  double spacing = 0.75;  // metres: closer than this is a warning, (0, 1000]
+  double speed = 3;       // metres per second: faster than this is a warning, (0, 100000]
+};
+
 struct Dancer {
   std::string name;
   std::string color;
@@ -65,6 +98,9 @@ struct Choreography {
   std::vector<Pin> pins;
   std::vector<KeyFormation> formations;
   Settings settings;
+  Stage stage;    // a file without one gets the stage that fits it (stage.h)
+  Timing timing;
+  Limits limits;
 };
 
 // Told after each pass of SAMBA (the first pass's number is 1) the steadiness error it left, so that

@@ -2,6 +2,7 @@
 
 #include "motions.h"
 #include "printable.h"
+#include "stage.h"
 #include "validation.h"
 
 #include <nlohmann/json.hpp>
@@ -177,7 +178,8 @@ json parseText(const std::string& text, const InputShape& shape) {
 // The reader of choreographies: a result's own fields are ignored, so a result reads as its
 // choreography.
 InputShape choreographyShape() {
-  return {{"format", "version", "start", "end", "dancers", "links", "pins", "formations", "settings"},
+  return {{"format", "version", "start", "end", "dancers", "links", "pins", "formations", "settings",
+           "stage", "timing", "limits"},
           {"frames", "times", "passes", "error", "history"},
           true,
           {{"start", kMaxDancers, "dancers"},
@@ -308,6 +310,56 @@ Settings readSettings(const json& j) {
   return s;
 }
 
+Unit readUnit(const json& j, const std::string& path) {
+  std::string name = readString(j, path);
+  if (name == "m") return Unit::Metre;
+  if (name == "ft") return Unit::Foot;
+  throw InputError(path + ": unknown unit " + quotedName(name) + " (m or ft)");
+}
+
+Audience readAudience(const json& j, const std::string& path) {
+  std::string name = readString(j, path);
+  if (name == "bottom") return Audience::Bottom;
+  if (name == "top") return Audience::Top;
+  if (name == "left") return Audience::Left;
+  if (name == "right") return Audience::Right;
+  if (name == "none") return Audience::None;
+  throw InputError(path + ": unknown side " + quotedName(name) + " (bottom, top, left, right or none)");
+}
+
+Stage readStage(const json& j) {
+  const std::string path = "stage";
+  requireObject(j, path, {"width", "depth", "unit", "audience", "scale", "corner"});
+  Stage s;
+  if (j.contains("width")) s.width = readNumber(j["width"], path + ".width");
+  if (j.contains("depth")) s.depth = readNumber(j["depth"], path + ".depth");
+  if (j.contains("unit")) s.unit = readUnit(j["unit"], path + ".unit");
+  if (j.contains("audience")) s.audience = readAudience(j["audience"], path + ".audience");
+  if (j.contains("scale")) s.scale = readNumber(j["scale"], path + ".scale");
+  if (j.contains("corner")) s.corner = readPoint(j["corner"], path + ".corner");
+  return s;
+}
+
+Timing readTiming(const json& j) {
+  const std::string path = "timing";
+  requireObject(j, path, {"tempo", "counts", "offset", "audio"});
+  Timing t;
+  if (j.contains("tempo")) t.tempo = readNumber(j["tempo"], path + ".tempo");
+  if (j.contains("counts")) t.counts = readInteger(j["counts"], path + ".counts");
+  if (j.contains("offset")) t.offset = readNumber(j["offset"], path + ".offset");
+  if (j.contains("audio")) t.audio = readString(j["audio"], path + ".audio");
+  return t;
+}
+
+Limits readLimits(const json& j) {
+  const std::string path = "limits";
+  requireObject(j, path, {"spacing", "speed"});
+  Limits l;
+  if (j.contains("spacing")) l.spacing = readNumber(j["spacing"], path + ".spacing");
+  if (j.contains("speed")) l.speed = readNumber(j["speed"], path + ".speed");
+  return l;
+}
+
 std::vector<Dancer> readDancers(const json& j) {
   requireArray(j, "dancers", "{\"name\", \"color\"} objects");
   std::vector<Dancer> dancers;
@@ -389,6 +441,11 @@ Choreography readChoreography(const json& j, const std::vector<std::string>& fie
   if (j.contains("pins")) c.pins = readPins(j["pins"]);
   if (j.contains("formations")) c.formations = readFormations(j["formations"]);
   if (j.contains("settings")) c.settings = readSettings(j["settings"]);
+  // A file from before stages opens on the stage that fits it (an empty start is refused later).
+  if (j.contains("stage")) c.stage = readStage(j["stage"]);
+  else if (!c.start.empty()) c.stage = fittedStage(c);
+  if (j.contains("timing")) c.timing = readTiming(j["timing"]);
+  if (j.contains("limits")) c.limits = readLimits(j["limits"]);
   return c;
 }
 
@@ -410,6 +467,17 @@ const char* motionName(Motion motion) {
     case Motion::Samba: return "samba";
   }
   return "samba";
+}
+
+const char* audienceName(Audience audience) {
+  switch (audience) {
+    case Audience::Bottom: return "bottom";
+    case Audience::Top: return "top";
+    case Audience::Left: return "left";
+    case Audience::Right: return "right";
+    case Audience::None: return "none";
+  }
+  return "bottom";
 }
 
 ordered_json choreographyJson(const Choreography& c) {
@@ -445,12 +513,33 @@ ordered_json choreographyJson(const Choreography& c) {
                    {"step", s.step},
                    {"maxPasses", s.maxPasses},
                    {"tolerance", s.tolerance}};
+  const Stage& stage = c.stage;
+  j["stage"] = {{"width", stage.width},
+                {"depth", stage.depth},
+                {"unit", stage.unit == Unit::Foot ? "ft" : "m"},
+                {"audience", audienceName(stage.audience)},
+                {"scale", stage.scale},
+                {"corner", pointJson(stage.corner)}};
+  const Timing& timing = c.timing;
+  j["timing"] = {{"tempo", timing.tempo}, {"counts", timing.counts}, {"offset", timing.offset},
+                 {"audio", timing.audio}};
+  j["limits"] = {{"spacing", c.limits.spacing}, {"speed", c.limits.speed}};
   return j;
 }
 
 // Names and colours are user text; invalid UTF-8 in them is replaced rather than thrown on.
 std::string dump(const ordered_json& j) {
   return j.dump(-1, ' ', false, ordered_json::error_handler_t::replace);
+}
+
+ordered_json speedJson(const Timing& timing, const SpeedWarning& w) {
+  const double seconds = secondsPerTime(timing);
+  return {{"dancer", w.dancer},
+          {"speed", w.speed},
+          {"perCount", w.metresPerCount},
+          {"t", {w.t0, w.t1}},
+          {"seconds", {w.t0 * seconds, w.t1 * seconds}},
+          {"count", {1 + w.t0 * timing.counts, 1 + w.t1 * timing.counts}}};
 }
 
 }  // namespace
@@ -508,6 +597,26 @@ std::string writeResult(const Choreography& choreography, const Result& result) 
   j["passes"] = result.passes;
   j["error"] = result.error;
   j["history"] = result.history;
+  return dump(j);
+}
+
+std::string writeChecks(const Choreography& c, const DanceChecks& checks) {
+  const double seconds = secondsPerTime(c.timing);
+  ordered_json j;
+  j["limits"] = {{"spacing", c.limits.spacing}, {"speed", c.limits.speed}};
+  j["units"] = {{"metresPerFileUnit", metresPerFileUnit(c.stage)}, {"secondsPerTime", seconds}};
+  ordered_json spacing = ordered_json::array();
+  for (const SpacingWarning& w : checks.spacing)
+    spacing.push_back({{"dancers", {w.a, w.b}},
+                       {"distance", w.distance},
+                       {"t", w.t},
+                       {"seconds", w.t * seconds},
+                       {"count", 1 + w.t * c.timing.counts}});
+  j["spacing"] = spacing;
+  ordered_json speed = ordered_json::array();
+  for (const SpeedWarning& w : checks.speed) speed.push_back(speedJson(c.timing, w));
+  j["speed"] = speed;
+  j["fastest"] = speedJson(c.timing, checks.fastest);
   return dump(j);
 }
 

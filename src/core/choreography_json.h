@@ -8,10 +8,16 @@
 //     "pins": [{"dancer": 0, "t": 0.5, "at": [x, y]}],
 //     "formations": [{"t": 0.4, "at": [[x, y], ...]}],
 //     "settings": {"motion": "samba", "frames": 30, "radius": 150, "solver": "steady", "spread": 8,
-//                  "schedule": "halving", "step": 0.5, "maxPasses": 1000, "tolerance": 1e-6} }
+//                  "schedule": "halving", "step": 0.5, "maxPasses": 1000, "tolerance": 1e-6},
+//     "stage": {"width": 12, "depth": 8, "unit": "m", "audience": "bottom", "scale": 50,
+//               "corner": [0, 0]},
+//     "timing": {"tempo": 120, "counts": 8, "offset": 0, "audio": ""},
+//     "limits": {"spacing": 0.75, "speed": 3} }
 // Only `start` and `end` are required. Defaults: no dancer names or colours (`dancers` stays empty),
 // links a chain in dancer order (0-1, 1-2, ...; written out explicitly into `value.links`), no pins,
-// no key formations, the Settings defaults of choreography.h. motion is one of linear, dynamic,
+// no key formations, the Settings, Timing and Limits defaults of choreography.h, and without `stage`
+// the stage that fits the places (fittedStage, stage.h); a partial stage takes the Stage defaults
+// for the fields it lacks. unit is m or ft; audience one of bottom, top, left, right, none. motion is one of linear, dynamic,
 // spiral, sam, lisama, samba; solver one of steady, paper; schedule one of halving, fixed. Integers may be written as integral
 // numbers (30 or 30.0 or 3e1). The fields a result adds (frames, times, passes, error, history) are ignored,
 // so a result reads back as its choreography; any other unknown field is refused, to catch typos.
@@ -41,8 +47,18 @@
 // (f + 2 arrays of n [x, y]), `passes`, `error` and `history`. Numbers are written as the shortest
 // text that reads back to the same double, so write-then-parse gives the same bits. The writers do not
 // check their input: a non-finite number would be written as null, and is a bug of the caller.
+//
+// writeChecks(c, checks) writes the spacing and speed checks of c's result (checks.h), with each
+// time also in seconds and counts of c.timing (count 1 + t * counts):
+//   {"limits": {"spacing": 0.75, "speed": 3},
+//    "units": {"metresPerFileUnit": 0.02, "secondsPerTime": 4}  (stage.h),
+//    "spacing": [{"dancers": [a, b], "distance": m, "t": t, "seconds": s, "count": k}, ...],
+//    "speed": [{"dancer": i, "speed": m/s, "perCount": m, "t": [t0, t1], "seconds": [s0, s1],
+//               "count": [k0, k1]}, ...],
+//    "fastest": one speed entry (the fastest dancer of all)}
 #pragma once
 
+#include "checks.h"
 #include "choreography.h"
 
 #include <cstddef>
@@ -72,5 +88,7 @@ ParsedFrames parseFrames(const std::string& text);
 std::string writeChoreography(const Choreography& choreography);
 
 std::string writeResult(const Choreography& choreography, const Result& result);
+
+std::string writeChecks(const Choreography& choreography, const DanceChecks& checks);
 
 }  // namespace samba

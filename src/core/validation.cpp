@@ -193,6 +193,47 @@ std::string checkSettings(const Settings& s, size_t dancers) {
   return "";
 }
 
+std::string checkInRange(double x, double low, double high, const std::string& path,
+                         const char* range) {
+  if (!std::isfinite(x)) return path + ": not a finite number";
+  if (!(x >= low && x <= high)) return path + ": must be in " + range;
+  return "";
+}
+
+std::string checkStage(const Stage& s) {
+  std::string problem = checkInRange(s.width, kMinStageSize, kMaxStageSize, "stage.width", "[0.5, 100000]");
+  if (problem.empty()) problem = checkInRange(s.depth, kMinStageSize, kMaxStageSize, "stage.depth", "[0.5, 100000]");
+  if (problem.empty()) problem = checkInRange(s.scale, 1e-6, 1e6, "stage.scale", "[1e-6, 1e6]");
+  // The corner may lie a little beyond the places (a fitted stage has a margin).
+  for (int j = 0; j < 2 && problem.empty(); ++j)
+    problem = checkInRange(s.corner[j], -2 * kMaxCoordinate, 2 * kMaxCoordinate,
+                           "stage.corner" + index(j), "[-2e7, 2e7]");
+  return problem;
+}
+
+std::string checkTiming(const Timing& t) {
+  std::string problem = checkInRange(t.tempo, kMinTempo, kMaxTempo, "timing.tempo", "[20, 400] beats per minute");
+  if (problem.empty() && (t.counts < 1 || t.counts > kMaxCounts)) problem = "timing.counts: must be 1..100000";
+  if (problem.empty())
+    problem = checkInRange(t.offset, -86400, 86400, "timing.offset", "[-86400, 86400] seconds");
+  if (problem.empty() && t.audio.size() > 255) problem = "timing.audio: at most 255 bytes";
+  return problem;
+}
+
+// In (0, high]: a limit of 0 would warn of everything.
+std::string checkPositive(double x, double high, const std::string& path, const char* range) {
+  if (!std::isfinite(x)) return path + ": not a finite number";
+  if (!(x > 0 && x <= high)) return path + ": must be in " + range;
+  return "";
+}
+
+std::string checkLimits(const Limits& l) {
+  std::string problem = checkPositive(l.spacing, 1000, "limits.spacing", "(0, 1000] metres");
+  if (problem.empty())
+    problem = checkPositive(l.speed, 100000, "limits.speed", "(0, 100000] metres per second");
+  return problem;
+}
+
 }  // namespace
 
 std::string checkChoreography(const Choreography& c) {
@@ -210,6 +251,9 @@ std::string checkChoreography(const Choreography& c) {
   if (problem.empty()) problem = checkFormations(c);
   if (problem.empty()) problem = checkPinsAgainstFormations(c);
   if (problem.empty()) problem = checkSettings(c.settings, c.start.size());
+  if (problem.empty()) problem = checkStage(c.stage);
+  if (problem.empty()) problem = checkTiming(c.timing);
+  if (problem.empty()) problem = checkLimits(c.limits);
   return problem;
 }
 

@@ -13,7 +13,10 @@
 //   no two pins placing one dancer at one time in different places; at most 100 key formations of n
 //   points at strictly increasing times strictly inside (0, 1), agreeing with every pin at their time;
 //   frames 1..2000; radius in [1e-6, 1e8]; spread 1..2000; step in (0, 1]; maxPasses 0..100,000;
-//   tolerance finite and >= 0; DYNAMIC and SPIRAL need exactly 2 dancers, SAM exactly 3.
+//   tolerance finite and >= 0; DYNAMIC and SPIRAL need exactly 2 dancers, SAM exactly 3; stage width
+//   and depth 0.5..100000, scale 1e-6..1e6, corner |x| <= 2e7; tempo 20..400 bpm, counts 1..100000,
+//   offset |s| <= 86400, audio name at most 255 bytes; limits: spacing in (0, 1000] m, speed in
+//   (0, 100000] m/s.
 //
 // checkFrames(frames, radius) checks the input of a steadiness measurement (steadiness.h) the same
 // way: 2..12,102 frames (as many as a result can have: f + 2, and one more for each pin or key
@@ -41,6 +44,11 @@ constexpr int kMaxSpread = 2000;
 constexpr int kMaxPassCap = 100000;
 constexpr double kMinRadius = 1e-6;
 constexpr double kMaxRadius = 1e8;
+constexpr double kMinStageSize = 0.5;
+constexpr double kMaxStageSize = 100000;
+constexpr double kMinTempo = 20;
+constexpr double kMaxTempo = 400;
+constexpr int kMaxCounts = 100000;
 constexpr int kMaxResultFrames = kMaxIntermediateFrames + 2 + kMaxPins + kMaxFormations;
 
 std::string checkChoreography(const Choreography& choreography);

@@ -15,6 +15,7 @@
 
 #include "samples/samples.h"
 #include "assignment.h"
+#include "checks.h"
 #include "choreography.h"
 #include "choreography_json.h"
 #include "choreography_text.h"
@@ -151,6 +152,35 @@ val assign(const val& text, const val& kept) {
   }
 }
 
+// The spacing and speed checks (checks.h) of a result the page already holds: the choreography's
+// JSON text, its frames flat as _solve gives them and each frame's time. Returns {message, json}:
+// json the text `samba-choreo check` prints for the same choreography (writeChecks).
+val check(const val& text, const val& flatFrames, const val& frameTimes) {
+  try {
+    std::string bytes;
+    if (std::string message = textArgument(text, bytes); !message.empty()) return failure(message);
+    const samba::ParsedChoreography parsed = samba::parseChoreography(bytes);
+    if (!parsed.error.empty()) return failure(parsed.error);
+    const std::vector<double> flat = emscripten::convertJSArrayToNumberVector<double>(flatFrames);
+    const std::vector<double> times = emscripten::convertJSArrayToNumberVector<double>(frameTimes);
+    const size_t n = parsed.value.start.size();
+    if (times.size() < 2 || flat.size() != times.size() * n * 2)
+      return failure("the frames do not fit the choreography and times");
+    std::vector<samba::Formation> frames(times.size(), samba::Formation(n));
+    for (size_t k = 0; k < times.size(); ++k)
+      for (size_t i = 0; i < n; ++i)
+        frames[k][i] = samba::Point(flat[2 * (k * n + i)], flat[2 * (k * n + i) + 1]);
+    if (std::string message = samba::checkFrames(frames, parsed.value.settings.radius, times); !message.empty())
+      return failure(message);
+    val out = val::object();
+    out.set("message", std::string());
+    out.set("json", samba::writeChecks(parsed.value, samba::checkDance(parsed.value, frames, times)));
+    return out;
+  } catch (const std::exception& exception) {
+    return failure(std::string("checks failed: ") + exception.what());
+  }
+}
+
 // Sample cases as [{name, json}] with json a choreography file.
 val casesAsFiles(const std::vector<samba::BenchCase>& cases) {
   val out = val::array();
@@ -200,7 +230,7 @@ int dancersForMotion(samba::Motion motion) {
 // {defaults: the Settings of choreography.h as the file format writes them, motions: [{name,
 // dancers}] in the order of samba::Motion (dancers: 0 for any group, else the exact count),
 // solvers: the names of samba::Solver, schedules: the names of samba::Schedule, limits: the bounds of validation.h and
-// choreography_json.h}.
+// choreography_json.h, defaultTiming and defaultLimits: the `timing` and `limits` of a file without them}.
 val rules() {
   val motions = val::array();
   // samba::Motion runs from Linear to Samba (choreography.h).
@@ -236,8 +266,20 @@ val rules() {
   limits.set("minRadius", samba::kMinRadius);
   limits.set("maxRadius", samba::kMaxRadius);
   limits.set("maxInputBytes", static_cast<double>(samba::kMaxInputBytes));
+  // The timing and limits a file without them takes, as the writer spells them.
+  samba::Choreography blank;
+  blank.start = {samba::Point::Zero()};
+  blank.end = blank.start;
+  const val written = val::global("JSON").call<val>("parse", samba::writeChoreography(blank));
+  limits.set("minTempo", samba::kMinTempo);
+  limits.set("maxTempo", samba::kMaxTempo);
+  limits.set("maxCounts", samba::kMaxCounts);
+  limits.set("minStageSize", samba::kMinStageSize);
+  limits.set("maxStageSize", samba::kMaxStageSize);
   val out = val::object();
   out.set("defaults", writtenSettings(samba::Settings{}));
+  out.set("defaultTiming", written["timing"]);
+  out.set("defaultLimits", written["limits"]);
   out.set("motions", motions);
   out.set("solvers", solvers);
   out.set("schedules", schedules);
@@ -253,6 +295,7 @@ EMSCRIPTEN_BINDINGS(samba) {
   emscripten::function("_solve", &solve);
   emscripten::function("_validate", &validate);
   emscripten::function("_assign", &assign);
+  emscripten::function("_check", &check);
   emscripten::function("_benchCases", &benchCases);
   emscripten::function("_crowdCases", &crowdCases);
   emscripten::function("_rules", &rules);

@@ -489,3 +489,47 @@ TEST_CASE("assign refuses bad input with one line naming the field") {
   const fs::path shortEnd = writeFile("short-end.json", "{\"start\": [[0, 0], [1, 0]], \"end\": [[0, 1]]}");
   checkRefused(runTool("assign " + quotedForShell(shortEnd.string())), "end has 1 points, start has 2");
 }
+
+TEST_CASE("check: the spacing and speed warnings as JSON, exit 1 when a limit is broken") {
+  // Two dancers cross in straight lines 0.4 m apart at t = 0.5 (2 s, count 5 of 8 at 120 bpm), each
+  // walking 4 m in 4 s; a third stands still far away.
+  const std::string crossing = R"({"start": [[0, 0], [200, 20], [500, 300]],
+    "end": [[200, 0], [0, 20], [500, 300]], "settings": {"motion": "linear"},
+    "stage": {"width": 12, "depth": 8}, "timing": {"tempo": 120, "counts": 8}})";
+  Run run = runTool("check " + quotedForShell(writeFile("crossing.json", crossing).string()));
+  CHECK(run.exitCode == 1);
+  CHECK(run.err == "");
+  json out = json::parse(run.out);
+  CHECK(out["limits"] == json::parse(R"({"spacing": 0.75, "speed": 3})"));
+  CHECK(out["units"]["metresPerFileUnit"].get<double>() == doctest::Approx(0.02).epsilon(1e-15));
+  CHECK(out["units"]["secondsPerTime"].get<double>() == doctest::Approx(4).epsilon(1e-15));
+  REQUIRE(out["spacing"].size() == 1);
+  CHECK(out["spacing"][0]["dancers"] == json::parse("[0, 1]"));
+  CHECK(out["spacing"][0]["distance"].get<double>() == doctest::Approx(0.4).epsilon(1e-12));
+  CHECK(out["spacing"][0]["seconds"].get<double>() == doctest::Approx(2).epsilon(1e-12));
+  CHECK(out["spacing"][0]["count"].get<double>() == doctest::Approx(5).epsilon(1e-12));
+  CHECK(out["speed"].empty());
+  CHECK(out["fastest"]["speed"].get<double>() == doctest::Approx(1).epsilon(1e-9));
+
+  // Apart by a metre and walking slowly: nothing to warn of, exit 0; from standard input too.
+  const std::string apart = R"({"start": [[0, 0], [200, 50]], "end": [[200, 0], [0, 50]],
+    "settings": {"motion": "linear"}, "limits": {"spacing": 0.75, "speed": 3}})";
+  run = runTool("check", writeFile("apart.json", apart).string());
+  CHECK(run.exitCode == 0);
+  CHECK(json::parse(run.out)["spacing"].empty());
+
+  // A tempo beyond 400 bpm is refused; 4 m in 8 counts at 240 bpm is 2 m/s, over a 1.5 m/s limit.
+  checkRefused(runTool("check", writeFile("fast.json", R"({"start": [[0, 0]], "end": [[200, 0]],
+    "timing": {"tempo": 480}})").string()), "standard input: timing.tempo: must be in [20, 400]");
+  run = runTool("check", writeFile("run.json", R"({"start": [[0, 0]], "end": [[200, 0]],
+    "settings": {"motion": "linear"}, "timing": {"tempo": 240}, "limits": {"speed": 1.5}})").string());
+  CHECK(run.exitCode == 1);
+  out = json::parse(run.out);
+  REQUIRE(out["speed"].size() == 1);
+  CHECK(out["speed"][0]["dancer"] == 0);
+  CHECK(out["speed"][0]["speed"].get<double>() == doctest::Approx(2).epsilon(1e-9));
+
+  checkRefused(runTool("check " + quotedForShell(writeFile("bad.json", R"({"start": [[0, 0]], "end": [[1, 0]],
+    "stage": {"unit": "yd"}})").string())), "bad.json: stage.unit: unknown unit \"yd\" (m or ft)");
+  checkRefused(runTool("check a b"), "check takes at most one FILE");
+}

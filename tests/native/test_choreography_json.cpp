@@ -60,6 +60,9 @@ Choreography everyField() {
   c.settings.step = 1.0 / 3;
   c.settings.maxPasses = 12;
   c.settings.tolerance = 1e-9;
+  c.stage = {12.5, 8.0 / 3, Unit::Foot, Audience::Left, 0.1 + 0.7, Point(-0.1, 2.0 / 3)};
+  c.timing = {97.3, 24, -1.0 / 7, "Song \xc3\xa9 \"one\".ogg"};
+  c.limits = {0.1 + 0.2, 2.0 / 3};
   return c;
 }
 
@@ -91,6 +94,18 @@ void checkSameChoreography(const Choreography& a, const Choreography& b) {
   CHECK(bitsOf(a.settings.step) == bitsOf(b.settings.step));
   CHECK(a.settings.maxPasses == b.settings.maxPasses);
   CHECK(bitsOf(a.settings.tolerance) == bitsOf(b.settings.tolerance));
+  CHECK(bitsOf(a.stage.width) == bitsOf(b.stage.width));
+  CHECK(bitsOf(a.stage.depth) == bitsOf(b.stage.depth));
+  CHECK(a.stage.unit == b.stage.unit);
+  CHECK(a.stage.audience == b.stage.audience);
+  CHECK(bitsOf(a.stage.scale) == bitsOf(b.stage.scale));
+  checkSameBits({a.stage.corner}, {b.stage.corner});
+  CHECK(bitsOf(a.timing.tempo) == bitsOf(b.timing.tempo));
+  CHECK(a.timing.counts == b.timing.counts);
+  CHECK(bitsOf(a.timing.offset) == bitsOf(b.timing.offset));
+  CHECK(a.timing.audio == b.timing.audio);
+  CHECK(bitsOf(a.limits.spacing) == bitsOf(b.limits.spacing));
+  CHECK(bitsOf(a.limits.speed) == bitsOf(b.limits.speed));
 }
 
 }  // namespace
@@ -489,4 +504,84 @@ TEST_CASE("parseFrames: the input of a steadiness measurement") {
         "settings.radius: must be > 0");
   CHECK(parseFrames(R"({"frames": 5})").error == "frames: must be an array of formations");
   CHECK(parseFrames("{\"frames\": NaN}").error.rfind("malformed JSON at byte ", 0) == 0);
+}
+
+TEST_CASE("stage, timing and limits: read, defaults, written, and refused out of range") {
+  ParsedChoreography parsed = parseChoreography(lineFile(2, R"(,"stage":{"width":12,"depth":8,"unit":"ft",
+      "audience":"none","scale":10,"corner":[-60,-40]},"timing":{"tempo":96,"counts":32,"offset":1.25,
+      "audio":"song.ogg"},"limits":{"spacing":1.5,"speed":2})"));
+  REQUIRE(parsed.error == "");
+  const Choreography& c = parsed.value;
+  CHECK(c.stage.width == 12);
+  CHECK(c.stage.depth == 8);
+  CHECK(c.stage.unit == Unit::Foot);
+  CHECK(c.stage.audience == Audience::None);
+  CHECK(c.stage.scale == 10);
+  CHECK(c.stage.corner == Point(-60, -40));
+  CHECK(c.timing.tempo == 96);
+  CHECK(c.timing.counts == 32);
+  CHECK(c.timing.offset == 1.25);
+  CHECK(c.timing.audio == "song.ogg");
+  CHECK(c.limits.spacing == 1.5);
+  CHECK(c.limits.speed == 2);
+  nlohmann::json j = nlohmann::json::parse(writeChoreography(c));
+  CHECK(j["stage"] == nlohmann::json::parse(
+                          R"({"width":12,"depth":8,"unit":"ft","audience":"none","scale":10,"corner":[-60,-40]})"));
+  CHECK(j["timing"] == nlohmann::json::parse(R"({"tempo":96,"counts":32,"offset":1.25,"audio":"song.ogg"})"));
+  CHECK(j["limits"] == nlohmann::json::parse(R"({"spacing":1.5,"speed":2})"));
+
+  // A partial stage takes the defaults for the rest; timing and limits default to 8 counts at
+  // 120 bpm (the 4 s the app always played) and 0.75 m, 3 m/s.
+  const Choreography partial = parseChoreography(lineFile(2, R"(,"stage":{"width":12,"depth":8})")).value;
+  CHECK(partial.stage.unit == Unit::Metre);
+  CHECK(partial.stage.audience == Audience::Bottom);
+  CHECK(partial.stage.scale == 50);
+  CHECK(partial.stage.corner == Point(0, 0));
+  CHECK(partial.timing.tempo == 120);
+  CHECK(partial.timing.counts == 8);
+  CHECK(partial.timing.offset == 0);
+  CHECK(partial.timing.audio == "");
+  CHECK(partial.limits.spacing == 0.75);
+  CHECK(partial.limits.speed == 3);
+
+  CHECK(errorOf(lineFile(2, R"(,"stage":{"width":0})")) == "stage.width: must be in [0.5, 100000]");
+  CHECK(errorOf(lineFile(2, R"(,"stage":{"depth":1e6})")) == "stage.depth: must be in [0.5, 100000]");
+  CHECK(errorOf(lineFile(2, R"(,"stage":{"width":"12"})")) == "stage.width: must be a number");
+  CHECK(errorOf(lineFile(2, R"(,"stage":{"unit":"yd"})")) == "stage.unit: unknown unit \"yd\" (m or ft)");
+  CHECK(errorOf(lineFile(2, R"(,"stage":{"audience":"front"})")) ==
+        "stage.audience: unknown side \"front\" (bottom, top, left, right or none)");
+  CHECK(errorOf(lineFile(2, R"(,"stage":{"scale":-1})")) == "stage.scale: must be in [1e-6, 1e6]");
+  CHECK(errorOf(lineFile(2, R"(,"stage":{"corner":[0]})")) == "stage.corner: must be [x, y]");
+  CHECK(errorOf(lineFile(2, R"(,"stage":{"size":3})")) == "stage: unknown field \"size\"");
+  CHECK(errorOf(lineFile(2, R"(,"stage":[])")) == "stage: must be an object");
+  CHECK(errorOf(lineFile(2, R"(,"timing":{"tempo":19.9})")) == "timing.tempo: must be in [20, 400] beats per minute");
+  CHECK(errorOf(lineFile(2, R"(,"timing":{"tempo":401})")) == "timing.tempo: must be in [20, 400] beats per minute");
+  CHECK(errorOf(lineFile(2, R"(,"timing":{"counts":0})")) == "timing.counts: must be 1..100000");
+  CHECK(errorOf(lineFile(2, R"(,"timing":{"counts":8.5})")) == "timing.counts: must be an integer");
+  CHECK(errorOf(lineFile(2, R"(,"timing":{"offset":1e9})")) == "timing.offset: must be in [-86400, 86400] seconds");
+  CHECK(errorOf(lineFile(2, ",\"timing\":{\"audio\":\"" + std::string(256, 'a') + "\"}")) ==
+        "timing.audio: at most 255 bytes");
+  CHECK(errorOf(lineFile(2, R"(,"limits":{"spacing":0})")) == "limits.spacing: must be in (0, 1000] metres");
+  CHECK(errorOf(lineFile(2, R"(,"limits":{"speed":-3})")) == "limits.speed: must be in (0, 100000] metres per second");
+  CHECK(errorOf(lineFile(2, R"(,"limits":{"speed":1e999})")) == "limits.speed: not a finite number");
+}
+
+TEST_CASE("a file from before stages opens on the stage that fits it, in whole metres") {
+  // Places from x = 0 to 400 and y = 0 to 10 (file units, 50 to the metre): 0 to 8 m by 0 to 0.2 m,
+  // a metre to spare on each side, rounded out: from (-1, -1) m, 10 x 3 m.
+  const std::string text = R"({"start":[[0,0],[400,0]],"end":[[0,10],[400,10]]})";
+  const Choreography c = parseChoreography(text).value;
+  CHECK(c.stage.unit == Unit::Metre);
+  CHECK(c.stage.scale == 50);
+  CHECK(c.stage.corner == Point(-50, -50));
+  CHECK(c.stage.width == 10);
+  CHECK(c.stage.depth == 3);
+  // The places, key formations and pins are all inside it; written out, it reads back the same.
+  const std::string written = writeChoreography(c);
+  CHECK(writeChoreography(parseChoreography(written).value) == written);
+  const Choreography pinned = parseChoreography(
+      R"({"start":[[0,0]],"end":[[0,0]],"pins":[{"dancer":0,"t":0.5,"at":[-120,260]}]})").value;
+  CHECK(pinned.stage.corner == Point(-200, -50));   // -2.4 m - 1 m, down to -4 m
+  CHECK(pinned.stage.width == 5);                   // to 1 m
+  CHECK(pinned.stage.depth == 8);                   // -1 m to 5.2 + 1 m, up to 7 m
 }

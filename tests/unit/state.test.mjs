@@ -46,9 +46,19 @@ test('withDefaults fills in what the core fills in when it reads a file', () => 
   const start = [[1, 2], [3, 4], [5, 6]];
   const end = [[7, 8], [9, 10], [11, 12]];
   const read = solver.validate(JSON.stringify({ start, end })).choreography;
-  // The core writes every field; the page leaves out an empty `formations`, as files before them did.
+  // The core writes every field; the page leaves out an empty `formations`, as files before them did,
+  // and the stage, timing and limits of a piece without them (the core fills them in each time).
   delete read.formations;
+  delete read.stage;
+  delete read.timing;
+  delete read.limits;
   assert.deepEqual(withDefaults({ start, end }), read);
+  const stage = { width: 12, depth: 8, unit: 'm', audience: 'bottom', scale: 50, corner: [0, 0] };
+  const timing = { tempo: 96, counts: 32, offset: 1.5, audio: 'song.ogg' };
+  const staged = solver.validate(JSON.stringify({ start, end, stage, timing })).choreography;
+  delete staged.formations;
+  delete staged.limits;
+  assert.deepEqual(withDefaults({ start, end, stage, timing }), staged);
 });
 
 test('setPlaces moves only the given dancers in the given formation, and pins at a key formation with them', () => {

@@ -1,0 +1,53 @@
+// checks.h: the spacing and speed checks of a computed choreography, over the whole dance.
+//
+// checkDance(c, frames, times) measures the motion a result gives (frames: m >= 2 formations of n
+// points, file units; times: each frame's time in [0, 1], increasing, as a Result holds them),
+// with dancers moving in a straight line at constant speed between frames (the app draws a smooth
+// curve through the frames, within a small part of a frame's step of that line).
+// Metres come from c.stage (metresPerFileUnit, stage.h), seconds from c.timing (secondsPerTime).
+//   spacing: every pair of dancers whose closest approach over the whole dance is under
+//            c.limits.spacing metres, once each at its closest: {a < b, distance in metres, t}, t the
+//            time of the closest approach (the first, if they stay that close), sorted by (a, b);
+//   speed:   every dancer whose fastest speed between two frames is over c.limits.speed metres per
+//            second, at its fastest: {dancer, speed in m/s, metres per count, t0 and t1: the times of
+//            the two frames}, sorted by dancer;
+//   fastest: the fastest dancer of all, as a speed warning (dancer 0 at speed 0 when nobody moves).
+// The closest approach between two frames is exact for the straight-line motion: the pair's
+// relative position a + s (b - a), s in [0, 1], is nearest the origin at s = -a.(b - a) / |b - a|^2,
+// clamped. A step between frames longer than the limit is cut into equal parts no longer than it
+// (at most 1000); pairs are found with a uniform grid (neighbours.h) of each part's midpoints with
+// cells of the limit plus the part's longest step, so the cost grows with the dancers times their
+// paths' length over the limit (for a crowd at a bounded density), not with the pairs.
+// Inputs must be valid (validation.h: checkChoreography, and frames and times as checkFrames
+// takes them, with c's n dancers); nothing is thrown.
+#pragma once
+
+#include "choreography.h"
+
+#include <vector>
+
+namespace samba {
+
+struct SpacingWarning {
+  int a = 0, b = 0;
+  double distance = 0;  // metres
+  double t = 0;
+};
+
+struct SpeedWarning {
+  int dancer = 0;
+  double speed = 0;          // metres per second
+  double metresPerCount = 0;
+  double t0 = 0, t1 = 0;     // between the frames at these times
+};
+
+struct DanceChecks {
+  std::vector<SpacingWarning> spacing;
+  std::vector<SpeedWarning> speed;
+  SpeedWarning fastest;
+};
+
+DanceChecks checkDance(const Choreography& choreography, const std::vector<Formation>& frames,
+                       const std::vector<double>& times);
+
+}  // namespace samba

@@ -1,0 +1,127 @@
+// test_checks.cpp: the spacing and speed checks over a whole dance, against closed forms (dancers
+// crossing in straight lines at constant speed) and against dense sampling of every pair.
+#include "core/checks.h"
+
+#include "core/samba.h"
+#include "core/stage.h"
+#include "samples/samples.h"
+
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <cmath>
+
+using namespace samba;
+
+namespace {
+
+// Linear motion on a 12 x 8 m stage at 50 file units to the metre, 8 counts at 120 bpm: 4 s.
+Choreography linearDance(Formation start, Formation end) {
+  Choreography c;
+  c.start = std::move(start);
+  c.end = std::move(end);
+  c.settings.motion = Motion::Linear;
+  c.stage.width = 12;
+  c.stage.depth = 8;
+  return c;
+}
+
+DanceChecks checksOf(const Choreography& c) {
+  const Result result = steady(c);
+  return checkDance(c, result.frames, result.times);
+}
+
+}  // namespace
+
+TEST_CASE("two dancers crossing: the closest approach and its time in closed form") {
+  // A walks from (0, 0) to (200, 0), B from (200, 20) back to (0, 20): they pass 20 units (0.4 m)
+  // apart at t = 0.5, halfway through the 4 s: 2 s. Each walks 4 m in 4 s: 1 m/s.
+  Choreography c = linearDance({Point(0, 0), Point(200, 20), Point(500, 300)},
+                               {Point(200, 0), Point(0, 20), Point(500, 300)});
+  DanceChecks checks = checksOf(c);
+  REQUIRE(checks.spacing.size() == 1);
+  CHECK(checks.spacing[0].a == 0);
+  CHECK(checks.spacing[0].b == 1);
+  CHECK(checks.spacing[0].distance == doctest::Approx(0.4).epsilon(1e-12));
+  CHECK(checks.spacing[0].t == doctest::Approx(0.5).epsilon(1e-12));
+  CHECK(checks.speed.empty());
+  CHECK(checks.fastest.speed == doctest::Approx(1).epsilon(1e-9));
+  CHECK(checks.fastest.metresPerCount == doctest::Approx(0.5).epsilon(1e-9));  // a count is 0.5 s
+
+  // 0.4 m is not under a limit of 0.4 m; twice the tempo is twice the speed.
+  c.limits.spacing = 0.4 * (1 - 1e-9);
+  c.limits.speed = 1.5;
+  c.timing.tempo = 240;
+  checks = checksOf(c);
+  CHECK(checks.spacing.empty());
+  REQUIRE(checks.speed.size() == 2);
+  CHECK(checks.speed[0].dancer == 0);
+  CHECK(checks.speed[1].dancer == 1);
+  CHECK(checks.speed[0].speed == doctest::Approx(2).epsilon(1e-9));
+  CHECK(checks.speed[0].t0 < checks.speed[0].t1);
+}
+
+TEST_CASE("the stage's unit and scale turn file units into metres") {
+  // 10 file units a foot: dancers 30 units apart stand 3 ft = 0.9144 m apart, under a 1 m limit.
+  Choreography c = linearDance({Point(0, 0), Point(30, 0)}, {Point(0, 100), Point(30, 100)});
+  c.stage.unit = Unit::Foot;
+  c.stage.scale = 10;
+  c.limits.spacing = 1;
+  DanceChecks checks = checksOf(c);
+  REQUIRE(checks.spacing.size() == 1);
+  CHECK(checks.spacing[0].distance == doctest::Approx(0.9144).epsilon(1e-12));
+  CHECK(checks.spacing[0].t == 0);  // as close all along: the first time they are
+  // 100 units = 10 ft = 3.048 m in 4 s.
+  CHECK(checks.fastest.speed == doctest::Approx(3.048 / 4).epsilon(1e-9));
+}
+
+TEST_CASE("every pair under the limit is found, at its closest, as dense sampling finds it") {
+  for (std::uint64_t seed : {3u, 11u, 29u}) {
+    Choreography c = crowd(150, seed % 2 == 1, seed);
+    c.stage.scale = 40;  // about 1.5 m between neighbours
+    c.limits.spacing = 1.5;
+    c.limits.speed = 2;
+    const Result result = steady(c);
+    const DanceChecks checks = checkDance(c, result.frames, result.times);
+    const int n = static_cast<int>(c.start.size());
+    const double metres = metresPerFileUnit(c.stage);
+    const double seconds = secondsPerTime(c.timing);
+    // The oracle: every pair at 64 samples along each step between frames.
+    std::vector<SpacingWarning> sampled;
+    double fastest = 0;
+    for (int i = 0; i < n; ++i) {
+      for (size_t k = 0; k + 1 < result.frames.size(); ++k) {
+        const double step = (result.frames[k + 1][i] - result.frames[k][i]).norm() * metres;
+        fastest = std::max(fastest, step / ((result.times[k + 1] - result.times[k]) * seconds));
+      }
+      for (int j = i + 1; j < n; ++j) {
+        double least = INFINITY;
+        for (size_t k = 0; k + 1 < result.frames.size(); ++k)
+          for (int s = 0; s <= 64; ++s) {
+            const double u = s / 64.0;
+            const Point a = result.frames[k][i] * (1 - u) + result.frames[k + 1][i] * u;
+            const Point b = result.frames[k][j] * (1 - u) + result.frames[k + 1][j] * u;
+            least = std::min(least, (a - b).norm() * metres);
+          }
+        if (least < c.limits.spacing) sampled.push_back({i, j, least, 0});
+      }
+    }
+    CAPTURE(seed);
+    CHECK(checks.fastest.speed == doctest::Approx(fastest).epsilon(1e-12));
+    // Every sampled pair is listed, no closer than the exact closest approach; a listed pair the
+    // samples miss is one within a sample's spacing of the limit.
+    size_t found = 0;
+    for (const SpacingWarning& w : checks.spacing) {
+      CHECK(w.distance < c.limits.spacing);
+      auto match = std::find_if(sampled.begin(), sampled.end(),
+                                [&](const SpacingWarning& s) { return s.a == w.a && s.b == w.b; });
+      if (match == sampled.end()) continue;
+      ++found;
+      CHECK(w.distance <= match->distance + 1e-12);
+      CHECK(w.distance >= match->distance - 0.05);
+    }
+    CHECK(found == sampled.size());
+    CHECK(checks.spacing.size() <= sampled.size() + sampled.size() / 10 + 2);
+    CHECK(!checks.spacing.empty());
+  }
+}

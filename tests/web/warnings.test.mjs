@@ -1,0 +1,123 @@
+// Spacing and speed warnings: a pair that passes closer than the limit and a dancer who runs too
+// fast are listed with names and times, clicking one shows that time with those dancers selected,
+// each is marked on the stage and the timeline, the limits are set by typing, and the app's checks
+// are the ones `samba-choreo check` prints for the same file; at phone width all of it is in reach.
+import assert from 'node:assert/strict';
+import { execFileSync } from 'node:child_process';
+import { mkdtemp, writeFile } from 'node:fs/promises';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { after, before, test } from 'node:test';
+
+import { launch, openFile, pixelAt, runApp, selection, settle, state, statusText, toScreen } from './harness.mjs';
+
+let session;
+before(async () => {
+  session = await launch();
+});
+after(() => session.close());
+
+const CLI = new URL('../../build/native/samba-choreo', import.meta.url).pathname;
+
+// On a 12 x 18 m stage (50 units to the metre), 8 counts at 120 bpm (4 s), in straight lines: Ana
+// and Bo cross 20 units (0.4 m) apart halfway (2 s, count 1-5); Cy runs 800 units (16 m) in 4 s.
+// Dancers closer than 3 m are warned of (a ring 3 m across, wider than the marks, shows it).
+const CROSSING = {
+  start: [[0, 0], [200, 20], [500, 0]],
+  end: [[200, 0], [0, 20], [500, 800]],
+  dancers: [{ name: 'Ana' }, { name: 'Bo' }, { name: 'Cy' }],
+  settings: { motion: 'linear' },
+  stage: { width: 12, depth: 18 },
+  timing: { tempo: 120, counts: 8 },
+  limits: { spacing: 3 },
+};
+
+function cliCheck(choreography, directory) {
+  const file = join(directory, 'crossing.json');
+  return writeFile(file, JSON.stringify(choreography)).then(() => {
+    try {
+      execFileSync(CLI, ['check', file], { encoding: 'utf8' });
+      return { status: 0 };
+    } catch (error) {
+      return { status: error.status, out: JSON.parse(error.stdout) };
+    }
+  });
+}
+
+test('a pair too close and a dancer too fast are listed, marked and shown when clicked; the tool agrees', () =>
+  runApp(session, {}, async ({ page }) => {
+    await openFile(page, CROSSING, 'crossing.json');
+    const items = page.locator('#warning-list .warning');
+    await page.waitForFunction(() => document.querySelectorAll('#warning-list .warning').length === 2);
+    assert.equal(await items.nth(0).textContent(), 'Ana and Bo: 0.40 m apart at 1-5 · 2.0 s');
+    assert.match(await items.nth(1).textContent(), /^Cy: 4\.00 m\/s \(2\.00 m a count\) at \d-\d · \d\.\d s$/);
+    assert.equal(await page.textContent('#warning-summary'), '1 too close, 1 too fast.');
+    // One tick per warning on the timeline, at its time.
+    const track = await page.locator('#keyframes').boundingBox();
+    const tick = await page.locator('#keyframes .warning-mark').nth(0).boundingBox();
+    assert.equal(await page.locator('#keyframes .warning-mark').count(), 2);
+    assert.ok(Math.abs(tick.x + tick.width / 2 - (track.x + track.width / 2)) < 3, 'the pair’s tick is halfway along');
+
+    // The same file through the tool: the same checks, bit for bit.
+    const cli = await cliCheck(CROSSING, await mkdtemp(join(tmpdir(), 'samba-warnings-')));
+    assert.equal(cli.status, 1, 'a broken limit exits 1');
+    assert.deepEqual(await page.evaluate(() => window.sambaApp.checks()), cli.out);
+
+    await items.nth(0).click();
+    await settle(page);
+    const shown = await selection(page);
+    assert.deepEqual(shown.dancers, [0, 1]);
+    assert.ok(Math.abs(shown.time - 0.5) < 1e-9, `the time of the closest approach: ${shown.time}`);
+    // A red ring about the pair's midpoint (100, 10), of the limit's diameter (3 m = 150 units).
+    const unit = (await toScreen(page, [1, 0]))[0] - (await toScreen(page, [0, 0]))[0];
+    const [cx, cy] = await toScreen(page, [100, 10]);
+    const [r, g, b] = await pixelAt(page, [cx - 75 * unit, cy]);
+    assert.ok(r > 150 && g < 110 && b < 110, `red on the ring: ${[r, g, b]}`);
+  }));
+
+test('the limits are typed in; a bad one is refused with the core’s message and the piece kept', () =>
+  runApp(session, {}, async ({ page }) => {
+    await openFile(page, CROSSING, 'crossing.json');
+    await page.waitForFunction(() => document.querySelectorAll('#warning-list .warning').length === 2);
+    // Raise the speed limit past Cy's 4 m/s: only the pair is left.
+    await page.click('#speed-limit');
+    await page.fill('#speed-limit', '');
+    await page.keyboard.type('4.5');
+    await page.keyboard.press('Tab');
+    await settle(page);
+    await page.waitForFunction(() => document.querySelectorAll('#warning-list .warning').length === 1);
+    assert.equal((await state(page)).limits.speed, 4.5);
+    assert.match(await statusText(page), /faster than 4\.5 m\/s/);
+    // 0.3 m apart is not too close for Ana and Bo at 0.4 m.
+    await page.click('#spacing-limit');
+    await page.fill('#spacing-limit', '');
+    await page.keyboard.type('0.3');
+    await page.keyboard.press('Enter');
+    await settle(page);
+    await page.waitForFunction(() => document.querySelectorAll('#warning-list .warning').length === 0);
+    assert.match(await page.textContent('#warning-summary'), /^No pair closer than 0\.3 m, nobody faster than 4\.5 m\/s \(fastest: 4\.00 m\/s\)\.$/);
+    const before = await state(page);
+    await page.fill('#spacing-limit', '0');
+    await page.keyboard.press('Enter');
+    assert.equal(await statusText(page), 'limits.spacing: must be in (0, 1000] metres. The limit stays at 0.3.');
+    assert.equal(await page.inputValue('#spacing-limit'), '0.3');
+    assert.deepEqual(await state(page), before);
+  }));
+
+test('at phone width (390 px) the timeline, the warnings and the exports are in reach and work', () =>
+  runApp(session, { contextOptions: { viewport: { width: 390, height: 844 }, hasTouch: true } }, async ({ page }) => {
+    await openFile(page, CROSSING, 'crossing.json');
+    await page.waitForFunction(() => document.querySelectorAll('#warning-list .warning').length === 2);
+    const width = await page.evaluate(() => document.documentElement.scrollWidth);
+    assert.ok(width <= 390, `nothing wider than the phone (${width} px)`);
+    for (const selector of ['#count-label', '#keyframes', '#tempo', '#warning-list .warning', '#export-csv', '#export-cues']) {
+      const box = await page.locator(selector).first().boundingBox();
+      assert.ok(box && box.x >= 0 && box.x + box.width <= 390 && box.width > 0, `${selector} inside the phone's width: ${JSON.stringify(box)}`);
+    }
+    await page.locator('#warning-list .warning').first().tap();
+    await settle(page);
+    assert.deepEqual((await selection(page)).dancers, [0, 1]);
+    assert.match(await page.textContent('#count-label'), /^1-5 · 2\.0 s$/);
+    const [download] = await Promise.all([page.waitForEvent('download'), page.locator('#export-csv').tap()]);
+    assert.equal(download.suggestedFilename(), 'crossing-places.csv');
+  }));

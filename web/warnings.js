@@ -1,0 +1,156 @@
+// warnings.js: the spacing and speed warnings of the dance drawn (the core's checks, src/core/checks.h,
+// the same as `samba-choreo check` gives): every pair closer than the spacing limit at its closest,
+// every dancer faster than the speed limit at its fastest, listed with the dancers and the time;
+// clicking one shows that time and selects those dancers, and marks the place on the stage (a red
+// ring of the limit's size, dashed for a speed). Each is marked on the timeline (a red tick). The limits are the piece's
+// (`limits`, metres and metres per second), set here; the core checks a limit typed in.
+import { positionAt } from './curves.js';
+import { dancerName } from './dancers.js';
+import { rules } from './rules.js';
+import { SambaError } from './samba.js';
+import { timeLabel } from './timing.js';
+
+const MARK_COLOR = '#d0021b';
+
+export function limitsOf(choreography) {
+  return { ...rules().defaultLimits, ...choreography.limits };
+}
+
+// The words of a warning, as text (names are the user's and reach the page only as text).
+export function describeWarning(choreography, warning) {
+  if (warning.dancers) {
+    const [a, b] = warning.dancers;
+    return `${dancerName(choreography, a)} and ${dancerName(choreography, b)}: ${warning.distance.toFixed(2)} m apart at ${timeLabel(choreography, warning.t)}`;
+  }
+  const middle = (warning.t[0] + warning.t[1]) / 2;
+  return `${dancerName(choreography, warning.dancer)}: ${warning.speed.toFixed(2)} m/s (${warning.perCount.toFixed(2)} m a count) at ${timeLabel(choreography, middle)}`;
+}
+
+// The time a warning is about: the closest approach, or the middle of the fastest step.
+export const warningTime = (warning) => (warning.dancers ? warning.t : (warning.t[0] + warning.t[1]) / 2);
+
+export const warningDancers = (warning) => warning.dancers ?? [warning.dancer];
+
+export function attachWarnings(elements, editor, stage, validator) {
+  const { warningList, warningSummary, spacingLimit, speedLimit, keyframes: track } = elements;
+  let checked = { result: null, choreography: null };
+  let report = null; // the core's checks of the result drawn
+  let chosen = null; // the warning last clicked
+
+  const warnings = () => (report ? [...report.spacing, ...report.speed] : []);
+
+  function showLimits() {
+    const limits = limitsOf(editor.choreography);
+    if (document.activeElement !== spacingLimit) spacingLimit.value = String(limits.spacing);
+    if (document.activeElement !== speedLimit) speedLimit.value = String(limits.speed);
+  }
+
+  function renderList() {
+    const { choreography } = editor;
+    const list = warnings();
+    warningSummary.textContent = !report
+      ? 'Checked once the paths are computed.'
+      : list.length === 0
+        ? `No pair closer than ${limitsOf(choreography).spacing} m, nobody faster than ${limitsOf(choreography).speed} m/s (fastest: ${report.fastest.speed.toFixed(2)} m/s).`
+        : `${report.spacing.length} too close, ${report.speed.length} too fast.`;
+    warningList.replaceChildren(
+      ...list.map((warning, k) => {
+        const item = document.createElement('li');
+        const button = document.createElement('button');
+        button.type = 'button';
+        button.className = warning.dancers ? 'warning spacing' : 'warning speed';
+        button.textContent = describeWarning(choreography, warning);
+        button.addEventListener('click', () => {
+          chosen = k;
+          editor.setTime(warningTime(warning));
+          editor.select(warningDancers(warning));
+          stage.requestDraw();
+        });
+        item.append(button);
+        return item;
+      }),
+    );
+    track.querySelectorAll('.warning-mark').forEach((mark) => mark.remove());
+    list.forEach((warning) => {
+      const mark = document.createElement('div');
+      mark.className = 'warning-mark';
+      mark.style.left = `${warningTime(warning) * 100}%`;
+      mark.title = describeWarning(choreography, warning);
+      track.append(mark);
+    });
+  }
+
+  // Checks the result drawn when it or the piece changed since the last check.
+  function check() {
+    const result = stage.usableResult;
+    const { choreography } = editor;
+    if (result === checked.result && choreography === checked.choreography) return;
+    checked = { result, choreography };
+    chosen = null;
+    try {
+      report = result ? validator.check(choreography, result) : null;
+    } catch (error) {
+      report = null;
+      if (!(error instanceof SambaError)) throw error;
+    }
+    renderList();
+  }
+
+  // The mark of the warning clicked on the stage, drawn over each drawing (marks of every warning
+  // would hide the dancers' own in a crowded piece).
+  function drawMarks() {
+    const result = stage.usableResult;
+    if (!report || !result) return;
+    const { context, ratio } = stage.renderer;
+    const { view } = stage;
+    const metresPerUnit = report.units.metresPerFileUnit;
+    context.save();
+    context.setTransform(ratio, 0, 0, ratio, 0, 0);
+    context.strokeStyle = MARK_COLOR;
+    warnings().forEach((warning, k) => {
+      if (k !== chosen) return;
+      const dancers = warningDancers(warning);
+      const t = warningTime(warning);
+      const places = dancers.map((i) => positionAt(result.frames, result.n, i, t, result.times));
+      const centre = [places.reduce((sum, p) => sum + p[0], 0) / places.length, places.reduce((sum, p) => sum + p[1], 0) / places.length];
+      const [x, y] = view.toCanvas(centre);
+      const radius = Math.max((limitsOf(editor.choreography).spacing / metresPerUnit / 2) * view.scale, 10);
+      context.lineWidth = 3;
+      context.setLineDash(warning.dancers ? [] : [4, 3]);
+      context.beginPath();
+      context.arc(x, y, radius, 0, 2 * Math.PI);
+      context.stroke();
+    });
+    context.restore();
+  }
+
+  stage.afterDraw.push(() => {
+    check();
+    drawMarks();
+  });
+  editor.listen((changes) => {
+    if (changes.choreography) showLimits();
+  });
+  showLimits();
+  renderList();
+
+  // A limit typed in: checked by the core; a bad one is refused with its message and put back.
+  function setLimit(input, field) {
+    const value = Number(input.value);
+    const next = { ...editor.choreography, limits: { ...limitsOf(editor.choreography), [field]: input.value.trim() === '' ? NaN : value } };
+    try {
+      validator.validate(JSON.stringify(next, (key, v) => (Number.isNaN(v) ? 'not a number' : v)));
+    } catch (error) {
+      editor.warn(`${error.message}. The limit stays at ${limitsOf(editor.choreography)[field]}.`);
+      input.value = String(limitsOf(editor.choreography)[field]);
+      return;
+    }
+    if (value === limitsOf(editor.choreography)[field]) return;
+    editor.commit(next);
+    editor.say(field === 'spacing' ? `Warning of dancers closer than ${value} m.` : `Warning of dancers faster than ${value} m/s.`);
+  }
+  spacingLimit.addEventListener('change', () => setLimit(spacingLimit, 'spacing'));
+  speedLimit.addEventListener('change', () => setLimit(speedLimit, 'speed'));
+
+  return { report: () => report };
+}

@@ -91,7 +91,18 @@ function droneShow() {
     }
   });
   const leftToRight = (a, b) => a[0] - b[0] || a[1] - b[1];
-  return withDefaults({ start: grid, end: heart.sort(leftToRight), links: [], settings: { radius: 40 } });
+  return withDefaults({
+    start: grid,
+    end: heart.sort(leftToRight),
+    links: [],
+    settings: { radius: 40 },
+    // Two file units to the metre: the drones stand 6 x 2.5 m apart on the ground and about 1.2 m
+    // apart along the heart's outlines, which the heart's minute of flight at 60 bpm reaches at a
+    // few metres per second; warned below 1 m and above 8 m/s, as drone shows are.
+    stage: { width: 250, depth: 250, unit: 'm', audience: 'none', scale: 2, corner: [150, 20] },
+    timing: { tempo: 60, counts: 60 },
+    limits: { spacing: 1, speed: 8 },
+  });
 }
 
 export const EXAMPLES = [

@@ -5,6 +5,7 @@
 // Names reach the page as text only.
 import { positionAt, sampleTrajectories } from './curves.js';
 import { dancerColor, dancerName } from './dancers.js';
+import { downloadBlob } from './files.js';
 import { formationTime, formationsInOrder } from './state.js';
 import { paintStage, stageBox } from './stage-units.js';
 import { countAt, countLabel, secondsAt, timingOf } from './timing.js';
@@ -117,15 +118,6 @@ export function stagePng(choreography, result, stage) {
   return new Promise((resolve) => canvas.toBlob(resolve, 'image/png'));
 }
 
-function download(blob, name) {
-  const url = URL.createObjectURL(blob);
-  const link = document.createElement('a');
-  link.href = url;
-  link.download = name;
-  link.click();
-  setTimeout(() => URL.revokeObjectURL(url), 0);
-}
-
 // One article per dancer: the places at each formation, and the path drawn small.
 export function cueSheets(container, choreography, result, stage) {
   const timing = timingOf(choreography);
@@ -190,20 +182,26 @@ export function attachExports(elements, editor, stage, floor) {
   exportCsv.addEventListener('click', () => {
     const got = ready();
     if (!got) return;
-    download(new Blob([placesCsv(editor.choreography, got.result, got.floorStage)], { type: 'text/csv' }), `${base()}-places.csv`);
+    downloadBlob(new Blob([placesCsv(editor.choreography, got.result, got.floorStage)], { type: 'text/csv' }), `${base()}-places.csv`);
     editor.say('Saved every dancer’s place at every count as a CSV file.');
   });
   exportSvg.addEventListener('click', () => {
     const got = ready();
     if (!got) return;
     const text = new XMLSerializer().serializeToString(stageSvg(editor.choreography, got.result, got.floorStage));
-    download(new Blob([text], { type: 'image/svg+xml' }), `${base()}.svg`);
+    downloadBlob(new Blob([text], { type: 'image/svg+xml' }), `${base()}.svg`);
     editor.say('Saved the stage and the paths as an SVG picture.');
   });
   exportPng.addEventListener('click', async () => {
     const got = ready();
     if (!got) return;
-    download(await stagePng(editor.choreography, got.result, got.floorStage), `${base()}.png`);
+    const png = await stagePng(editor.choreography, got.result, got.floorStage);
+    // toBlob gives null when the browser cannot encode the picture (out of memory).
+    if (!png) {
+      editor.warn('The PNG picture could not be made: try the SVG one.');
+      return;
+    }
+    downloadBlob(png, `${base()}.png`);
     editor.say(`Saved the stage and the paths as a PNG picture, ${PNG_WIDTH} pixels wide.`);
   });
   exportCues.addEventListener('click', () => {

@@ -15,14 +15,19 @@ export function fileNameFor(title) {
 }
 
 export function saveFile(choreography, filename) {
-  const blob = new Blob([JSON.stringify(choreography, null, 2) + '\n'], { type: 'application/json' });
+  downloadBlob(new Blob([JSON.stringify(choreography, null, 2) + '\n'], { type: 'application/json' }), filename);
+}
+
+// Hands a blob to the browser as a download called `filename`. The browser reads the object URL
+// after the click's task, at its own pace (a large picture under load takes a while): revoked at
+// once, the download can come out cut short, so the URL is kept for a minute.
+export function downloadBlob(blob, filename) {
   const url = URL.createObjectURL(blob);
   const link = document.createElement('a');
   link.href = url;
   link.download = filename;
   link.click();
-  // The download has started from the click; the object URL is no longer needed after this task.
-  setTimeout(() => URL.revokeObjectURL(url), 0);
+  setTimeout(() => URL.revokeObjectURL(url), 60000);
 }
 
 // The text of a file the user picked, refused when it is too large to be a choreography.

@@ -91,7 +91,7 @@ async function start() {
   const timing = attachTiming(elements, editor, core);
   attachPlayback(stage, editor, elements.play, timing.duration);
   const audio = attachAudio(elements, editor, stage, core);
-  const warnings = attachWarnings(elements, editor, stage, core);
+  const warnings = attachWarnings(elements, editor, stage, core, reader);
   attachExports(elements, editor, stage, floor.current);
   const roster = attachRoster(elements, editor, () => solving.settled());
   const deleteSelected = attachDeleteConfirmation(elements, editor);
@@ -137,7 +137,7 @@ async function start() {
     drawnNames: () => structuredClone(stage.drawnNames),
     // Resolves once every requested computation has been answered and drawn, and the address
     // holds the piece.
-    settled: () => solving.settled().then(() => address.written()),
+    settled: () => solving.settled().then(() => Promise.all([address.written(), warnings.settled()])),
     // Times from an edit to the first drawing of its paths, and to the steadied choreography's.
     stats: () => ({
       editToDrawMilliseconds: timings.samples.at(-1)?.fromEvent ?? null,

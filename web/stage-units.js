@@ -5,6 +5,7 @@
 // of least x and y at `corner`, `scale` file units to the unit. A piece without a stage is shown on
 // the one the core fits to it (src/core/stage.h), asked for once when the piece is opened.
 import { SambaError } from './samba.js';
+import { placesBox } from './view.js';
 
 export const PRESETS = Object.freeze([
   { id: 'dance', label: 'Dance stage, 12 × 8 m', stage: { width: 12, depth: 8, unit: 'm', audience: 'bottom', scale: 50 } },
@@ -33,10 +34,8 @@ export function describeStage({ width, depth, unit, audience }) {
 
 // A preset's stage centred on the piece's places.
 export function placedStage(choreography, preset) {
-  const points = [...choreography.start, ...choreography.end, ...(choreography.formations ?? []).flatMap((f) => f.at), ...choreography.pins.map((p) => p.at)];
-  const xs = points.map((p) => p[0]);
-  const ys = points.map((p) => p[1]);
-  const centre = [(Math.min(...xs) + Math.max(...xs)) / 2, (Math.min(...ys) + Math.max(...ys)) / 2];
+  const box = placesBox(choreography);
+  const centre = [(box.left + box.right) / 2, (box.top + box.bottom) / 2];
   const { width, depth, scale } = preset.stage;
   return { ...preset.stage, corner: [centre[0] - (width * scale) / 2, centre[1] - (depth * scale) / 2] };
 }

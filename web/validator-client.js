@@ -1,7 +1,8 @@
-// validator-client.js: the core's validator (samba.js's validate) in a worker of its own, so that
-// reading a large link or file (seconds at 10,000 dancers) never blocks the page. validate(text)
-// resolves to {choreography, cost} or rejects with a SambaError saying what is wrong; a worker that
-// fails is replaced and its requests refused.
+// validator-client.js: the core's validator and checks (samba.js's validate and check) in a worker
+// of its own, so that reading a large link or file or checking a crowd (seconds at 10,000 dancers)
+// never blocks the page. validate(text) resolves to {choreography, cost}, check(...) to {checks,
+// totals}, or they reject with a SambaError saying what is wrong; a worker that fails is replaced
+// and its requests refused.
 import { SambaError } from './samba.js';
 
 const startWorker = () => new Worker(new URL('./worker.js', import.meta.url), { type: 'module' });
@@ -16,11 +17,11 @@ export class ValidatorClient {
 
   start() {
     const worker = this.createWorker();
-    worker.onmessage = ({ data: { id, ok, message, choreography, cost } }) => {
+    worker.onmessage = ({ data: { id, ok, message, ...answer } }) => {
       const request = this.pending.get(id);
       if (!request) return;
       this.pending.delete(id);
-      if (ok) request.resolve({ choreography, cost });
+      if (ok) request.resolve(answer);
       else request.reject(new SambaError(message));
     };
     worker.onerror = (event) => {
@@ -36,10 +37,21 @@ export class ValidatorClient {
 
   validate(text) {
     if (typeof text !== 'string') return Promise.reject(new SambaError('a choreography must be given as JSON text'));
+    return this.ask({ validate: text });
+  }
+
+  // The spacing and speed checks of a result ({frames, times} as solveFlat gives them) of a valid
+  // choreography: resolves to {checks, totals}, checks as samba.js's check gives them but with
+  // only the first `most` warnings of each kind, totals: {spacing, speed}, how many there are.
+  check(choreography, { frames, times }, most) {
+    return this.ask({ check: { choreography, frames, times, most } });
+  }
+
+  ask(request) {
     const id = this.nextId++;
     return new Promise((resolve, reject) => {
       this.pending.set(id, { resolve, reject });
-      this.worker.postMessage({ id, validate: text });
+      this.worker.postMessage({ id, ...request });
     });
   }
 }

@@ -61,7 +61,12 @@ export class ViewTransform {
 // top, right, bottom}) and every place of it (start, end, key formations, pins), so nothing opens
 // out of view.
 export function contentBox(choreography, stage) {
-  const box = { left: stage.left ?? 0, top: stage.top ?? 0, right: stage.right ?? stage.width, bottom: stage.bottom ?? stage.height };
+  return placesBox(choreography, { left: stage.left ?? 0, top: stage.top ?? 0, right: stage.right ?? stage.width, bottom: stage.bottom ?? stage.height });
+}
+
+// The box of every place of a choreography (start, end, key formations, pins), grown from `box` (by
+// default empty). A loop, not Math.min(...places): a crowd's places overflow the call stack.
+export function placesBox(choreography, box = { left: Infinity, top: Infinity, right: -Infinity, bottom: -Infinity }) {
   const include = ([x, y]) => {
     box.left = Math.min(box.left, x);
     box.right = Math.max(box.right, x);

@@ -11,6 +11,9 @@ import { SambaError } from './samba.js';
 import { timeLabel } from './timing.js';
 
 const MARK_COLOR = '#d0021b';
+// A crowd packed tighter than the limit has a warning for most of its pairs: the list and the
+// timeline's ticks show the first ones of each kind, the summary counts them all.
+const MOST_LISTED = 100;
 
 export function limitsOf(choreography) {
   return { ...rules().defaultLimits, ...choreography.limits };
@@ -31,13 +34,17 @@ export const warningTime = (warning) => (warning.dancers ? warning.t : (warning.
 
 export const warningDancers = (warning) => warning.dancers ?? [warning.dancer];
 
-export function attachWarnings(elements, editor, stage, validator) {
+// core: the page's own module (samba.js's Solver), for limits typed in; reader: the worker that
+// checks (validator-client.js).
+export function attachWarnings(elements, editor, stage, core, reader) {
   const { warningList, warningSummary, spacingLimit, speedLimit, keyframes: track } = elements;
   let checked = { result: null, choreography: null };
-  let report = null; // the core's checks of the result drawn
-  let chosen = null; // the warning last clicked
+  let report = null; // the core's checks of the result drawn, its lists cut to MOST_LISTED each
+  let totals = null; // {spacing, speed}: how many warnings of each the checks found
+  let chosen = null; // the warning last clicked (one of report's)
 
-  const warnings = () => (report ? [...report.spacing, ...report.speed] : []);
+  // The warnings listed: the first MOST_LISTED of each kind.
+  const listed = () => (report ? [...report.spacing, ...report.speed] : []);
 
   function showLimits() {
     const limits = limitsOf(editor.choreography);
@@ -47,21 +54,23 @@ export function attachWarnings(elements, editor, stage, validator) {
 
   function renderList() {
     const { choreography } = editor;
-    const list = warnings();
+    const list = listed();
+    const total = totals ? totals.spacing + totals.speed : 0;
     warningSummary.textContent = !report
       ? 'Checked once the paths are computed.'
-      : list.length === 0
+      : total === 0
         ? `No pair closer than ${limitsOf(choreography).spacing} m, nobody faster than ${limitsOf(choreography).speed} m/s (fastest: ${report.fastest.speed.toFixed(2)} m/s).`
-        : `${report.spacing.length} too close, ${report.speed.length} too fast.`;
+        : `${totals.spacing} too close, ${totals.speed} too fast.`;
+    if (list.length < total) warningSummary.textContent += ` The first ${MOST_LISTED} of each are listed.`;
     warningList.replaceChildren(
-      ...list.map((warning, k) => {
+      ...list.map((warning) => {
         const item = document.createElement('li');
         const button = document.createElement('button');
         button.type = 'button';
         button.className = warning.dancers ? 'warning spacing' : 'warning speed';
         button.textContent = describeWarning(choreography, warning);
         button.addEventListener('click', () => {
-          chosen = k;
+          chosen = warning;
           editor.setTime(warningTime(warning));
           editor.select(warningDancers(warning));
           stage.requestDraw();
@@ -80,47 +89,65 @@ export function attachWarnings(elements, editor, stage, validator) {
     });
   }
 
-  // Checks the result drawn when it or the piece changed since the last check.
+  // Checks the result drawn when it or the piece changed since the last check, in the reader's
+  // worker (a crowd's checks take seconds): one check at a time, then the newest one asked for.
+  let checking = false;
+  let answered = Promise.resolve(); // settles once the newest result drawn is checked and listed
   function check() {
     const result = stage.usableResult;
     const { choreography } = editor;
     if (result === checked.result && choreography === checked.choreography) return;
     checked = { result, choreography };
     chosen = null;
+    if (!checking) answered = checkNewest();
+  }
+
+  async function checkNewest() {
+    checking = true;
     try {
-      report = result ? validator.check(choreography, result) : null;
-    } catch (error) {
-      report = null;
-      if (!(error instanceof SambaError)) throw error;
+      for (;;) {
+        const asked = checked;
+        const answer = asked.result
+          ? await reader.check(asked.choreography, asked.result, MOST_LISTED).catch((error) => {
+              if (!(error instanceof SambaError)) throw error;
+              return { checks: null, totals: null };
+            })
+          : { checks: null, totals: null };
+        if (asked !== checked) continue;
+        report = answer.checks;
+        totals = answer.totals;
+        renderList();
+        stage.requestDraw();
+        return;
+      }
+    } finally {
+      checking = false;
     }
-    renderList();
   }
 
   // The mark of the warning clicked on the stage, drawn over each drawing (marks of every warning
   // would hide the dancers' own in a crowded piece).
   function drawMarks() {
     const result = stage.usableResult;
-    if (!report || !result) return;
+    if (!report || !result || chosen === null) return;
     const { context, ratio } = stage.renderer;
     const { view } = stage;
     const metresPerUnit = report.units.metresPerFileUnit;
     context.save();
     context.setTransform(ratio, 0, 0, ratio, 0, 0);
     context.strokeStyle = MARK_COLOR;
-    warnings().forEach((warning, k) => {
-      if (k !== chosen) return;
-      const dancers = warningDancers(warning);
-      const t = warningTime(warning);
-      const places = dancers.map((i) => positionAt(result.frames, result.n, i, t, result.times));
-      const centre = [places.reduce((sum, p) => sum + p[0], 0) / places.length, places.reduce((sum, p) => sum + p[1], 0) / places.length];
-      const [x, y] = view.toCanvas(centre);
-      const radius = Math.max((limitsOf(editor.choreography).spacing / metresPerUnit / 2) * view.scale, 10);
-      context.lineWidth = 3;
-      context.setLineDash(warning.dancers ? [] : [4, 3]);
-      context.beginPath();
-      context.arc(x, y, radius, 0, 2 * Math.PI);
-      context.stroke();
-    });
+    const warning = chosen;
+    const dancers = warningDancers(warning);
+    const t = warningTime(warning);
+    const places = dancers.map((i) => positionAt(result.frames, result.n, i, t, result.times));
+    const centre = [places.reduce((sum, p) => sum + p[0], 0) / places.length, places.reduce((sum, p) => sum + p[1], 0) / places.length];
+    const [x, y] = view.toCanvas(centre);
+    const radius = Math.max((limitsOf(editor.choreography).spacing / metresPerUnit / 2) * view.scale, 10);
+    context.lineWidth = 3;
+    context.setLineDash(warning.dancers ? [] : [4, 3]);
+    context.beginPath();
+    context.arc(x, y, radius, 0, 2 * Math.PI);
+    context.stroke();
     context.restore();
   }
 
@@ -139,7 +166,7 @@ export function attachWarnings(elements, editor, stage, validator) {
     const value = Number(input.value);
     const next = { ...editor.choreography, limits: { ...limitsOf(editor.choreography), [field]: input.value.trim() === '' ? NaN : value } };
     try {
-      validator.validate(JSON.stringify(next, (key, v) => (Number.isNaN(v) ? 'not a number' : v)));
+      core.validate(JSON.stringify(next, (key, v) => (Number.isNaN(v) ? 'not a number' : v)));
     } catch (error) {
       editor.warn(`${error.message}. The limit stays at ${limitsOf(editor.choreography)[field]}.`);
       input.value = String(limitsOf(editor.choreography)[field]);
@@ -152,5 +179,5 @@ export function attachWarnings(elements, editor, stage, validator) {
   spacingLimit.addEventListener('change', () => setLimit(spacingLimit, 'spacing'));
   speedLimit.addEventListener('change', () => setLimit(speedLimit, 'speed'));
 
-  return { report: () => report };
+  return { report: () => report, settled: () => answered };
 }

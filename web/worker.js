@@ -11,7 +11,9 @@
 // Also receives {id, validate: text} (the text of a link or a file): answers {id, ok: true,
 // choreography, cost} (samba.js's validate, without the stage, timing and limits the text did not
 // give) or {id, ok: false, message}; reading 10,000 dancers takes seconds, which the page's own
-// thread must not spend.
+// thread must not spend. And {id, check: {choreography, frames, times, most}}: answers {id, ok:
+// true, checks, totals} (see check below) or {id, ok: false, message}; checking a crowd takes as
+// long.
 //
 // For the browser tests a request may carry `fault`, which makes this worker fail as a real one
 // can: 'throw' (an error escapes the worker), 'hang' (it never answers), 'memory' (the module's
@@ -73,9 +75,29 @@ async function validate(id, text) {
   }
 }
 
-self.onmessage = ({ data: { id, choreography, fault, validate: text } }) => {
+// The spacing and speed checks of a result (samba.js's check), their lists cut to their first
+// `most` warnings each: a crowd packed tighter than the limit has a warning for nearly every pair,
+// which the page lists only the first of. totals: how many of each there are.
+async function check(id, { choreography, frames, times, most }) {
+  try {
+    const solver = await solverReady;
+    const checks = solver.check(choreography, { frames, times });
+    const totals = { spacing: checks.spacing.length, speed: checks.speed.length };
+    checks.spacing = checks.spacing.slice(0, most);
+    checks.speed = checks.speed.slice(0, most);
+    self.postMessage({ id, ok: true, checks, totals });
+  } catch (error) {
+    self.postMessage({ id, ok: false, message: error instanceof SambaError ? error.message : `the checks failed: ${error?.message ?? error}` });
+  }
+}
+
+self.onmessage = ({ data: { id, choreography, fault, validate: text, check: checked } }) => {
   if (text !== undefined) {
     validate(id, text);
+    return;
+  }
+  if (checked !== undefined) {
+    check(id, checked);
     return;
   }
   // Thrown here, outside any promise, an error reaches the page's worker.onerror as a real one does.

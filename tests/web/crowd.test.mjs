@@ -27,8 +27,7 @@ test('a piece of 5000 dancers opens and plays', { timeout: 300000 }, () =>
 
 test('a drone of the 1000-drone example follows a drag', { timeout: 300000 }, () =>
   runApp(session, {}, async ({ page }) => {
-    const { piece, dancer, moved } = await dragDrone(page);
+    const { piece, target, scale, moved } = await dragDrone(page);
     assert.equal(piece.start.length, 1000);
-    const start = piece.end[dancer];
-    assert.ok(Math.hypot(moved[0] - (start[0] - 40), moved[1] - (start[1] - 20)) < 3, `dragged to ${moved}`);
+    assert.ok(Math.hypot(moved[0] - target[0], moved[1] - target[1]) * scale < 3, `dragged to ${moved}, let go at ${target}`);
   }));

@@ -73,5 +73,8 @@ export async function dragDrone(page) {
   }
   await page.mouse.up();
   await settle(page);
-  return { piece, dancer, moved: (await state(page)).end[dancer], longTasks: await page.evaluate(() => window.longTasks) };
+  // Where the pointer let go, in file units.
+  const { scale } = await page.evaluate(() => window.sambaApp.view());
+  const target = [piece.end[dancer][0] - 40 / scale, piece.end[dancer][1] - 20 / scale];
+  return { piece, dancer, target, scale, moved: (await state(page)).end[dancer], longTasks: await page.evaluate(() => window.longTasks) };
 }

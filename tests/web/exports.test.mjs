@@ -53,7 +53,10 @@ test('SVG and PNG pictures decode and show the paths', () =>
   runApp(session, {}, async ({ page }) => {
     await openFile(page, PIECE, 'three.json');
     const svg = await downloadOf(page, '#export-svg');
-    const found = await page.evaluate(async (text) => {
+    // Decoded in a blank page of its own: the app's Content-Security-Policy loads no images from
+    // blob: addresses, and a picture saved is opened elsewhere anyway.
+    const viewer = await page.context().newPage();
+    const found = await viewer.evaluate(async (text) => {
       const doc = new DOMParser().parseFromString(text, 'image/svg+xml');
       const image = new Image();
       image.src = URL.createObjectURL(new Blob([text], { type: 'image/svg+xml' }));
@@ -70,6 +73,7 @@ test('SVG and PNG pictures decode and show the paths', () =>
         width: image.naturalWidth,
       };
     }, svg.bytes.toString('utf8'));
+    await viewer.close();
     assert.deepEqual(found, { errors: 0, paths: 3, starts: 3, ends: 3, first: '100,100', last: '500,100', colour: '#dd3333', width: found.width });
     assert.ok(found.width > 0, 'the SVG decodes to a picture');
 

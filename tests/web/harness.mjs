@@ -106,6 +106,13 @@ export async function openFile(page, contents, name = 'piece.json') {
   await settle(page);
 }
 
+// Clicks the stage where nothing is drawn: just inside the canvas's lower left corner (a fitted view
+// keeps a margin around the stage and the places).
+export async function clickEmptyStage(page) {
+  const box = await page.locator('#stage').boundingBox();
+  await page.mouse.click(box.x + 4, box.y + box.height - 4);
+}
+
 // Drags with the mouse from one stage point to another in `steps` pointer moves.
 export async function mouseDrag(page, from, to, { steps = 10, whileDragging } = {}) {
   const [x0, y0] = await toScreen(page, from);
@@ -141,14 +148,24 @@ export async function pixelAt(page, [x, y]) {
   }, [x, y]);
 }
 
-// Where to look for a mark's fill: its label (initials or number) is drawn at its centre, so a point
-// below the label, inside the shape ('start', 'end', 'figure' or 'key'), in CSS pixels.
-const FILL_OFFSETS = { start: [0, 6], end: [0, 6.5], figure: [0, 6.5], key: [-7, 5] };
+// Where to look for a mark's fill, given its radius r (hit-test.js's markRadius: it shrinks as the
+// view zooms out): its label (initials or number) is drawn at its centre, so a point below the
+// label, inside the shape ('start', 'end', 'figure' or 'key'), in CSS pixels.
+const FILL_OFFSETS = {
+  start: (r) => [0, r / 2],
+  end: (r) => [0, r / 2 + 1.5],
+  figure: (r) => [0, r / 2 + 1.5],
+  key: (r) => [-0.64 * r, 0.45 * r],
+};
 
 // The colour of a dancer's mark of `kind` drawn at a stage point, as [r, g, b].
 export async function markPixel(page, point, kind) {
   const [x, y] = await toScreen(page, point);
-  const [dx, dy] = FILL_OFFSETS[kind];
+  const radius = await page.evaluate(async () => {
+    const { markRadius } = await import('./hit-test.js');
+    return markRadius(window.sambaApp.view().scale);
+  });
+  const [dx, dy] = FILL_OFFSETS[kind](radius);
   return pixelAt(page, [x + dx, y + dy]);
 }
 

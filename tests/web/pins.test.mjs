@@ -7,7 +7,7 @@ import { readFile } from 'node:fs/promises';
 import { after, before, test } from 'node:test';
 
 import { fragmentOf } from './fragments.mjs';
-import { close, dancerRgb, launch, loadExample, mouseDrag, near, pixelAt, placeAt, result, runApp, settle, state, statusText, toScreen } from './harness.mjs';
+import { clickEmptyStage, close, dancerRgb, launch, loadExample, mouseDrag, near, pixelAt, placeAt, result, runApp, settle, state, statusText, toScreen } from './harness.mjs';
 
 let session;
 before(async () => {
@@ -102,8 +102,7 @@ test('a pin is dragged again, selected by a click and deleted with the Delete ke
     assert.ok(near(moved.pins[0].at, second), `moved to ${moved.pins[0].at}`);
 
     // Click elsewhere, then on the diamond: it is selected; Delete removes it.
-    const [ex, ey] = await toScreen(page, [60, 460]);
-    await page.mouse.click(ex, ey);
+    await clickEmptyStage(page);
     assert.equal((await selection(page)).pin, null);
     const [px, py] = await toScreen(page, moved.pins[0].at);
     await page.mouse.click(px, py);

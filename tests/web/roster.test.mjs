@@ -4,7 +4,7 @@
 import assert from 'node:assert/strict';
 import { after, before, test } from 'node:test';
 
-import { close, launch, loadExample, nameField, openFile, runApp, selection, settle, SIX, state, statusText, toScreen } from './harness.mjs';
+import { clickEmptyStage, close, launch, loadExample, nameField, openFile, runApp, selection, settle, SIX, state, statusText, toScreen } from './harness.mjs';
 
 let session;
 before(async () => {
@@ -36,7 +36,7 @@ test('a name goes to the dancer it was typed for, whether the field is left by a
     assert.deepEqual((await names(page)).slice(0, 3), ['Ana', 'Ben', ''], 'no "AnaBen"');
     // Enter went on to dancer 3's field: type and click the empty stage.
     await page.keyboard.type('Cleo');
-    await page.mouse.click(...(await toScreen(page, [60, 470])));
+    await clickEmptyStage(page);
     await settle(page);
     assert.deepEqual((await names(page)).slice(0, 4), ['Ana', 'Ben', 'Cleo', '']);
     // Each name is one undo step.
@@ -155,7 +155,7 @@ test('sections: a colour of their own for the selected dancers, selected togethe
     const { dancers } = await state(page);
     assert.ok(dancers[1].color && dancers[1].color === dancers[3].color, 'one colour for both');
     assert.ok(dancers.every(({ color }, i) => (i === 1 || i === 3 ? true : color === '')));
-    await page.mouse.click(...(await toScreen(page, [60, 470])));
+    await clickEmptyStage(page);
     assert.deepEqual((await selection(page)).dancers, []);
     await page.locator('#section-list button', { hasText: 'Select' }).click();
     assert.deepEqual((await selection(page)).dancers, [1, 3]);

@@ -223,7 +223,8 @@ test('zoom with Ctrl+wheel about the pointer, pan with the wheel and Ctrl+arrows
       assert.ok(x > box.x && x < box.x + box.width && y > box.y && y < box.y + box.height, `${point} in view`);
     }
     const fitted = await page.evaluate(() => window.sambaApp.view());
-    const pointer = [box.x + box.width * 0.3, box.y + box.height * 0.6];
+    // Whole pixels: a mouse event's clientX and clientY are whole, whatever was asked.
+    const pointer = [Math.round(box.x + box.width * 0.3), Math.round(box.y + box.height * 0.6)];
     const under = await page.evaluate(([x, y]) => {
       const { scale, offset } = window.sambaApp.view();
       const canvas = document.getElementById('stage').getBoundingClientRect();

@@ -121,3 +121,33 @@ test('at phone width (390 px) the timeline, the warnings and the exports are in 
     const [download] = await Promise.all([page.waitForEvent('download'), page.locator('#export-csv').tap()]);
     assert.equal(download.suggestedFilename(), 'crossing-places.csv');
   }));
+
+// A block of 20 x 20 dancers 0.2 m apart (10 units at 50 to the metre) walks 2 m forward together:
+// every pair whose offset (dx, dy) in places has 0.2 sqrt(dx^2 + dy^2) < 0.75 m is too close the
+// whole time, thousands of pairs. They are all counted; the list and the timeline show the first
+// hundred, and the page stays responsive (the checks run in a worker).
+test('a block packed tighter than the limit: every pair counted, the first hundred listed', () =>
+  runApp(session, {}, async ({ page }) => {
+    const side = 20;
+    const start = [];
+    for (let r = 0; r < side; ++r) for (let c = 0; c < side; ++c) start.push([100 + 10 * c, 100 + 10 * r]);
+    const block = {
+      start,
+      end: start.map(([x, y]) => [x, y + 100]),
+      links: [],
+      settings: { motion: 'linear' },
+      stage: { width: 12, depth: 8 },
+      timing: { tempo: 120, counts: 8 },
+    };
+    let pairs = 0;
+    for (let dy = 0; dy < side; ++dy)
+      for (let dx = -(side - 1); dx < side; ++dx) {
+        if (dy === 0 && dx <= 0) continue;
+        if (0.2 * Math.hypot(dx, dy) < 0.75) pairs += (side - Math.abs(dx)) * (side - dy);
+      }
+    await openFile(page, block, 'block.json');
+    assert.equal(await page.textContent('#warning-summary'), `${pairs} too close, 0 too fast. The first 100 of each are listed.`);
+    assert.equal(await page.locator('#warning-list .warning').count(), 100);
+    assert.equal(await page.locator('#keyframes .warning-mark').count(), 100);
+    assert.equal((await page.evaluate(() => window.sambaApp.checks())).spacing.length, 100);
+  }));

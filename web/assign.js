@@ -13,15 +13,25 @@ function withPlacesOf(choreography, assigned) {
   return next;
 }
 
-export function attachAssign(button, editor, solver) {
-  button.addEventListener('click', () => {
+// reader: the worker that assigns (validator-client.js): a crowd takes seconds. While it works the
+// button is disabled; an edit made meanwhile wins, and the assignment is dropped with a message.
+export function attachAssign(button, editor, reader) {
+  let done = Promise.resolve();
+  async function assign() {
     const before = editor.choreography;
     const kept = [...editor.selection];
+    button.disabled = true;
     let answer;
     try {
-      answer = solver.assign(before, kept);
+      answer = await reader.assign(before, kept);
     } catch (error) {
       editor.warn(`The end places cannot be assigned: ${describe(error)}. Your piece is unchanged.`);
+      return;
+    } finally {
+      button.disabled = false;
+    }
+    if (editor.choreography !== before) {
+      editor.say('The piece changed while the end places were being assigned: nothing was reassigned. Assign again to do it.');
       return;
     }
     const keeping = kept.length > 0 ? ` ${dancersPhrase(before, kept)} kept ${kept.length === 1 ? 'its' : 'their'} places.` : '';
@@ -31,5 +41,10 @@ export function attachAssign(button, editor, solver) {
     }
     const drop = answer.travelBefore > 0 ? Math.round(100 * (1 - answer.travelAfter / answer.travelBefore)) : 0;
     editor.say(`Reassigned the end places: the total squared travel is ${drop}% less.${keeping} Undo puts them back.`);
+  }
+  button.addEventListener('click', () => {
+    done = assign();
   });
+  // Resolves once the last assignment asked for is answered and committed (for tests).
+  return { settled: () => done };
 }

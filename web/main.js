@@ -111,7 +111,7 @@ async function start() {
     pan: (dx, dy) => stage.pan(dx, dy),
   });
   elements.addDancer.addEventListener('click', () => editor.addDancer());
-  attachAssign(elements.assignPlaces, editor, core);
+  const assigning = attachAssign(elements.assignPlaces, editor, reader);
   elements.zoomIn.addEventListener('click', () => stage.zoomIn());
   elements.zoomOut.addEventListener('click', () => stage.zoomOut());
   elements.zoomFit.addEventListener('click', () => stage.fit());
@@ -137,7 +137,11 @@ async function start() {
     drawnNames: () => structuredClone(stage.drawnNames),
     // Resolves once every requested computation has been answered and drawn, and the address
     // holds the piece.
-    settled: () => solving.settled().then(() => Promise.all([address.written(), warnings.settled()])),
+    settled: () =>
+      assigning
+        .settled()
+        .then(() => solving.settled())
+        .then(() => Promise.all([address.written(), warnings.settled()])),
     // Times from an edit to the first drawing of its paths, and to the steadied choreography's.
     stats: () => ({
       editToDrawMilliseconds: timings.samples.at(-1)?.fromEvent ?? null,

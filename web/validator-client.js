@@ -1,8 +1,9 @@
-// validator-client.js: the core's validator and checks (samba.js's validate and check) in a worker
-// of its own, so that reading a large link or file or checking a crowd (seconds at 10,000 dancers)
-// never blocks the page. validate(text) resolves to {choreography, cost}, check(...) to {checks,
-// totals}, or they reject with a SambaError saying what is wrong; a worker that fails is replaced
-// and its requests refused.
+// validator-client.js: the core's validator, checks and assignment (samba.js's validate, check and
+// assign) in a worker of its own, so that reading a large link or file, checking a crowd or
+// assigning its places (seconds at thousands of dancers) never blocks the page. validate(text)
+// resolves to {choreography, cost}, check(...) to {checks, totals}, assign(...) to {choreography,
+// travelBefore, travelAfter}, or they reject with a SambaError saying what is wrong; a worker that
+// fails is replaced and its requests refused.
 import { SambaError } from './samba.js';
 
 const startWorker = () => new Worker(new URL('./worker.js', import.meta.url), { type: 'module' });
@@ -45,6 +46,12 @@ export class ValidatorClient {
   // only the first `most` warnings of each kind, totals: {spacing, speed}, how many there are.
   check(choreography, { frames, times }, most) {
     return this.ask({ check: { choreography, frames, times, most } });
+  }
+
+  // Who goes where: resolves to samba.js's assign(choreography, kept) answer, {choreography,
+  // travelBefore, travelAfter}.
+  assign(choreography, kept) {
+    return this.ask({ assign: { choreography, kept } });
   }
 
   ask(request) {

@@ -13,7 +13,8 @@
 // give) or {id, ok: false, message}; reading 10,000 dancers takes seconds, which the page's own
 // thread must not spend. And {id, check: {choreography, frames, times, most}}: answers {id, ok:
 // true, checks, totals} (see check below) or {id, ok: false, message}; checking a crowd takes as
-// long.
+// long. And {id, assign: {choreography, kept}}: answers {id, ok: true, choreography, travelBefore,
+// travelAfter} (samba.js's assign) or {id, ok: false, message}.
 //
 // For the browser tests a request may carry `fault`, which makes this worker fail as a real one
 // can: 'throw' (an error escapes the worker), 'hang' (it never answers), 'memory' (the module's
@@ -91,7 +92,21 @@ async function check(id, { choreography, frames, times, most }) {
   }
 }
 
-self.onmessage = ({ data: { id, choreography, fault, validate: text, check: checked } }) => {
+// Who goes where (samba.js's assign): seconds at a few thousand dancers.
+async function assign(id, { choreography, kept }) {
+  try {
+    const solver = await solverReady;
+    self.postMessage({ id, ok: true, ...solver.assign(choreography, kept) });
+  } catch (error) {
+    self.postMessage({ id, ok: false, message: error instanceof SambaError ? error.message : `the assignment failed: ${error?.message ?? error}` });
+  }
+}
+
+self.onmessage = ({ data: { id, choreography, fault, validate: text, check: checked, assign: assigned } }) => {
+  if (assigned !== undefined) {
+    assign(id, assigned);
+    return;
+  }
   if (text !== undefined) {
     validate(id, text);
     return;

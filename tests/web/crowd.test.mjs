@@ -1,13 +1,14 @@
 // crowd.test.mjs: the app with a crowd, as a person uses it. A piece of 5000 dancers opens from a
 // file and plays (from the keyboard) with the time moving forward drawing after drawing; a drone of
-// the 1000-drone example is dragged with the mouse and its place follows. How fast (drawings a
+// the 1000-drone example is dragged with the mouse and its place follows; the 1000 drones are
+// assigned their places while the page keeps drawing. How fast (drawings a
 // second, the main thread's long tasks) is measured by build-scripts/bench-crowd.mjs
 // (docs/benchmarks.md), not asserted here: timings on a shared machine are not a test's to judge.
 import assert from 'node:assert/strict';
 import { after, before, test } from 'node:test';
 
 import { dragDrone, measurePlayback, openBlock5000 } from './crowds.mjs';
-import { launch, runApp } from './harness.mjs';
+import { launch, loadExample, runApp, settle, state } from './harness.mjs';
 
 let session;
 before(async () => {
@@ -30,4 +31,31 @@ test('a drone of the 1000-drone example follows a drag', { timeout: 300000 }, ()
     const { piece, target, scale, moved } = await dragDrone(page);
     assert.equal(piece.start.length, 1000);
     assert.ok(Math.hypot(moved[0] - target[0], moved[1] - target[1]) * scale < 3, `dragged to ${moved}, let go at ${target}`);
+  }));
+
+// The assignment of 1000 drones takes a good part of a second: it runs in a worker, so the page
+// keeps drawing frames meanwhile, with the button disabled until the answer is in.
+test('assigning the 1000 drones leaves the page drawing', { timeout: 300000 }, () =>
+  runApp(session, {}, async ({ page }) => {
+    await loadExample(page, 'drone-show');
+    const before = await state(page);
+    await page.evaluate(() => {
+      window.framesWhileAssigning = 0;
+      window.disabledWhileAssigning = true;
+      const count = () => {
+        if (/^Reassigned/.test(document.getElementById('status').textContent)) return;
+        window.framesWhileAssigning += 1;
+        window.disabledWhileAssigning &&= document.getElementById('assign-places').disabled;
+        requestAnimationFrame(count);
+      };
+      document.getElementById('assign-places').addEventListener('click', () => requestAnimationFrame(count));
+    });
+    await page.getByRole('button', { name: 'Assign end places' }).click();
+    await page.waitForFunction(() => /^Reassigned/.test(document.getElementById('status').textContent), null, { timeout: 120000 });
+    await settle(page);
+    const { frames, disabled } = await page.evaluate(() => ({ frames: window.framesWhileAssigning, disabled: window.disabledWhileAssigning }));
+    assert.ok(frames >= 3, `${frames} frames drawn while assigning`);
+    assert.ok(disabled, 'the button stays disabled until the answer');
+    assert.ok(!(await page.locator('#assign-places').isDisabled()));
+    assert.notDeepEqual((await state(page)).end, before.end);
   }));

@@ -62,7 +62,7 @@ else()
   add_library(samba_samples STATIC src/samples/samples.cpp)
   target_link_libraries(samba_samples PUBLIC samba_core)
 
-  add_executable(samba-choreo src/cli/main.cpp src/cli/read_input.cpp)
+  add_executable(samba-choreo src/cli/main.cpp src/cli/bench.cpp src/cli/output.cpp src/cli/read_input.cpp)
   target_link_libraries(samba-choreo PRIVATE samba_core samba_samples)
   target_compile_options(samba-choreo PRIVATE -Wall -Wextra)
 

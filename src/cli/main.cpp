@@ -3,35 +3,34 @@
 // Exit codes: 0 on success; 2 on bad input or bad usage, with exactly one line on standard error
 // starting "samba-choreo: "; 1 when the solver fails (a non-finite result, out of memory) or the
 // output cannot be written.
-#include "samples/samples.h"
+#include "bench.h"
+#include "output.h"
 #include "read_input.h"
 
 #include "core/assignment.h"
 #include "core/checks.h"
 #include "core/choreography_json.h"
-#include "core/parallel.h"
-#include "core/printable.h"
 #include "core/samba.h"
 #include "core/solve_cost.h"
 #include "core/steadiness.h"
 
 #include <nlohmann/json.hpp>
 
-#include <algorithm>
-#include <chrono>
 #include <cmath>
-#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
-#include <limits>
 #include <string>
 #include <vector>
 
 namespace {
 
-constexpr int kBadInput = 2;
-constexpr int kFailure = 1;
+using samba::cli::allFinite;
+using samba::cli::fail;
+using samba::cli::kBadInput;
+using samba::cli::kFailure;
+using samba::cli::runBenchCommand;
+using samba::cli::writeOutput;
 
 const char* const kUsage = R"(samba-choreo: steadied group choreographies (SAMBA, Rossignac, Luffel, Vinacua 2012)
 
@@ -112,31 +111,6 @@ Choreography file (JSON; only start and end are required):
 
 Exit status: 0 on success, 2 on bad input or usage (one line on standard error), 1 on failure.
 )";
-
-// Messages quote file names and user text: printableText keeps them to the one line of valid UTF-8
-// the exit-2 contract promises, whatever bytes a file name or an input holds.
-int fail(int code, const std::string& message) {
-  std::fprintf(stderr, "samba-choreo: %s\n", samba::printableText(message).c_str());
-  return code;
-}
-
-int writeOutput(const std::string& text) {
-  std::fwrite(text.data(), 1, text.size(), stdout);
-  std::fputc('\n', stdout);
-  if (std::fflush(stdout) != 0 || std::ferror(stdout))
-    return fail(kFailure, "cannot write standard output");
-  return 0;
-}
-
-bool allFinite(const samba::Result& result) {
-  if (!std::isfinite(result.error)) return false;
-  for (double e : result.history)
-    if (!std::isfinite(e)) return false;
-  for (const samba::Formation& frame : result.frames)
-    for (const samba::Point& p : frame)
-      if (!p.allFinite()) return false;
-  return true;
-}
 
 int runSteady(const std::string& file) {
   samba::InputText input = samba::readInput(file);
@@ -230,333 +204,6 @@ int runAssign(const std::vector<std::string>& args) {
   return writeOutput(samba::writeChoreography(assigned.value));
 }
 
-// Rounds to 1 / scale (scale a power of ten). Dividing the integer by the exact scale gives the double
-// nearest to the decimal, which the JSON writer then prints short (58419 * 1e-5 would not be).
-double rounded(double value, double scale) { return std::round(value * scale) / scale; }
-
-// Median wall time of a whole solve over repeated runs: at least 5 runs and about 0.5 s.
-double medianMilliseconds(const samba::Choreography& choreography, samba::Result& result) {
-  using Clock = std::chrono::steady_clock;
-  constexpr int kMinRuns = 5;
-  constexpr double kMinSeconds = 0.5;
-  std::vector<double> milliseconds;
-  double totalSeconds = 0;
-  while (static_cast<int>(milliseconds.size()) < kMinRuns || totalSeconds < kMinSeconds) {
-    Clock::time_point begin = Clock::now();
-    result = samba::steady(choreography);
-    std::chrono::duration<double> elapsed = Clock::now() - begin;
-    milliseconds.push_back(elapsed.count() * 1000);
-    totalSeconds += elapsed.count();
-  }
-  std::sort(milliseconds.begin(), milliseconds.end());
-  size_t middle = milliseconds.size() / 2;
-  return milliseconds.size() % 2 ? milliseconds[middle]
-                                 : (milliseconds[middle - 1] + milliseconds[middle]) / 2;
-}
-
-// Each bench case to convergence with the default solver, and with the paper's Algorithm 1 beside
-// it (the same case, settings.solver paper).
-int runBench() {
-  for (const samba::BenchCase& benchCase : samba::benchCases()) {
-    samba::Result result, paper;
-    const double median = medianMilliseconds(benchCase.choreography, result);
-    samba::Choreography paperCase = benchCase.choreography;
-    paperCase.settings.solver = samba::Solver::Paper;
-    const double paperMedian = medianMilliseconds(paperCase, paper);
-    nlohmann::ordered_json line = {
-        {"case", benchCase.name},
-        {"dancers", benchCase.choreography.start.size()},
-        {"frames", benchCase.choreography.settings.frames},
-        {"passes", result.passes},
-        {"error", result.error},
-        {"ms", rounded(median, 1e3)},
-        {"msPerPass", rounded(median / std::max(result.passes, 1), 1e5)},
-        {"paperPasses", paper.passes},
-        {"paperError", paper.error},
-        {"paperMs", rounded(paperMedian, 1e3)}};
-    int written = writeOutput(line.dump());
-    if (written != 0) return written;
-  }
-  return 0;
-}
-
-// The crowd cases (samples.h) to convergence on one thread and on `threads` (0: every core), and
-// the log-log slope of the time per pass against the dancers over the cases of each kind.
-int runCrowdBench(int threads) {
-  const int many = samba::threadsToUse(threads);
-  for (const samba::BenchCase& crowdCase : samba::crowdCases()) {
-    nlohmann::ordered_json line = {{"case", crowdCase.name},
-                                   {"dancers", crowdCase.choreography.start.size()},
-                                   {"frames", crowdCase.choreography.settings.frames}};
-    for (int t : {1, many}) {
-      using Clock = std::chrono::steady_clock;
-      const Clock::time_point begin = Clock::now();
-      const samba::Result result = samba::steady(crowdCase.choreography, t);
-      const double ms = std::chrono::duration<double, std::milli>(Clock::now() - begin).count();
-      const std::string suffix = t == 1 ? "" : "Threads" + std::to_string(t);
-      line["passes"] = result.passes;
-      line["ms" + suffix] = rounded(ms, 10);
-      line["msPerPass" + suffix] = rounded(ms / std::max(result.passes, 1), 100);
-      if (many == 1) break;
-    }
-    int written = writeOutput(line.dump());
-    if (written != 0) return written;
-  }
-  return 0;
-}
-
-// The spacing and speed checks on the crowd cases moved in straight lines (the motion is not what
-// is timed): the checks' time, median of five runs, and the warnings found, per crowd size.
-int runChecksBench() {
-  for (const samba::BenchCase& crowdCase : samba::crowdCases()) {
-    samba::Choreography c = crowdCase.choreography;
-    c.settings.motion = samba::Motion::Linear;
-    const samba::Result result = samba::steady(c);
-    std::vector<double> times;
-    samba::DanceChecks checks;
-    for (int run = 0; run < 5; ++run) {
-      using Clock = std::chrono::steady_clock;
-      const Clock::time_point begin = Clock::now();
-      checks = samba::checkDance(c, result.frames, result.times);
-      times.push_back(std::chrono::duration<double, std::milli>(Clock::now() - begin).count());
-    }
-    std::sort(times.begin(), times.end());
-    nlohmann::ordered_json line = {{"case", crowdCase.name},
-                                   {"dancers", c.start.size()},
-                                   {"frames", result.frames.size()},
-                                   {"ms", rounded(times[2], 100)},
-                                   {"tooClose", checks.spacing.size()},
-                                   {"tooFast", checks.speed.size()}};
-    if (int written = writeOutput(line.dump()); written != 0) return written;
-  }
-  return 0;
-}
-
-// FNV-1a over the bytes of every double of every bench case's result (frames, times, history,
-// error) and its pass count: the same bits give the same digest on every platform.
-int runDigest() {
-  std::uint64_t hash = 14695981039346656037ull;
-  auto mix = [&](const void* data, size_t size) {
-    const unsigned char* bytes = static_cast<const unsigned char*>(data);
-    for (size_t k = 0; k < size; ++k) hash = (hash ^ bytes[k]) * 1099511628211ull;
-  };
-  for (const samba::BenchCase& benchCase : samba::benchCases()) {
-    const samba::Result result = samba::steady(benchCase.choreography);
-    for (const samba::Formation& frame : result.frames)
-      for (const samba::Point& p : frame) {
-        const double xy[2] = {p.x(), p.y()};
-        mix(xy, sizeof xy);
-      }
-    mix(result.times.data(), result.times.size() * sizeof(double));
-    mix(result.history.data(), result.history.size() * sizeof(double));
-    mix(&result.error, sizeof result.error);
-    const std::int64_t passes = result.passes;
-    mix(&passes, sizeof passes);
-  }
-  char hex[17];
-  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(hash));
-  return writeOutput(nlohmann::json{{"digest", hex}}.dump());
-}
-
-// Mean and largest turn (degrees) of the dancers' paths at the key formations, between the frame
-// before and the frame after each.
-std::pair<double, double> turnsAtFormations(const samba::Choreography& dance,
-                                            const samba::Result& result) {
-  double sum = 0, largest = 0;
-  int count = 0;
-  for (const samba::KeyFormation& formation : dance.formations) {
-    const size_t k = std::find(result.times.begin(), result.times.end(), formation.t) - result.times.begin();
-    for (size_t i = 0; i < dance.start.size(); ++i) {
-      const samba::Point a = result.frames[k][i] - result.frames[k - 1][i];
-      const samba::Point b = result.frames[k + 1][i] - result.frames[k][i];
-      if (a.norm() == 0 || b.norm() == 0) continue;
-      const double cosine = std::clamp(a.dot(b) / (a.norm() * b.norm()), -1.0, 1.0);
-      const double degrees = std::acos(cosine) * 180 / 3.14159265358979323846;
-      sum += degrees;
-      largest = std::max(largest, degrees);
-      ++count;
-    }
-  }
-  return {count ? sum / count : 0, largest};
-}
-
-// The box of the held places (start, end, pins, key formations) and how far outside it the
-// farthest sample of the frames lies, in units of the box's diagonal.
-double outsideHeldBox(const samba::Choreography& c, const std::vector<samba::Formation>& frames) {
-  samba::Point low = c.start[0], high = c.start[0];
-  auto add = [&](const samba::Point& p) {
-    low = low.cwiseMin(p);
-    high = high.cwiseMax(p);
-  };
-  for (const samba::Formation* formation : {&c.start, &c.end})
-    for (const samba::Point& p : *formation) add(p);
-  for (const samba::Pin& pin : c.pins) add(pin.at);
-  for (const samba::KeyFormation& f : c.formations)
-    for (const samba::Point& p : f.at) add(p);
-  double worst = 0;
-  for (const samba::Formation& frame : frames)
-    for (const samba::Point& p : frame)
-      worst = std::max(worst, (low - p).cwiseMax(p - high).cwiseMax(samba::Point::Zero()).norm());
-  const double size = (high - low).norm();
-  return size > 0 ? worst / size : worst;
-}
-
-double largestShift(const samba::Result& a, const samba::Result& b, int except = -1) {
-  double worst = 0;
-  for (size_t k = 0; k < a.frames.size() && k < b.frames.size(); ++k)
-    for (size_t i = 0; i < a.frames[k].size(); ++i)
-      if (static_cast<int>(i) != except) worst = std::max(worst, (a.frames[k][i] - b.frames[k][i]).norm());
-  return worst;
-}
-
-// For each drag family and solver: 19 drags of dancer 0's end by (0.5, 0.25), how many of them
-// moved another dancer's path by more than ten times the drag and the largest such move; the
-// farthest sample outside the box of the held places; the largest move of a sample when the
-// tolerance is 100 times tighter (in units of the stage's size); the most passes a solve took.
-int runDragBench() {
-  const samba::Point drag(0.5, 0.25);
-  for (const samba::NamedChoreography& family : samba::dragFamilies()) {
-    for (samba::Solver solver : {samba::Solver::Steady, samba::Solver::Paper}) {
-      samba::Choreography c = family.choreography;
-      c.settings.solver = solver;
-      samba::Result previous = samba::steady(c);
-      samba::Choreography tighter = c;
-      tighter.settings.tolerance /= 100;
-      const double size = samba::stageSize(c.start, c.end);
-      const double converged = largestShift(previous, samba::steady(tighter)) / size;
-      int jumps = 0, passes = previous.passes;
-      double largest = 0, outside = outsideHeldBox(c, previous.frames);
-      for (int k = 0; k < 19; ++k) {
-        c.end[0] += drag;
-        const samba::Result next = samba::steady(c);
-        const double moved = largestShift(previous, next, 0);
-        jumps += moved > 10 * drag.norm();
-        largest = std::max(largest, moved);
-        outside = std::max(outside, outsideHeldBox(c, next.frames));
-        passes = std::max(passes, next.passes);
-        previous = next;
-      }
-      nlohmann::ordered_json line = {{"family", family.name},
-                                     {"solver", solver == samba::Solver::Paper ? "paper" : "steady"},
-                                     {"jumps", jumps},
-                                     {"largestMove", rounded(largest, 100)},
-                                     {"outsideBox", rounded(outside, 1e3)},
-                                     {"tighterMove", rounded(converged, 1e6)},
-                                     {"mostPasses", passes}};
-      int written = writeOutput(line.dump());
-      if (written != 0) return written;
-    }
-  }
-  return 0;
-}
-
-// The property run: `count` random dances of every kind (samples.h, randomDance), each solved with
-// the default settings: how many reached the pass cap, left the box of the held places by more than
-// a quarter of its diagonal, moved by more than 1% of the size under a 100 times tighter tolerance
-// (every tenth dance), or gave a non-finite number; the passes, mean and most.
-int runRandomBench(int count) {
-  int capped = 0, outside = 0, unconverged = 0, nonFinite = 0, mostPasses = 0;
-  double passes = 0, farthest = 0;
-  for (int seed = 1; seed <= count; ++seed) {
-    const samba::Choreography c = samba::randomDance(seed);
-    const samba::Result r = samba::steady(c);
-    nonFinite += !allFinite(r);
-    capped += r.passes >= c.settings.maxPasses;
-    const double out = outsideHeldBox(c, r.frames);
-    farthest = std::max(farthest, out);
-    outside += out > 0.25;
-    passes += r.passes;
-    mostPasses = std::max(mostPasses, r.passes);
-    if (seed % 10 == 0) {
-      samba::Choreography tighter = c;
-      tighter.settings.tolerance /= 100;
-      unconverged += largestShift(r, samba::steady(tighter)) > 0.01 * samba::stageSize(c.start, c.end);
-    }
-  }
-  nlohmann::ordered_json line = {{"dances", count},          {"capped", capped},
-                                 {"outsideBox", outside},     {"farthestOutside", rounded(farthest, 1e3)},
-                                 {"unconverged", unconverged}, {"nonFinite", nonFinite},
-                                 {"meanPasses", rounded(passes / count, 10)}, {"mostPasses", mostPasses}};
-  return writeOutput(line.dump());
-}
-
-// The least distance between two dancers over the frames of a result.
-double closestApproach(const samba::Result& result) {
-  double closest = std::numeric_limits<double>::infinity();
-  for (const samba::Formation& frame : result.frames)
-    for (size_t i = 0; i < frame.size(); ++i)
-      for (size_t j = i + 1; j < frame.size(); ++j) closest = std::min(closest, (frame[i] - frame[j]).squaredNorm());
-  return std::sqrt(closest);
-}
-
-// The assignment's median time on the crowds (samples.h) of 250 to 2000 dancers, then for lines to
-// circles and random pairs the solve before and after assignment: passes, steadiness error, closest
-// approach of two dancers, total squared travel.
-int runAssignBench() {
-  using Clock = std::chrono::steady_clock;
-  for (int dancers : {250, 500, 1000, 2000}) {
-    const samba::Choreography c = samba::crowd(dancers, false, samba::kBenchSeed);
-    std::vector<double> milliseconds;
-    for (int run = 0; run < 5; ++run) {
-      const Clock::time_point begin = Clock::now();
-      const samba::AssignedChoreography assigned = samba::assignEndPlaces(c, {});
-      milliseconds.push_back(std::chrono::duration<double, std::milli>(Clock::now() - begin).count());
-      if (!assigned.error.empty()) return fail(kFailure, "internal error: " + assigned.error);
-    }
-    std::sort(milliseconds.begin(), milliseconds.end());
-    const int written = writeOutput(nlohmann::ordered_json{{"case", "crowd-random"},
-                                                           {"dancers", dancers},
-                                                           {"assignMs", rounded(milliseconds[2], 10)}}
-                                        .dump());
-    if (written != 0) return written;
-  }
-  std::vector<samba::NamedChoreography> dances;
-  for (int n : {8, 12, 30, 100}) dances.push_back({"line-circle", samba::lineToCircle(n)});
-  for (int n : {10, 30, 100})
-    for (std::uint64_t seed = 1; seed <= 3; ++seed) dances.push_back({"random", samba::randomPair(n, seed)});
-  for (const samba::NamedChoreography& dance : dances) {
-    const samba::Choreography& before = dance.choreography;
-    const samba::Choreography after = samba::assignEndPlaces(before, {}).value;
-    const samba::Result solvedBefore = samba::steady(before), solvedAfter = samba::steady(after);
-    nlohmann::ordered_json line = {{"case", dance.name}, {"dancers", before.start.size()}};
-    struct Side {
-      const char* name;
-      const samba::Choreography* dance;
-      const samba::Result* result;
-    };
-    for (const Side& side : {Side{"before", &before, &solvedBefore}, Side{"after", &after, &solvedAfter}})
-      line[side.name] = {{"passes", side.result->passes},
-                         {"error", rounded(side.result->error, 1e6)},
-                         {"closest", rounded(closestApproach(*side.result), 100)},
-                         {"travel", rounded(samba::totalSquaredTravel(*side.dance), 1)}};
-    const int written = writeOutput(line.dump());
-    if (written != 0) return written;
-  }
-  return 0;
-}
-
-int runFormationBench() {
-  for (const samba::BenchCase& dance : samba::formationDances()) {
-    samba::Choreography linear = dance.choreography;
-    linear.settings.motion = samba::Motion::Linear;
-    const samba::Result steadied = samba::steady(dance.choreography);
-    const auto [sambaMean, sambaMax] = turnsAtFormations(dance.choreography, steadied);
-    const auto [linearMean, linearMax] = turnsAtFormations(linear, samba::steady(linear));
-    nlohmann::ordered_json line = {
-        {"case", dance.name},
-        {"dancers", dance.choreography.start.size()},
-        {"formations", dance.choreography.formations.size()},
-        {"passes", steadied.passes},
-        {"sambaMeanTurn", rounded(sambaMean, 10)},
-        {"sambaMaxTurn", rounded(sambaMax, 10)},
-        {"linearMeanTurn", rounded(linearMean, 10)},
-        {"linearMaxTurn", rounded(linearMax, 10)}};
-    int written = writeOutput(line.dump());
-    if (written != 0) return written;
-  }
-  return 0;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -575,23 +222,7 @@ int main(int argc, char** argv) {
       return command == "cost" ? runCost(file) : runSteadiness(file);
     }
     if (command == "assign") return runAssign(args);
-    if (command == "bench") {
-      if (args.size() == 2 && args[1] == "formations") return runFormationBench();
-      if (args.size() == 2 && args[1] == "digest") return runDigest();
-      if (args.size() == 2 && args[1] == "assign") return runAssignBench();
-      if (args.size() == 2 && args[1] == "checks") return runChecksBench();
-      if (args.size() == 2 && args[1] == "drags") return runDragBench();
-      if ((args.size() == 2 || args.size() == 3) && args[1] == "crowds")
-        return runCrowdBench(args.size() == 3 ? std::atoi(args[2].c_str()) : 0);
-      if ((args.size() == 2 || args.size() == 3) && args[1] == "random") {
-        const int count = args.size() == 3 ? std::atoi(args[2].c_str()) : 600;
-        if (count < 1 || count > 10000000) return fail(kBadInput, "bench random takes a count of 1..10000000");
-        return runRandomBench(count);
-      }
-      if (args.size() > 1)
-        return fail(kBadInput, "bench takes no arguments but assign, checks, formations, digest, drags, random [COUNT] or crowds [THREADS]");
-      return runBench();
-    }
+    if (command == "bench") return runBenchCommand({args.begin() + 1, args.end()});
   } catch (const std::exception& e) {
     return fail(kFailure, std::string("internal error: ") + e.what());
   }

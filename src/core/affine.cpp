@@ -98,9 +98,9 @@ PowerFactors negativeScalarPower(double c, double t, Branch branch) {
           realNumerator / denominator * Matrix2d::Identity() + imagNumerator / denominator * J};
 }
 
-}  // namespace
-
-Turn turnOf(const Matrix2d& L) {
+// turnOf, with the angle where `angle` says, given mu and omega (mu +- i omega the eigenvalues).
+template <class WantAngle>
+Turn turnWithAngle(const Matrix2d& L, WantAngle angle) {
   const double a = L(0, 0), b = L(0, 1), c = L(1, 0), d = L(1, 1);
   const double det = a * d - b * c;
   if (!(det > 0)) return {};
@@ -108,8 +108,18 @@ Turn turnOf(const Matrix2d& L) {
   const double half = (a - d) / 2, D = half * half + b * c;
   if (!(D < 0)) return {};
   // Complex eigenvalues: b c < -half^2 <= 0, so b and c have opposite signs and c - b is nonzero.
-  const double mu = (a + d) / 2;
-  return {c > b ? 1 : -1, mu / std::sqrt(det), el::atan2(std::sqrt(-D), mu)};
+  const double mu = (a + d) / 2, omega = std::sqrt(-D);
+  return {c > b ? 1 : -1, mu / std::sqrt(det), angle(mu, omega) ? el::atan2(omega, mu) : 0};
+}
+
+}  // namespace
+
+Turn turnOf(const Matrix2d& L) {
+  return turnWithAngle(L, [](double, double) { return true; });
+}
+
+Turn turnOf(const Matrix2d& L, double halfTurnTangent) {
+  return turnWithAngle(L, [&](double mu, double omega) { return mu < 0 && omega <= halfTurnTangent * -mu; });
 }
 
 std::optional<PowerFactors> steadyPowerFactors(const Matrix2d& L, double t, Branch branch) {
@@ -208,7 +218,7 @@ std::optional<Matrix2d> halfwayTranslationFactor(const Matrix2d& L, Branch branc
   }
   const double r = std::sqrt(tau);
   // The other way round only differs for complex eigenvalues: its root is -sqrt(L).
-  const double root = branch == Branch::OtherWay && turnOf(L).sense != 0 ? -r : r;
+  const double root = branch == Branch::OtherWay && turnOf(L, 0).sense != 0 ? -r : r;
   // sqrt(L) + I = (L + (s + root) I) / root; its inverse is root adj(L + (s + root) I) / det(...).
   const double a = L(0, 0) + s + root, b = L(0, 1), c = L(1, 0), d = L(1, 1) + s + root;
   const double scale = root / (a * d - b * c);

@@ -70,6 +70,10 @@ struct Turn {
   double angle = 0;
 };
 Turn turnOf(const Eigen::Matrix2d& L);
+// The same, but the angle (an atan2, most of turnOf's cost) only where the turn is within
+// atan(halfTurnTangent) of a half turn, omega <= halfTurnTangent * -mu for eigenvalues mu +- i omega;
+// elsewhere the angle is left 0 (0 for real eigenvalues, as ever).
+Turn turnOf(const Eigen::Matrix2d& L, double halfTurnTangent);
 
 // A^t, or nothing when no real steady power exists.
 std::optional<Affine> steadyPower(const Affine& a, double t);

@@ -212,8 +212,9 @@ AnchoredSolve solveAnchored(Frames& frames, double radius, double tolerance, int
         for (int i = 0; i < n; ++i) {
           fits.grid.find(i, fits.neighbours);
           const LocalFit fit = fitLocal(p[b - 1], p[b + 1], i, fits.neighbours);
-          factors[b * n + i] = predictionFactor(fit, u, frames.sense[b]);
-          const Point q = p[b - 1][i] + paperPredictionFactor(fit, u) * (p[b + 1][i] - p[b - 1][i]);
+          const PredictionFactors both = predictionFactors(fit, u, frames.sense[b]);
+          factors[b * n + i] = both.continuous;
+          const Point q = p[b - 1][i] + both.paper * (p[b + 1][i] - p[b - 1][i]);
           frameError += (q - p[b][i]).squaredNorm();
         }
         frameErrors[b] = frameError;

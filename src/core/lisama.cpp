@@ -220,11 +220,29 @@ double groupWayShare(double psi) {
   return kGroupWayAtHalfTurn * (1 - smoothStep(x));
 }
 
+// tan(10.5 degrees): a turn whose eigenvalues mu +- i omega have omega above this times -mu (or
+// mu >= 0) is more than kHalfTurnBand short of a half turn, where groupWayShare is exactly 1 the
+// group's way and 0 the other, and both pick the principal power: no angle is needed.
+constexpr double kOutsideBandTangent = 0.18533904493153439;
+
+// G_u of L's principal power, as taken for one fit, so that its two predictions take it once.
+struct PrincipalFactor {
+  bool known = false;
+  Matrix2d of;
+  std::optional<Matrix2d> factor;
+};
+
 // G_u of L; near a half turn, turning the way round `sense` gives (or blending both ways round, see
-// groupWayShare); 0 takes the principal power. Nothing where L has no real power.
-std::optional<Matrix2d> translationFactor(const Matrix2d& L, double u, int sense) {
-  const Turn turn = turnOf(L);
-  if (sense == 0 || turn.sense == 0) return branchFactor(L, u, Branch::Principal, turn);
+// groupWayShare); 0 takes the principal power, which is kept in `principal` when given. Nothing
+// where L has no real power.
+std::optional<Matrix2d> translationFactor(const Matrix2d& L, double u, int sense,
+                                          PrincipalFactor* principal = nullptr) {
+  const Turn turn = turnOf(L, kOutsideBandTangent);
+  if (sense == 0 || turn.sense == 0 || turn.angle == 0) {
+    const auto factor = branchFactor(L, u, Branch::Principal, turn);
+    if (principal) *principal = {true, L, factor};
+    return factor;
+  }
   constexpr double kPi = 3.14159265358979323846;
   const double share = groupWayShare(turn.sense == sense ? turn.angle : 2 * kPi - turn.angle);
   const Branch groupWay = turn.sense == sense ? Branch::Principal : Branch::OtherWay;
@@ -236,16 +254,20 @@ std::optional<Matrix2d> translationFactor(const Matrix2d& L, double u, int sense
   return share * *one + (1 - share) * *other;
 }
 
-}  // namespace
+// The principal powers a fit's continuous prediction took, for its paper's prediction.
+struct SharedPowers {
+  PrincipalFactor affine, similarity;
+};
 
-Matrix2d predictionFactor(const LocalFit& fit, double u, int sense) {
+Matrix2d continuousFactor(const LocalFit& fit, double u, int sense, SharedPowers* shared) {
   const Matrix2d linear = u * Matrix2d::Identity();
   if (!fit.hasNeighbours) return linear;
   const double present = smoothStep(fit.weight / kLeastWeight);
   const double affineShare = powerMargin(fit.affine) * smoothStep((fit.affineExplains - kExplainsNothing) /
                                                                   (kExplainsAll - kExplainsNothing));
-  const auto affine = affineShare > 0 ? translationFactor(fit.affine, u, sense) : std::nullopt;
-  const auto similar = translationFactor(fit.similarity, u, sense);
+  const auto affine = affineShare > 0 ? translationFactor(fit.affine, u, sense, shared ? &shared->affine : nullptr)
+                                      : std::nullopt;
+  const auto similar = translationFactor(fit.similarity, u, sense, shared ? &shared->similarity : nullptr);
   // The similarity counts as much as it explains, linear motion for the rest: neighbours that move
   // at random give a similarity near 0, a "collapse" whose steady power sends the dancer most of
   // the way at once (one such sample held a random 100-dancer case at 134 passes; with it, 8).
@@ -264,16 +286,39 @@ Matrix2d predictionFactor(const LocalFit& fit, double u, int sense) {
   return linear + present * stray;
 }
 
+// G_u of L's principal power, from `known` where it was taken of the same matrix.
+std::optional<Matrix2d> principalFactor(const Matrix2d& L, double u, const PrincipalFactor* known) {
+  if (known && known->known && known->of == L) return known->factor;
+  return translationFactor(L, u, 0);
+}
+
+Matrix2d paperFactor(const LocalFit& fit, double u, const SharedPowers* shared) {
+  if (fit.hasNeighbours) {
+    if (const auto affine = principalFactor(fit.paperAffine, u, shared ? &shared->affine : nullptr)) return *affine;
+    if (const auto similar = principalFactor(fit.similarity, u, shared ? &shared->similarity : nullptr))
+      return *similar;
+  }
+  return u * Matrix2d::Identity();
+}
+
+}  // namespace
+
+Matrix2d predictionFactor(const LocalFit& fit, double u, int sense) {
+  return continuousFactor(fit, u, sense, nullptr);
+}
+
 Point predict(const LocalFit& fit, const Point& pa, const Point& pc, double u, int sense) {
   return pa + predictionFactor(fit, u, sense) * (pc - pa);
 }
 
-Matrix2d paperPredictionFactor(const LocalFit& fit, double u) {
-  if (fit.hasNeighbours) {
-    if (const auto affine = translationFactor(fit.paperAffine, u, 0)) return *affine;
-    if (const auto similar = translationFactor(fit.similarity, u, 0)) return *similar;
-  }
-  return u * Matrix2d::Identity();
+Matrix2d paperPredictionFactor(const LocalFit& fit, double u) { return paperFactor(fit, u, nullptr); }
+
+PredictionFactors predictionFactors(const LocalFit& fit, double u, int sense) {
+  SharedPowers shared;
+  PredictionFactors factors;
+  factors.continuous = continuousFactor(fit, u, sense, &shared);
+  factors.paper = paperFactor(fit, u, &shared);
+  return factors;
 }
 
 int groupSense(const Formation& a, const Formation& c) {

@@ -78,6 +78,13 @@ Point predict(const LocalFit& fit, const Point& pa, const Point& pc, double u, i
 // Discontinuous where the fit loses its power; the steadiness error (steadiness.h) measures with it.
 Eigen::Matrix2d paperPredictionFactor(const LocalFit& fit, double u);
 
+// Both factors of one fit, the same bits as predictionFactor and paperPredictionFactor, the steady
+// powers they have in common taken once.
+struct PredictionFactors {
+  Eigen::Matrix2d continuous, paper;
+};
+PredictionFactors predictionFactors(const LocalFit& fit, double u, int sense);
+
 // The way the whole group turns from formation a to formation c: the sign of the cross term of the
 // least-squares rotation about the centroids, +1 (towards the y axis) when it is zero to rounding,
 // as for a line that reverses about its middle.

@@ -32,6 +32,11 @@ void listNeighbours(const int* order, int count, int i, Weight weightOf, Neighbo
 // after the rounding of (x - origin) / cell.
 constexpr double kCellMargin = 1 + 1e-9;
 
+// FormationNeighbours weighs every dancer where the grid's queries would weigh at least 1 / kAllFactor
+// of all the pairs: sorting those kept costs about as much as weighing them (by instruction counts,
+// 2 and 3 chose the same on the bench cases, 1 left random-100 on the grid at 40% more).
+constexpr double kAllFactor = 2;
+
 }  // namespace
 
 void findNeighbours(const Formation& b, int dancer, double radius, Neighbours& out) {
@@ -137,6 +142,34 @@ void NeighbourGrid::findAveraged(const NeighbourGrid& other, int dancer, Neighbo
   forEachNear(a[dancer], [&](int s) { weigh(dancers_[s]); });
   other.forEachNear(c[dancer], [&](int s) { weigh(other.dancers_[s]); });
   writeKept(out);
+}
+
+void FormationNeighbours::build(const Formation& formation, double radius) {
+  grid_.build(formation, radius);
+  formation_ = &formation;
+  radius_ = radius;
+  const int n = static_cast<int>(formation.size());
+  // The dancers the grid's queries would weigh: each cell's dancers, each weighing its 3 x 3 cells'.
+  double weighed = 0;
+  for (int row = 0; row < grid_.rows_; ++row)
+    for (int column = 0; column < grid_.columns_; ++column) {
+      const int cell = row * grid_.columns_ + column;
+      const int here = grid_.cellStart_[cell + 1] - grid_.cellStart_[cell];
+      if (here == 0) continue;
+      for (int r = std::max(0, row - 1); r <= std::min(grid_.rows_ - 1, row + 1); ++r) {
+        const int first = r * grid_.columns_ + std::max(0, column - 1);
+        const int last = r * grid_.columns_ + std::min(grid_.columns_ - 1, column + 1);
+        weighed += static_cast<double>(here) * (grid_.cellStart_[last + 1] - grid_.cellStart_[first]);
+      }
+    }
+  byAll_ = static_cast<double>(n) * n <= kAllFactor * weighed;
+}
+
+void FormationNeighbours::find(int dancer, Neighbours& out) const {
+  if (byAll_)
+    findNeighbours(*formation_, dancer, radius_, out);
+  else
+    grid_.find(dancer, out);
 }
 
 }  // namespace samba

@@ -10,6 +10,10 @@
 // weighs the cells' dancers from a copy of their places in cell order (memory read in sequence) and
 // sorts only those kept into dancer order. build reuses the grid's storage. Averaged weights (SAMBA's first pass) are those of two
 // formations, (w_a + w_c) / 2, over the dancers within the radius in either.
+// FormationNeighbours answers every dancer's query of one formation, for fits that take them all:
+// where the grid's 3 x 3 cells would weigh at least half of all the pairs (a stage a few radii
+// across), it weighs every dancer in dancer order as findNeighbours does, with no sort of those
+// kept; else it queries the grid. The same lists either way.
 #pragma once
 
 #include "choreography.h"
@@ -61,6 +65,20 @@ class NeighbourGrid {
   std::vector<Point> places_;  // places_[s] = formation[dancers_[s]]
   std::vector<int> next_;      // build's counting sort
   mutable std::vector<std::pair<int, double>> kept_;
+  friend class FormationNeighbours;  // reads the cells' counts
+};
+
+class FormationNeighbours {
+ public:
+  void build(const Formation& formation, double radius);
+  // The dancer's neighbours in the formation built with.
+  void find(int dancer, Neighbours& out) const;
+
+ private:
+  NeighbourGrid grid_;
+  const Formation* formation_ = nullptr;
+  double radius_ = 0;
+  bool byAll_ = false;
 };
 
 }  // namespace samba

@@ -42,10 +42,11 @@ TEST_CASE("a dancer's neighbours are those inside the radius, with eq. 3's weigh
   CHECK(found.weight[3] == 1);
 }
 
-TEST_CASE("the grid finds what the brute-force search finds, bit for bit") {
+TEST_CASE("the grid and a formation's queries find what the brute-force search finds, bit for bit") {
   std::mt19937_64 rng(21);
   std::uniform_real_distribution<double> unit(0, 1);
   NeighbourGrid grid, other;
+  FormationNeighbours formation;  // by the grid on the wide stages, by every dancer on the narrow
   Neighbours fromGrid, fromAll;
   for (int trial = 0; trial < 60; ++trial) {
     const int n = 1 + static_cast<int>(rng() % 400);
@@ -64,11 +65,14 @@ TEST_CASE("the grid finds what the brute-force search finds, bit for bit") {
     }
     grid.build(a, radius);
     other.build(c, radius);
+    formation.build(a, radius);
     for (int i = 0; i < n; ++i) {
       CAPTURE(trial);
       CAPTURE(i);
       grid.find(i, fromGrid);
       findNeighbours(a, i, radius, fromAll);
+      checkSame(fromGrid, fromAll);
+      formation.find(i, fromGrid);
       checkSame(fromGrid, fromAll);
       grid.findAveraged(other, i, fromGrid);
       findNeighboursAveraged(a, c, i, radius, fromAll);

@@ -129,36 +129,52 @@ class PathSolver {
     const int last = frames.last(), n = frames.dancers;
     std::fill(band_.begin(), band_.end(), 0.0);
     std::fill(rhs_.begin(), rhs_.end(), 0.0);
+    held_.resize(last + 1);
+    for (int f = 0; f <= last; ++f) held_[f] = frames.isHeld(f, dancer);
     for (int b = 1; b < last; ++b) {
-      if (frames.isHeld(b, dancer)) continue;
+      if (held_[b]) continue;
       const Matrix2d& G = factors[b * n + dancer];
-      const double e = anchor[b];
-      // The residual of (A) and its derivatives by the samples of frames b - 1, b and b + 1.
-      const Matrix2d jacobian[3] = {G - Matrix2d::Identity(), (1 + e) * Matrix2d::Identity(), -G};
-      const Point residual = (1 + e) * p[b][dancer] -
-                             (p[b - 1][dancer] + G * (p[b + 1][dancer] - p[b - 1][dancer])) -
-                             e * first[b][dancer];
+      const double e = anchor[b], diagonal = 1 + e;
+      // The residual of (A) and its derivatives by the samples of frames b - 1, b and b + 1, entry by
+      // entry as Eigen's 2 x 2 expressions (G - I, (1 + e) I, -G) give them, zeros included: the same
+      // bits.
+      const double jacobian[3][2][2] = {{{G(0, 0) - 1, G(0, 1)}, {G(1, 0), G(1, 1) - 1}},
+                                        {{diagonal * 1.0, diagonal * 0.0}, {diagonal * 0.0, diagonal * 1.0}},
+                                        {{-G(0, 0), -G(0, 1)}, {-G(1, 0), -G(1, 1)}}};
+      const Point& before = p[b - 1][dancer];
+      const Point& after = p[b + 1][dancer];
+      const double dx = after.x() - before.x(), dy = after.y() - before.y();
+      const double residual[2] = {
+          diagonal * p[b][dancer].x() - (before.x() + (G(0, 0) * dx + G(0, 1) * dy)) - e * first[b][dancer].x(),
+          diagonal * p[b][dancer].y() - (before.y() + (G(1, 0) * dx + G(1, 1) * dy)) - e * first[b][dancer].y()};
       for (int x = 0; x < 3; ++x) {
         const int fx = b - 1 + x;
-        if (frames.isHeld(fx, dancer)) continue;
-        const Point gradient = jacobian[x].transpose() * residual;
-        rhs_[2 * fx] -= gradient.x();
-        rhs_[2 * fx + 1] -= gradient.y();
-        for (int y = 0; y <= x; ++y) {
+        if (held_[fx]) continue;
+        const double(&jx)[2][2] = jacobian[x];
+        rhs_[2 * fx] -= jx[0][0] * residual[0] + jx[1][0] * residual[1];
+        rhs_[2 * fx + 1] -= jx[0][1] * residual[0] + jx[1][1] * residual[1];
+        double* row0 = &band_[(2 * fx) * (kBand + 1)];
+        double* row1 = &band_[(2 * fx + 1) * (kBand + 1)];
+        for (int y = 0; y < x; ++y) {
           const int fy = b - 1 + y;
-          if (frames.isHeld(fy, dancer)) continue;
-          const Matrix2d block = jacobian[x].transpose() * jacobian[y];
-          for (int cx = 0; cx < 2; ++cx)
-            for (int cy = 0; cy < 2; ++cy) {
-              const int row = 2 * fx + cx, column = 2 * fy + cy;
-              if (column <= row) band_[row * (kBand + 1) + (row - column)] += block(cx, cy);
-            }
+          if (held_[fy]) continue;
+          // (jx^T jy)(cx, cy) at row 2 fx + cx, column 2 fy + cy, offset 2 (x - y) + cx - cy.
+          const double(&jy)[2][2] = jacobian[y];
+          const int offset = 2 * (x - y);
+          row0[offset] += jx[0][0] * jy[0][0] + jx[1][0] * jy[1][0];
+          row0[offset - 1] += jx[0][0] * jy[0][1] + jx[1][0] * jy[1][1];
+          row1[offset + 1] += jx[0][1] * jy[0][0] + jx[1][1] * jy[1][0];
+          row1[offset] += jx[0][1] * jy[0][1] + jx[1][1] * jy[1][1];
         }
+        // The diagonal block's lower triangle.
+        row0[0] += jx[0][0] * jx[0][0] + jx[1][0] * jx[1][0];
+        row1[1] += jx[0][1] * jx[0][0] + jx[1][1] * jx[1][0];
+        row1[0] += jx[0][1] * jx[0][1] + jx[1][1] * jx[1][1];
       }
     }
     // Held samples do not move: their rows are the identity with a zero right-hand side.
     for (int f = 0; f <= last; ++f)
-      if (frames.isHeld(f, dancer))
+      if (held_[f])
         for (int c = 0; c < 2; ++c) band_[(2 * f + c) * (kBand + 1)] = 1;
     solveBandedPositiveDefinite(band_, dimension_, kBand, rhs_);
     for (int b = 0; b <= last; ++b) correction[b] = Point(rhs_[2 * b], rhs_[2 * b + 1]);
@@ -168,6 +184,7 @@ class PathSolver {
   static constexpr int kBand = 5;
   int dimension_;
   std::vector<double> band_, rhs_;
+  std::vector<char> held_;  // whether each frame's sample of the dancer is held
 };
 
 }  // namespace

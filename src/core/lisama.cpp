@@ -8,6 +8,7 @@
 
 namespace samba {
 
+using Eigen::Array2d;
 using Eigen::Matrix2d;
 
 namespace {
@@ -64,29 +65,33 @@ double smoothStep(double x) { return x <= 0 ? 0 : x >= 1 ? 1 : x * x * (3 - 2 * 
 // the similarity's sums are M's trace (sum w va . vc) and M(1,0) - M(0,1) (sum w va x vc).
 LocalFit fitWithWeights(const Formation& a, const Formation& c, int i, const int* neighbour,
                         const double* weight, int count) {
-  double n00 = 0, n01 = 0, n11 = 0, m00 = 0, m01 = 0, m10 = 0, m11 = 0, c2 = 0;
-  double d00 = 0, d01 = 0, d11 = 0;  // the directions' sum
-  const double ax = a[i].x(), ay = a[i].y(), cx = c[i].x(), cy = c[i].y();
+  // Pairs of sums in Array2d, one lane each (packed where the machine has it; each lane rounds as a
+  // scalar would, so the bits are the same): N's diagonal (n00, n11), M's rows (m00, m01) and
+  // (m10, m11), and the directions' diagonal (d00, d11).
+  Array2d nDiagonal = Array2d::Zero(), mRow0 = Array2d::Zero(), mRow1 = Array2d::Zero();
+  Array2d dDiagonal = Array2d::Zero();  // the directions' sum
+  double n01 = 0, c2 = 0, d01 = 0;
+  const Array2d at = a[i].array(), ct = c[i].array();
   for (int j = 0; j < count; ++j) {
     const int k = neighbour[j];
-    const double vax = a[k].x() - ax, vay = a[k].y() - ay;
-    const double vcx = c[k].x() - cx, vcy = c[k].y() - cy;
-    const double wx = weight[j] * vax, wy = weight[j] * vay;
-    n00 += wx * vax;
-    n01 += wx * vay;
-    n11 += wy * vay;
-    m00 += vcx * wx;
-    m01 += vcx * wy;
-    m10 += vcy * wx;
-    m11 += vcy * wy;
-    c2 += weight[j] * (vcx * vcx + vcy * vcy);
-    const double length2 = vax * vax + vay * vay;
+    const Array2d va = a[k].array() - at, vc = c[k].array() - ct;
+    const Array2d wv = weight[j] * va;      // (wx, wy)
+    const Array2d square = wv * va;         // (wx vax, wy vay)
+    const double cross = wv.x() * va.y();   // wx vay
+    nDiagonal += square;
+    n01 += cross;
+    mRow0 += vc.x() * wv;
+    mRow1 += vc.y() * wv;
+    c2 += weight[j] * (vc.x() * vc.x() + vc.y() * vc.y());
+    const double length2 = va.x() * va.x() + va.y() * va.y();
     if (length2 > 0) {
-      d00 += wx * vax / length2;
-      d01 += wx * vay / length2;
-      d11 += wy * vay / length2;
+      dDiagonal += square / length2;
+      d01 += cross / length2;
     }
   }
+  const double n00 = nDiagonal.x(), n11 = nDiagonal.y(), m00 = mRow0.x(), m01 = mRow0.y(), m10 = mRow1.x(),
+               m11 = mRow1.y(), d00 = dDiagonal.x(), d11 = dDiagonal.y();
+  const double ax = a[i].x(), ay = a[i].y(), cx = c[i].x(), cy = c[i].y();
   LocalFit fit;
   const double traceN = n00 + n11;
   if (!(traceN > 0)) return fit;

@@ -55,6 +55,13 @@ class AndersonMixing {
         dF_[slot][j] = f[j] - previousF_[j];
       }
       count_ = std::min(count_ + 1, kMixedPasses);
+      // The new difference's products with those kept (the others' products stay as they were).
+      for (int p = 0; p < count_; ++p) {
+        const int other = slotOf(p);
+        double product = 0;
+        for (size_t j = 0; j < size; ++j) product += dF_[slot][j] * dF_[other][j];
+        products_[slot][other] = products_[other][slot] = product;
+      }
     }
     previousX_ = x;
     previousF_ = f;
@@ -68,12 +75,7 @@ class AndersonMixing {
       double sum = 0;
       for (size_t j = 0; j < size; ++j) sum += dp[j] * f[j];
       g[p] = sum;
-      for (int q = 0; q <= p; ++q) {
-        const std::vector<double>& dq = dF_[slotOf(q)];
-        double product = 0;
-        for (size_t j = 0; j < size; ++j) product += dp[j] * dq[j];
-        a[p][q] = a[q][p] = product;
-      }
+      for (int q = 0; q <= p; ++q) a[p][q] = a[q][p] = products_[slotOf(p)][slotOf(q)];
     }
     double trace = 0;
     for (int p = 0; p < count_; ++p) trace += a[p][p];
@@ -110,6 +112,7 @@ class AndersonMixing {
   std::vector<double> dX_[kMixedPasses], dF_[kMixedPasses];
   std::vector<double> previousX_, previousF_;
   std::vector<double> gamma_;
+  double products_[kMixedPasses][kMixedPasses] = {};  // dF_[s] . dF_[t], kept from pass to pass
   int count_ = 0, newest_ = 0;
   bool havePrevious_ = false;
 };

@@ -18,6 +18,9 @@
 
 #include "choreography.h"
 
+#include <cstdint>
+#include <cstring>
+
 #include <vector>
 
 namespace samba {
@@ -34,7 +37,14 @@ inline double kernelWeight(const Point& center, const Point& other, double radiu
                            double inverseRadiusSquared) {
   const double dx = other.x() - center.x(), dy = other.y() - center.y();
   const double d2 = dx * dx + dy * dy;
-  const double x = d2 < radiusSquared ? 1 - d2 * inverseRadiusSquared : 0;
+  // Beyond the radius x is 0: its bits masked to zero rather than chosen, so that no branch is taken
+  // (whether a pair is within the radius is as good as random to a branch predictor; compilers turn
+  // a choice or a product by 0 or 1 into one).
+  double x = 1 - d2 * inverseRadiusSquared;
+  std::uint64_t bits;
+  std::memcpy(&bits, &x, sizeof bits);
+  bits &= std::uint64_t{0} - static_cast<std::uint64_t>(d2 < radiusSquared);
+  std::memcpy(&x, &bits, sizeof x);
   return x * x * x;
 }
 

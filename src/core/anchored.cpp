@@ -227,10 +227,10 @@ AnchoredSolve solveAnchored(Frames& frames, double radius, double tolerance, int
       FitScratch& fits = scratch[worker];
       for (int b = begin + 1; b < end + 1; ++b) {
         const double u = fractionBetween(frames.times, b - 1, b, b + 1);
-        fits.grid.build(p[b], radius);
+        fits.queries.build(p[b], radius);
         double frameError = 0;
         for (int i = 0; i < n; ++i) {
-          fits.grid.find(i, fits.neighbours);
+          fits.queries.find(i, fits.neighbours);
           const LocalFit fit = fitLocal(p[b - 1], p[b + 1], i, fits.neighbours);
           const PredictionFactors both = predictionFactors(fit, u, frames.sense[b]);
           factors[b * n + i] = both.continuous;

@@ -346,9 +346,9 @@ int groupSense(const Formation& a, const Formation& c) {
 void predictFormation(const Formation& a, const Formation& b, const Formation& c, double u,
                       double radius, FitScratch& scratch, Formation& out) {
   out.resize(b.size());
-  scratch.grid.build(b, radius);
+  scratch.queries.build(b, radius);
   for (size_t i = 0; i < b.size(); ++i) {
-    scratch.grid.find(static_cast<int>(i), scratch.neighbours);
+    scratch.queries.find(static_cast<int>(i), scratch.neighbours);
     const LocalFit fit = fitLocal(a, c, static_cast<int>(i), scratch.neighbours);
     out[i] = a[i] + paperPredictionFactor(fit, u) * (c[i] - a[i]);
   }

@@ -90,9 +90,9 @@ PredictionFactors predictionFactors(const LocalFit& fit, double u, int sense);
 // as for a line that reverses about its middle.
 int groupSense(const Formation& a, const Formation& c);
 
-// What a formation's fits reuse from one formation to the next: its neighbour lists and one list.
+// What a formation's fits reuse from one formation to the next: its neighbour queries and one list.
 struct FitScratch {
-  FormationNeighbours grid;
+  FormationNeighbours queries;
   Neighbours neighbours;
 };
 

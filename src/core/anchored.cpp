@@ -150,6 +150,7 @@ class PathSolver {
       const double residual[2] = {
           diagonal * p[b][dancer].x() - (before.x() + (G(0, 0) * dx + G(0, 1) * dy)) - e * first[b][dancer].x(),
           diagonal * p[b][dancer].y() - (before.y() + (G(1, 0) * dx + G(1, 1) * dy)) - e * first[b][dancer].y()};
+#pragma GCC unroll 3
       for (int x = 0; x < 3; ++x) {
         const int fx = b - 1 + x;
         if (held_[fx]) continue;
@@ -158,6 +159,7 @@ class PathSolver {
         rhs_[2 * fx + 1] -= jx[0][1] * residual[0] + jx[1][1] * residual[1];
         double* row0 = &band_[(2 * fx) * (kBand + 1)];
         double* row1 = &band_[(2 * fx + 1) * (kBand + 1)];
+#pragma GCC unroll 2
         for (int y = 0; y < x; ++y) {
           const int fy = b - 1 + y;
           if (held_[fy]) continue;

@@ -8,6 +8,7 @@
 
 namespace samba {
 
+using Eigen::Array2d;
 using Eigen::Matrix2d;
 
 namespace {
@@ -64,29 +65,33 @@ double smoothStep(double x) { return x <= 0 ? 0 : x >= 1 ? 1 : x * x * (3 - 2 * 
 // the similarity's sums are M's trace (sum w va . vc) and M(1,0) - M(0,1) (sum w va x vc).
 LocalFit fitWithWeights(const Formation& a, const Formation& c, int i, const int* neighbour,
                         const double* weight, int count) {
-  double n00 = 0, n01 = 0, n11 = 0, m00 = 0, m01 = 0, m10 = 0, m11 = 0, c2 = 0;
-  double d00 = 0, d01 = 0, d11 = 0;  // the directions' sum
-  const double ax = a[i].x(), ay = a[i].y(), cx = c[i].x(), cy = c[i].y();
+  // Pairs of sums in Array2d, one lane each (packed where the machine has it; each lane rounds as a
+  // scalar would, so the bits are the same): N's diagonal (n00, n11), M's rows (m00, m01) and
+  // (m10, m11), and the directions' diagonal (d00, d11).
+  Array2d nDiagonal = Array2d::Zero(), mRow0 = Array2d::Zero(), mRow1 = Array2d::Zero();
+  Array2d dDiagonal = Array2d::Zero();  // the directions' sum
+  double n01 = 0, c2 = 0, d01 = 0;
+  const Array2d at = a[i].array(), ct = c[i].array();
   for (int j = 0; j < count; ++j) {
     const int k = neighbour[j];
-    const double vax = a[k].x() - ax, vay = a[k].y() - ay;
-    const double vcx = c[k].x() - cx, vcy = c[k].y() - cy;
-    const double wx = weight[j] * vax, wy = weight[j] * vay;
-    n00 += wx * vax;
-    n01 += wx * vay;
-    n11 += wy * vay;
-    m00 += vcx * wx;
-    m01 += vcx * wy;
-    m10 += vcy * wx;
-    m11 += vcy * wy;
-    c2 += weight[j] * (vcx * vcx + vcy * vcy);
-    const double length2 = vax * vax + vay * vay;
+    const Array2d va = a[k].array() - at, vc = c[k].array() - ct;
+    const Array2d wv = weight[j] * va;      // (wx, wy)
+    const Array2d square = wv * va;         // (wx vax, wy vay)
+    const double cross = wv.x() * va.y();   // wx vay
+    nDiagonal += square;
+    n01 += cross;
+    mRow0 += vc.x() * wv;
+    mRow1 += vc.y() * wv;
+    c2 += weight[j] * (vc.x() * vc.x() + vc.y() * vc.y());
+    const double length2 = va.x() * va.x() + va.y() * va.y();
     if (length2 > 0) {
-      d00 += wx * vax / length2;
-      d01 += wx * vay / length2;
-      d11 += wy * vay / length2;
+      dDiagonal += square / length2;
+      d01 += cross / length2;
     }
   }
+  const double n00 = nDiagonal.x(), n11 = nDiagonal.y(), m00 = mRow0.x(), m01 = mRow0.y(), m10 = mRow1.x(),
+               m11 = mRow1.y(), d00 = dDiagonal.x(), d11 = dDiagonal.y();
+  const double ax = a[i].x(), ay = a[i].y(), cx = c[i].x(), cy = c[i].y();
   LocalFit fit;
   const double traceN = n00 + n11;
   if (!(traceN > 0)) return fit;
@@ -220,11 +225,29 @@ double groupWayShare(double psi) {
   return kGroupWayAtHalfTurn * (1 - smoothStep(x));
 }
 
+// tan(10.5 degrees): a turn whose eigenvalues mu +- i omega have omega above this times -mu (or
+// mu >= 0) is more than kHalfTurnBand short of a half turn, where groupWayShare is exactly 1 the
+// group's way and 0 the other, and both pick the principal power: no angle is needed.
+constexpr double kOutsideBandTangent = 0.18533904493153439;
+
+// G_u of L's principal power, as taken for one fit, so that its two predictions take it once.
+struct PrincipalFactor {
+  bool known = false;
+  Matrix2d of;
+  std::optional<Matrix2d> factor;
+};
+
 // G_u of L; near a half turn, turning the way round `sense` gives (or blending both ways round, see
-// groupWayShare); 0 takes the principal power. Nothing where L has no real power.
-std::optional<Matrix2d> translationFactor(const Matrix2d& L, double u, int sense) {
-  const Turn turn = turnOf(L);
-  if (sense == 0 || turn.sense == 0) return branchFactor(L, u, Branch::Principal, turn);
+// groupWayShare); 0 takes the principal power, which is kept in `principal` when given. Nothing
+// where L has no real power.
+std::optional<Matrix2d> translationFactor(const Matrix2d& L, double u, int sense,
+                                          PrincipalFactor* principal = nullptr) {
+  const Turn turn = turnOf(L, kOutsideBandTangent);
+  if (sense == 0 || turn.sense == 0 || turn.angle == 0) {
+    const auto factor = branchFactor(L, u, Branch::Principal, turn);
+    if (principal) *principal = {true, L, factor};
+    return factor;
+  }
   constexpr double kPi = 3.14159265358979323846;
   const double share = groupWayShare(turn.sense == sense ? turn.angle : 2 * kPi - turn.angle);
   const Branch groupWay = turn.sense == sense ? Branch::Principal : Branch::OtherWay;
@@ -236,16 +259,20 @@ std::optional<Matrix2d> translationFactor(const Matrix2d& L, double u, int sense
   return share * *one + (1 - share) * *other;
 }
 
-}  // namespace
+// The principal powers a fit's continuous prediction took, for its paper's prediction.
+struct SharedPowers {
+  PrincipalFactor affine, similarity;
+};
 
-Matrix2d predictionFactor(const LocalFit& fit, double u, int sense) {
+Matrix2d continuousFactor(const LocalFit& fit, double u, int sense, SharedPowers* shared) {
   const Matrix2d linear = u * Matrix2d::Identity();
   if (!fit.hasNeighbours) return linear;
   const double present = smoothStep(fit.weight / kLeastWeight);
   const double affineShare = powerMargin(fit.affine) * smoothStep((fit.affineExplains - kExplainsNothing) /
                                                                   (kExplainsAll - kExplainsNothing));
-  const auto affine = affineShare > 0 ? translationFactor(fit.affine, u, sense) : std::nullopt;
-  const auto similar = translationFactor(fit.similarity, u, sense);
+  const auto affine = affineShare > 0 ? translationFactor(fit.affine, u, sense, shared ? &shared->affine : nullptr)
+                                      : std::nullopt;
+  const auto similar = translationFactor(fit.similarity, u, sense, shared ? &shared->similarity : nullptr);
   // The similarity counts as much as it explains, linear motion for the rest: neighbours that move
   // at random give a similarity near 0, a "collapse" whose steady power sends the dancer most of
   // the way at once (one such sample held a random 100-dancer case at 134 passes; with it, 8).
@@ -264,16 +291,39 @@ Matrix2d predictionFactor(const LocalFit& fit, double u, int sense) {
   return linear + present * stray;
 }
 
+// G_u of L's principal power, from `known` where it was taken of the same matrix.
+std::optional<Matrix2d> principalFactor(const Matrix2d& L, double u, const PrincipalFactor* known) {
+  if (known && known->known && known->of == L) return known->factor;
+  return translationFactor(L, u, 0);
+}
+
+Matrix2d paperFactor(const LocalFit& fit, double u, const SharedPowers* shared) {
+  if (fit.hasNeighbours) {
+    if (const auto affine = principalFactor(fit.paperAffine, u, shared ? &shared->affine : nullptr)) return *affine;
+    if (const auto similar = principalFactor(fit.similarity, u, shared ? &shared->similarity : nullptr))
+      return *similar;
+  }
+  return u * Matrix2d::Identity();
+}
+
+}  // namespace
+
+Matrix2d predictionFactor(const LocalFit& fit, double u, int sense) {
+  return continuousFactor(fit, u, sense, nullptr);
+}
+
 Point predict(const LocalFit& fit, const Point& pa, const Point& pc, double u, int sense) {
   return pa + predictionFactor(fit, u, sense) * (pc - pa);
 }
 
-Matrix2d paperPredictionFactor(const LocalFit& fit, double u) {
-  if (fit.hasNeighbours) {
-    if (const auto affine = translationFactor(fit.paperAffine, u, 0)) return *affine;
-    if (const auto similar = translationFactor(fit.similarity, u, 0)) return *similar;
-  }
-  return u * Matrix2d::Identity();
+Matrix2d paperPredictionFactor(const LocalFit& fit, double u) { return paperFactor(fit, u, nullptr); }
+
+PredictionFactors predictionFactors(const LocalFit& fit, double u, int sense) {
+  SharedPowers shared;
+  PredictionFactors factors;
+  factors.continuous = continuousFactor(fit, u, sense, &shared);
+  factors.paper = paperFactor(fit, u, &shared);
+  return factors;
 }
 
 int groupSense(const Formation& a, const Formation& c) {
@@ -296,9 +346,9 @@ int groupSense(const Formation& a, const Formation& c) {
 void predictFormation(const Formation& a, const Formation& b, const Formation& c, double u,
                       double radius, FitScratch& scratch, Formation& out) {
   out.resize(b.size());
-  scratch.grid.build(b, radius);
+  scratch.queries.build(b, radius);
   for (size_t i = 0; i < b.size(); ++i) {
-    scratch.grid.find(static_cast<int>(i), scratch.neighbours);
+    scratch.queries.find(static_cast<int>(i), scratch.neighbours);
     const LocalFit fit = fitLocal(a, c, static_cast<int>(i), scratch.neighbours);
     out[i] = a[i] + paperPredictionFactor(fit, u) * (c[i] - a[i]);
   }

@@ -10,9 +10,16 @@
 // weighs the cells' dancers from a copy of their places in cell order (memory read in sequence) and
 // sorts only those kept into dancer order. build reuses the grid's storage. Averaged weights (SAMBA's first pass) are those of two
 // formations, (w_a + w_c) / 2, over the dancers within the radius in either.
+// FormationNeighbours answers every dancer's query of one formation, for fits that take them all:
+// where the grid's 3 x 3 cells would weigh at least half of all the pairs (a stage a few radii
+// across), it weighs every dancer in dancer order as findNeighbours does, with no sort of those
+// kept; else it queries the grid. The same lists either way.
 #pragma once
 
 #include "choreography.h"
+
+#include <cstdint>
+#include <cstring>
 
 #include <vector>
 
@@ -30,7 +37,14 @@ inline double kernelWeight(const Point& center, const Point& other, double radiu
                            double inverseRadiusSquared) {
   const double dx = other.x() - center.x(), dy = other.y() - center.y();
   const double d2 = dx * dx + dy * dy;
-  const double x = d2 < radiusSquared ? 1 - d2 * inverseRadiusSquared : 0;
+  // Beyond the radius x is 0: its bits masked to zero rather than chosen, so that no branch is taken
+  // (whether a pair is within the radius is as good as random to a branch predictor; compilers turn
+  // a choice or a product by 0 or 1 into one).
+  double x = 1 - d2 * inverseRadiusSquared;
+  std::uint64_t bits;
+  std::memcpy(&bits, &x, sizeof bits);
+  bits &= std::uint64_t{0} - static_cast<std::uint64_t>(d2 < radiusSquared);
+  std::memcpy(&x, &bits, sizeof x);
   return x * x * x;
 }
 
@@ -61,6 +75,20 @@ class NeighbourGrid {
   std::vector<Point> places_;  // places_[s] = formation[dancers_[s]]
   std::vector<int> next_;      // build's counting sort
   mutable std::vector<std::pair<int, double>> kept_;
+  friend class FormationNeighbours;  // reads the cells' counts
+};
+
+class FormationNeighbours {
+ public:
+  void build(const Formation& formation, double radius);
+  // The dancer's neighbours in the formation built with.
+  void find(int dancer, Neighbours& out) const;
+
+ private:
+  NeighbourGrid grid_;
+  const Formation* formation_ = nullptr;
+  double radius_ = 0;
+  bool byAll_ = false;
 };
 
 }  // namespace samba

@@ -3,7 +3,7 @@
 // decoded with Web Audio; one that cannot be decoded gives a message and changes nothing. Its
 // waveform is drawn under the timeline over the time the piece lasts (from the offset), and while
 // the piece plays the music plays with it: the time shown follows the audio clock, so the count
-// drawn is the count heard.
+// drawn is the count heard. A video being recorded (video.js) is given the music as a track.
 import { SambaError } from './samba.js';
 import { durationSeconds, timingOf } from './timing.js';
 
@@ -28,6 +28,7 @@ export function attachAudio(elements, editor, stage, validator) {
   let context = null;
   let buffer = null; // the decoded music, or null
   let source = null; // the music playing: {node, contextStart, timeStart}
+  let recording = null; // where the music also goes while a video is recorded (video.js), or null
 
   const offsetOf = () => timingOf(editor.choreography).offset;
   const duration = () => durationSeconds(timingOf(editor.choreography));
@@ -69,6 +70,7 @@ export function attachAudio(elements, editor, stage, validator) {
     const node = context.createBufferSource();
     node.buffer = buffer;
     node.connect(context.destination);
+    if (recording) node.connect(recording);
     const into = audioSecondsAt(editor.time);
     const contextStart = context.currentTime;
     // A time before the music's first second (count 1 placed before the music starts) waits, silent.
@@ -137,6 +139,14 @@ export function attachAudio(elements, editor, stage, validator) {
     editor.say(`Count 1 is ${value} s into the music.`);
   });
 
-  // Seconds into the audio now, while the music plays (for tests and measurements), else null.
-  return { position: () => (source ? audioSecondsAt(source.timeStart) + (context.currentTime - source.contextStart) : null) };
+  return {
+    // Seconds into the audio now, while the music plays (for tests and measurements), else null.
+    position: () => (source ? audioSecondsAt(source.timeStart) + (context.currentTime - source.contextStart) : null),
+    // The music as a track to record, played into it from the next start on; null without music.
+    recordingTrack() {
+      if (!buffer) return null;
+      recording ??= context.createMediaStreamDestination();
+      return recording.stream.getAudioTracks()[0];
+    },
+  };
 }

@@ -164,9 +164,13 @@ function onlyDancer(result, i) {
   return { ...result, n: 1, frames };
 }
 
+// The name an export of the piece shown is saved under, before its suffix: the piece's title, its
+// letters and digits joined by hyphens.
+export const exportBaseName = () =>
+  (document.getElementById('piece')?.textContent || 'piece').replace(/\.json$/u, '').replace(/[^\p{L}\p{N}]+/gu, '-').slice(0, 60);
+
 export function attachExports(elements, editor, stage, floor) {
   const { exportCsv, exportSvg, exportPng, exportCues, cueSheets: container } = elements;
-  const base = () => (document.getElementById('piece')?.textContent || 'piece').replace(/\.json$/u, '').replace(/[^\p{L}\p{N}]+/gu, '-').slice(0, 60);
 
   // The drawn result and the stage, or null with a message when the paths are not computed yet.
   function ready() {
@@ -182,14 +186,14 @@ export function attachExports(elements, editor, stage, floor) {
   exportCsv.addEventListener('click', () => {
     const got = ready();
     if (!got) return;
-    downloadBlob(new Blob([placesCsv(editor.choreography, got.result, got.floorStage)], { type: 'text/csv' }), `${base()}-places.csv`);
+    downloadBlob(new Blob([placesCsv(editor.choreography, got.result, got.floorStage)], { type: 'text/csv' }), `${exportBaseName()}-places.csv`);
     editor.say('Saved every dancer’s place at every count as a CSV file.');
   });
   exportSvg.addEventListener('click', () => {
     const got = ready();
     if (!got) return;
     const text = new XMLSerializer().serializeToString(stageSvg(editor.choreography, got.result, got.floorStage));
-    downloadBlob(new Blob([text], { type: 'image/svg+xml' }), `${base()}.svg`);
+    downloadBlob(new Blob([text], { type: 'image/svg+xml' }), `${exportBaseName()}.svg`);
     editor.say('Saved the stage and the paths as an SVG picture.');
   });
   exportPng.addEventListener('click', async () => {
@@ -201,7 +205,7 @@ export function attachExports(elements, editor, stage, floor) {
       editor.warn('The PNG picture could not be made: try the SVG one.');
       return;
     }
-    downloadBlob(png, `${base()}.png`);
+    downloadBlob(png, `${exportBaseName()}.png`);
     editor.say(`Saved the stage and the paths as a PNG picture, ${PNG_WIDTH} pixels wide.`);
   });
   exportCues.addEventListener('click', () => {

@@ -25,6 +25,7 @@ import { EditTimings } from './stats.js';
 import { attachTimeline } from './timeline.js';
 import { attachTiming } from './timing.js';
 import { attachToolbar } from './toolbar.js';
+import { attachVideo } from './video.js';
 import { attachWarnings } from './warnings.js';
 
 // Every element with an id, by its id in camelCase (open-file: openFile).
@@ -93,6 +94,7 @@ async function start() {
   const audio = attachAudio(elements, editor, stage, core);
   const warnings = attachWarnings(elements, editor, stage, core, reader);
   attachExports(elements, editor, stage, floor.current);
+  attachVideo(elements, editor, stage, audio);
   const roster = attachRoster(elements, editor, () => solving.settled());
   const deleteSelected = attachDeleteConfirmation(elements, editor);
   attachSelectionPanel(elements, editor, deleteSelected);

@@ -2,8 +2,10 @@
 // the same as `samba-choreo check` gives): every pair closer than the spacing limit at its closest,
 // every dancer faster than the speed limit at its fastest, listed with the dancers and the time;
 // clicking one shows that time and selects those dancers, and marks the place on the stage (a red
-// ring of the limit's size, dashed for a speed). Each is marked on the timeline (a red tick). The limits are the piece's
-// (`limits`, metres and metres per second), set here; the core checks a limit typed in.
+// ring of the limit's size, dashed for a speed). Each is marked on the timeline (a red tick). The
+// limits are the piece's (`limits`, metres and metres per second), set here; the core checks a limit
+// typed in. On a stage in feet (a football field) a speed is also given as drill software gives it:
+// "N to 5", steps a count to five yards.
 import { positionAt } from './curves.js';
 import { dancerName } from './dancers.js';
 import { rules } from './rules.js';
@@ -14,6 +16,19 @@ const MARK_COLOR = '#d0021b';
 // A crowd packed tighter than the limit has a warning for most of its pairs: the list and the
 // timeline's ticks show the first ones of each kind, the summary counts them all.
 const MOST_LISTED = 100;
+
+// Five yards in metres: the distance between two yard lines of a football field.
+export const FIVE_YARDS_METRES = 4.572;
+
+// A speed as steps to 5 yards: a dancer covering `metresPerCount` a count takes N counts (N steps, a
+// step a count) to cover five yards: "8 to 5". Null for a dancer standing still.
+export function stepsToFive(metresPerCount) {
+  const steps = FIVE_YARDS_METRES / metresPerCount;
+  return metresPerCount > 0 && Number.isFinite(steps) ? `${Number(steps.toFixed(1))} to 5` : null;
+}
+
+// A speed as N to 5 on a stage in feet (a field), else null.
+const toFiveOn = (choreography, perCount) => (choreography.stage?.unit === 'ft' ? stepsToFive(perCount) : null);
 
 export function limitsOf(choreography) {
   return { ...rules().defaultLimits, ...choreography.limits };
@@ -26,7 +41,15 @@ export function describeWarning(choreography, warning) {
     return `${dancerName(choreography, a)} and ${dancerName(choreography, b)}: ${warning.distance.toFixed(2)} m apart at ${timeLabel(choreography, warning.t)}`;
   }
   const middle = (warning.t[0] + warning.t[1]) / 2;
-  return `${dancerName(choreography, warning.dancer)}: ${warning.speed.toFixed(2)} m/s (${warning.perCount.toFixed(2)} m a count) at ${timeLabel(choreography, middle)}`;
+  const toFive = toFiveOn(choreography, warning.perCount);
+  const figures = `${warning.speed.toFixed(2)} m/s (${warning.perCount.toFixed(2)} m a count${toFive ? `, ${toFive}` : ''})`;
+  return `${dancerName(choreography, warning.dancer)}: ${figures} at ${timeLabel(choreography, middle)}`;
+}
+
+// The fastest speed of all: "2.29 m/s", on a field "2.29 m/s, 4 to 5".
+export function fastestWords(choreography, { speed, perCount }) {
+  const toFive = toFiveOn(choreography, perCount);
+  return `${speed.toFixed(2)} m/s${toFive ? `, ${toFive}` : ''}`;
 }
 
 // The time a warning is about: the closest approach, or the middle of the fastest step.
@@ -59,7 +82,7 @@ export function attachWarnings(elements, editor, stage, core, reader) {
     warningSummary.textContent = !report
       ? 'Checked once the paths are computed.'
       : total === 0
-        ? `No pair closer than ${limitsOf(choreography).spacing} m, nobody faster than ${limitsOf(choreography).speed} m/s (fastest: ${report.fastest.speed.toFixed(2)} m/s).`
+        ? `No pair closer than ${limitsOf(choreography).spacing} m, nobody faster than ${limitsOf(choreography).speed} m/s (fastest: ${fastestWords(choreography, report.fastest)}).`
         : `${totals.spacing} too close, ${totals.speed} too fast.`;
     if (list.length < total) warningSummary.textContent += ` The first ${MOST_LISTED} of each are listed.`;
     warningList.replaceChildren(

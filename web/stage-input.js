@@ -1,7 +1,8 @@
 // stage-input.js: pointer input on the stage, for mouse, pen and touch alike (the canvas has
 // touch-action: none, so a drag is never taken for a scroll).
 //   press a mark: select its dancer (shift: add or remove it) in that mark's formation; drag it:
-//     move the selection there together (one undo step)
+//     move the selection there together (one undo step); with snapping to the grid on, the mark
+//     dragged lands on a grid point and the rest of the selection moves as much
 //   press a pin: select it; drag it: move it
 //   drag a path (or a dancer drawn between formations): pin that dancer at that time and place
 //   drag the empty stage: select with a box (shift: add to the selection); click it: unselect
@@ -55,7 +56,7 @@ export function attachStageInput(stage, editor) {
     }
     const places = placesOf(editor.choreography, hit.formation);
     const moving = new Map(editor.selection.map((i) => [i, places[i]]));
-    return { kind: 'move', formation: hit.formation, moving, from: view.toStage(point) };
+    return { kind: 'move', formation: hit.formation, moving, dragged: hit.dancer, from: view.toStage(point) };
   }
 
   function startGesture(hit, event, point) {
@@ -139,7 +140,12 @@ export function attachStageInput(stage, editor) {
       stage.pan(point[0] - gesture.last[0], point[1] - gesture.last[1]);
       gesture.last = point;
     } else if (gesture.kind === 'move') {
-      const [dx, dy] = [at[0] - gesture.from[0], at[1] - gesture.from[1]];
+      let [dx, dy] = [at[0] - gesture.from[0], at[1] - gesture.from[1]];
+      if (stage.snapPlace) {
+        const [x, y] = gesture.moving.get(gesture.dragged);
+        const [sx, sy] = stage.snapPlace([x + dx, y + dy]);
+        [dx, dy] = [sx - x, sy - y];
+      }
       const places = new Map([...gesture.moving].map(([i, [x, y]]) => [i, [x + dx, y + dy]]));
       editor.preview(setPlaces(editor.choreography, gesture.formation, places));
     } else if (gesture.kind === 'pin') {

@@ -1,7 +1,7 @@
 // stage-units.js: the real stage under the piece (the file's `stage`, src/core/choreography.h): its
 // floor drawn under everything (a grid of metres or of 5 feet, the centre line, the audience's side;
-// on a football field the yard lines, their numbers and the hashes) and the presets a piece is put
-// on. File coordinates stay as they are: a stage of `width` x `depth` units (m or ft) has its corner
+// on a football field the yard lines, their numbers, the hashes and the marchers' steps), the presets a
+// piece is put on, and snapping of dragged places to that grid. File coordinates stay as they are: a stage of `width` x `depth` units (m or ft) has its corner
 // of least x and y at `corner`, `scale` file units to the unit. A piece without a stage is shown on
 // the one the core fits to it (src/core/stage.h), asked for once when the piece is opened.
 import { SambaError } from './samba.js';
@@ -22,6 +22,32 @@ const MIN_GRID_PIXELS = 6; // finer grids than this are left out
 const FIELD_YARD = 3; // feet
 const END_ZONE = 30; // feet
 const HASH_FROM_SIDELINE = 60; // feet (college hashes)
+// A marcher's step at 8 to 5 (8 steps to the 5 yards between yard lines): 22.5 inches. Counted from
+// the corner, the steps fall on the goal lines, the yard lines and the hashes.
+export const MARCH_STEP = (5 * FIELD_YARD) / 8; // feet
+
+export const isField = (stage) => stage.unit === 'ft' && stage.width === 360 && stage.depth === 160;
+
+// The grid's steps in stage units, finer first: half metres and metres, feet and 5 feet, or on a
+// football field the marcher's steps and the 5 yards between yard lines.
+export function gridSteps(stage) {
+  if (isField(stage)) return [MARCH_STEP, 5 * FIELD_YARD];
+  return stage.unit === 'ft' ? [1, 5] : [0.5, 1];
+}
+
+// The step of the finest grid drawn at a view's scale (file units to the CSS pixel): finer grids are
+// left out, and the coarsest is used when none is drawn.
+function drawnStep(stage, viewScale) {
+  const steps = gridSteps(stage);
+  return steps.find((step) => step * stage.scale * viewScale >= MIN_GRID_PIXELS) ?? steps.at(-1);
+}
+
+// The grid point nearest a place (file units), on the finest grid drawn at the view's scale.
+export function snapToGrid(stage, viewScale, [x, y]) {
+  const step = drawnStep(stage, viewScale) * stage.scale;
+  const [cx, cy] = stage.corner;
+  return [cx + Math.round((x - cx) / step) * step, cy + Math.round((y - cy) / step) * step];
+}
 
 export function stageBox({ width, depth, scale, corner }) {
   return { left: corner[0], top: corner[1], right: corner[0] + width * scale, bottom: corner[1] + depth * scale };
@@ -130,12 +156,10 @@ export function paintStage(g, view, stage) {
   g.fillStyle = FLOOR;
   g.fillRect(x0, y0, x1 - x0, y1 - y0);
   g.lineWidth = 1;
-  const field = stage.unit === 'ft' && stage.width === 360 && stage.depth === 160;
-  if (field) drawField(g, view, stage);
-  else {
-    gridLines(g, view, stage, stage.unit === 'ft' ? 1 : 0.5, GRID);
-    gridLines(g, view, stage, stage.unit === 'ft' ? 5 : 1, MAJOR);
-  }
+  const [fine, coarse] = gridSteps(stage);
+  gridLines(g, view, stage, fine, GRID);
+  if (isField(stage)) drawField(g, view, stage);
+  else gridLines(g, view, stage, coarse, MAJOR);
   // The centre line, front to back.
   const [cx] = view.toCanvas([(box.left + box.right) / 2, 0]);
   g.strokeStyle = CENTRE;
@@ -151,7 +175,7 @@ export function paintStage(g, view, stage) {
 }
 
 export function attachStageUnits(elements, editor, stage, validator) {
-  const { stagePreset, stageSize } = elements;
+  const { stagePreset, stageSize, snapGrid } = elements;
   let fitted = null; // the core's stage for the piece opened, when it has none of its own
 
   function fittedStage() {
@@ -198,6 +222,11 @@ export function attachStageUnits(elements, editor, stage, validator) {
     editor.commit({ ...editor.choreography, stage: placedStage(editor.choreography, preset) });
     editor.say(`The piece is on a ${preset.label.toLowerCase()}; the dancers stay where they are.`);
     stage.fit();
+  });
+  // While on, a place dragged on the stage lands on the nearest point of the grid drawn (stage-input.js).
+  const snap = (place) => (current() ? snapToGrid(current(), stage.view.scale, place) : place);
+  snapGrid.addEventListener('change', () => {
+    stage.snapPlace = snapGrid.checked ? snap : null;
   });
   return { current };
 }

@@ -20,6 +20,7 @@ export class Stage {
     this.afterDraw = []; // fn(now): runs after each drawing
     this.drawMilliseconds = []; // how long each of the last drawings took, for measurements
     this.floorBox = null; // () => the real stage as a box in file units (stage-units.js), or null
+    this.snapPlace = null; // place => the grid point a dragged place lands on (stage-units.js), or null
     new ResizeObserver(() => {
       this.renderer.resize();
       this.requestDraw();

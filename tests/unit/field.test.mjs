@@ -1,8 +1,10 @@
 // On a football field: speeds as drill software gives them ("N to 5": steps a count to cover the
-// five yards between yard lines), on cases computed by hand and checked by the core.
+// five yards between yard lines), on cases computed by hand and checked by the core; and the grid a
+// dragged place snaps to (half metres, feet, or the marchers' 8-to-5 steps on a field).
 import assert from 'node:assert/strict';
 import { test } from 'node:test';
 
+import { gridSteps, snapToGrid } from '../../web/stage-units.js';
 import { describeWarning, fastestWords, stepsToFive } from '../../web/warnings.js';
 import { solver } from './core.mjs';
 
@@ -42,4 +44,19 @@ test('the speed warnings on a field say N to 5, from the core’s checks', () =>
   const metres = { ...piece, stage: { ...piece.stage, unit: 'm' } };
   assert.match(describeWarning(metres, ana), /^Ana: 1\.14 m\/s \(0\.57 m a count\) at /);
   assert.equal(fastestWords(metres, checks.fastest), '2.29 m/s');
+});
+
+test('snapping to the grid: the nearest point of the finest grid drawn, counted from the corner', () => {
+  const dance = { width: 12, depth: 8, unit: 'm', audience: 'bottom', scale: 50, corner: [10, -20] };
+  assert.deepEqual(gridSteps(dance), [0.5, 1]);
+  // Half a metre is 25 file units, drawn at a view of 1 pixel a unit; (47, 1) is nearest (35, 5).
+  assert.deepEqual(snapToGrid(dance, 1, [47, 1]), [35, 5]);
+  // Zoomed out to 0.2 pixels a unit, half metres (5 px) are not drawn: whole metres (50 units).
+  assert.deepEqual(snapToGrid(dance, 0.2, [47, 1]), [60, -20]);
+  const field = { width: 360, depth: 160, unit: 'ft', audience: 'bottom', scale: 2.5, corner: [0, 0] };
+  // A marcher's step is 22.5 in = 1.875 ft = 4.6875 units: the goal line (30 ft) is step 16.
+  assert.deepEqual(gridSteps(field), [1.875, 15]);
+  assert.deepEqual(snapToGrid(field, 2, [75.5, 149]), [16 * 4.6875, 32 * 4.6875]);
+  // Zoomed out, the 5 yards between yard lines: 37.5 units.
+  assert.deepEqual(snapToGrid(field, 0.5, [75.5, 140]), [75, 150]);
 });

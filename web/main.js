@@ -9,6 +9,7 @@ import { positionAt } from './curves.js';
 import { attachCostDialog, attachDeleteConfirmation, attachKeysDialog, attachNewDialog } from './dialogs.js';
 import { Editor } from './editor.js';
 import { attachExports } from './exports.js';
+import { attachHolds } from './holds.js';
 import { SHORTCUTS, attachKeyboard } from './keyboard.js';
 import { Pieces, describe, firstPiece } from './pieces.js';
 import { attachPlayback } from './playback.js';
@@ -90,6 +91,7 @@ async function start() {
   attachStageInput(stage, editor);
   attachTimeline(elements, editor, (t) => stage.placesAt(t));
   const timing = attachTiming(elements, editor, core);
+  attachHolds(elements, editor);
   attachPlayback(stage, editor, elements.play, timing.duration);
   const audio = attachAudio(elements, editor, stage, core);
   const warnings = attachWarnings(elements, editor, stage, core, reader);

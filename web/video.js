@@ -12,14 +12,21 @@ const VIDEO_BITS_PER_SECOND = 2500000;
 // A recording is held in memory until it is saved: at the bit rate above, 15 minutes is about 280 MB.
 export const MOST_VIDEO_SECONDS = 15 * 60;
 const TYPES = ['video/webm;codecs=vp9,opus', 'video/webm;codecs=vp8,opus', 'video/webm'];
+// Frames are encoded as they come. On a busy two-core machine, of the 120 frames of a 4 s piece at
+// 880 x 608 pixels VP8 kept 10 to 30 and lost the end, VP9 about 95 with gaps up to 0.7 s; at
+// 640 x 442 both kept over 110, evenly. The stage is scaled down to at most this many pixels (even
+// sides, as video players want).
+const MOST_FRAME_PIXELS = 640 * 480;
 const BUTTON_TEXT = 'Video (WebM)';
 
 function copyStage(frame, canvas) {
-  if (frame.width !== canvas.width || frame.height !== canvas.height) [frame.width, frame.height] = [canvas.width, canvas.height];
+  const scale = Math.min(1, Math.sqrt(MOST_FRAME_PIXELS / (canvas.width * canvas.height)));
+  const [width, height] = [canvas.width, canvas.height].map((side) => 2 * Math.max(1, Math.round((side * scale) / 2)));
+  if (frame.width !== width || frame.height !== height) [frame.width, frame.height] = [width, height];
   const g = frame.getContext('2d');
   g.fillStyle = getComputedStyle(document.body).backgroundColor;
-  g.fillRect(0, 0, frame.width, frame.height);
-  g.drawImage(canvas, 0, 0);
+  g.fillRect(0, 0, width, height);
+  g.drawImage(canvas, 0, 0, width, height);
 }
 
 export function attachVideo(elements, editor, stage, audio) {
@@ -101,8 +108,8 @@ export function attachVideo(elements, editor, stage, audio) {
     show();
   }
 
-  // Each drawing of the stage is copied onto the page's background (the stage canvas is transparent
-  // around the floor, which a video would show black).
+  // Each drawing of the stage is copied, scaled down, onto the page's background (the stage canvas
+  // is transparent around the floor, which a video would show black).
   stage.afterDraw.push(() => {
     if (capturing) copyStage(capturing, stage.canvas);
   });

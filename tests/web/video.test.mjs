@@ -89,8 +89,7 @@ async function decodeVideo(context, bytes, seconds, row) {
   }
 }
 
-// A stage point as a pixel of the stage canvas (device pixels, as the video has them), shifted by
-// `offset` CSS pixels.
+// A stage point as a pixel of the stage canvas (device pixels), shifted by `offset` CSS pixels.
 async function canvasPixel(page, point, [dx, dy] = [0, 0]) {
   const [x, y] = await toScreen(page, point);
   return page.evaluate(([px, py]) => {
@@ -109,16 +108,20 @@ test('Video (WebM): the piece played once, its length in seconds, the dancers wh
     const markRadius = await page.evaluate(async () => (await import('./hit-test.js')).markRadius(window.sambaApp.view().scale));
     // Below the label at the figure's centre, inside its disc (harness.mjs's FILL_OFFSETS).
     const below = [0, markRadius / 2 + 1.5];
-    const [from, to] = [await canvasPixel(page, [100, 200], below), await canvasPixel(page, [500, 200], below)];
+    const canvasSize = await page.evaluate(() => [document.getElementById('stage').width, document.getElementById('stage').height]);
+    const onCanvas = [await canvasPixel(page, [100, 200], below), await canvasPixel(page, [500, 200], below)];
     const before = await state(page);
 
     const video = await recordVideo(page);
     assert.equal(video.name, 'walk.webm');
     assert.equal(video.bytes.subarray(0, 4).toString('hex'), '1a45dfa3', 'an EBML (WebM) file');
     assert.match(await statusText(page), /Saved the playback as a WebM video \(4\.0 s\)/);
+    // The video is the stage as drawn, scaled down to at most 640 x 480 pixels' worth.
+    const scale = Math.min(1, Math.sqrt((640 * 480) / (canvasSize[0] * canvasSize[1])));
+    const [from, to] = onCanvas.map(([x, y]) => [x * scale, y * scale]);
     const decoded = await decodeVideo(context, video.bytes, SECONDS / 2, from[1]);
-    const canvasSize = await page.evaluate(() => [document.getElementById('stage').width, document.getElementById('stage').height]);
-    assert.deepEqual([decoded.width, decoded.height], canvasSize, 'the stage as drawn');
+    assert.ok(decoded.width * decoded.height <= 640 * 480, `${decoded.width} x ${decoded.height}`);
+    assert.ok(Math.abs(decoded.width - canvasSize[0] * scale) <= 2 && Math.abs(decoded.height - canvasSize[1] * scale) <= 2, `${decoded.width} x ${decoded.height} from ${canvasSize}`);
     assert.ok(Math.abs(decoded.duration - SECONDS) <= TOLERANCE_SECONDS, `the video lasts ${decoded.duration} s, the piece ${SECONDS} s`);
     // Ana's figure (a disc in her colour) in the frame at 2 s, looked for along the middle of her walk
     // (away from her start and end marks), where playback has her then: halfway, to the

@@ -9,6 +9,7 @@ import { positionAt } from './curves.js';
 import { attachCostDialog, attachDeleteConfirmation, attachKeysDialog, attachNewDialog } from './dialogs.js';
 import { Editor } from './editor.js';
 import { attachExports } from './exports.js';
+import { attachHolds } from './holds.js';
 import { SHORTCUTS, attachKeyboard } from './keyboard.js';
 import { Pieces, describe, firstPiece } from './pieces.js';
 import { attachPlayback } from './playback.js';
@@ -25,6 +26,7 @@ import { EditTimings } from './stats.js';
 import { attachTimeline } from './timeline.js';
 import { attachTiming } from './timing.js';
 import { attachToolbar } from './toolbar.js';
+import { attachVideo } from './video.js';
 import { attachWarnings } from './warnings.js';
 
 // Every element with an id, by its id in camelCase (open-file: openFile).
@@ -89,10 +91,12 @@ async function start() {
   attachStageInput(stage, editor);
   attachTimeline(elements, editor, (t) => stage.placesAt(t));
   const timing = attachTiming(elements, editor, core);
+  attachHolds(elements, editor);
   attachPlayback(stage, editor, elements.play, timing.duration);
   const audio = attachAudio(elements, editor, stage, core);
   const warnings = attachWarnings(elements, editor, stage, core, reader);
   attachExports(elements, editor, stage, floor.current);
+  attachVideo(elements, editor, stage, audio);
   const roster = attachRoster(elements, editor, () => solving.settled());
   const deleteSelected = attachDeleteConfirmation(elements, editor);
   attachSelectionPanel(elements, editor, deleteSelected);

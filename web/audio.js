@@ -89,10 +89,20 @@ export function attachAudio(elements, editor, stage, validator) {
       drawWaveform();
     }
   });
+  // The audio clock now. currentTime moves in whole buffers of the audio device (20 ms and more
+  // on a busy machine), a step that alone would put the count shown a frame off the music;
+  // getOutputTimestamp gives the clock at the output (what is heard) and when, in performance.now()'s
+  // time, from which it is carried on to now.
+  function audioClock() {
+    const stamp = context.getOutputTimestamp?.();
+    if (!stamp?.performanceTime) return context.currentTime;
+    return stamp.contextTime + Math.max(0, performance.now() - stamp.performanceTime) / 1000;
+  }
+
   // After playback.js moves the time on, the audio clock sets it: the music leads.
   stage.beforeDraw.push(() => {
     if (!editor.playing || !source) return;
-    const t = source.timeStart + (context.currentTime - source.contextStart) / duration();
+    const t = source.timeStart + Math.max(0, audioClock() - source.contextStart) / duration();
     editor.setTime(Math.min(t, 1), { playback: true });
   });
   new ResizeObserver(drawWaveform).observe(waveform);
@@ -141,7 +151,7 @@ export function attachAudio(elements, editor, stage, validator) {
 
   return {
     // Seconds into the audio now, while the music plays (for tests and measurements), else null.
-    position: () => (source ? audioSecondsAt(source.timeStart) + (context.currentTime - source.contextStart) : null),
+    position: () => (source ? audioSecondsAt(source.timeStart) + Math.max(0, audioClock() - source.contextStart) : null),
     // The music as a track to record, played into it from the next start on; null without music.
     recordingTrack() {
       if (!buffer) return null;

@@ -6,6 +6,7 @@
 
 #include "core/assignment.h"
 #include "core/checks.h"
+#include "core/containment.h"
 #include "core/parallel.h"
 #include "core/samba.h"
 
@@ -175,25 +176,8 @@ std::pair<double, double> turnsAtFormations(const samba::Choreography& dance,
   return {count ? sum / count : 0, largest};
 }
 
-// The box of the held places (start, end, pins, key formations) and how far outside it the
-// farthest sample of the frames lies, in units of the box's diagonal.
 double outsideHeldBox(const samba::Choreography& c, const std::vector<samba::Formation>& frames) {
-  samba::Point low = c.start[0], high = c.start[0];
-  auto add = [&](const samba::Point& p) {
-    low = low.cwiseMin(p);
-    high = high.cwiseMax(p);
-  };
-  for (const samba::Formation* formation : {&c.start, &c.end})
-    for (const samba::Point& p : *formation) add(p);
-  for (const samba::Pin& pin : c.pins) add(pin.at);
-  for (const samba::KeyFormation& f : c.formations)
-    for (const samba::Point& p : f.at) add(p);
-  double worst = 0;
-  for (const samba::Formation& frame : frames)
-    for (const samba::Point& p : frame)
-      worst = std::max(worst, (low - p).cwiseMax(p - high).cwiseMax(samba::Point::Zero()).norm());
-  const double size = (high - low).norm();
-  return size > 0 ? worst / size : worst;
+  return samba::farthestOutside(samba::heldBox(c), frames);
 }
 
 double largestShift(const samba::Result& a, const samba::Result& b, int except = -1) {

@@ -2,6 +2,7 @@
 
 #include "algorithm1.h"
 #include "anchored.h"
+#include "containment.h"
 #include "frames.h"
 #include "steadiness.h"
 
@@ -39,6 +40,7 @@ Result steady(const Choreography& choreography, int threads, const PassObserver&
         AnchoredSolve solve = solveAnchored(frames, s.radius, s.tolerance, s.maxPasses, size, threads, onPass);
         result.passes = solve.passes;
         result.history = std::move(solve.history);
+        contain(heldBox(choreography), frames.positions);
       }
     }
   }

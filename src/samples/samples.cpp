@@ -3,6 +3,7 @@
 #include "core/elementary.h"
 #include "core/validation.h"
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -150,8 +151,24 @@ Choreography propertyDance(std::uint64_t seed) {
       for (Point& p : formation.at) move(p);
     if (scaleRadius) dance.settings.radius *= scale;
   };
+  // The held places reach past the stage (a line moved by dy, a circle about a point near its edge),
+  // so the scale to the limit is taken from their own extent.
+  auto extent = [&dance] {
+    double most = 0;
+    auto reach = [&most](const Point& p) { most = std::max(most, p.cwiseAbs().maxCoeff()); };
+    for (const Point& p : dance.start) reach(p);
+    for (const Point& p : dance.end) reach(p);
+    for (const Pin& pin : dance.pins) reach(pin.at);
+    for (const KeyFormation& formation : dance.formations)
+      for (const Point& p : formation.at) reach(p);
+    return most;
+  };
   switch (bits() % 8) {
-    case 0: transform(kMaxCoordinate / kStage * (0.5 + 0.4 * unit()), Point::Zero(), bits() % 2 == 0); break;
+    case 0: {
+      const double scale = kMaxCoordinate * (0.5 + 0.4 * unit()) / std::max(extent(), 1.0);
+      transform(scale, Point::Zero(), bits() % 2 == 0);
+      break;
+    }
     case 1: transform(1e-6, Point::Zero(), bits() % 2 == 0); break;
     case 2: {
       const double offset = (kMaxCoordinate - 2 * kStage) * (bits() % 2 == 0 ? 1 : -1);

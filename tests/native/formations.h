@@ -3,6 +3,7 @@
 #pragma once
 
 #include "choreography.h"
+#include "containment.h"
 #include "samples/samples.h"
 
 #include <Eigen/Core>
@@ -25,35 +26,16 @@ inline Point rotated(const Point& p, double angle) {
           std::sin(angle) * p.x() + std::cos(angle) * p.y()};
 }
 
-// The box of the held places (start, end, pins, key formations) and its diagonal.
-struct HeldBox {
-  Point low, high;
-  double size() const { return (high - low).norm(); }
-};
-inline HeldBox heldBox(const Choreography& c) {
-  HeldBox box{c.start[0], c.start[0]};
-  auto add = [&](const Point& p) {
-    box.low = box.low.cwiseMin(p);
-    box.high = box.high.cwiseMax(p);
-  };
-  for (const Point& p : c.start) add(p);
-  for (const Point& p : c.end) add(p);
-  for (const Pin& pin : c.pins) add(pin.at);
-  for (const KeyFormation& f : c.formations)
-    for (const Point& p : f.at) add(p);
-  return box;
+// frames as SAMBA Studio returns them: within a quarter of its diagonal of the held places. box
+// (containment.h). A closed form that swings farther out is compared with this.
+inline std::vector<Formation> onStage(const Choreography& c, std::vector<Formation> frames) {
+  contain(heldBox(c), frames);
+  return frames;
 }
 
-// How far the farthest sample lies outside the held box, in units of the box's diagonal (0 inside).
+// How far the farthest sample lies outside the held places' box, in units of its diagonal (0 inside).
 inline double outsideHeldBox(const Choreography& c, const std::vector<Formation>& frames) {
-  const HeldBox box = heldBox(c);
-  double worst = 0;
-  for (const Formation& f : frames)
-    for (const Point& p : f) {
-      const Point outside = (box.low - p).cwiseMax(p - box.high).cwiseMax(Point::Zero());
-      worst = std::max(worst, outside.norm());
-    }
-  return box.size() > 0 ? worst / box.size() : worst;
+  return farthestOutside(heldBox(c), frames);
 }
 
 // The largest turn, in degrees, of any dancer's path between consecutive frames.

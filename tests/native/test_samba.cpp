@@ -36,7 +36,7 @@ double size(const Choreography& c) { return stageSize(c.start, c.end); }
 TEST_CASE("two dancers: SAMBA gives SPIRAL") {
   std::mt19937_64 rng(12);
   std::uniform_real_distribution<double> coordinate(0, 400), offset(-100, 100);
-  int checked = 0;
+  int checked = 0, exact = 0;
   for (int trial = 0; trial < 400 && checked < 40; ++trial) {
     const Point a(coordinate(rng), coordinate(rng)), b(coordinate(rng), coordinate(rng));
     const Point da(offset(rng), offset(rng)), db(offset(rng), offset(rng));
@@ -47,10 +47,15 @@ TEST_CASE("two dancers: SAMBA gives SPIRAL") {
     if (v0.norm() > 140 || v1.norm() > 140 || v0.dot(v1) < -std::cos(10 * M_PI / 180) * v0.norm() * v1.norm()) continue;
     const Result samba = solve(pair);
     const auto spiral = spiralMotion(pair.start, pair.end, uniformTimes(pair.settings.frames), 150);
-    CHECK(largestDistance(samba.frames, spiral) < 1e-9 * size(pair));
+    const auto held = onStage(pair, spiral);
+    CHECK(largestDistance(samba.frames, held) < 1e-9 * size(pair));
     ++checked;
+    exact += held == spiral;
   }
   CHECK(checked == 40);
+  // Most pairs spiral within the stage, where SAMBA is SPIRAL itself.
+  MESSAGE(exact << " of 40 pairs exact");
+  CHECK(exact >= 30);
   SUBCASE("a circular arc when the distance is unchanged") {
     const Choreography same = choreography({Point(100, 100), Point(200, 100)},
                                            {Point(300, 300), Point(300, 400)});
@@ -67,7 +72,7 @@ TEST_CASE("two dancers: SAMBA gives SPIRAL") {
 TEST_CASE("three dancers within the radius: SAMBA gives SAM") {
   std::mt19937_64 rng(13);
   std::uniform_real_distribution<double> coordinate(0, 110);
-  int checked = 0;
+  int checked = 0, exact = 0;
   for (int trial = 0; trial < 2000 && checked < 40; ++trial) {
     Formation start, end;
     for (int i = 0; i < 3; ++i) start.emplace_back(100 + coordinate(rng), 100 + coordinate(rng));
@@ -89,10 +94,14 @@ TEST_CASE("three dancers within the radius: SAMBA gives SAM") {
       for (int i = 0; i < 3; ++i) widest = std::max(widest, (frame[i] - frame[(i + 1) % 3]).norm());
     if (widest >= 140) continue;
     const Result samba = solve(trio);
-    CHECK(largestDistance(samba.frames, sam) < 1e-9 * size(trio));
+    const auto held = onStage(trio, sam);
+    CHECK(largestDistance(samba.frames, held) < 1e-9 * size(trio));
     ++checked;
+    exact += held == sam;
   }
   CHECK(checked == 40);
+  MESSAGE(exact << " of 40 trios exact");
+  CHECK(exact >= 30);
 }
 
 TEST_CASE("a group moved by an exact affinity follows its steady power, over the whole range") {
@@ -101,7 +110,7 @@ TEST_CASE("a group moved by an exact affinity follows its steady power, over the
   // of the homogeneous matrix in long double.
   std::mt19937_64 rng(14);
   std::uniform_real_distribution<double> unit(0, 1);
-  int checked = 0;
+  int checked = 0, exact = 0;
   for (int trial = 0; trial < 120; ++trial) {
     Eigen::Matrix2d L = Eigen::Matrix2d::Identity();
     const int parts = 1 + trial % 4;
@@ -139,19 +148,25 @@ TEST_CASE("a group moved by an exact affinity follows its steady power, over the
     Eigen::MatrixPower<Eigen::Matrix<long double, 3, 3>> power(a);
     const Result samba = solve(group);
     const int f = group.settings.frames;
-    double worst = 0;
+    std::vector<Formation> steadyPower(f + 2);
+    steadyPower.front() = group.start;
+    steadyPower.back() = group.end;
     for (int k = 1; k <= f; ++k) {
       const Eigen::Matrix3d at = power(static_cast<long double>(k) / (f + 1)).cast<double>();
-      for (size_t i = 0; i < group.start.size(); ++i) {
-        const Point expected = at.topLeftCorner<2, 2>() * group.start[i] + at.topRightCorner<2, 1>();
-        worst = std::max(worst, (samba.frames[k][i] - expected).norm());
-      }
+      for (size_t i = 0; i < group.start.size(); ++i)
+        steadyPower[k].push_back(at.topLeftCorner<2, 2>() * group.start[i] + at.topRightCorner<2, 1>());
     }
+    // Where the steady power swings out past the stage (a turn near 170 degrees with a scale far
+    // from 1 spirals about a point off the grid), SAMBA Studio holds it on the stage.
+    const auto held = onStage(group, steadyPower);
     CAPTURE(L);
-    CHECK(worst < 1e-9 * size(group));
+    CHECK(largestDistance(samba.frames, held) < 1e-9 * size(group));
     ++checked;
+    exact += held == steadyPower;
   }
   CHECK(checked > 100);
+  MESSAGE(exact << " of " << checked << " affinities exact");
+  CHECK(exact >= 0.8 * checked);
 }
 
 TEST_CASE("a rotated, translated and scaled input gives the same transform of the output") {
@@ -206,7 +221,7 @@ TEST_CASE("on the stage and converged: the drag families") {
     CAPTURE(family.name);
     CHECK(outsideHeldBox(c, r.frames) <= 0.25);
     CHECK(r.passes < c.settings.maxPasses);
-    CHECK(largestDistance(r.frames, t.frames) <= 0.01 * heldBox(c).size());
+    CHECK(largestDistance(r.frames, t.frames) <= 0.01 * heldBox(c).diagonal());
     CHECK(t.passes >= r.passes);
   }
 }
@@ -225,7 +240,7 @@ TEST_CASE("on the stage and converged: 400 random dances of every kind") {
     if (seed % 4 == 0) {
       Choreography tighter = c;
       tighter.settings.tolerance /= 100;
-      if (largestDistance(r.frames, steady(tighter).frames) > 0.01 * heldBox(c).size()) ++moved;
+      if (largestDistance(r.frames, steady(tighter).frames) > 0.01 * heldBox(c).diagonal()) ++moved;
     }
   }
   CHECK(offStage == 0);

@@ -73,6 +73,33 @@ const DOT_PIXEL = rgba(0x33, 0x33, 0x33);
 
 const overlaps = (a, b) => a.x < b.x + b.width && b.x < a.x + a.width && a.y < b.y + b.height && b.y < a.y + a.height;
 
+// The names drawn so far, filed by the square cells of the canvas they cover, so that a candidate is
+// checked against the few names near it: with every name checked against every one before it, a
+// thousand named drones took 50 ms a frame.
+const NAME_CELL = 64;
+class NameCells {
+  constructor() {
+    this.cells = new Map();
+  }
+
+  *keys({ x, y, width, height }) {
+    for (let cx = Math.floor(x / NAME_CELL); cx <= Math.floor((x + width) / NAME_CELL); ++cx)
+      for (let cy = Math.floor(y / NAME_CELL); cy <= Math.floor((y + height) / NAME_CELL); ++cy) yield `${cx},${cy}`;
+  }
+
+  free(rect) {
+    for (const key of this.keys(rect)) if (this.cells.get(key)?.some((other) => overlaps(rect, other))) return false;
+    return true;
+  }
+
+  add(rect) {
+    for (const key of this.keys(rect)) {
+      if (!this.cells.has(key)) this.cells.set(key, []);
+      this.cells.get(key).push(rect);
+    }
+  }
+}
+
 export class StageView {
   constructor(canvas, view) {
     this.canvas = canvas;
@@ -393,6 +420,7 @@ export class StageView {
     g.font = NAME_FONT;
     g.textBaseline = 'middle';
     const drawn = [];
+    const taken = new NameCells();
     for (const [i, [x, y]] of places) {
       const name = choreography.dancers[i]?.name;
       if (!name) continue;
@@ -406,8 +434,9 @@ export class StageView {
         { x: x - width / 2, y: y - gap - NAME_HEIGHT },
         { x: x - width / 2, y: y + gap },
       ].map((corner) => ({ ...corner, width, height: NAME_HEIGHT }));
-      const rect = candidates.find((candidate) => !drawn.some((other) => overlaps(candidate, other.rect)));
+      const rect = candidates.find((candidate) => taken.free(candidate));
       if (!rect) continue;
+      taken.add(rect);
       g.fillStyle = 'rgba(251, 250, 247, 0.85)';
       g.fillRect(rect.x - 1, rect.y, rect.width + 2, rect.height);
       g.fillStyle = INK;

@@ -64,51 +64,93 @@ export function attachRoster(elements, editor, drawn) {
   // do not change) is up to date, unless a piece of one dancer became one of two or back (the
   // remove buttons).
   let shownEntries = [];
+  let shownSelection = null;
 
-  function renderRows() {
+  function renderRow(row, i) {
     const choreography = editor.choreography;
     const n = choreography.start.length;
-    while (list.children.length < n) list.append(makeRow());
+    const [mark, name, color, remove] = row.children;
+    const shown = dancerName(choreography, i);
+    const fill = dancerColor(choreography, i);
+    setText(mark, dancerLabel(choreography, i));
+    if (mark.dataset.fill !== fill) {
+      mark.dataset.fill = fill;
+      mark.style.background = fill;
+      mark.style.color = textColorOn(fill);
+    }
+    setAttribute(mark, 'aria-label', `Select ${shown}`);
+    setProperty(mark, 'title', `Select ${shown} (shift-click: add to the selection)`);
+    if (document.activeElement !== name) setProperty(name, 'value', choreography.dancers[i].name);
+    setProperty(name, 'placeholder', `Dancer ${i + 1}`);
+    setAttribute(name, 'aria-label', `Name of dancer ${i + 1}`);
+    setProperty(color, 'value', sixDigit(fill));
+    setAttribute(color, 'aria-label', `Colour of ${shown}`);
+    setAttribute(remove, 'aria-label', `Remove ${shown} from the piece`);
+    setProperty(remove, 'title', `Remove ${shown} from the piece`);
+    setProperty(remove, 'disabled', n === 1);
+    shownEntries[i] = choreography.dancers[i];
+  }
+
+  // At most ROWS_PER_TASK rows are built or rewritten in one task, the rest in the tasks after:
+  // building the thousand rows of the drone show at once held the page for 270 ms.
+  const ROWS_PER_TASK = 100;
+  let rest = null;
+
+  function renderSomeRows(budget) {
+    const choreography = editor.choreography;
+    const n = choreography.start.length;
     while (list.children.length > n) list.lastElementChild.remove();
-    if ((shownEntries.length === 1) !== (n === 1)) shownEntries = [];
-    rows().forEach((row, i) => {
-      if (shownEntries[i] === choreography.dancers[i]) return;
-      const [mark, name, color, remove] = row.children;
-      const shown = dancerName(choreography, i);
-      const fill = dancerColor(choreography, i);
-      setText(mark, dancerLabel(choreography, i));
-      if (mark.dataset.fill !== fill) {
-        mark.dataset.fill = fill;
-        mark.style.background = fill;
-        mark.style.color = textColorOn(fill);
+    shownEntries.length = Math.min(shownEntries.length, n);
+    const selected = new Set(shownSelection ?? []);
+    let written = 0;
+    for (let i = 0; i < n && written < budget; ++i) {
+      let row = list.children[i];
+      if (!row) {
+        row = list.appendChild(makeRow());
+        renderSelected(row, selected.has(i));
       }
-      setAttribute(mark, 'aria-label', `Select ${shown}`);
-      setProperty(mark, 'title', `Select ${shown} (shift-click: add to the selection)`);
-      if (document.activeElement !== name) setProperty(name, 'value', choreography.dancers[i].name);
-      setProperty(name, 'placeholder', `Dancer ${i + 1}`);
-      setAttribute(name, 'aria-label', `Name of dancer ${i + 1}`);
-      setProperty(color, 'value', sixDigit(fill));
-      setAttribute(color, 'aria-label', `Colour of ${shown}`);
-      setAttribute(remove, 'aria-label', `Remove ${shown} from the piece`);
-      setProperty(remove, 'title', `Remove ${shown} from the piece`);
-      setProperty(remove, 'disabled', n === 1);
-    });
-    shownEntries = [...choreography.dancers];
+      if (shownEntries[i] === choreography.dancers[i]) continue;
+      renderRow(row, i);
+      ++written;
+    }
+    return list.children.length === n && choreography.dancers.every((entry, i) => shownEntries[i] === entry);
+  }
+
+  function renderRows() {
+    const n = editor.choreography.start.length;
+    if ((shownEntries.length === 1) !== (n === 1)) shownEntries = [];
     setText(heading, `Dancers (${n})`);
     renderSections();
+    clearTimeout(rest);
+    rest = null;
+    if (!renderSomeRows(ROWS_PER_TASK)) rest = setTimeout(continueRows);
+  }
+
+  function continueRows() {
+    rest = null;
+    if (!renderSomeRows(ROWS_PER_TASK)) rest = setTimeout(continueRows);
+  }
+
+  // Every row built now (the focus is about to go to one).
+  function finishRows() {
+    if (rest === null) return;
+    clearTimeout(rest);
+    rest = null;
+    renderSomeRows(Infinity);
   }
 
   // The selection the rows show: playback and other changes that keep the selection (the editor
   // replaces the array when it changes) leave thousands of rows untouched.
-  let shownSelection = null;
   function renderSelection() {
     if (editor.selection === shownSelection) return;
     shownSelection = editor.selection;
     const selected = new Set(editor.selection);
-    rows().forEach((row, i) => {
-      if (row.classList.contains('selected') !== selected.has(i)) row.classList.toggle('selected', selected.has(i));
-      setAttribute(row.children[0], 'aria-pressed', String(selected.has(i)));
-    });
+    rows().forEach((row, i) => renderSelected(row, selected.has(i)));
+  }
+
+  function renderSelected(row, selected) {
+    if (row.classList.contains('selected') !== selected) row.classList.toggle('selected', selected);
+    setAttribute(row.children[0], 'aria-pressed', String(selected));
   }
 
   // Sections: the colours given by hand, each with the dancers that have it.
@@ -226,6 +268,7 @@ export function attachRoster(elements, editor, drawn) {
     if (event.key === 'Enter') {
       event.preventDefault();
       saveName(event.target);
+      finishRows();
       const next = rows()[indexOf(event.target) + 1]?.querySelector('.name');
       if (next) next.focus();
       else event.target.select();
@@ -251,6 +294,7 @@ export function attachRoster(elements, editor, drawn) {
   return {
     // Puts the focus in dancer i's name field, to type its name.
     focusName(i) {
+      finishRows();
       const input = rows()[i]?.querySelector('.name');
       if (!input) return;
       input.focus();

@@ -8,7 +8,7 @@ import assert from 'node:assert/strict';
 import { after, before, test } from 'node:test';
 
 import { dragDrone, measurePlayback, openBlock5000 } from './crowds.mjs';
-import { launch, loadExample, runApp, settle, state } from './harness.mjs';
+import { launch, loadExample, runApp, settle, state, toScreen } from './harness.mjs';
 
 let session;
 before(async () => {
@@ -31,6 +31,27 @@ test('a drone of the 1000-drone example follows a drag', { timeout: 300000 }, ()
     const { piece, target, scale, moved } = await dragDrone(page);
     assert.equal(piece.start.length, 1000);
     assert.ok(Math.hypot(moved[0] - target[0], moved[1] - target[1]) * scale < 3, `dragged to ${moved}, let go at ${target}`);
+  }));
+
+// The roster of 1000 drones is built a hundred rows a task (roster.js), so that opening the piece
+// does not hold the page: every row comes, and the last drone, clicked on the stage, is selected in
+// its row and named from the keyboard.
+test('the roster of the 1000 drones comes whole and follows the stage', { timeout: 300000 }, () =>
+  runApp(session, {}, async ({ page }) => {
+    await loadExample(page, 'drone-show');
+    const rows = page.locator('#roster-list .dancer');
+    await page.waitForFunction(() => document.querySelectorAll('#roster-list .dancer').length === 1000);
+    await page.waitForFunction(() => document.querySelector('#roster-list .dancer:last-child .name').placeholder === 'Dancer 1000');
+    const piece = await state(page);
+    const [x, y] = await toScreen(page, piece.start[999]);
+    await page.mouse.click(x, y);
+    await page.waitForFunction(() => document.querySelector('#roster-list .dancer:last-child .mark').getAttribute('aria-pressed') === 'true');
+    assert.equal(await rows.locator('.mark[aria-pressed="true"]').count(), 1);
+    await page.keyboard.press('Enter');
+    await page.keyboard.type('Last drone');
+    await page.keyboard.press('Enter');
+    await settle(page);
+    assert.equal((await state(page)).dancers[999].name, 'Last drone');
   }));
 
 // The assignment of 1000 drones takes a good part of a second: it runs in a worker, so the page

@@ -191,8 +191,9 @@ export function attachRoster(elements, editor, drawn) {
   }
 
   // The table of places: a row per dancer, a column per formation; only cells that change are
-  // written.
-  function renderPlaces() {
+  // written. renderPlaces(first, count) writes the header and rows first to first + count - 1 and
+  // drops the rows past the last dancer.
+  function renderPlaces(first = 0, count = Infinity) {
     const choreography = editor.choreography;
     const order = formationsInOrder(choreography);
     const headers = ['Dancer', ...order.map((formation) => formationName(choreography, formation))];
@@ -206,7 +207,8 @@ export function attachRoster(elements, editor, drawn) {
     const n = choreography.start.length;
     while (body.rows.length > n) body.lastElementChild.remove();
     const columns = order.map((formation) => placesOf(choreography, formation));
-    for (let i = 0; i < n; ++i) {
+    const end = Math.min(n, first + count);
+    for (let i = first; i < end; ++i) {
       const row = body.rows[i] ?? body.insertRow();
       if (row.cells.length === 0) row.appendChild(Object.assign(document.createElement('th'), { scope: 'row' }));
       while (row.cells.length > columns.length + 1) row.lastElementChild.remove();
@@ -214,19 +216,30 @@ export function attachRoster(elements, editor, drawn) {
       setText(row.cells[0], dancerName(choreography, i));
       columns.forEach((column, k) => setText(row.cells[k + 1], `${Math.round(column[i][0])}, ${Math.round(column[i][1])}`));
     }
+    return end;
   }
 
   // The table is for reading, not for the edit's own feedback: brought up to date once the edit is
-  // drawn and the page is idle.
+  // drawn and the page is idle, PLACE_ROWS_PER_TASK rows at a time (the thousand rows of the drone
+  // show took 67 ms at once). A later edit starts the table over.
+  const PLACE_ROWS_PER_TASK = 200;
+  const idle = () => new Promise((resolve) => requestIdleCallback(resolve, { timeout: 500 }));
   let placesPending = false;
+  let placesRun = 0;
   const schedulePlaces = () => {
     if (placesPending) return;
     placesPending = true;
     drawn()
-      .then(() => new Promise((resolve) => requestIdleCallback(resolve, { timeout: 500 })))
-      .then(() => {
+      .then(idle)
+      .then(async () => {
         placesPending = false;
-        renderPlaces();
+        const run = ++placesRun;
+        let next = 0;
+        while (run === placesRun) {
+          next = renderPlaces(next, PLACE_ROWS_PER_TASK);
+          if (next >= editor.dancerCount) break;
+          await idle();
+        }
       });
   };
 

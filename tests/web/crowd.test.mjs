@@ -35,7 +35,7 @@ test('a drone of the 1000-drone example follows a drag', { timeout: 300000 }, ()
 
 // The roster of 1000 drones is built a hundred rows a task (roster.js), so that opening the piece
 // does not hold the page: every row comes, and the last drone, clicked on the stage, is selected in
-// its row and named from the keyboard.
+// its row and named from the keyboard, and the table of places follows.
 test('the roster of the 1000 drones comes whole and follows the stage', { timeout: 300000 }, () =>
   runApp(session, {}, async ({ page }) => {
     await loadExample(page, 'drone-show');
@@ -52,6 +52,9 @@ test('the roster of the 1000 drones comes whole and follows the stage', { timeou
     await page.keyboard.press('Enter');
     await settle(page);
     assert.equal((await state(page)).dancers[999].name, 'Last drone');
+    // The table of places for screen readers comes whole too, a few hundred rows at a time.
+    await page.waitForFunction(() => document.querySelector('#places tbody tr:last-child th')?.textContent === 'Last drone');
+    assert.equal(await page.locator('#places tbody tr').count(), 1000);
   }));
 
 // The assignment of 1000 drones takes a good part of a second: it runs in a worker, so the page

@@ -122,8 +122,7 @@ export function attachRoster(elements, editor, drawn) {
     setText(heading, `Dancers (${n})`);
     renderSections();
     clearTimeout(rest);
-    rest = null;
-    if (!renderSomeRows(ROWS_PER_TASK)) rest = setTimeout(continueRows);
+    continueRows();
   }
 
   function continueRows() {

@@ -6,7 +6,8 @@
 #
 #   build-scripts/test.sh               everything, the solver's property test on 100 random dances
 #   build-scripts/test.sh --property    also the property test's full run: 100,000 dances
-#                                       (tests/native/test_property.cpp; hours on two cores)
+#                                       (tests/native/test_property.cpp; about 50 minutes on
+#                                       two cores)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -16,7 +17,13 @@ cmake -S . -B build/native -DCMAKE_BUILD_TYPE=Release
 cmake --build build/native -j2
 ctest --test-dir build/native --output-on-failure
 if [[ "${1:-}" == "--property" ]]; then
-  SAMBA_PROPERTY_DANCES=100000 build/native/samba_tests --test-case='property*'
+  # Two halves side by side, one a core; either failing fails the run.
+  SAMBA_PROPERTY_FIRST=1 SAMBA_PROPERTY_DANCES=50000 build/native/samba_tests --test-case='property*' &
+  first=$!
+  SAMBA_PROPERTY_FIRST=50001 SAMBA_PROPERTY_DANCES=50000 build/native/samba_tests --test-case='property*' &
+  second=$!
+  wait "$first"
+  wait "$second"
 fi
 
 # The same core, tool and test suites once more with AddressSanitizer and UndefinedBehaviorSanitizer

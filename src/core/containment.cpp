@@ -5,8 +5,11 @@
 namespace samba {
 namespace {
 
-constexpr double kOnset = 0.2;   // of D: where the map starts to move samples
-constexpr double kLimit = 0.25;  // of D: the distance no sample reaches
+// Of D. The limit is the product's promise. The onset leaves the paper's motion alone nearly
+// everywhere (at 0.2 the map touches 2 of 1000 randomDance dances, 2 of the 40 pairs and 4 of the
+// 112 affinities of the closed-form tests) and still bends the few it touches over a band of 0.05.
+constexpr double kOnset = 0.2;
+constexpr double kLimit = 0.25;
 
 Point nearestInBox(const HeldBox& box, const Point& p) { return p.cwiseMax(box.low).cwiseMin(box.high); }
 

@@ -26,7 +26,7 @@ inline Point rotated(const Point& p, double angle) {
           std::sin(angle) * p.x() + std::cos(angle) * p.y()};
 }
 
-// frames as SAMBA Studio returns them: within a quarter of its diagonal of the held places. box
+// frames as SAMBA Studio returns them: within a quarter of its diagonal of the held places' box
 // (containment.h). A closed form that swings farther out is compared with this.
 inline std::vector<Formation> onStage(const Choreography& c, std::vector<Formation> frames) {
   contain(heldBox(c), frames);

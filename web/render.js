@@ -74,8 +74,9 @@ const DOT_PIXEL = rgba(0x33, 0x33, 0x33);
 const overlaps = (a, b) => a.x < b.x + b.width && b.x < a.x + a.width && a.y < b.y + b.height && b.y < a.y + a.height;
 
 // The names drawn so far, filed by the square cells of the canvas they cover, so that a candidate is
-// checked against the few names near it: with every name checked against every one before it, a
-// thousand named drones took 50 ms a frame.
+// checked against the few names near it: with every name checked against every one before it,
+// placing names took 50 to 60 ms of the opening of the 1000-drone example in a CPU profile (16 ms
+// with the cells).
 const NAME_CELL = 64;
 class NameCells {
   constructor() {

@@ -31,7 +31,7 @@ struct HeldBox {
   double diagonal() const { return (high - low).norm(); }
 };
 
-// The box of c's start, end, key formations and pins.
+// The box of c's start, end, key formations and pins (also the box fittedStage grows, stage.h).
 HeldBox heldBox(const Choreography& c);
 
 long contain(const HeldBox& box, std::vector<Formation>& frames);

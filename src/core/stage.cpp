@@ -1,5 +1,6 @@
 #include "stage.h"
 
+#include "containment.h"
 #include "validation.h"
 
 #include <algorithm>
@@ -8,16 +9,8 @@
 namespace samba {
 
 Stage fittedStage(const Choreography& c) {
-  double left = c.start[0].x(), right = left, top = c.start[0].y(), bottom = top;
-  auto include = [&](const Point& p) {
-    left = std::min(left, p.x()), right = std::max(right, p.x());
-    top = std::min(top, p.y()), bottom = std::max(bottom, p.y());
-  };
-  for (const Point& p : c.start) include(p);
-  for (const Point& p : c.end) include(p);
-  for (const KeyFormation& formation : c.formations)
-    for (const Point& p : formation.at) include(p);
-  for (const Pin& pin : c.pins) include(pin.at);
+  const HeldBox box = heldBox(c);
+  const double left = box.low.x(), right = box.high.x(), top = box.low.y(), bottom = box.high.y();
 
   Stage stage;
   stage.scale = kFittedScale;

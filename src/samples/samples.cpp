@@ -1,5 +1,6 @@
 #include "samples.h"
 
+#include "core/containment.h"
 #include "core/elementary.h"
 #include "core/validation.h"
 
@@ -154,14 +155,8 @@ Choreography propertyDance(std::uint64_t seed) {
   // The held places reach past the stage (a line moved by dy, a circle about a point near its edge),
   // so the scale to the limit is taken from their own extent.
   auto extent = [&dance] {
-    double most = 0;
-    auto reach = [&most](const Point& p) { most = std::max(most, p.cwiseAbs().maxCoeff()); };
-    for (const Point& p : dance.start) reach(p);
-    for (const Point& p : dance.end) reach(p);
-    for (const Pin& pin : dance.pins) reach(pin.at);
-    for (const KeyFormation& formation : dance.formations)
-      for (const Point& p : formation.at) reach(p);
-    return most;
+    const HeldBox box = heldBox(dance);
+    return std::max(box.low.cwiseAbs().maxCoeff(), box.high.cwiseAbs().maxCoeff());
   };
   switch (bits() % 8) {
     case 0: {

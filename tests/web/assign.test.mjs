@@ -75,6 +75,7 @@ test('Assign end places uncrosses the line to a circle; Undo restores it', () =>
 
     // Assigned again: nothing to change, and no undo step is added.
     await page.getByRole('button', { name: 'Assign end places' }).click();
+    await settle(page);
     assert.match(await statusText(page), /nothing changed/);
 
     await page.getByRole('button', { name: 'Undo' }).click();

@@ -213,6 +213,7 @@ AnchoredSolve solveAnchored(Frames& frames, double radius, double tolerance, int
   std::vector<Matrix2d> factors((last + 1) * n, Matrix2d::Identity());
   std::vector<double> x(unknowns), f(unknowns), next(unknowns);
   const int workers = std::min(threadsFor(threads, static_cast<double>(n) * (last + 1)), std::max(1, std::max(n, last - 1)));
+  WorkerPool pool(workers);
   std::vector<std::vector<Point>> paths(workers, std::vector<Point>(last + 1));
   AndersonMixing mixing(unknowns);
   std::vector<PathSolver> solvers(workers, PathSolver(last + 1));
@@ -225,7 +226,7 @@ AnchoredSolve solveAnchored(Frames& frames, double radius, double tolerance, int
     std::vector<Formation>& p = frames.positions;
     // The factors of the current choreography, and its steadiness error by the paper's prediction
     // from the same fits, frame by frame (each frame's sum its own, added in order after).
-    forEachSlice(last - 1, workers, [&](int begin, int end, int worker) {
+    pool.forEachChunk(last - 1, [&](int begin, int end, int worker) {
       FitScratch& fits = scratch[worker];
       for (int b = begin + 1; b < end + 1; ++b) {
         const double u = fractionBetween(frames.times, b - 1, b, b + 1);
@@ -248,7 +249,8 @@ AnchoredSolve solveAnchored(Frames& frames, double radius, double tolerance, int
     if (onPass) onPass(solve.passes, solve.history.back());
     if (solve.passes >= maxPasses) break;
 
-    forEachSlice(n, workers, [&](int begin, int end, int worker) {
+    std::fill(largestOf.begin(), largestOf.end(), 0.0);
+    pool.forEachChunk(n, [&](int begin, int end, int worker) {
       std::vector<Point>& path = paths[worker];
       double largest = 0;
       for (int i = begin; i < end; ++i) {
@@ -262,7 +264,7 @@ AnchoredSolve solveAnchored(Frames& frames, double radius, double tolerance, int
           largest = std::max(largest, path[b].norm());
         }
       }
-      largestOf[worker] = largest;
+      largestOf[worker] = std::max(largestOf[worker], largest);
     });
     const double largest = *std::max_element(largestOf.begin(), largestOf.end());
     ++solve.passes;

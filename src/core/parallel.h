@@ -1,16 +1,23 @@
-// parallel.h: runs a loop's body on contiguous slices of its range, one thread per slice.
+// parallel.h: runs a loop's body over its range on several threads, kept for the passes of one solve.
 //
-// forEachSlice(count, threads, body) calls body(begin, end, worker) for worker = 0..t-1 on the t
-// slices of [0, count) (t = threads, at most count; the last slices one shorter), on t threads when
-// t > 1, and waits for all. The callers make every index's work independent of the others and write
-// it to its own place, so the result is the same bits for any number of threads. threadsToUse(0) is
-// the machine's cores; a WebAssembly build without threads always runs one. threadsFor(asked, samples)
-// is the threads of a solve over that many samples (dancers x frames): `asked` when given, else one
-// below kThreadedSamples (a pass then takes a few milliseconds, less than starting threads costs on a
-// busy machine), else the machine's cores.
+// WorkerPool pool(t) starts t - 1 threads (none for t <= 1, and none in a WebAssembly build without
+// threads); pool.forEachChunk(count, body) calls body(begin, end, worker) on chunks [begin, end) of
+// [0, count) that the calling thread (worker 0) and the pool's (1..t-1) claim in turn until none is
+// left (a thread done early takes more: frames and dancers cost unequally), and returns once all are
+// done; with one thread, body(0, count, 0). The callers make every index's work independent of the
+// others and of which worker does it, and write it to its own place (a worker's scratch is only
+// scratch), so the result is the same bits for any number of threads. The threads
+// wait for the next loop spinning for a while before they sleep: a solve's passes call two loops a
+// few hundred microseconds apart, and waking a sleeping thread costs tens of microseconds.
+// threadsToUse(0) is the machine's cores; threadsFor(asked, samples) is the threads of a solve over
+// that many samples (dancers x frames): `asked` when given, else one below kThreadedSamples (a pass
+// then takes less than handing a slice to another thread costs), else the machine's cores.
 #pragma once
 
 #include <algorithm>
+#include <atomic>
+#include <condition_variable>
+#include <mutex>
 #include <thread>
 #include <vector>
 
@@ -26,33 +33,52 @@ inline int threadsToUse(int asked) {
 #endif
 }
 
-constexpr double kThreadedSamples = 10000;
+// Measured in docs/benchmarks.md ("Threads for small dances").
+constexpr double kThreadedSamples = 600;
 
 inline int threadsFor(int asked, double samples) {
   if (asked > 0) return threadsToUse(asked);
   return samples < kThreadedSamples ? 1 : threadsToUse(0);
 }
 
-template <class Body>
-void forEachSlice(int count, int threads, Body body) {
-  const int slices = std::max(1, std::min(threads, count));
-  auto slice = [&](int worker) {
-    const int begin = static_cast<int>(static_cast<long long>(count) * worker / slices);
-    const int end = static_cast<int>(static_cast<long long>(count) * (worker + 1) / slices);
-    body(begin, end, worker);
-  };
-  if (slices == 1) {
-    slice(0);
-    return;
+class WorkerPool {
+ public:
+  explicit WorkerPool(int threads);
+  ~WorkerPool();
+  WorkerPool(const WorkerPool&) = delete;
+  WorkerPool& operator=(const WorkerPool&) = delete;
+
+  int threads() const { return threads_; }
+
+  template <class Body>
+  void forEachChunk(int count, const Body& body) {
+    if (threads_ == 1 || count <= 1) {
+      if (count > 0) body(0, count, 0);
+      return;
+    }
+    count_ = count;
+    body_ = &body;
+    run_ = [](const void* b, int begin, int end, int worker) { (*static_cast<const Body*>(b))(begin, end, worker); };
+    runOnThreads();
   }
-#if defined(__EMSCRIPTEN__) && !defined(__EMSCRIPTEN_PTHREADS__)
-  for (int worker = 0; worker < slices; ++worker) slice(worker);
-#else
-  std::vector<std::thread> workers;
-  for (int worker = 1; worker < slices; ++worker) workers.emplace_back(slice, worker);
-  slice(0);
-  for (std::thread& worker : workers) worker.join();
-#endif
-}
+
+ private:
+  void runChunks(int worker);
+  void runOnThreads();
+  void work(int worker);
+
+  int threads_ = 1;
+  int count_ = 0, chunk_ = 1;
+  std::atomic<int> next_{0};  // the first index not yet claimed
+  const void* body_ = nullptr;
+  void (*run_)(const void*, int, int, int) = nullptr;
+  std::vector<std::thread> workers_;
+  std::mutex mutex_;
+  std::condition_variable started_, finished_;
+  std::atomic<unsigned> generation_{0};
+  std::atomic<int> pending_{0};
+  std::atomic<int> sleeping_{0};  // workers asleep on started_
+  std::atomic<bool> callerSleeping_{false}, stop_{false};
+};
 
 }  // namespace samba

@@ -76,6 +76,35 @@ int runBench() {
   return 0;
 }
 
+// Line to circle and random pairs of 10 to 100 dancers solved on one thread and on two by turns,
+// 21 times each: the median times, from which parallel.h's kThreadedSamples is chosen.
+int runThreadsBench() {
+  for (int dancers : {10, 15, 20, 30, 100})
+    for (const bool random : {false, true}) {
+      const samba::Choreography c = random ? samba::randomPair(dancers, samba::kBenchSeed) : samba::lineToCircle(dancers);
+      std::vector<double> one, two;
+      int passes = 0;
+      for (int run = 0; run < 21; ++run)
+        for (int threads : {1, 2}) {
+          using Clock = std::chrono::steady_clock;
+          const Clock::time_point begin = Clock::now();
+          passes = samba::steady(c, threads).passes;
+          (threads == 1 ? one : two).push_back(std::chrono::duration<double, std::milli>(Clock::now() - begin).count());
+        }
+      std::sort(one.begin(), one.end());
+      std::sort(two.begin(), two.end());
+      const nlohmann::ordered_json line = {{"case", random ? "random" : "line-circle"},
+                                           {"dancers", dancers},
+                                           {"samples", dancers * (c.settings.frames + 2)},
+                                           {"passes", passes},
+                                           {"ms", rounded(one[10], 1e3)},
+                                           {"msThreads2", rounded(two[10], 1e3)},
+                                           {"ratio", rounded(two[10] / one[10], 100)}};
+      if (int written = writeOutput(line.dump()); written != 0) return written;
+    }
+  return 0;
+}
+
 // The crowd cases (samples.h) to convergence on one thread and on `threads` (0: every core), and
 // the log-log slope of the time per pass against the dancers over the cases of each kind.
 int runCrowdBench(int threads) {
@@ -344,6 +373,7 @@ int runBenchCommand(const std::vector<std::string>& args) {
   if (args.size() == 1 && args[0] == "assign") return runAssignBench();
   if (args.size() == 1 && args[0] == "checks") return runChecksBench();
   if (args.size() == 1 && args[0] == "drags") return runDragBench();
+  if (args.size() == 1 && args[0] == "threads") return runThreadsBench();
   if ((args.size() == 1 || args.size() == 2) && args[0] == "crowds")
     return runCrowdBench(args.size() == 2 ? std::atoi(args[1].c_str()) : 0);
   if ((args.size() == 1 || args.size() == 2) && args[0] == "random") {
@@ -352,7 +382,7 @@ int runBenchCommand(const std::vector<std::string>& args) {
     return runRandomBench(count);
   }
   if (!args.empty())
-    return fail(kBadInput, "bench takes no arguments but assign, checks, formations, digest, drags, random [COUNT] or crowds [THREADS]");
+    return fail(kBadInput, "bench takes no arguments but assign, checks, formations, digest, drags, threads, random [COUNT] or crowds [THREADS]");
   return runBench();
 }
 

@@ -34,7 +34,7 @@ inline int threadsToUse(int asked) {
 }
 
 // Measured in docs/benchmarks.md ("Threads for small dances").
-constexpr double kThreadedSamples = 600;
+constexpr double kThreadedSamples = 400;
 
 inline int threadsFor(int asked, double samples) {
   if (asked > 0) return threadsToUse(asked);

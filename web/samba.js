@@ -10,8 +10,10 @@
 //   const { choreography: assigned } = solver.assign(choreography, [0, 4]);  // who goes where
 //   solver.rules                                       // the core's defaults, motions and limits (rules.js)
 
-// Untrusted text (a file, a link) larger than this is refused before it is parsed.
-export const MAX_TEXT_BYTES = 1024 * 1024;
+// Untrusted text (a file, a link) larger than this is refused before it is parsed. A piece of 10,000
+// dancers written with every digit of its doubles takes 1.1 MB for its start and end alone, about
+// 0.4 MB more for each key formation; the core reads such a megabyte in about 0.6 s (in the worker).
+export const MAX_TEXT_BYTES = 8 * 1024 * 1024;
 
 // The most memory the module may grow to: Emscripten's limit for a growing memory (2 GiB).
 export const MAX_MODULE_BYTES = 2 * 1024 * 1024 * 1024;

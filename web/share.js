@@ -7,7 +7,8 @@ import { MAX_TEXT_BYTES, SambaError } from './samba.js';
 
 const PREFIX = '#c=';
 
-// A deflated 1 MiB choreography is far smaller than this; a longer fragment is refused undecoded.
+// A deflated choreography of MAX_TEXT_BYTES is far smaller than this; a longer fragment is refused
+// undecoded.
 const MAX_FRAGMENT_CHARS = 2 * MAX_TEXT_BYTES;
 
 // base64url without padding.

@@ -154,8 +154,8 @@ describe('errors cross as SambaError with the core message', () => {
     const points = JSON.stringify(Array.from({ length: 10001 }, () => [1, 2]));
     rejects(() => solver.validate(`{"start": ${points}, "end": ${points}}`), /10,?000|dancers/);
   });
-  test('text over 1 MiB is refused before parsing', () =>
-    rejects(() => solver.validate(`{"start": [[1, 2]], "end": [[3, 4]]}${' '.repeat(MAX_TEXT_BYTES)}`), /larger than 1 MiB/));
+  test('text over the size limit is refused before parsing', () =>
+    rejects(() => solver.validate(`{"start": [[1, 2]], "end": [[3, 4]]}${' '.repeat(MAX_TEXT_BYTES)}`), /larger than 8 MiB/));
   // solve hands the choreography to the core's reader as JSON text, where NaN is written null.
   test('NaN handed to solve', () => rejects(() => solver.solve({ start: [[NaN, 0]], end: [[0, 0]] }), /^start\[0\]\[0\]: must be a number$/));
   test('a motion for another group size', () =>

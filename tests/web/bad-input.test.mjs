@@ -5,6 +5,7 @@ import assert from 'node:assert/strict';
 import { deflateRawSync } from 'node:zlib';
 import { after, before, test } from 'node:test';
 
+import { MAX_TEXT_BYTES } from '../../web/samba.js';
 import { fragmentOf, textOfFragment } from './fragments.mjs';
 import { launch, mouseDrag, openApp, settle, state, statusText } from './harness.mjs';
 
@@ -14,7 +15,7 @@ before(async () => {
 });
 after(() => session.close());
 
-const MIB = 1024 * 1024;
+const LIMIT = new RegExp(`larger than ${MAX_TEXT_BYTES / 1024 / 1024} MiB`);
 const points = (count) => JSON.stringify(Array.from({ length: count }, (_, i) => [i % 800, (i * 7) % 500]));
 const good = JSON.stringify({ start: [[100, 100], [200, 120]], end: [[600, 300], [650, 380]] });
 
@@ -25,7 +26,7 @@ const badTexts = {
   'an infinite coordinate': { text: '{"start": [[1, 2]], "end": [[3, 1e999]]}', message: /end\[0\]\[1\]: not a finite number/ },
   'more dancers than the limit': { text: `{"start": ${points(10001)}, "end": ${points(10001)}}`, message: /10,?000|dancers/ },
   'not a choreography': { text: '[1, 2, 3]', message: /./ },
-  'over 1 MiB': { text: `{"start": [[1, 2]], "end": [[3, 4]]}${' '.repeat(MIB + 10)}`, message: /larger than 1 MiB/ },
+  'over the size limit': { text: `{"start": [[1, 2]], "end": [[3, 4]]}${' '.repeat(MAX_TEXT_BYTES + 10)}`, message: LIMIT },
   'a name of 2000 characters': {
     text: JSON.stringify({ start: [[1, 2], [5, 6]], end: [[3, 4], [7, 8]], dancers: [{ name: 'Ana' }, { name: 'x'.repeat(2000) }] }),
     message: /dancers\[1\]\.name: a name has at most 100 characters/,
@@ -45,10 +46,10 @@ const badFragments = {
   truncated: { fragment: validFragment.slice(0, Math.floor(validFragment.length / 2)), message: /damaged or truncated/ },
   'not base64url': { fragment: '#c=<<not base64>>', message: /not base64url/ },
   'not deflate data': { fragment: '#c=' + Buffer.from('these bytes are not deflate data at all, no').toString('base64url'), message: /damaged or truncated/ },
-  'decompressing past 1 MiB': { fragment: '#c=' + deflateRawSync(Buffer.alloc(3 * MIB, 32)).toString('base64url'), message: /larger than 1 MiB/ },
+  'decompressing past the size limit': { fragment: '#c=' + deflateRawSync(Buffer.alloc(3 * MAX_TEXT_BYTES, 32)).toString('base64url'), message: LIMIT },
   ...Object.fromEntries(
     Object.entries(badTexts)
-      .filter(([name]) => name !== 'over 1 MiB')
+      .filter(([name]) => name !== 'over the size limit')
       .map(([name, { text, message }]) => [name, { fragment: fragmentOf(text), message }]),
   ),
 };

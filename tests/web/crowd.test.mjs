@@ -8,7 +8,7 @@ import assert from 'node:assert/strict';
 import { after, before, test } from 'node:test';
 
 import { dragDrone, measurePlayback, openBlock5000 } from './crowds.mjs';
-import { launch, loadExample, runApp, settle, state, toScreen } from './harness.mjs';
+import { launch, loadExample, openFile, runApp, selection, settle, state, toScreen } from './harness.mjs';
 
 let session;
 before(async () => {
@@ -82,4 +82,28 @@ test('assigning the 1000 drones leaves the page drawing', { timeout: 300000 }, (
     assert.ok(disabled, 'the button stays disabled until the answer');
     assert.ok(!(await page.locator('#assign-places').isDisabled()));
     assert.notDeepEqual((await state(page)).end, before.end);
+  }));
+
+// A 10,000-drone show written with every digit of its doubles, a key formation between: 1.15 MB of
+// text, more than the megabyte the page once read at most. The drones are 2 m apart (100 units at
+// the default 50 units to the metre), about 7 within the radius of each. It opens from the Open
+// button, and a click on the last drone's place selects it.
+test('a file of 10,000 drones over a megabyte opens, and a click picks the last drone', { timeout: 300000 }, () =>
+  runApp(session, {}, async ({ page }) => {
+    const grid = (turn, scale) =>
+      Array.from({ length: 10000 }, (_, i) => {
+        const [c, r] = [i % 100, Math.floor(i / 100)];
+        const [x, y] = [100 * (c - 49.5) + ((i * 0.6180339887498949) % 1) * 20, 100 * (r - 49.5) + ((i * 0.4142135623730951) % 1) * 20];
+        return [6000 + scale * (Math.cos(turn) * x - Math.sin(turn) * y), 6000 + scale * (Math.sin(turn) * x + Math.cos(turn) * y)];
+      });
+    const piece = { start: grid(0, 1), end: grid(0.7, 0.6), formations: [{ t: 0.5, at: grid(0.35, 0.8) }], settings: { motion: 'linear' } };
+    const text = JSON.stringify(piece);
+    assert.ok(text.length > 1024 * 1024, `${text.length} bytes`);
+    await openFile(page, text, 'drones-10000.json');
+    const opened = await state(page);
+    assert.equal(opened.start.length, 10000);
+    assert.deepEqual(opened.start[9999], piece.start[9999]);
+    const [x, y] = await toScreen(page, opened.start[9999]);
+    await page.mouse.click(x, y);
+    assert.deepEqual((await selection(page)).dancers, [9999]);
   }));

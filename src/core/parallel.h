@@ -6,12 +6,12 @@
 // left (a thread done early takes more: frames and dancers cost unequally), and returns once all are
 // done; with one thread, body(0, count, 0). The callers make every index's work independent of the
 // others and of which worker does it, and write it to its own place (a worker's scratch is only
-// scratch), so the result is the same bits for any number of threads. The threads
-// wait for the next loop spinning for a while before they sleep: a solve's passes call two loops a
-// few hundred microseconds apart, and waking a sleeping thread costs tens of microseconds.
+// scratch), so the result is the same bits for any number of threads. The threads wait for the
+// next loop spinning for a while before they sleep: a solve's passes call two loops a few hundred
+// microseconds apart, and waking a sleeping thread costs tens of microseconds.
 // threadsToUse(0) is the machine's cores; threadsFor(asked, samples) is the threads of a solve over
 // that many samples (dancers x frames): `asked` when given, else one below kThreadedSamples (a pass
-// then takes less than handing a slice to another thread costs), else the machine's cores.
+// then takes less than handing a chunk to another thread costs), else the machine's cores.
 #pragma once
 
 #include <algorithm>

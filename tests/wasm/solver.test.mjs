@@ -69,6 +69,11 @@ const agreementCases = {
     end: randomPoints(30, 17),
     formations: [{ t: 0.4, at: randomPoints(30, 19) }],
   },
+  // A stage ten radii across: the fits query the neighbour grid, not every dancer (neighbours.h).
+  'a crowd of 250 on the neighbour grid, shrunk and turned, samba': {
+    start: randomPoints(250, 23).map(([x, y]) => [2 * x, 3.3 * y]),
+    end: randomPoints(250, 23).map(([x, y]) => [800 + 0.7 * (Math.cos(0.6) * (2 * x - 800) - Math.sin(0.6) * (3.3 * y - 800)), 800 + 0.7 * (Math.sin(0.6) * (2 * x - 800) + Math.cos(0.6) * (3.3 * y - 800))]),
+  },
 };
 
 describe('native and WebAssembly agree bit for bit', () => {

@@ -32,9 +32,8 @@ bool spinUntil(Ready ready) {
 }  // namespace
 
 WorkerPool::WorkerPool(int threads) : threads_(std::max(1, threadsToUse(threads))) {
-#if defined(__EMSCRIPTEN__) && !defined(__EMSCRIPTEN_PTHREADS__)
-  threads_ = 1;
-#else
+  // A WebAssembly build without threads has one (threadsToUse), and no thread is built into it.
+#if !defined(__EMSCRIPTEN__) || defined(__EMSCRIPTEN_PTHREADS__)
   for (int worker = 1; worker < threads_; ++worker) workers_.emplace_back(&WorkerPool::work, this, worker);
 #endif
 }

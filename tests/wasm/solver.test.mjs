@@ -49,6 +49,12 @@ function randomPoints(count, seed) {
   return Array.from({ length: count }, () => [next(), next() * 0.6]);
 }
 
+// A crowd to itself shrunk to 0.7 and turned by 0.6 radians about (800, 800).
+function shrunkAndTurned(start) {
+  const [c, s] = [0.7 * Math.cos(0.6), 0.7 * Math.sin(0.6)];
+  return { start, end: start.map(([x, y]) => [800 + c * (x - 800) - s * (y - 800), 800 + s * (x - 800) + c * (y - 800)]) };
+}
+
 const agreementCases = {
   'two dancers, spiral': { start: [[200, 300], [320, 300]], end: [[560, 140], [560, 260]], settings: { motion: 'spiral' } },
   'two dancers, dynamic': { start: [[150, 330], [260, 230]], end: [[580, 160], [660, 360]], settings: { motion: 'dynamic' } },
@@ -70,10 +76,7 @@ const agreementCases = {
     formations: [{ t: 0.4, at: randomPoints(30, 19) }],
   },
   // A stage ten radii across: the fits query the neighbour grid, not every dancer (neighbours.h).
-  'a crowd of 250 on the neighbour grid, shrunk and turned, samba': {
-    start: randomPoints(250, 23).map(([x, y]) => [2 * x, 3.3 * y]),
-    end: randomPoints(250, 23).map(([x, y]) => [800 + 0.7 * (Math.cos(0.6) * (2 * x - 800) - Math.sin(0.6) * (3.3 * y - 800)), 800 + 0.7 * (Math.sin(0.6) * (2 * x - 800) + Math.cos(0.6) * (3.3 * y - 800))]),
-  },
+  'a crowd of 250 on the neighbour grid, shrunk and turned, samba': shrunkAndTurned(randomPoints(250, 23).map(([x, y]) => [2 * x, 3.3 * y])),
 };
 
 describe('native and WebAssembly agree bit for bit', () => {
@@ -160,7 +163,7 @@ describe('errors cross as SambaError with the core message', () => {
     rejects(() => solver.validate(`{"start": ${points}, "end": ${points}}`), /10,?000|dancers/);
   });
   test('text over the size limit is refused before parsing', () =>
-    rejects(() => solver.validate(`{"start": [[1, 2]], "end": [[3, 4]]}${' '.repeat(MAX_TEXT_BYTES)}`), /larger than 8 MiB/));
+    rejects(() => solver.validate(`{"start": [[1, 2]], "end": [[3, 4]]}${' '.repeat(MAX_TEXT_BYTES)}`), new RegExp(`larger than ${MAX_TEXT_BYTES / 1024 / 1024} MiB`)));
   // solve hands the choreography to the core's reader as JSON text, where NaN is written null.
   test('NaN handed to solve', () => rejects(() => solver.solve({ start: [[NaN, 0]], end: [[0, 0]] }), /^start\[0\]\[0\]: must be a number$/));
   test('a motion for another group size', () =>

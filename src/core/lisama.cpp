@@ -29,12 +29,19 @@ constexpr double kCollinear = 1e-8;
 // 11-dancer dance cycled for ever between two fits of one sample, 12 units apart (docs/solver.md).
 // Exact affinities keep eq. 7 unless one neighbour's direction carries under 1.3% of the weight.
 constexpr double kDirectionGate = 0.05;
-// Where the fit nears the matrices without a real steady power the prediction blends from the fit's
-// power to the similarity's: below these margins (see powerMargin), fully where the power is lost.
-// The paper switches abruptly. Every exact affinity of the tested range (stretches to 5:1 either
-// way, shears to 2, turns to 170 degrees, scales 0.05 to 8, mixed) lies above the first (its least
-// det L / (|L|^2 / 2) was 0.014) and all but 1 in 20,000 above the second (least 0.029).
+// Where the fit nears the matrices without a continuous steady power the prediction blends from the
+// fit's power to the similarity's: below these margins (see powerMargin), fully where no power is
+// left. The paper switches abruptly. Every exact affinity of the tested range (stretches to 5:1
+// either way, shears to 2, turns to 170 degrees, scales 0.05 to 8, mixed) lies above the first (its
+// least det L / (|L|^2 / 2) was 0.014, and rho^2 is at least det L) and all but 1 in 20,000 above the third (least 0.029).
+// A fit that collapses onto a line keeps its power up to the collapse and, folding over, goes on
+// as the folded factor (affine.h) to the similarity's by lambda2 = -kFoldMargin lambda1. Blending
+// already before the collapse (at det L / (|L|^2 / 2) under 0.005) moved G by up to 0.4 between
+// passes as a fit hovered there, and stalled the random 30-dancer bench case at two anchors (50
+// passes; now 20). Fold margins of 0.05 to 0.25 left one drag family (random 38, seed 4) with two
+// jumps; 0.5 and 1 none, and 0.5 is nearer the paper.
 constexpr double kDeterminantMargin = 0.005;
+constexpr double kFoldMargin = 0.5;
 constexpr double kNormalityMargin = 0.03;
 constexpr double kScalarTurn = 1e-6;
 // The affine fit counts as far as it explains its neighbours' motion: not at all below 30%, fully
@@ -177,21 +184,32 @@ LocalFit fitLocalAveraged(const Formation& a, const Formation& c, int dancer, do
 
 namespace {
 
-// How far L is from the matrices without a real steady power, in [0, 1]: 1 at least
-// kDeterminantMargin (in det L / (|L|^2 / 2), 0 where L collapses or flips orientation) and
-// kNormalityMargin (in omega / (|N| / sqrt 2) for L = mu I + N turning by more than a quarter turn,
-// 0 where its complex eigenvalues meet on the negative axis, 1 for a similarity) away, 0 beyond.
+// How far L is from the matrices whose prediction has no continuous steady power, in [0, 1], 0
+// beyond: 1 at least kDeterminantMargin (in rho^2 / (|L|^2 / 2), rho the largest real eigenvalue, or
+// the complex ones' modulus: 0 where L nears a nilpotent matrix, whose power blows up) away;
+// for folded L (eigenvalues lambda1 > 0 > lambda2, foldedTranslationFactor) 1 at lambda2 = 0 down to
+// 0 at lambda2 = -kFoldMargin lambda1; and kNormalityMargin (in omega / (|N| / sqrt 2) for
+// L = mu I + N turning by more than a quarter turn, 0 where its complex eigenvalues meet on the
+// negative axis, 1 for a similarity) away.
 double powerMargin(const Matrix2d& L) {
   const double det = L(0, 0) * L(1, 1) - L(0, 1) * L(1, 0);
   // Summed in a fixed order: Eigen's own reduction order differs between vectorised (native) and
   // WebAssembly builds, and so would the bits.
   const double size = (L(0, 0) * L(0, 0) + L(0, 1) * L(0, 1) + (L(1, 0) * L(1, 0) + L(1, 1) * L(1, 1))) / 2;
-  if (!(det > 0) || !(size > 0)) return 0;
-  double margin = smoothStep(det / size / kDeterminantMargin);
+  if (!(size > 0)) return 0;
   const double mu = (L(0, 0) + L(1, 1)) / 2, half = (L(0, 0) - L(1, 1)) / 2;
   const double D = half * half + L(0, 1) * L(1, 0);
+  if (D >= 0) {
+    if (L(0, 1) == 0 && L(1, 0) == 0 && half == 0 && mu < 0) return smoothStep(det / size / kDeterminantMargin);
+    const double lambda1 = mu + std::sqrt(D);
+    // Two negative eigenvalues (or none positive): no real power, nor a fold of one.
+    if (!(lambda1 > 0)) return 0;
+    const double margin = smoothStep(lambda1 * lambda1 / size / kDeterminantMargin);
+    if (det >= 0) return margin;
+    return margin * smoothStep(1 + det / (lambda1 * lambda1) / kFoldMargin);
+  }
+  double margin = smoothStep(det / size / kDeterminantMargin);
   if (mu < 0) {
-    if (D >= 0) return L(0, 1) == 0 && L(1, 0) == 0 && half == 0 ? margin : 0;
     // |N|^2 / 2 = half^2 + (b^2 + c^2) / 2 >= -D; the power grows as 1 / omega near the meeting
     // point, so the margin is taken in omega^2 (it falls faster than the power grows). At -c I the
     // half turn has no one axis (every J with J^2 = -I gives a real square root; rounding picks
@@ -270,8 +288,10 @@ Matrix2d continuousFactor(const LocalFit& fit, double u, int sense, SharedPowers
   const double present = smoothStep(fit.weight / kLeastWeight);
   const double affineShare = powerMargin(fit.affine) * smoothStep((fit.affineExplains - kExplainsNothing) /
                                                                   (kExplainsAll - kExplainsNothing));
-  const auto affine = affineShare > 0 ? translationFactor(fit.affine, u, sense, shared ? &shared->affine : nullptr)
-                                      : std::nullopt;
+  const bool folded = fit.affine(0, 0) * fit.affine(1, 1) - fit.affine(0, 1) * fit.affine(1, 0) <= 0;
+  const auto affine = !(affineShare > 0) ? std::nullopt
+                      : folded           ? foldedTranslationFactor(fit.affine, u)
+                                         : translationFactor(fit.affine, u, sense, shared ? &shared->affine : nullptr);
   const auto similar = translationFactor(fit.similarity, u, sense, shared ? &shared->similarity : nullptr);
   // The similarity counts as much as it explains, linear motion for the rest: neighbours that move
   // at random give a similarity near 0, a "collapse" whose steady power sends the dancer most of

@@ -3,6 +3,7 @@
 
 #include "affine.h"
 
+#include <Eigen/LU>
 #include <doctest/doctest.h>
 
 #include <algorithm>
@@ -108,6 +109,43 @@ Matrix2d turn(double angle, double scale) {
 }
 
 }  // namespace
+
+TEST_CASE("a fit collapsing onto a line keeps its own power, and folding over blends to the similarity") {
+  // L = V diag(0.8, lambda2) V^-1 with a well-explained fit: lambda2 > 0 is the paper's power all
+  // the way to the collapse, lambda2 < 0 (no real power) the folded factor at first, the
+  // similarity's power (explaining all) from lambda2 = -0.4 on.
+  Matrix2d V;
+  V << 1, 0.3, -0.2, 1;
+  LocalFit fit;
+  fit.hasNeighbours = true;
+  fit.weight = 1;
+  fit.similarity = turn(0.3, 0.7);
+  auto withSecond = [&](double lambda2) {
+    fit.affine = V * Eigen::Vector2d(0.8, lambda2).asDiagonal() * V.inverse();
+    return predictionFactor(fit, 0.5, 1);
+  };
+  for (const double lambda2 : {0.3, 1e-3, 1e-8}) {
+    const Matrix2d own = withSecond(lambda2);
+    CHECK((own - steadyPowerFactors(fit.affine, 0.5)->translation).norm() < 1e-12);
+  }
+  for (const double lambda2 : {-1e-8, -1e-3, -0.02}) {
+    const Matrix2d folding = withSecond(lambda2);
+    CHECK((folding - *foldedTranslationFactor(fit.affine, 0.5)).norm() < 0.02);
+  }
+  const Matrix2d similar = steadyPowerFactors(fit.similarity, 0.5)->translation;
+  CHECK((withSecond(-0.4) - similar).norm() < 1e-12);
+  CHECK((withSecond(-2.0) - similar).norm() < 1e-12);
+  // Continuous throughout: no step of 1e-4 in lambda2 moves G by more than sqrt(1e-4), the steady
+  // power's own slope at the collapse (g = 1 - |lambda|^(1/2) + O(lambda)).
+  double largest = 0;
+  Matrix2d previous = withSecond(0.05);
+  for (int k = 1; k <= 5000; ++k) {
+    const Matrix2d next = withSecond(0.05 - 1e-4 * k);
+    largest = std::max(largest, (next - previous).norm());
+    previous = next;
+  }
+  CHECK(largest < 0.015);
+}
 
 TEST_CASE("neighbours moved by an exact affinity are predicted by its steady power") {
   std::mt19937_64 rng(8);

@@ -33,7 +33,8 @@ constexpr double kDirectionGate = 0.05;
 // fit's power to the similarity's: below these margins (see powerMargin), fully where no power is
 // left. The paper switches abruptly. Every exact affinity of the tested range (stretches to 5:1
 // either way, shears to 2, turns to 170 degrees, scales 0.05 to 8, mixed) lies above the first (its
-// least det L / (|L|^2 / 2) was 0.014, and rho^2 is at least det L) and all but 1 in 20,000 above the third (least 0.029).
+// least det L / (|L|^2 / 2) was 0.014, and rho^2 is at least det L) and all but 1 in 20,000 above
+// the third (least 0.029).
 // A fit that collapses onto a line keeps its power up to the collapse and, folding over, goes on
 // as the folded factor (affine.h) to the similarity's by lambda2 = -kFoldMargin lambda1. Blending
 // already before the collapse (at det L / (|L|^2 / 2) under 0.005) moved G by up to 0.4 between
@@ -200,7 +201,8 @@ double powerMargin(const Matrix2d& L) {
   const double mu = (L(0, 0) + L(1, 1)) / 2, half = (L(0, 0) - L(1, 1)) / 2;
   const double D = half * half + L(0, 1) * L(1, 0);
   if (D >= 0) {
-    if (L(0, 1) == 0 && L(1, 0) == 0 && half == 0 && mu < 0) return smoothStep(det / size / kDeterminantMargin);
+    // -c I: a half turn, whose power is taken as a turn by +pi (affine.h).
+    if (L(0, 1) == 0 && L(1, 0) == 0 && half == 0 && mu < 0) return 1;
     const double lambda1 = mu + std::sqrt(D);
     // Two negative eigenvalues (or none positive): no real power, nor a fold of one.
     if (!(lambda1 > 0)) return 0;
@@ -289,9 +291,10 @@ Matrix2d continuousFactor(const LocalFit& fit, double u, int sense, SharedPowers
   const double affineShare = powerMargin(fit.affine) * smoothStep((fit.affineExplains - kExplainsNothing) /
                                                                   (kExplainsAll - kExplainsNothing));
   const bool folded = fit.affine(0, 0) * fit.affine(1, 1) - fit.affine(0, 1) * fit.affine(1, 0) <= 0;
+  PrincipalFactor* principal = shared ? &shared->affine : nullptr;
   const auto affine = !(affineShare > 0) ? std::nullopt
                       : folded           ? foldedTranslationFactor(fit.affine, u)
-                                         : translationFactor(fit.affine, u, sense, shared ? &shared->affine : nullptr);
+                                         : translationFactor(fit.affine, u, sense, principal);
   const auto similar = translationFactor(fit.similarity, u, sense, shared ? &shared->similarity : nullptr);
   // The similarity counts as much as it explains, linear motion for the rest: neighbours that move
   // at random give a similarity near 0, a "collapse" whose steady power sends the dancer most of

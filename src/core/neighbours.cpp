@@ -146,8 +146,9 @@ void NeighbourGrid::findAveraged(const NeighbourGrid& other, int dancer, Neighbo
 
 void FormationNeighbours::build(const Formation& formation, double radius) {
   grid_.build(formation, radius);
+  formation_ = &formation;
+  radius_ = radius;
   const int n = static_cast<int>(formation.size());
-  dancers_ = n;
   // The dancers the grid's queries would weigh: each cell's dancers, each weighing its 3 x 3 cells'.
   double weighed = 0;
   for (int row = 0; row < grid_.rows_; ++row)
@@ -162,27 +163,13 @@ void FormationNeighbours::build(const Formation& formation, double radius) {
       }
     }
   byAll_ = static_cast<double>(n) * n <= kAllFactor * weighed;
-  if (!byAll_) return;
-  pairWeights_.resize(static_cast<size_t>(n) * n);
-  const double r2 = radius * radius, inverseR2 = 1 / r2;
-  for (int i = 0; i < n; ++i) {
-    double* row = &pairWeights_[static_cast<size_t>(i) * n];
-    row[i] = 0;
-    for (int k = i + 1; k < n; ++k) {
-      const double w = kernelWeight(formation[i], formation[k], r2, inverseR2);
-      row[k] = w;
-      pairWeights_[static_cast<size_t>(k) * n + i] = w;
-    }
-  }
 }
 
 void FormationNeighbours::find(int dancer, Neighbours& out) const {
-  if (!byAll_) {
+  if (byAll_)
+    findNeighbours(*formation_, dancer, radius_, out);
+  else
     grid_.find(dancer, out);
-    return;
-  }
-  const double* row = &pairWeights_[static_cast<size_t>(dancer) * dancers_];
-  listNeighbours(nullptr, dancers_, dancer, [&](int k) { return row[k]; }, out);
 }
 
 }  // namespace samba

@@ -12,9 +12,8 @@
 // formations, (w_a + w_c) / 2, over the dancers within the radius in either.
 // FormationNeighbours answers every dancer's query of one formation, for fits that take them all:
 // where the grid's 3 x 3 cells would weigh at least half of all the pairs (a stage a few radii
-// across), it weighs every pair once at build (the kernel is symmetric to the bit: d^2 is the same
-// from either end) and lists each dancer's row in dancer order as findNeighbours does, with no sort
-// of those kept; else it queries the grid. The same lists either way.
+// across), it weighs every dancer in dancer order as findNeighbours does, with no sort of those
+// kept; else it queries the grid. The same lists either way.
 #pragma once
 
 #include "choreography.h"
@@ -87,8 +86,8 @@ class FormationNeighbours {
 
  private:
   NeighbourGrid grid_;
-  std::vector<double> pairWeights_;  // n x n, row i the weights of dancer i's pairs (by all only)
-  int dancers_ = 0;
+  const Formation* formation_ = nullptr;
+  double radius_ = 0;
   bool byAll_ = false;
 };
 

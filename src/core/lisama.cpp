@@ -295,13 +295,19 @@ Matrix2d continuousFactor(const LocalFit& fit, double u, int sense, SharedPowers
   const auto affine = !(affineShare > 0) ? std::nullopt
                       : folded           ? foldedTranslationFactor(fit.affine, u)
                                          : translationFactor(fit.affine, u, sense, principal);
-  const auto similar = translationFactor(fit.similarity, u, sense, shared ? &shared->similarity : nullptr);
-  // The similarity counts as much as it explains, linear motion for the rest: neighbours that move
-  // at random give a similarity near 0, a "collapse" whose steady power sends the dancer most of
-  // the way at once (one such sample held a random 100-dancer case at 134 passes; with it, 8).
-  const Matrix2d fallback =
-      similar ? Matrix2d(fit.similarityExplains * *similar + (1 - fit.similarityExplains) * linear) : linear;
-  const Matrix2d fitted = affine ? Matrix2d(affineShare * *affine + (1 - affineShare) * fallback) : fallback;
+  Matrix2d fitted;
+  if (affine && affineShare == 1) {
+    // The fallback would count for nothing (most fits): its power is not taken.
+    fitted = *affine;
+  } else {
+    const auto similar = translationFactor(fit.similarity, u, sense, shared ? &shared->similarity : nullptr);
+    // The similarity counts as much as it explains, linear motion for the rest: neighbours that
+    // move at random give a similarity near 0, a "collapse" whose steady power sends the dancer most
+    // of the way at once (one such sample held a random 100-dancer case at 134 passes; with it, 8).
+    const Matrix2d fallback =
+        similar ? Matrix2d(fit.similarityExplains * *similar + (1 - fit.similarityExplains) * linear) : linear;
+    fitted = affine ? Matrix2d(affineShare * *affine + (1 - affineShare) * fallback) : fallback;
+  }
   // How much of the neighbours' motion the prediction rests on, and so how far it may stray (kStray).
   const double explained = affine ? affineShare * fit.affineExplains + (1 - affineShare) * fit.similarityExplains
                                   : fit.similarityExplains;

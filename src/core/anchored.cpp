@@ -29,8 +29,19 @@ constexpr double kMixing = 0.5;
 constexpr int kStallPasses = 12;
 constexpr int kAttemptPasses = 200;
 
-// The mixing of the last kMixedPasses (iterate, correction) differences, in plain loops (Eigen's
-// reductions sum in another order when vectorised natively than in WebAssembly).
+// The dot product of x and y (of the same size) in four interleaved sums added pairwise: the order
+// is fixed (Eigen's reductions sum in another order when vectorised natively than in WebAssembly),
+// and the four sums do not wait for each other (one sum took a tenth of a pass on its latency).
+double dot(const std::vector<double>& x, const std::vector<double>& y) {
+  double sums[4] = {0, 0, 0, 0};
+  const size_t size = x.size(), whole = size - size % 4;
+  for (size_t j = 0; j < whole; j += 4)
+    for (int lane = 0; lane < 4; ++lane) sums[lane] += x[j + lane] * y[j + lane];
+  for (size_t j = whole; j < size; ++j) sums[j - whole] += x[j] * y[j];
+  return (sums[0] + sums[1]) + (sums[2] + sums[3]);
+}
+
+// The mixing of the last kMixedPasses (iterate, correction) differences, in plain loops.
 class AndersonMixing {
  public:
   explicit AndersonMixing(size_t size) : previousX_(size), previousF_(size), gamma_(kMixedPasses) {
@@ -58,9 +69,7 @@ class AndersonMixing {
       // The new difference's products with those kept (the others' products stay as they were).
       for (int p = 0; p < count_; ++p) {
         const int other = slotOf(p);
-        double product = 0;
-        for (size_t j = 0; j < size; ++j) product += dF_[slot][j] * dF_[other][j];
-        products_[slot][other] = products_[other][slot] = product;
+        products_[slot][other] = products_[other][slot] = dot(dF_[slot], dF_[other]);
       }
     }
     previousX_ = x;
@@ -71,10 +80,7 @@ class AndersonMixing {
     // gamma minimises |f - dF gamma|: (dF^T dF + tiny I) gamma = dF^T f, by Cholesky.
     double a[kMixedPasses][kMixedPasses], g[kMixedPasses];
     for (int p = 0; p < count_; ++p) {
-      const std::vector<double>& dp = dF_[slotOf(p)];
-      double sum = 0;
-      for (size_t j = 0; j < size; ++j) sum += dp[j] * f[j];
-      g[p] = sum;
+      g[p] = dot(dF_[slotOf(p)], f);
       for (int q = 0; q <= p; ++q) a[p][q] = a[q][p] = products_[slotOf(p)][slotOf(q)];
     }
     double trace = 0;

@@ -3,6 +3,7 @@
 #include "affine.h"
 
 #include <algorithm>
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -92,9 +93,12 @@ LocalFit fitWithWeights(const Formation& a, const Formation& c, int i, const int
     mRow1 += vc.y() * wv;
     c2 += weight[j] * (vc.x() * vc.x() + vc.y() * vc.y());
     const double length2 = va.x() * va.x() + va.y() * va.y();
-    if (length2 > 0) {
-      dDiagonal += square / length2;
-      d01 += cross / length2;
+    // One division (two more cost 8% of a pass); from the least normal length on, so that its
+    // inverse is finite.
+    if (length2 >= std::numeric_limits<double>::min()) {
+      const double inverse = 1 / length2;
+      dDiagonal += square * inverse;
+      d01 += cross * inverse;
     }
   }
   const double n00 = nDiagonal.x(), n11 = nDiagonal.y(), m00 = mRow0.x(), m01 = mRow0.y(), m10 = mRow1.x(),

@@ -4,7 +4,8 @@
 // threads); pool.forEachChunk(count, body) calls body(begin, end, worker) on chunks [begin, end) of
 // [0, count) that the calling thread (worker 0) and the pool's (1..t-1) claim in turn until none is
 // left (a thread done early takes more: frames and dancers cost unequally), and returns once all are
-// done; with one thread, body(0, count, 0). The callers make every index's work independent of the
+// done, without waiting for a thread that claimed none (on a busy machine a thread may wait for a
+// core for milliseconds, a pass's time several times over); with one thread, body(0, count, 0). The callers make every index's work independent of the
 // others and of which worker does it, and write it to its own place (a worker's scratch is only
 // scratch), so the result is the same bits for any number of threads. The threads wait for the
 // next loop spinning for a while before they sleep: a solve's passes call two loops a few hundred
@@ -17,6 +18,7 @@
 #include <algorithm>
 #include <atomic>
 #include <condition_variable>
+#include <cstdint>
 #include <mutex>
 #include <thread>
 #include <vector>
@@ -56,27 +58,32 @@ class WorkerPool {
       if (count > 0) body(0, count, 0);
       return;
     }
-    count_ = count;
     body_ = &body;
     run_ = [](const void* b, int begin, int end, int worker) { (*static_cast<const Body*>(b))(begin, end, worker); };
-    runOnThreads();
+    runOnThreads(count);
   }
 
  private:
-  void runChunks(int worker);
-  void runOnThreads();
+  // Claims and runs chunks of the loop of the given generation until none is left.
+  void runChunks(std::uint32_t generation, int worker);
+  void runOnThreads(int count);
   void work(int worker);
 
   int threads_ = 1;
-  int count_ = 0, chunk_ = 1;
-  std::atomic<int> next_{0};  // the first index not yet claimed
+  // The loop's generation (high 32 bits) and its first index not yet claimed (low 32 bits): a
+  // thread claims a chunk of the loop it saw begin only, so one that wakes late claims nothing of
+  // the next.
+  std::atomic<std::uint64_t> claim_{0};
+  // The loop's generation (high 32 bits) and count (low): a thread that saw the generation end
+  // reads the next loop's count only with its generation, and so claims nothing with it.
+  std::atomic<std::uint64_t> loop_{0};
+  std::atomic<int> chunk_{1};
+  std::atomic<int> unfinished_{0};  // chunks of the loop not yet done
   const void* body_ = nullptr;
   void (*run_)(const void*, int, int, int) = nullptr;
   std::vector<std::thread> workers_;
   std::mutex mutex_;
   std::condition_variable started_, finished_;
-  std::atomic<unsigned> generation_{0};
-  std::atomic<int> pending_{0};
   std::atomic<int> sleeping_{0};  // workers asleep on started_
   std::atomic<bool> callerSleeping_{false}, stop_{false};
 };

@@ -1,5 +1,5 @@
-// The worker pool of the solver's passes: every index once, for any threads; loops in a row, loops
-// after the threads sleep, and a caller that waits for them.
+// The worker pool of the solver's passes: every index once, for any threads; loops in a row, of
+// changing lengths, loops after the threads sleep, and a caller that waits for them.
 #include "parallel.h"
 
 #include <doctest/doctest.h>
@@ -65,6 +65,28 @@ TEST_CASE("a pool runs thousands of loops in a row, and loops far apart after it
     int wrong = 0;
     for (const std::atomic<int>& t : visits.times) wrong += t != 1;
     CHECK(wrong == 0);
+  }
+}
+
+TEST_CASE("loops of changing lengths in a row: a thread late from one loop claims nothing of the next") {
+  // The caller returns once every chunk is done, without waiting for a thread that claimed none, so
+  // a thread may still be looking at a loop that has ended when the next begins (a first version of
+  // this read the next loop's count with the ended loop's claim, ran a chunk twice and hung).
+  for (int threads : {2, 3}) {
+    WorkerPool pool(threads);
+    int wrong = 0;
+    std::atomic<int> outside{0};
+    std::vector<int> stamp(100, -1);
+    for (int loop = 0; loop < 20000; ++loop) {
+      const int count = 1 + loop % 97;
+      pool.forEachChunk(count, [&](int begin, int end, int) {
+        if (begin < 0 || end > count) ++outside;
+        for (int i = begin; i < end && i < count; ++i) stamp[i] = loop;
+      });
+      for (int i = 0; i < count; ++i) wrong += stamp[i] != loop;
+    }
+    CHECK_MESSAGE(wrong == 0, threads << " threads");
+    CHECK(outside == 0);
   }
 }
 

@@ -163,13 +163,48 @@ void FormationNeighbours::build(const Formation& formation, double radius) {
       }
     }
   byAll_ = static_cast<double>(n) * n <= kAllFactor * weighed;
+  byTable_ = byAll_ && n <= kPairTableDancers;
+  if (!byTable_) return;
+  const size_t entries = static_cast<size_t>(n) * n;
+  if (listed_.size() < entries) {
+    listed_.resize(entries);
+    listedWeight_.resize(entries);
+  }
+  listedCount_.assign(n, 0);
+  const double r2 = radius * radius, inverseR2 = 1 / r2;
+  // Row i adds the pairs (i, k > i) to both lists, so every list fills in increasing dancer order;
+  // branch-free as listNeighbours.
+  for (int i = 0; i < n; ++i)
+    for (int k = i + 1; k < n; ++k) {
+      const double w = kernelWeight(formation[i], formation[k], r2, inverseR2);
+      const int kept = w > 0;
+      const size_t atI = static_cast<size_t>(i) * n + listedCount_[i];
+      const size_t atK = static_cast<size_t>(k) * n + listedCount_[k];
+      listed_[atI] = k;
+      listedWeight_[atI] = w;
+      listed_[atK] = i;
+      listedWeight_[atK] = w;
+      listedCount_[i] += kept;
+      listedCount_[k] += kept;
+    }
 }
 
 void FormationNeighbours::find(int dancer, Neighbours& out) const {
-  if (byAll_)
+  if (byTable_) {
+    const int count = listedCount_[dancer];
+    if (static_cast<int>(out.neighbour.size()) < count) {
+      out.neighbour.resize(count);
+      out.weight.resize(count);
+    }
+    const size_t from = static_cast<size_t>(dancer) * formation_->size();
+    std::copy_n(listed_.begin() + from, count, out.neighbour.begin());
+    std::copy_n(listedWeight_.begin() + from, count, out.weight.begin());
+    out.count = count;
+  } else if (byAll_) {
     findNeighbours(*formation_, dancer, radius_, out);
-  else
+  } else {
     grid_.find(dancer, out);
+  }
 }
 
 }  // namespace samba

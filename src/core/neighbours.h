@@ -13,7 +13,9 @@
 // FormationNeighbours answers every dancer's query of one formation, for fits that take them all:
 // where the grid's 3 x 3 cells would weigh at least half of all the pairs (a stage a few radii
 // across), it weighs every dancer in dancer order as findNeighbours does, with no sort of those
-// kept; else it queries the grid. The same lists either way.
+// kept, and for at most kPairTableDancers dancers weighs each pair once (w is symmetric to the bit:
+// d^2 is the same either way round) into every dancer's list when built; else it queries the grid.
+// The same lists either way.
 #pragma once
 
 #include "choreography.h"
@@ -78,6 +80,10 @@ class NeighbourGrid {
   friend class FormationNeighbours;  // reads the cells' counts
 };
 
+// Up to this many dancers FormationNeighbours may keep every dancer's list, n^2 entries of 12 bytes
+// (48 KB): weighing each pair once took 10% off a pass of the random 30-dancer bench case.
+constexpr int kPairTableDancers = 64;
+
 class FormationNeighbours {
  public:
   void build(const Formation& formation, double radius);
@@ -88,7 +94,10 @@ class FormationNeighbours {
   NeighbourGrid grid_;
   const Formation* formation_ = nullptr;
   double radius_ = 0;
-  bool byAll_ = false;
+  bool byAll_ = false, byTable_ = false;
+  // Dancer i's list at listed_ / listedWeight_[i * n, i * n + listedCount_[i]) when byTable_.
+  std::vector<int> listed_, listedCount_;
+  std::vector<double> listedWeight_;
 };
 
 }  // namespace samba

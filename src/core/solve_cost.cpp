@@ -61,6 +61,9 @@ SolveCost estimateSolveCost(const Choreography& c) {
     cost.bytes = kSteadyCopies * frames * (n * sizeof(Point) + kPerFrame) + frames * n + n * kPerDancer +
                  frames * kSteadyWorkerPerFrame + n * kSteadyWorkerPerDancer + kFixed;
   }
+  // Every motion's fits (its steadiness error at least) may keep a small formation's lists of every
+  // dancer (neighbours.h).
+  if (n <= kPairTableDancers) cost.bytes += n * n * (sizeof(int) + sizeof(double)) + n * sizeof(int);
   // The kernel weighs only dancers within r (neighbours.h): the pairs of a frame are taken as the
   // most of the held formations' and of the halfway formation's, where a crowd that shrinks is
   // densest.

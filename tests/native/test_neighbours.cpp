@@ -46,10 +46,12 @@ TEST_CASE("the grid and a formation's queries find what the brute-force search f
   std::mt19937_64 rng(21);
   std::uniform_real_distribution<double> unit(0, 1);
   NeighbourGrid grid, other;
-  FormationNeighbours formation;  // by the grid on the wide stages, by every dancer on the narrow
+  // By the grid on the wide stages, by every dancer on the narrow, by its table of every pair for
+  // small dances on the narrow; one object for every trial, as a solve's scratch is reused.
+  FormationNeighbours formation;
   Neighbours fromGrid, fromAll;
-  for (int trial = 0; trial < 60; ++trial) {
-    const int n = 1 + static_cast<int>(rng() % 400);
+  for (int trial = 0; trial < 80; ++trial) {
+    const int n = 1 + static_cast<int>(rng() % (trial < 30 ? samba::kPairTableDancers + 1 : 400));
     // Stages from a hundredth of the radius to a thousand radii across, dancers spread or bunched.
     const double radius = 150, span = radius * std::pow(10.0, 5 * unit(rng) - 2);
     Formation a, c;

@@ -146,19 +146,21 @@ LocalFit fitWithWeights(const Formation& a, const Formation& c, int i, const int
     misfit = moved > 0 ? smoothStep(unexplained / moved / kExactFit) : 0;
   }
   const double gate = collinear + (1 - collinear) * misfit * thin;
-  // (M + lambda S) (N + lambda I)^-1, the inverse written out.
+  // (M + lambda S) (N + lambda I)^-1, the inverse written out (one division: four cost a tenth of
+  // the fit).
   auto pulled = [&](double lambda) {
     const double r00 = n00 + lambda, r11 = n11 + lambda;
-    const double det = r00 * r11 - n01 * n01;
+    const double inverseDet = 1 / (r00 * r11 - n01 * n01);
     const double s00 = m00 + lambda * p, s01 = m01 - lambda * q, s10 = m10 + lambda * q,
                  s11 = m11 + lambda * p;
     Matrix2d l;
-    l << (s00 * r11 - s01 * n01) / det, (s01 * r00 - s00 * n01) / det, (s10 * r11 - s11 * n01) / det,
-        (s11 * r00 - s10 * n01) / det;
+    l << (s00 * r11 - s01 * n01) * inverseDet, (s01 * r00 - s00 * n01) * inverseDet,
+        (s10 * r11 - s11 * n01) * inverseDet, (s11 * r00 - s10 * n01) * inverseDet;
     return l;
   };
-  fit.affine = pulled(kPull * traceN * gate);
-  fit.paperAffine = pulled(kPull * traceN * pullAt(shape, kShapeGate));
+  const double pull = kPull * traceN * gate, paperPull = kPull * traceN * pullAt(shape, kShapeGate);
+  fit.affine = pulled(pull);
+  fit.paperAffine = paperPull == pull ? fit.affine : pulled(paperPull);
   // Its residual sum_k w |vc - L va|^2 = c2 - 2 sum L .* M + sum_rows L_r N L_r^T.
   const Matrix2d& L = fit.affine;
   const double cross = L(0, 0) * m00 + L(0, 1) * m01 + (L(1, 0) * m10 + L(1, 1) * m11);

@@ -145,10 +145,12 @@ void NeighbourGrid::findAveraged(const NeighbourGrid& other, int dancer, Neighbo
 }
 
 void FormationNeighbours::build(const Formation& formation, double radius) {
-  grid_.build(formation, radius);
   formation_ = &formation;
   radius_ = radius;
   const int n = static_cast<int>(formation.size());
+  byTable_ = n <= kPairTableDancers;
+  if (byTable_) return buildTable(formation, radius);
+  grid_.build(formation, radius);
   // The dancers the grid's queries would weigh: each cell's dancers, each weighing its 3 x 3 cells'.
   double weighed = 0;
   for (int row = 0; row < grid_.rows_; ++row)
@@ -163,8 +165,10 @@ void FormationNeighbours::build(const Formation& formation, double radius) {
       }
     }
   byAll_ = static_cast<double>(n) * n <= kAllFactor * weighed;
-  byTable_ = byAll_ && n <= kPairTableDancers;
-  if (!byTable_) return;
+}
+
+void FormationNeighbours::buildTable(const Formation& formation, double radius) {
+  const int n = static_cast<int>(formation.size());
   const size_t entries = static_cast<size_t>(n) * n;
   if (listed_.size() < entries) {
     listed_.resize(entries);

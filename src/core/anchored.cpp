@@ -123,76 +123,65 @@ class AndersonMixing {
   bool havePrevious_ = false;
 };
 
-// One dancer's path as the banded normal equations of (A) with the factors fixed, solved for the
-// correction of its free samples (zero at held ones). The unknowns are the 2 (m + 1) coordinates of
-// frames 0..m; a frame's equation couples it with its two neighbours, so the normal matrix has a
-// half bandwidth of 5.
+// One dancer's path: the equations (A) of its free samples with the factors fixed, linear in the
+// correction, solved for it (zero at held samples). The unknowns are the 2 (m + 1) coordinates of
+// frames 0..m; free frame b's two equations take rows 2 b and 2 b + 1 and couple it with its two
+// neighbours (columns 2 b - 2 to 2 b + 3), a held frame's rows are the identity. As many equations as
+// unknowns: solved directly (LU with partial pivoting, banded.h), not by normal equations, which
+// square the condition (and with their assembly took 5% more of a pass).
 class PathSolver {
  public:
-  explicit PathSolver(int frames) : dimension_(2 * frames), band_(dimension_ * (kBand + 1)), rhs_(dimension_) {}
+  explicit PathSolver(int frames)
+      : dimension_(2 * frames), band_(dimension_ * bandRowWidth(kBelow, kAbove)), rhs_(dimension_) {}
 
   void correct(const Frames& frames, const std::vector<Formation>& first,
                const std::vector<Matrix2d>& factors, const std::vector<double>& anchor, int dancer,
                std::vector<Point>& correction) {
+    constexpr int kWidth = bandRowWidth(kBelow, kAbove);
     const std::vector<Formation>& p = frames.positions;
     const int last = frames.last(), n = frames.dancers;
     std::fill(band_.begin(), band_.end(), 0.0);
-    std::fill(rhs_.begin(), rhs_.end(), 0.0);
     held_.resize(last + 1);
     for (int f = 0; f <= last; ++f) held_[f] = frames.isHeld(f, dancer);
-    for (int b = 1; b < last; ++b) {
-      if (held_[b]) continue;
+    for (int b = 0; b <= last; ++b) {
+      double* const row0 = &band_[(2 * b) * kWidth];
+      double* const row1 = &band_[(2 * b + 1) * kWidth];
+      if (held_[b]) {
+        // Held samples do not move: the identity with a zero right-hand side.
+        row0[kBelow] = row1[kBelow] = 1;
+        rhs_[2 * b] = rhs_[2 * b + 1] = 0;
+        continue;
+      }
       const Matrix2d& G = factors[b * n + dancer];
       const double e = anchor[b], diagonal = 1 + e;
-      // The residual of (A) and its derivatives by the samples of frames b - 1, b and b + 1, entry by
-      // entry as Eigen's 2 x 2 expressions (G - I, (1 + e) I, -G) give them, zeros included: the same
-      // bits.
+      // The residual of (A) and its derivatives by the samples of frames b - 1, b and b + 1.
       const double jacobian[3][2][2] = {{{G(0, 0) - 1, G(0, 1)}, {G(1, 0), G(1, 1) - 1}},
-                                        {{diagonal * 1.0, diagonal * 0.0}, {diagonal * 0.0, diagonal * 1.0}},
+                                        {{diagonal, 0}, {0, diagonal}},
                                         {{-G(0, 0), -G(0, 1)}, {-G(1, 0), -G(1, 1)}}};
       const Point& before = p[b - 1][dancer];
       const Point& after = p[b + 1][dancer];
       const double dx = after.x() - before.x(), dy = after.y() - before.y();
-      const double residual[2] = {
-          diagonal * p[b][dancer].x() - (before.x() + (G(0, 0) * dx + G(0, 1) * dy)) - e * first[b][dancer].x(),
-          diagonal * p[b][dancer].y() - (before.y() + (G(1, 0) * dx + G(1, 1) * dy)) - e * first[b][dancer].y()};
-#pragma GCC unroll 3
+      rhs_[2 * b] =
+          -(diagonal * p[b][dancer].x() - (before.x() + (G(0, 0) * dx + G(0, 1) * dy)) - e * first[b][dancer].x());
+      rhs_[2 * b + 1] =
+          -(diagonal * p[b][dancer].y() - (before.y() + (G(1, 0) * dx + G(1, 1) * dy)) - e * first[b][dancer].y());
       for (int x = 0; x < 3; ++x) {
         const int fx = b - 1 + x;
         if (held_[fx]) continue;
-        const double(&jx)[2][2] = jacobian[x];
-        rhs_[2 * fx] -= jx[0][0] * residual[0] + jx[1][0] * residual[1];
-        rhs_[2 * fx + 1] -= jx[0][1] * residual[0] + jx[1][1] * residual[1];
-        double* row0 = &band_[(2 * fx) * (kBand + 1)];
-        double* row1 = &band_[(2 * fx + 1) * (kBand + 1)];
-#pragma GCC unroll 2
-        for (int y = 0; y < x; ++y) {
-          const int fy = b - 1 + y;
-          if (held_[fy]) continue;
-          // (jx^T jy)(cx, cy) at row 2 fx + cx, column 2 fy + cy, offset 2 (x - y) + cx - cy.
-          const double(&jy)[2][2] = jacobian[y];
-          const int offset = 2 * (x - y);
-          row0[offset] += jx[0][0] * jy[0][0] + jx[1][0] * jy[1][0];
-          row0[offset - 1] += jx[0][0] * jy[0][1] + jx[1][0] * jy[1][1];
-          row1[offset + 1] += jx[0][1] * jy[0][0] + jx[1][1] * jy[1][0];
-          row1[offset] += jx[0][1] * jy[0][1] + jx[1][1] * jy[1][1];
-        }
-        // The diagonal block's lower triangle.
-        row0[0] += jx[0][0] * jx[0][0] + jx[1][0] * jx[1][0];
-        row1[1] += jx[0][1] * jx[0][0] + jx[1][1] * jx[1][0];
-        row1[0] += jx[0][1] * jx[0][1] + jx[1][1] * jx[1][1];
+        // Column 2 fx + cx of row 2 b + c sits at 2 (fx - b) + cx - c + kBelow.
+        const int offset = 2 * (x - 1) + kBelow;
+        row0[offset] = jacobian[x][0][0];
+        row0[offset + 1] = jacobian[x][0][1];
+        row1[offset - 1] = jacobian[x][1][0];
+        row1[offset] = jacobian[x][1][1];
       }
     }
-    // Held samples do not move: their rows are the identity with a zero right-hand side.
-    for (int f = 0; f <= last; ++f)
-      if (held_[f])
-        for (int c = 0; c < 2; ++c) band_[(2 * f + c) * (kBand + 1)] = 1;
-    solveBandedPositiveDefinite(band_, dimension_, kBand, rhs_);
+    solveBanded(band_, dimension_, kBelow, kAbove, rhs_);
     for (int b = 0; b <= last; ++b) correction[b] = Point(rhs_[2 * b], rhs_[2 * b + 1]);
   }
 
  private:
-  static constexpr int kBand = 5;
+  static constexpr int kBelow = 3, kAbove = 3;
   int dimension_;
   std::vector<double> band_, rhs_;
   std::vector<char> held_;  // whether each frame's sample of the dancer is held

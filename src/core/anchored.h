@@ -14,8 +14,8 @@
 // forms are) that is also the first pass solves (A) exactly.
 //
 // solveAnchored solves (A) by passes of a lagged iteration: each pass takes the factors G at the
-// current choreography and solves the linear least-squares problem of (A) per dancer exactly (a
-// banded Cholesky solve over its path), mixed with the previous passes' corrections (Anderson
+// current choreography and solves the linear system of (A) per dancer exactly (a banded LU solve
+// over its path), mixed with the previous passes' corrections (Anderson
 // acceleration). It stops once no sample's correction exceeds tolerance * size, after maxPasses
 // passes in all (counting the first pass), or, where the iteration does not settle (12 passes that
 // do not halve the largest correction, or 200 passes), starts again from the first pass with kappa

@@ -8,73 +8,50 @@ namespace samba {
 
 namespace {
 
-// The inverse of the pivot, kept in place of L(i, i): the factor's divisions become products (the
-// divisions' latency was half the solve's time).
-double inversePivot(double sum) { return 1 / std::sqrt(std::max(sum, std::numeric_limits<double>::min())); }
-
-// The solve for a half bandwidth P known when compiling: rows past the first P have fixed loop
-// counts. Every sum is taken in the order of the general loops below, so the bits are the same.
-template <int P>
-void solveFixedBand(std::vector<double>& band, int n, std::vector<double>& x) {
-  constexpr int kRow = P + 1;
-  double* const L = band.data();
-  // Row i holds L(i, i - d) at L[i * kRow + d] for d > 0, 1 / L(i, i) at d = 0.
-  for (int i = 0; i < std::min(n, P); ++i)
-    for (int j = 0; j <= i; ++j) {
-      double sum = L[i * kRow + (i - j)];
-      for (int k = 0; k < j; ++k) sum -= L[i * kRow + (i - k)] * L[j * kRow + (j - k)];
-      L[i * kRow + (i - j)] = i == j ? inversePivot(sum) : sum * L[j * kRow];
+// The LU solve for band widths known when compiling (KL = KU = 0 for ones known only when running):
+// columns far enough from the end have fixed loop counts. The same operations in the same order
+// either way, so the same bits.
+template <int KL, int KU>
+void solveFixedLU(std::vector<double>& band, int n, int kl, int ku, std::vector<double>& x) {
+  if (KL > 0) kl = KL, ku = KU;
+  const int width = bandRowWidth(kl, ku), reach = kl + ku;
+  double* const A = band.data();
+  auto at = [&](int i, int j) -> double& { return A[i * width + (j - i + kl)]; };
+  auto column = [&](int c, int rows, int columns) {
+    int pivotRow = c;
+    for (int r = c + 1; r <= c + rows; ++r)
+      if (std::abs(at(r, c)) > std::abs(at(pivotRow, c))) pivotRow = r;
+    // Both rows are zero left of column c (eliminated), and within the band from it on.
+    if (pivotRow != c) {
+      for (int j = c; j <= c + columns; ++j) std::swap(at(c, j), at(pivotRow, j));
+      std::swap(x[c], x[pivotRow]);
     }
-  for (int i = P; i < n; ++i) {
-    double* const row = L + i * kRow;
-#pragma GCC unroll 8
-    for (int dj = P; dj >= 0; --dj) {  // j = i - dj, in increasing order
-      const double* const rowJ = row - dj * kRow;
-      double sum = row[dj];
-#pragma GCC unroll 8
-      for (int dk = P; dk > dj; --dk) sum -= row[dk] * rowJ[dk - dj];  // k = i - dk, increasing
-      row[dj] = dj == 0 ? inversePivot(sum) : sum * rowJ[0];
+    double& pivot = at(c, c);
+    if (pivot == 0) pivot = std::numeric_limits<double>::min();
+    // Kept as its inverse, as the Cholesky's pivots.
+    pivot = 1 / pivot;
+    for (int r = c + 1; r <= c + rows; ++r) {
+      const double factor = at(r, c) * pivot;
+      at(r, c) = 0;
+      for (int j = c + 1; j <= c + columns; ++j) at(r, j) -= factor * at(c, j);
+      x[r] -= factor * x[c];
     }
-  }
-  for (int i = 0; i < n; ++i) {
-    double sum = x[i];
-    const double* const row = L + i * kRow;
-    for (int d = std::min(i, P); d >= 1; --d) sum -= row[d] * x[i - d];
-    x[i] = sum * row[0];
-  }
+  };
+  const int whole = KL > 0 ? n - reach : 0;
+  for (int c = 0; c < whole; ++c) column(c, KL, KL + KU);
+  for (int c = std::max(whole, 0); c < n; ++c) column(c, std::min(n - 1, c + kl) - c, std::min(n - 1, c + reach) - c);
   for (int i = n - 1; i >= 0; --i) {
     double sum = x[i];
-    const int reach = std::min(n - 1 - i, P);
-    for (int d = 1; d <= reach; ++d) sum -= L[(i + d) * kRow + d] * x[i + d];
-    x[i] = sum * L[i * kRow];
+    for (int j = i + 1; j <= std::min(n - 1, i + reach); ++j) sum -= at(i, j) * x[j];
+    x[i] = sum * at(i, i);
   }
 }
 
 }  // namespace
 
-void solveBandedPositiveDefinite(std::vector<double>& band, int n, int p, std::vector<double>& x) {
-  if (p == 5) return solveFixedBand<5>(band, n, x);
-  auto at = [&](int i, int j) -> double& { return band[i * (p + 1) + (i - j)]; };
-  for (int i = 0; i < n; ++i) {
-    for (int j = std::max(0, i - p); j <= i; ++j) {
-      double sum = at(i, j);
-      for (int k = std::max(0, i - p); k < j; ++k) sum -= at(i, k) * at(j, k);
-      if (i == j)
-        at(i, i) = inversePivot(sum);
-      else
-        at(i, j) = sum * at(j, j);
-    }
-  }
-  for (int i = 0; i < n; ++i) {
-    double sum = x[i];
-    for (int k = std::max(0, i - p); k < i; ++k) sum -= at(i, k) * x[k];
-    x[i] = sum * at(i, i);
-  }
-  for (int i = n - 1; i >= 0; --i) {
-    double sum = x[i];
-    for (int k = i + 1; k <= std::min(n - 1, i + p); ++k) sum -= at(k, i) * x[k];
-    x[i] = sum * at(i, i);
-  }
+void solveBanded(std::vector<double>& band, int n, int kl, int ku, std::vector<double>& x) {
+  if (kl == 3 && ku == 3) return solveFixedLU<3, 3>(band, n, kl, ku, x);
+  solveFixedLU<0, 0>(band, n, kl, ku, x);
 }
 
 }  // namespace samba

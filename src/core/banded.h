@@ -1,16 +1,20 @@
-// banded.h: solves a symmetric positive definite banded system in place (Cholesky, no pivoting).
+// banded.h: solves a banded system in place by LU with partial pivoting (as LAPACK's gbsv).
 //
-// Input: the lower band of H (n x n, half bandwidth p), row-major: band[i * (p + 1) + d] = H(i, i - d)
-// for d = 0..p (entries left of column 0 are ignored), and the right-hand side x (n entries).
-// Output: x = H^-1 x; band is overwritten by the Cholesky factor L (its diagonal by 1 / L(i, i)). A pivot that is not positive (H not
-// positive definite to rounding) is replaced by the smallest positive double, so nothing divides by
-// zero; the callers' systems are positive definite by construction. O(n p^2), no allocation.
+// Input: A (n x n) with kl subdiagonals and ku superdiagonals, row-major in rows of
+// bandRowWidth(kl, ku) = 2 kl + ku + 1 entries: band[i * width + (j - i + kl)] = A(i, j) for j - i in
+// [-kl, ku], and 0 in each row's last kl entries (the room for the fill-in that exchanging rows
+// makes); the right-hand side x (n entries). Output: x = A^-1 x; band is overwritten by the factors.
+// Each column's pivot is its largest entry on or below the diagonal, the first of equals; a zero
+// pivot (A singular) is replaced by the smallest normal double, so nothing divides by zero.
+// O(n kl (kl + ku)), no allocation.
 #pragma once
 
 #include <vector>
 
 namespace samba {
 
-void solveBandedPositiveDefinite(std::vector<double>& band, int n, int p, std::vector<double>& x);
+constexpr int bandRowWidth(int kl, int ku) { return 2 * kl + ku + 1; }
+
+void solveBanded(std::vector<double>& band, int n, int kl, int ku, std::vector<double>& x);
 
 }  // namespace samba

@@ -47,8 +47,10 @@ TEST_CASE("a banded system is solved as Eigen's dense LU solves it, with rows ex
   // 3 and 3 are the path solves' widths (their loops fixed when compiling), the others take the
   // general loops.
   for (int n : {1, 2, 3, 6, 7, 40, 64, 301})
-    for (auto [kl, ku] : {std::pair{0, 0}, {1, 1}, {3, 3}, {2, 5}, {4, 1}})
+    for (const std::pair<int, int>& widths : {std::pair{0, 0}, {1, 1}, {3, 3}, {2, 5}, {4, 1}})
       for (double diagonal : {10.0, 1.0, 1e-3}) {
+        // Plain variables: CAPTURE's lambda may not name a structured binding before C++20.
+        const int kl = widths.first, ku = widths.second;
         CAPTURE(n);
         CAPTURE(kl);
         CAPTURE(ku);

@@ -148,8 +148,6 @@ void FormationNeighbours::build(const Formation& formation, double radius) {
   formation_ = &formation;
   radius_ = radius;
   const int n = static_cast<int>(formation.size());
-  byTable_ = n <= kPairTableDancers;
-  if (byTable_) return buildTable(formation, radius);
   grid_.build(formation, radius);
   // The dancers the grid's queries would weigh: each cell's dancers, each weighing its 3 x 3 cells'.
   double weighed = 0;
@@ -165,6 +163,8 @@ void FormationNeighbours::build(const Formation& formation, double radius) {
       }
     }
   byAll_ = static_cast<double>(n) * n <= kAllFactor * weighed;
+  byTable_ = byAll_ && n <= kPairTableDancers;
+  if (byTable_) buildTable(formation, radius);
 }
 
 void FormationNeighbours::buildTable(const Formation& formation, double radius) {

@@ -13,9 +13,9 @@
 // FormationNeighbours answers every dancer's query of one formation, for fits that take them all:
 // where the grid's 3 x 3 cells would weigh at least half of all the pairs (a stage a few radii
 // across), it weighs every dancer in dancer order as findNeighbours does, with no sort of those
-// kept; else it queries the grid. For at most kPairTableDancers dancers it weighs each pair once
-// instead (w is symmetric to the bit: d^2 is the same either way round) into every dancer's list
-// when built. The same lists every way.
+// kept, and for at most kPairTableDancers dancers weighs each pair once instead (w is symmetric to
+// the bit: d^2 is the same either way round) into every dancer's list when built; else it queries
+// the grid. The same lists every way.
 #pragma once
 
 #include "choreography.h"
@@ -80,9 +80,10 @@ class NeighbourGrid {
   friend class FormationNeighbours;  // reads the cells' counts
 };
 
-// Up to this many dancers FormationNeighbours keeps every dancer's list, n^2 entries of 12 bytes
-// (48 KB): weighing each pair once took 7% off a pass of the random 30-dancer bench case; at 64
-// dancers it weighs 2016 pairs a formation, about what the grid's build and queries cost.
+// Up to this many dancers on a small stage FormationNeighbours keeps every dancer's list, n^2
+// entries of 12 bytes (48 KB): weighing each pair once took 7% off a pass of the random 30-dancer
+// bench case. On a stage 50 radii across the grid is faster (a random 64-dancer pair: 38 ms by the
+// grid, 48 ms by the table, best of 15 solves), so the table is kept to the small stages.
 constexpr int kPairTableDancers = 64;
 
 class FormationNeighbours {

@@ -6,7 +6,7 @@
 //                      that found its nearest frame taken (timeline.h); exact.
 //   bytes              the most memory steady() (samba.h) holds at once on one thread, result
 //                      included (each further thread adds about 80 bytes a dancer, and 12 n
-//                      more for n of at most 64 dancers): an upper
+//                      more for n of at most 64 dancers on a small stage): an upper
 //                      estimate (tests/memory measures it within 1.5x). The steady solver keeps 20
 //                      copies of the frames (solve_cost.cpp lists them), the paper's Algorithm 1
 //                      four, the other motions two, 16 bytes a point. A caller that copies the result

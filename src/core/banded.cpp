@@ -8,6 +8,10 @@ namespace samba {
 
 namespace {
 
+// sqrt of the least normal double: 1 / kLeastPivot is about 7e153, and its product with another
+// such entry still finite.
+const double kLeastPivot = std::sqrt(std::numeric_limits<double>::min());
+
 // The LU solve for band widths known when compiling (KL = KU = 0 for ones known only when running):
 // columns far enough from the end have fixed loop counts. The same operations in the same order
 // either way, so the same bits.
@@ -26,9 +30,10 @@ void solveFixedLU(std::vector<double>& band, int n, int kl, int ku, std::vector<
       for (int j = c; j <= c + columns; ++j) std::swap(at(c, j), at(pivotRow, j));
       std::swap(x[c], x[pivotRow]);
     }
+    // Kept as its inverse (the eliminations and the back substitution multiply by it), at least
+    // kLeastPivot in size so that the inverse and the products with it stay finite.
     double& pivot = at(c, c);
-    if (pivot == 0) pivot = std::numeric_limits<double>::min();
-    // Kept as its inverse, as the Cholesky's pivots.
+    if (!(std::abs(pivot) >= kLeastPivot)) pivot = std::copysign(kLeastPivot, pivot);
     pivot = 1 / pivot;
     for (int r = c + 1; r <= c + rows; ++r) {
       const double factor = at(r, c) * pivot;

@@ -77,4 +77,11 @@ TEST_CASE("a singular banded system gives finite numbers") {
   set(2, 2, 1);
   samba::solveBanded(band, 3, kl, ku, x);
   for (double v : x) CHECK(std::isfinite(v));
+  // Two equal rows with right-hand sides far apart: the zero pivot's inverse multiplies their
+  // difference, 1e4, which the smallest normal double as a pivot would take past the largest double.
+  std::vector<double> pair(2 * width, 0.0), y = {1, 1e4 + 1};
+  for (int i = 0; i < 2; ++i)
+    for (int j = 0; j < 2; ++j) pair[i * width + (j - i + kl)] = 1;
+  samba::solveBanded(pair, 2, kl, ku, y);
+  for (double v : y) CHECK(std::isfinite(v));
 }

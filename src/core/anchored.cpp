@@ -31,7 +31,7 @@ constexpr int kAttemptPasses = 200;
 
 // The dot product of x and y (of the same size) in four interleaved sums added pairwise: the order
 // is fixed (Eigen's reductions sum in another order when vectorised natively than in WebAssembly),
-// and the four sums do not wait for each other (one sum took a tenth of a pass on its latency).
+// and the four sums do not wait for each other (2% off a pass of the random 30-dancer bench case).
 double dot(const std::vector<double>& x, const std::vector<double>& y) {
   double sums[4] = {0, 0, 0, 0};
   const size_t size = x.size(), whole = size - size % 4;

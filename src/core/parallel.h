@@ -5,9 +5,10 @@
 // [0, count) that the calling thread (worker 0) and the pool's (1..t-1) claim in turn until none is
 // left (a thread done early takes more: frames and dancers cost unequally), and returns once all are
 // done, without waiting for a thread that claimed none (on a busy machine a thread may wait for a
-// core for milliseconds, a pass's time several times over); with one thread, body(0, count, 0). The callers make every index's work independent of the
-// others and of which worker does it, and write it to its own place (a worker's scratch is only
-// scratch), so the result is the same bits for any number of threads. The threads wait for the
+// core for milliseconds, a pass's time several times over); with one thread, body(0, count, 0).
+// The callers make every index's work independent of the others and of which worker does it, and
+// write it to its own place (a worker's scratch is only scratch), so the result is the same bits
+// for any number of threads. The threads wait for the
 // next loop spinning for a while before they sleep: a solve's passes call two loops a few hundred
 // microseconds apart, and waking a sleeping thread costs tens of microseconds.
 // threadsToUse(0) is the machine's cores; threadsFor(asked, samples) is the threads of a solve over

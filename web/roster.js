@@ -45,7 +45,38 @@ export function attachRoster(elements, editor, drawn) {
     return row;
   }
 
-  const rows = () => [...list.children];
+  // The rows in blocks of ROWS_PER_BLOCK (an item of the list holding a list of rows, both without
+  // a role, so that assistive technology reads one list of dancers), each block skipped by the
+  // browser while out of view (content-visibility: auto, style.css). Each row its own such element
+  // cost the browser 9 to 13 ms of visibility checks and 6 to 9 ms of painting in every frame of
+  // playback at 5000 dancers (a trace of the page), against under a millisecond for 50 blocks.
+  const ROWS_PER_BLOCK = 100;
+  const ROW_HEIGHT = 30; // CSS pixels: a block's height until it has been drawn once
+  const rowElements = [];
+
+  function appendRow() {
+    let block = list.lastElementChild?.firstElementChild;
+    if (!block || block.children.length === ROWS_PER_BLOCK) {
+      const item = document.createElement('li');
+      item.className = 'roster-block';
+      item.setAttribute('role', 'none');
+      block = document.createElement('ol');
+      block.setAttribute('role', 'none');
+      item.append(block);
+      list.append(item);
+    }
+    const row = block.appendChild(makeRow());
+    block.parentElement.style.containIntrinsicSize = `auto ${block.children.length * ROW_HEIGHT}px`;
+    rowElements.push(row);
+    return row;
+  }
+
+  function removeLastRow() {
+    const row = rowElements.pop();
+    const item = row.parentElement.parentElement;
+    row.remove();
+    if (item.firstElementChild.children.length === 0) item.remove();
+  }
 
   // Writes to the page only what differs from what it shows (a hundred rows are rewritten on every
   // change of names or colours otherwise, and the page laid out again).
@@ -58,7 +89,7 @@ export function attachRoster(elements, editor, drawn) {
   const setProperty = (element, name, value) => {
     if (element[name] !== value) element[name] = value;
   };
-  const indexOf = (element) => rows().indexOf(element.closest('.dancer'));
+  const indexOf = (element) => rowElements.indexOf(element.closest('.dancer'));
 
   // The dancer entry each row shows: a row whose entry is the same object (edits share what they
   // do not change) is up to date, unless a piece of one dancer became one of two or back (the
@@ -99,21 +130,21 @@ export function attachRoster(elements, editor, drawn) {
   function renderSomeRows(budget) {
     const choreography = editor.choreography;
     const n = choreography.start.length;
-    while (list.children.length > n) list.lastElementChild.remove();
+    while (rowElements.length > n) removeLastRow();
     shownEntries.length = Math.min(shownEntries.length, n);
     const selected = new Set(shownSelection ?? []);
     let written = 0;
     for (let i = 0; i < n && written < budget; ++i) {
-      let row = list.children[i];
+      let row = rowElements[i];
       if (!row) {
-        row = list.appendChild(makeRow());
+        row = appendRow();
         renderSelected(row, selected.has(i));
       }
       if (shownEntries[i] === choreography.dancers[i]) continue;
       renderRow(row, i);
       ++written;
     }
-    return list.children.length === n && choreography.dancers.every((entry, i) => shownEntries[i] === entry);
+    return rowElements.length === n && choreography.dancers.every((entry, i) => shownEntries[i] === entry);
   }
 
   function renderRows() {
@@ -144,7 +175,7 @@ export function attachRoster(elements, editor, drawn) {
     if (editor.selection === shownSelection) return;
     shownSelection = editor.selection;
     const selected = new Set(editor.selection);
-    rows().forEach((row, i) => renderSelected(row, selected.has(i)));
+    rowElements.forEach((row, i) => renderSelected(row, selected.has(i)));
   }
 
   function renderSelected(row, selected) {
@@ -281,7 +312,7 @@ export function attachRoster(elements, editor, drawn) {
       event.preventDefault();
       saveName(event.target);
       finishRows();
-      const next = rows()[indexOf(event.target) + 1]?.querySelector('.name');
+      const next = rowElements[indexOf(event.target) + 1]?.querySelector('.name');
       if (next) next.focus();
       else event.target.select();
     } else if (event.key === 'Escape') {
@@ -299,7 +330,7 @@ export function attachRoster(elements, editor, drawn) {
       editor.deleteDancer(i);
       // The row is gone: the focus goes to the remove button of the dancer that took its place, else
       // of the one before it (a button, so that Ctrl+Z there undoes the removal).
-      (rows()[i] ?? rows()[i - 1])?.querySelector('.remove').focus();
+      (rowElements[i] ?? rowElements[i - 1])?.querySelector('.remove').focus();
     }
   });
 
@@ -307,7 +338,7 @@ export function attachRoster(elements, editor, drawn) {
     // Puts the focus in dancer i's name field, to type its name.
     focusName(i) {
       finishRows();
-      const input = rows()[i]?.querySelector('.name');
+      const input = rowElements[i]?.querySelector('.name');
       if (!input) return;
       input.focus();
       input.select();

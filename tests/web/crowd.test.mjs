@@ -41,11 +41,12 @@ test('the roster of the 1000 drones comes whole and follows the stage', { timeou
     await loadExample(page, 'drone-show');
     const rows = page.locator('#roster-list .dancer');
     await page.waitForFunction(() => document.querySelectorAll('#roster-list .dancer').length === 1000);
-    await page.waitForFunction(() => document.querySelector('#roster-list .dancer:last-child .name').placeholder === 'Dancer 1000');
+    // The rows come in blocks of a hundred (roster.js): the last row is the last of them all.
+    await page.waitForFunction(() => [...document.querySelectorAll('#roster-list .dancer')].at(-1).querySelector('.name').placeholder === 'Dancer 1000');
     const piece = await state(page);
     const [x, y] = await toScreen(page, piece.start[999]);
     await page.mouse.click(x, y);
-    await page.waitForFunction(() => document.querySelector('#roster-list .dancer:last-child .mark').getAttribute('aria-pressed') === 'true');
+    await page.waitForFunction(() => [...document.querySelectorAll('#roster-list .dancer')].at(-1).querySelector('.mark').getAttribute('aria-pressed') === 'true');
     assert.equal(await rows.locator('.mark[aria-pressed="true"]').count(), 1);
     await page.keyboard.press('Enter');
     await page.keyboard.type('Last drone');

@@ -131,7 +131,7 @@ test('Add dancer puts each new dancer where nobody stands, in every formation; Ã
         for (const point of everyPlace(after, j)) assert.ok(Math.hypot(point[0] - place[0], point[1] - place[1]) >= 30, `new dancer ${i} is clear of dancer ${j}`);
       }
     }
-    assert.equal(await page.locator('#roster-list li').count(), after.start.length);
+    assert.equal(await page.locator('#roster-list .dancer').count(), after.start.length);
 
     await nameField(page, 2).fill('Cleo');
     await nameField(page, 2).press('Tab');
@@ -142,6 +142,26 @@ test('Add dancer puts each new dancer where nobody stands, in every formation; Ã
     assert.equal(removed.dancers[1].name, 'Cleo', 'the second dancer went, the third took its place');
     assert.equal(await page.evaluate(() => document.activeElement.getAttribute('aria-label')), 'Remove Cleo from the piece', 'the focus is on the row that took its place');
     assert.match(await statusText(page), /Removed Dancer 2 from the piece/);
+  }));
+
+// Past a hundred dancers the rows come in blocks (roster.js): a row removed from the first block, or
+// a dancer added, still leaves one row per dancer, in the dancers' order.
+test('a piece of more than a hundred dancers keeps one row per dancer, in order, as dancers go and come', { timeout: 120000 }, () =>
+  withApp({}, async ({ page }) => {
+    const grid = (dx) => Array.from({ length: 101 }, (_, i) => [40 + dx + 60 * (i % 11), 40 + 45 * Math.floor(i / 11)]);
+    const dancers = Array.from({ length: 101 }, (_, i) => ({ name: i === 100 ? 'Last' : '' }));
+    await openFile(page, { start: grid(0), end: grid(20), dancers, settings: { motion: 'linear' } }, 'hundred-and-one.json');
+    const rowNames = () => page.evaluate(() => [...document.querySelectorAll('#roster-list .dancer .name')].map((field) => field.value || field.placeholder));
+    await page.waitForFunction(() => document.querySelectorAll('#roster-list .dancer').length === 101);
+    await page.locator('#roster-list .remove').nth(99).click();
+    await settle(page);
+    await page.waitForFunction(() => document.querySelectorAll('#roster-list .dancer').length === 100);
+    assert.deepEqual(await rowNames(), [...Array.from({ length: 99 }, (_, i) => `Dancer ${i + 1}`), 'Last']);
+    assert.equal(await page.evaluate(() => document.activeElement.getAttribute('aria-label')), 'Remove Last from the piece', 'the focus is on the row that took its place');
+    await page.getByRole('button', { name: 'Add dancer' }).click();
+    await settle(page);
+    await page.waitForFunction(() => document.querySelectorAll('#roster-list .dancer').length === 101);
+    assert.deepEqual((await rowNames()).slice(98), ['Dancer 99', 'Last', 'Dancer 101']);
   }));
 
 test('sections: a colour of their own for the selected dancers, selected together from the roster', () =>

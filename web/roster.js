@@ -5,6 +5,7 @@
 // selected or recoloured together. And the table of every dancer's places, for screen readers.
 import { formationName } from './editor.js';
 import { MAX_NAME_LENGTH, dancerColor, dancerLabel, dancerName } from './dancers.js';
+import { setAttribute, setProperty, setText } from './page-writes.js';
 import { textColorOn } from './render.js';
 import { formationsInOrder, placesOf } from './state.js';
 
@@ -78,17 +79,6 @@ export function attachRoster(elements, editor, drawn) {
     if (item.firstElementChild.children.length === 0) item.remove();
   }
 
-  // Writes to the page only what differs from what it shows (a hundred rows are rewritten on every
-  // change of names or colours otherwise, and the page laid out again).
-  const setText = (element, text) => {
-    if (element.textContent !== text) element.textContent = text;
-  };
-  const setAttribute = (element, name, value) => {
-    if (element.getAttribute(name) !== value) element.setAttribute(name, value);
-  };
-  const setProperty = (element, name, value) => {
-    if (element[name] !== value) element[name] = value;
-  };
   const indexOf = (element) => rowElements.indexOf(element.closest('.dancer'));
 
   // The dancer entry each row shows: a row whose entry is the same object (edits share what they

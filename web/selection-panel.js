@@ -3,6 +3,7 @@
 // them hold hands or let go, make them a section (a colour of their own), delete them.
 import { dancerName, dancersPhrase, sectionColor } from './dancers.js';
 import { formationName } from './editor.js';
+import { setProperty, setText } from './page-writes.js';
 import { hasLink } from './state.js';
 
 export function attachSelectionPanel(elements, editor, deleteSelected) {
@@ -18,21 +19,21 @@ export function attachSelectionPanel(elements, editor, deleteSelected) {
     const where = formation !== null ? ` in ${formationName(choreography, formation)}` : ` at t = ${editor.time.toFixed(2)}`;
     if (pin !== null && choreography.pins[pin]) {
       const { dancer, t } = choreography.pins[pin];
-      summary.textContent = `The pin of ${dancerName(choreography, dancer)} at t = ${t.toFixed(2)}.`;
+      setText(summary, `The pin of ${dancerName(choreography, dancer)} at t = ${t.toFixed(2)}.`);
     } else if (selection.length > 0) {
-      summary.textContent = `${dancersPhrase(choreography, selection)}${where}.`;
+      setText(summary, `${dancersPhrase(choreography, selection)}${where}.`);
     } else {
-      summary.textContent = 'Nothing selected: click a dancer, shift-click or drag a box for several, Ctrl+A for everyone.';
+      setText(summary, 'Nothing selected: click a dancer, shift-click or drag a box for several, Ctrl+A for everyone.');
     }
-    tools.hidden = selection.length === 0 && pin === null;
+    setProperty(tools, 'hidden', selection.length === 0 && pin === null);
     const arrangeable = selection.length >= 2 && formation !== null;
-    for (const button of [arrangeLine, arrangeCircle, arrangeBlock]) button.disabled = !arrangeable;
+    for (const button of [arrangeLine, arrangeCircle, arrangeBlock]) setProperty(button, 'disabled', !arrangeable);
     const pair = selection.length === 2;
-    link.disabled = !pair;
-    link.textContent = pair && hasLink(choreography, selection[0], selection[1]) ? 'Let go' : 'Hold hands';
-    makeSection.disabled = selection.length === 0;
-    remove.disabled = selection.length === 0 && pin === null;
-    remove.textContent = pin !== null ? 'Delete pin' : selection.length > 1 ? 'Delete dancers' : 'Delete dancer';
+    setProperty(link, 'disabled', !pair);
+    setText(link, pair && hasLink(choreography, selection[0], selection[1]) ? 'Let go' : 'Hold hands');
+    setProperty(makeSection, 'disabled', selection.length === 0);
+    setProperty(remove, 'disabled', selection.length === 0 && pin === null);
+    setText(remove, pin !== null ? 'Delete pin' : selection.length > 1 ? 'Delete dancers' : 'Delete dancer');
   }
   editor.listen((changes) => {
     if (changes.selection || changes.choreography || changes.time) render();

@@ -3,6 +3,7 @@
 // key formation at the time shown and delete the one being edited. A keyframe is dragged to retime
 // it (one undo step per drag); focused, arrows retime it and Delete removes it.
 import { formationName } from './editor.js';
+import { setAttribute, setProperty, setText } from './page-writes.js';
 import { formationTime, formationsInOrder } from './state.js';
 
 const KEYFRAME_DRAG_THRESHOLD = 3; // CSS pixels a keyframe moves before a press becomes a retime
@@ -50,20 +51,20 @@ export function attachTimeline(elements, editor, placesAt) {
     const showing = { time, formation: editor.formation, formations: choreography.formations, playing: editor.playing };
     if (shown && Object.keys(showing).every((key) => showing[key] === shown[key])) return;
     shown = showing;
-    slider.value = String(Math.round(time * SLIDER_STEPS));
+    setProperty(slider, 'value', String(Math.round(time * SLIDER_STEPS)));
     const where = whereInTime(choreography, time);
-    slider.setAttribute('aria-valuetext', `t = ${time.toFixed(2)}, ${where}`);
-    timeLabel.textContent = `t = ${time.toFixed(2)}`;
-    timeLabel.title = where;
+    setAttribute(slider, 'aria-valuetext', `t = ${time.toFixed(2)}, ${where}`);
+    setText(timeLabel, `t = ${time.toFixed(2)}`);
+    setProperty(timeLabel, 'title', where);
     const formation = editor.formation;
-    editing.textContent = formation !== null ? `Editing ${formationName(choreography, formation)}` : `${editor.playing ? 'Playing' : 'Showing'} t = ${time.toFixed(2)}, ${where}`;
+    setText(editing, formation !== null ? `Editing ${formationName(choreography, formation)}` : `${editor.playing ? 'Playing' : 'Showing'} t = ${time.toFixed(2)}, ${where}`);
     playhead.style.left = `${time * 100}%`;
     renderKeyframes();
-    goStart.setAttribute('aria-pressed', String(editor.formation === 'start'));
-    goEnd.setAttribute('aria-pressed', String(editor.formation === 'end'));
-    previousFormation.disabled = time <= 0;
-    nextFormation.disabled = time >= 1;
-    deleteFormation.disabled = !Number.isInteger(editor.formation);
+    setAttribute(goStart, 'aria-pressed', String(editor.formation === 'start'));
+    setAttribute(goEnd, 'aria-pressed', String(editor.formation === 'end'));
+    setProperty(previousFormation, 'disabled', time <= 0);
+    setProperty(nextFormation, 'disabled', time >= 1);
+    setProperty(deleteFormation, 'disabled', !Number.isInteger(editor.formation));
   }
   editor.listen((changes) => {
     if (changes.choreography || changes.time || changes.selection || changes.playing) render();

@@ -1,6 +1,7 @@
 // timing.js: the dance in counts and seconds (the file's `timing`, src/core/choreography.h): time t in
 // [0, 1] is count 1 + t * counts, a count lasts 60 / tempo seconds. Counts are written in eights as
 // dancers call them: "3-5" is count 5 of eight 3 (count 21). Pure functions of a choreography.
+import { setText } from './page-writes.js';
 import { rules } from './rules.js';
 
 // The piece's timing, the core's defaults for a piece that has none.
@@ -53,7 +54,7 @@ export function attachTiming(elements, editor, validator) {
   function render() {
     const { choreography } = editor;
     const timing = timingOf(choreography);
-    label.textContent = timeLabel(choreography, editor.time);
+    setText(label, timeLabel(choreography, editor.time));
     if (document.activeElement !== tempo) tempo.value = String(timing.tempo);
     if (document.activeElement !== counts) counts.value = String(timing.counts);
   }

@@ -72,39 +72,61 @@ export function positionAt(frames, n, i, t, times = null) {
   return out;
 }
 
+// Every dancer's position at time t, as positionAt gives each (the same numbers), into out: a
+// Float64Array of n (x, y) pairs. For a crowd in motion: the segment is found once, and no array is
+// made per dancer.
+export function positionsAt(frames, n, t, times = null, out = new Float64Array(2 * n)) {
+  const [k, s] = segmentOf(frames.length / (2 * n) - 1, t, times);
+  for (let i = 0; i < n; ++i) positionInSegment(frames, n, i, k, s, out, 2 * i);
+  return out;
+}
+
+// The segment k (between frames k and k + 1) holding time t, and the fraction s of it at t.
+function segmentOf(last, t, times) {
+  const clamped = Math.min(Math.max(t, 0), 1);
+  if (times && times.length === last + 1) {
+    const k = segmentAt(times, clamped);
+    return [k, (clamped - times[k]) / (times[k + 1] - times[k])];
+  }
+  const u = clamped * last;
+  const k = Math.min(Math.floor(u), last - 1);
+  return [k, u - k];
+}
+
 // positionAt written into out[at], out[at + 1].
 function positionInto(frames, n, i, t, times, out, at) {
-  const last = frames.length / (2 * n) - 1;
-  const x = (frame) => frames[2 * (frame * n + i)];
-  const y = (frame) => frames[2 * (frame * n + i) + 1];
-  const clamped = Math.min(Math.max(t, 0), 1);
-  let k;
-  let s;
-  if (times && times.length === last + 1) {
-    k = segmentAt(times, clamped);
-    s = (clamped - times[k]) / (times[k + 1] - times[k]);
-  } else {
-    const u = clamped * last;
-    k = Math.min(Math.floor(u), last - 1);
-    s = u - k;
-  }
+  const [k, s] = segmentOf(frames.length / (2 * n) - 1, t, times);
+  positionInSegment(frames, n, i, k, s, out, at);
+}
+
+// Dancer i's position at fraction s of segment k, into out[at], out[at + 1]. Frame f's x is at
+// frames[2 * i + f * stride] (indices written out, no function made per call: thousands of calls a
+// drawing in playback).
+function positionInSegment(frames, n, i, k, s, out, at) {
+  const stride = 2 * n;
+  const last = frames.length / stride - 1;
+  const x = 2 * i;
+  const y = x + 1;
   if (s <= 0 || s >= 1) {
-    const frame = s <= 0 ? k : k + 1;
-    out[at] = x(frame);
-    out[at + 1] = y(frame);
+    const frame = (s <= 0 ? k : k + 1) * stride;
+    out[at] = frames[x + frame];
+    out[at + 1] = frames[y + frame];
     return;
   }
   if (last === 1) {
-    out[at] = lerp(x(0), x(1), 0, 1, s);
-    out[at + 1] = lerp(y(0), y(1), 0, 1, s);
+    out[at] = lerp(frames[x], frames[x + stride], 0, 1, s);
+    out[at + 1] = lerp(frames[y], frames[y + stride], 0, 1, s);
     return;
   }
+  const f1 = k * stride; // frames k and k + 1, and their outer neighbours
+  const f2 = f1 + stride;
+  const end = last * stride;
   // Past the ends, the reflection of the neighbouring frame.
-  const p0x = k === 0 ? 2 * x(0) - x(1) : x(k - 1);
-  const p0y = k === 0 ? 2 * y(0) - y(1) : y(k - 1);
-  const p3x = k + 1 === last ? 2 * x(last) - x(last - 1) : x(k + 2);
-  const p3y = k + 1 === last ? 2 * y(last) - y(last - 1) : y(k + 2);
-  catmullRomInto(p0x, p0y, x(k), y(k), x(k + 1), y(k + 1), p3x, p3y, s, out, at);
+  const p0x = k === 0 ? 2 * frames[x] - frames[x + stride] : frames[x + f1 - stride];
+  const p0y = k === 0 ? 2 * frames[y] - frames[y + stride] : frames[y + f1 - stride];
+  const p3x = f2 === end ? 2 * frames[x + end] - frames[x + end - stride] : frames[x + f2 + stride];
+  const p3y = f2 === end ? 2 * frames[y + end] - frames[y + end - stride] : frames[y + f2 + stride];
+  catmullRomInto(p0x, p0y, frames[x + f1], frames[y + f1], frames[x + f2], frames[y + f2], p3x, p3y, s, out, at);
 }
 
 // The times at which a trajectory is drawn (and hit-tested): every frame's time and `steps` - 1

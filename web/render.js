@@ -5,7 +5,7 @@
 //   pin: a diamond              the dancer at the time shown (between formations): a filled disc
 // The formation being edited is drawn strong, with its links and the dancers' names beside the
 // marks (names that would overlap one already drawn are left out); the other formations faint.
-import { CROWD_DANCERS, positionAt, sampleTrajectories } from './curves.js';
+import { CROWD_DANCERS, positionsAt, sampleTrajectories } from './curves.js';
 import { dancerColor, dancerLabel } from './dancers.js';
 import { PIN_RADIUS, markRadius } from './hit-test.js';
 import { PixelLayer, rgba } from './pixels.js';
@@ -118,6 +118,7 @@ export class StageView {
     });
     this.pixels = new PixelLayer(document.createElement('canvas')); // a crowd's marks and paths
     this.nameWidths = new Map();
+    this.figure = []; // the dancers' canvas points at the time shown, rewritten by each drawing
     this.drawnNames = []; // [{dancer, text, rect}] of the last drawing, for tests and measurements
     // What is drawn under everything (stage-units.js sets both): paintFloor(context, view) draws it,
     // `floor` is what it shows (a new value redraws it). Without, the plain stage rectangle.
@@ -157,7 +158,10 @@ export class StageView {
         this.drawCrowdTrajectories(choreography, result, dots);
         return;
       }
-      for (let k = 1; k <= dots; ++k) this.drawLinks(choreography, (i) => this.pointAt(result, i, k / (dots + 1)), '#cfcfcf', 1);
+      for (let k = 1; k <= dots; ++k) {
+        const at = this.pointsAt(result, k / (dots + 1));
+        this.drawLinks(choreography, (i) => at[i], '#cfcfcf', 1);
+      }
       this.drawTrajectories(choreography, result, dots);
     });
     this.drawLayer(formations, [choreography, formation], () => {
@@ -174,16 +178,15 @@ export class StageView {
     choreography.pins.forEach((p, k) => {
       if (p.dancer < n) this.drawPin(choreography, p, k === pin);
     });
-    const names = [];
+    let named = []; // every dancer's canvas point, where its name goes
     if (formation !== null) {
-      this.drawFormation(choreography, formation, { strong: true, selected, names });
+      named = this.drawFormation(choreography, formation, { strong: true, selected });
     } else if (usable) {
-      const at = Array.from({ length: n }, (_, i) => this.pointAt(result, i, time));
-      this.drawLinks(choreography, (i) => at[i], '#6f6f6f', 2);
-      this.drawMarks(choreography, 'figure', at, selected);
-      at.forEach((point, i) => names.push([i, point]));
+      named = this.pointsAt(result, time, this.figure);
+      this.drawLinks(choreography, (i) => named[i], '#6f6f6f', 2);
+      this.drawMarks(choreography, 'figure', named, selected);
     }
-    this.drawNames(choreography, names);
+    this.drawNames(choreography, named);
     if (box) {
       g.fillStyle = 'rgba(48, 99, 142, 0.08)';
       g.strokeStyle = '#30638e';
@@ -220,8 +223,21 @@ export class StageView {
     g.strokeRect(x0, y0, x1 - x0, y1 - y0);
   }
 
-  pointAt(result, i, time) {
-    return this.view.toCanvas(positionAt(result.frames, result.n, i, time, result.times));
+  // Every dancer's canvas point at `time`: [[x, y], ...], written into the points of `into` (the
+  // drawings of playback reuse one list: thousands of points a drawing made no garbage).
+  pointsAt(result, time, into = []) {
+    const { n } = result;
+    if (this.positions?.length !== 2 * n) this.positions = new Float64Array(2 * n);
+    const flat = positionsAt(result.frames, n, time, result.times, this.positions);
+    const { scale } = this.view;
+    const [ox, oy] = this.view.offset;
+    into.length = n;
+    for (let i = 0; i < n; ++i) {
+      const point = (into[i] ??= [0, 0]);
+      point[0] = ox + flat[2 * i] * scale;
+      point[1] = oy + flat[2 * i + 1] * scale;
+    }
+    return into;
   }
 
   drawLinks(choreography, pointOf, color, width) {
@@ -273,9 +289,8 @@ export class StageView {
     }
     g.fillStyle = '#333';
     g.beginPath();
-    for (let i = 0; i < points.length; ++i) {
-      for (let k = 1; k <= dots; ++k) {
-        const [x, y] = this.pointAt(result, i, k / (dots + 1));
+    for (let k = 1; k <= dots; ++k) {
+      for (const [x, y] of this.pointsAt(result, k / (dots + 1))) {
         g.moveTo(x + 2, y);
         g.arc(x, y, 2, 0, 2 * Math.PI);
       }
@@ -302,11 +317,7 @@ export class StageView {
         y = nextY;
       }
     });
-    for (let i = 0; i < points.length; ++i)
-      for (let k = 1; k <= dots; ++k) {
-        const [x, y] = this.pointAt(result, i, k / (dots + 1));
-        pixels.square(x * ratio, y * ratio, Math.round(ratio), DOT_PIXEL);
-      }
+    for (let k = 1; k <= dots; ++k) for (const [x, y] of this.pointsAt(result, k / (dots + 1))) pixels.square(x * ratio, y * ratio, Math.round(ratio), DOT_PIXEL);
     this.drawPixels();
   }
 
@@ -322,9 +333,9 @@ export class StageView {
     g.restore();
   }
 
-  // One formation's marks; the one being edited strong, with its links and (into `names`) the places
-  // for the dancers' names.
-  drawFormation(choreography, formation, { strong, selected, names = null }) {
+  // One formation's marks; the one being edited strong, with its links. Returns the marks' canvas
+  // points.
+  drawFormation(choreography, formation, { strong, selected }) {
     const g = this.context;
     const places = placesOf(choreography, formation).map((place) => this.view.toCanvas(place));
     const kind = formation === 'start' || formation === 'end' ? formation : 'key';
@@ -332,7 +343,7 @@ export class StageView {
     if (strong) this.drawLinks(choreography, (i) => places[i], '#555', 2);
     this.drawMarks(choreography, kind, places, strong ? selected : new Set());
     g.globalAlpha = 1;
-    if (names) places.forEach((point, i) => names.push([i, point]));
+    return places;
   }
 
   // Every dancer's mark of `kind` at its canvas point: each with its label, or for a crowd in one
@@ -414,17 +425,18 @@ export class StageView {
     g.textBaseline = 'alphabetic';
   }
 
-  // Names beside their marks: right of the mark, else left, above or below, wherever no name drawn
-  // before it lies; left out where there is no room.
+  // Names beside their marks (places[i]: dancer i's canvas point): right of the mark, else left,
+  // above or below, wherever no name drawn before it lies; left out where there is no room.
   drawNames(choreography, places) {
     const g = this.context;
     g.font = NAME_FONT;
     g.textBaseline = 'middle';
     const drawn = [];
     const taken = new NameCells();
-    for (const [i, [x, y]] of places) {
+    for (let i = 0; i < places.length; ++i) {
       const name = choreography.dancers[i]?.name;
       if (!name) continue;
+      const [x, y] = places[i];
       const text = shortName(name);
       if (!this.nameWidths.has(text)) this.nameWidths.set(text, g.measureText(text).width);
       const width = this.nameWidths.get(text);

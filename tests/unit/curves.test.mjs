@@ -3,7 +3,7 @@
 import assert from 'node:assert/strict';
 import { test } from 'node:test';
 
-import { catmullRom, frameTimes, positionAt, sampleTimes, sampleTrajectories } from '../../web/curves.js';
+import { catmullRom, frameTimes, positionAt, positionsAt, sampleTimes, sampleTrajectories } from '../../web/curves.js';
 import { random } from './core.mjs';
 
 // n dancers' frames flattened as the solver gives them: frame k holds n (x, y) pairs.
@@ -23,6 +23,23 @@ test('the path passes through each frame at its time, evenly spaced or given', (
   }
   assert.deepEqual(positionAt(flat, 2, 0, -1), frames[0][0], 'before the start: the start');
   assert.deepEqual(positionAt(flat, 2, 1, 2), frames[8][1], 'after the end: the end');
+});
+
+// Every dancer at once (a crowd in playback) is every dancer alone, to the bit, and passes through
+// the frames at their times.
+test('all the dancers at a time are each dancer at that time', () => {
+  const next = random(11);
+  const frames = Array.from({ length: 7 }, () => Array.from({ length: 5 }, () => [next() * 800, next() * 500]));
+  const flat = flatten(frames);
+  const uneven = Float64Array.from([0, 0.1, 0.15, 0.5, 0.6, 0.95, 1]);
+  for (const times of [null, uneven]) {
+    for (const t of [-0.5, 0, 0.07, 0.1, 0.33, 0.5, 0.61, 0.99, 1, 1.5]) {
+      const all = positionsAt(flat, 5, t, times);
+      assert.equal(all.length, 10);
+      for (let i = 0; i < 5; ++i) assert.deepEqual([all[2 * i], all[2 * i + 1]], positionAt(flat, 5, i, t, times), `t = ${t}, dancer ${i}`);
+    }
+    frameTimes(7, times).forEach((t, k) => assert.deepEqual([...positionsAt(flat, 5, t, times)], frames[k].flat(), `frame ${k}`));
+  }
 });
 
 test('uniform straight motion is reproduced between frames', () => {

@@ -62,15 +62,20 @@ export class PixelLayer {
     }
   }
 
-  // A filled square of side 2 * half + 1 pixels about (x, y).
+  // A filled square of side 2 * half + 1 pixels about (x, y). Pixel by pixel: for rows this short
+  // (a crowd's marks) a loop is twice as fast as a fill() per row.
   square(x, y, half, color) {
     const { width, height } = this.image;
+    const { pixels } = this;
     const cx = Math.floor(x);
     const cy = Math.floor(y);
     const left = Math.max(cx - half, 0);
     const right = Math.min(cx + half, width - 1);
     this.touch(cx - half, cy - half, cx + half, cy + half);
-    for (let py = Math.max(cy - half, 0); py <= Math.min(cy + half, height - 1); ++py) this.pixels.fill(color, py * width + left, py * width + right + 1);
+    for (let py = Math.max(cy - half, 0); py <= Math.min(cy + half, height - 1); ++py) {
+      const row = py * width;
+      for (let p = row + left; p <= row + right; ++p) pixels[p] = color;
+    }
   }
 
   put() {

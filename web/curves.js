@@ -152,11 +152,23 @@ export const CROWD_DANCERS = 300;
 export function sampleTrajectories(result, steps = result.n > CROWD_DANCERS ? 1 : 2) {
   const cached = sampled.get(result);
   if (cached && cached.steps === steps) return cached;
-  const frameCount = result.frames.length / (2 * result.n);
+  const { frames, n } = result;
+  const frameCount = frames.length / (2 * n);
   const times = sampleTimes(frameCount, result.times, steps);
-  const points = Array.from({ length: result.n }, (_, i) => {
+  // One step a segment samples the frames themselves: copied (a thousand dancers' paths are
+  // sampled on every result of a drag).
+  const sample =
+    steps === 1
+      ? (i, flat) => {
+          for (let k = 0; k < frameCount; ++k) {
+            flat[2 * k] = frames[2 * (k * n + i)];
+            flat[2 * k + 1] = frames[2 * (k * n + i) + 1];
+          }
+        }
+      : (i, flat) => times.forEach((time, s) => positionInto(frames, n, i, time, result.times, flat, 2 * s));
+  const points = Array.from({ length: n }, (_, i) => {
     const flat = new Float64Array(2 * times.length);
-    times.forEach((time, s) => positionInto(result.frames, result.n, i, time, result.times, flat, 2 * s));
+    sample(i, flat);
     return flat;
   });
   const samples = { steps, times, points };

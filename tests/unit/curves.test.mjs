@@ -71,3 +71,21 @@ test('sampled times hold every frame time and steps - 1 evenly spaced times betw
   assert.equal(sampleTrajectories(result, 4), samples, 'sampled once per result');
   assert.equal(samples.points[0].length, 2 * times.length);
 });
+
+// A crowd's paths take one step a segment: the samples are the frames, and with given frame times
+// the very points the spline passes at those times; two steps put the spline's midpoints between.
+test('one step a segment samples each dancer at every frame', () => {
+  const next = random(5);
+  const frames = Array.from({ length: 6 }, () => Array.from({ length: 3 }, () => [next() * 800, next() * 500]));
+  const uneven = Float64Array.from([0, 0.1, 0.3, 0.35, 0.8, 1]);
+  for (const times of [null, uneven]) {
+    const result = { n: 3, frames: flatten(frames), times };
+    const { points } = sampleTrajectories(result, 1);
+    for (let i = 0; i < 3; ++i) {
+      assert.deepEqual([...points[i]], frames.flatMap((frame) => frame[i]), `dancer ${i}`);
+      if (times) frameTimes(6, times).forEach((t, k) => assert.deepEqual([points[i][2 * k], points[i][2 * k + 1]], positionAt(result.frames, 3, i, t, times)));
+    }
+    const two = sampleTrajectories({ ...result }, 2).points[1];
+    assert.deepEqual([two[2], two[3]], positionAt(result.frames, 3, 1, (frameTimes(6, times)[0] + frameTimes(6, times)[1]) / 2, times), 'the midpoint of the first segment');
+  }
+});

@@ -74,9 +74,15 @@ async function start() {
     openFile: (file) => pieces.openFile(file),
     save: () => pieces.save(),
     async share() {
-      await address.follow();
+      let link;
       try {
-        await navigator.clipboard.writeText(location.href);
+        link = await address.share();
+      } catch (error) {
+        editor.warn(`The link could not be made: ${describe(error)}`);
+        return;
+      }
+      try {
+        await navigator.clipboard.writeText(link);
         editor.say('Link copied: it holds the whole piece.');
       } catch {
         editor.say('The address bar holds the link to this piece: copy it from there.');

@@ -1,8 +1,9 @@
 // pieces.js: which piece is open and what it is called, and opening one: from the address at
-// start, a link pasted into the address bar, a file, an example or the New dialog; and saving it,
+// start (or the link the tab keeps, address.js), a link pasted into the address bar, a file, an example or the New dialog; and saving it,
 // under a file name made from its name. Untrusted text (a link, a file) is read by files.js and
 // judged against the page's budget (budget.js): refused when too large to solve, opened only when
 // the user confirms it when over the budget.
+import { IN_THIS_TAB, keptLink } from './address.js';
 import { EXAMPLES, example } from './examples.js';
 import { fileNameFor, readChosenFile, readPiece, saveFile } from './files.js';
 import { SambaError } from './samba.js';
@@ -26,13 +27,17 @@ async function admit(validator, text, confirmLarge) {
 const exampleNamed = (id) => EXAMPLES.find((entry) => entry.id === id) ?? EXAMPLES[0];
 const exampleTitle = (id) => `Example: ${exampleNamed(id).title}`;
 
-// The piece to show first: the one in the address, else the default example. Returns
-// {choreography, title, fileName, problem} (problem: why the address's link could not be opened).
+// The piece to show first: the one in the address (or kept in the tab for an address of
+// IN_THIS_TAB, address.js), else the default example. Returns {choreography, title, fileName,
+// problem} (problem: why the address's link could not be opened). A kept link is read as
+// untrusted as any other.
 export async function firstPiece(validator, confirmLarge) {
   const fallback = { choreography: example(DEFAULT_EXAMPLE), title: exampleTitle(DEFAULT_EXAMPLE), fileName: `${DEFAULT_EXAMPLE}.samba.json`, problem: '' };
-  if (!hasChoreography(location.hash)) return fallback;
+  const link = location.hash === IN_THIS_TAB ? keptLink() : location.hash;
+  if (link === null) return { ...fallback, problem: 'This address names a piece kept in the browser tab it was made in, and this tab holds none: showing an example instead. Copy link gives a link that holds the whole piece.' };
+  if (!hasChoreography(link)) return fallback;
   try {
-    const choreography = await admit(validator, await decodeFragment(location.hash), confirmLarge);
+    const choreography = await admit(validator, await decodeFragment(link), confirmLarge);
     if (!choreography) return { ...fallback, problem: 'The piece in the link was not opened. Showing an example instead; the link stays in the address bar until your next edit.' };
     return { choreography, title: 'Shared piece', fileName: fileNameFor('shared piece'), problem: '' };
   } catch (error) {

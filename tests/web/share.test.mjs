@@ -6,7 +6,7 @@ import { readFile } from 'node:fs/promises';
 import { after, before, test } from 'node:test';
 
 import { fragmentOf } from './fragments.mjs';
-import { launch, mouseDrag, openAdvanced, runApp, settle, state } from './harness.mjs';
+import { launch, loadExample, mouseDrag, nameField, openAdvanced, runApp, settle, state, statusText } from './harness.mjs';
 
 let session;
 before(async () => {
@@ -118,4 +118,53 @@ test('save downloads the JSON file; open reads it back', () =>
     await page.waitForFunction(() => /Opened mine\.json/.test(document.getElementById('status').textContent));
     await settle(page);
     assert.deepEqual(await state(page), saved);
+  }));
+
+// A long link (the 1000-drone example's is 25.6 KB) is not written into the address bar after every
+// edit (address.js): the address names the tab, whose session storage keeps the link; a reload of
+// the tab keeps the work, and Copy link copies (and writes into the address bar) the whole link,
+// which another browser opens bit for bit.
+test('a piece with a long link: the address names the tab, reload keeps the work, Copy link holds the whole piece', { timeout: 300000 }, async () => {
+  let shared;
+  let edited;
+  await withApp({ contextOptions: { permissions: ['clipboard-read', 'clipboard-write'] } }, async ({ page }) => {
+    await loadExample(page, 'drone-show');
+    assert.equal(await page.evaluate(() => location.hash), '#in-this-tab');
+    const entries = await page.evaluate(() => window.history.length);
+    await nameField(page, 0).fill('Lead drone');
+    await nameField(page, 0).press('Enter');
+    await settle(page);
+    edited = await state(page);
+    assert.equal(edited.dancers[0].name, 'Lead drone');
+    assert.equal(await page.evaluate(() => location.hash), '#in-this-tab');
+    assert.equal(await page.evaluate(() => window.history.length), entries, 'edits add no history entries');
+    await page.reload();
+    await settle(page);
+    assert.deepEqual(await state(page), edited, 'reload keeps the last edit');
+    await page.click('#share');
+    await page.waitForFunction(() => /copied/.test(document.getElementById('status').textContent));
+    shared = await page.evaluate(() => navigator.clipboard.readText());
+    assert.equal(await page.evaluate(() => location.href), shared, 'the address holds the link copied');
+  });
+  const fragment = new URL(shared).hash;
+  assert.match(fragment, /^#c=[A-Za-z0-9_-]+$/);
+  assert.ok(fragment.length > 4096, `${fragment.length} characters`);
+  await withApp({ fragment }, async ({ page }) => {
+    assert.equal(JSON.stringify(await state(page)), JSON.stringify(edited));
+  });
+});
+
+test('an address that names a tab which keeps no piece shows an example and says why', () =>
+  withApp({ fragment: '#in-this-tab' }, async ({ page }) => {
+    assert.match(await statusText(page), /kept in the browser tab it was made in, and this tab holds none/);
+    assert.equal((await state(page)).start.length, 20, 'the default example');
+  }));
+
+// Without session storage (a browser that refuses it), the long link goes into the address bar.
+test('a long link goes into the address bar where the tab cannot keep it', { timeout: 300000 }, () =>
+  withApp({ initScript: () => Object.defineProperty(window, 'sessionStorage', { get: () => { throw new DOMException('refused', 'SecurityError'); } }) }, async ({ page }) => {
+    await loadExample(page, 'drone-show');
+    const fragment = await page.evaluate(() => location.hash);
+    assert.match(fragment, /^#c=/);
+    assert.ok(fragment.length > 4096);
   }));

@@ -114,11 +114,14 @@ export function attachWarnings(elements, editor, stage, core, reader) {
 
   // Checks the result drawn when it or the piece changed since the last check, in the reader's
   // worker (a crowd's checks take seconds): one check at a time, then the newest one asked for.
+  // Not during a gesture (a drag): its checks would be stale before they came, and would take a
+  // processor core from the drawing and the solver all along; the piece it ends on is checked.
   let checking = false;
   let answered = Promise.resolve(); // settles once the newest result drawn is checked and listed
   function check() {
     const result = stage.usableResult;
     const { choreography } = editor;
+    if (editor.history.previewing) return;
     if (result === checked.result && choreography === checked.choreography) return;
     checked = { result, choreography };
     chosen = null;

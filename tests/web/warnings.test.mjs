@@ -9,7 +9,7 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { after, before, test } from 'node:test';
 
-import { launch, openFile, pixelAt, runApp, selection, settle, state, statusText, toScreen } from './harness.mjs';
+import { launch, mouseDrag, openFile, pixelAt, runApp, selection, settle, state, statusText, toScreen } from './harness.mjs';
 
 let session;
 before(async () => {
@@ -73,6 +73,25 @@ test('a pair too close and a dancer too fast are listed, marked and shown when c
     const [cx, cy] = await toScreen(page, [100, 10]);
     const [r, g, b] = await pixelAt(page, [cx - 75 * unit, cy]);
     assert.ok(r > 150 && g < 110 && b < 110, `red on the ring: ${[r, g, b]}`);
+  }));
+
+// A drag is checked once it ends: checks of the places it passes through would be stale before they
+// came (a crowd's take seconds). Cy's end dragged from 16 m to 2 m away: the warning of his speed
+// stays listed while the mouse is held, and goes when it is let go.
+test('a drag is checked when it ends, not on the way', () =>
+  runApp(session, {}, async ({ page }) => {
+    await openFile(page, CROSSING, 'crossing.json');
+    await page.waitForFunction(() => document.querySelectorAll('#warning-list .warning').length === 2);
+    await page.getByRole('button', { name: 'End', exact: true }).click();
+    await mouseDrag(page, CROSSING.end[2], [500, 100], {
+      whileDragging: async () => {
+        await page.waitForFunction(() => window.sambaApp.result()?.frames.at(-1)[2][1] < 200, null, { timeout: 10000 });
+        await page.waitForTimeout(500);
+        assert.equal(await page.textContent('#warning-summary'), '1 too close, 1 too fast.', 'the paths follow the drag, the list waits');
+      },
+    });
+    assert.equal(await page.textContent('#warning-summary'), '1 too close, 0 too fast.');
+    assert.equal(await page.locator('#warning-list .warning').count(), 1);
   }));
 
 test('the limits are typed in; a bad one is refused with the core’s message and the piece kept', () =>

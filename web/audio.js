@@ -4,6 +4,7 @@
 // waveform is drawn under the timeline over the time the piece lasts (from the offset), and while
 // the piece plays the music plays with it: the time shown follows the audio clock, so the count
 // drawn is the count heard. A video being recorded (video.js) is given the music as a track.
+import { setProperty, setText } from './page-writes.js';
 import { SambaError } from './samba.js';
 import { durationSeconds, timingOf } from './timing.js';
 
@@ -36,7 +37,7 @@ export function attachAudio(elements, editor, stage, validator) {
   const audioSecondsAt = (t) => offsetOf() + t * duration();
 
   function drawWaveform() {
-    waveform.hidden = !buffer;
+    setProperty(waveform, 'hidden', !buffer);
     if (!buffer) return;
     const { width, height } = waveform.getBoundingClientRect();
     const ratio = window.devicePixelRatio || 1;
@@ -53,7 +54,7 @@ export function attachAudio(elements, editor, stage, validator) {
 
   function showTiming() {
     const { audio, offset } = timingOf(editor.choreography);
-    audioName.textContent = buffer ? audio : audio ? `${audio} (load it to hear it)` : 'No music';
+    setText(audioName, buffer ? audio : audio ? `${audio} (load it to hear it)` : 'No music');
     if (document.activeElement !== audioOffset) audioOffset.value = String(offset);
   }
 

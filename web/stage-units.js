@@ -4,6 +4,7 @@
 // piece is put on, and snapping of dragged places to that grid. File coordinates stay as they are: a stage of `width` x `depth` units (m or ft) has its corner
 // of least x and y at `corner`, `scale` file units to the unit. A piece without a stage is shown on
 // the one the core fits to it (src/core/stage.h), asked for once when the piece is opened.
+import { setText } from './page-writes.js';
 import { SambaError } from './samba.js';
 import { placesBox } from './view.js';
 
@@ -195,7 +196,7 @@ export function attachStageUnits(elements, editor, stage, validator) {
 
   function show() {
     const floor = current();
-    stageSize.textContent = floor ? describeStage(floor) : '';
+    setText(stageSize, floor ? describeStage(floor) : '');
     stage.renderer.floor = floor;
     stage.requestDraw();
   }

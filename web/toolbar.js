@@ -1,6 +1,7 @@
 // toolbar.js: the bar above the stage: the piece's name, New (dialogs.js), the examples, opening,
 // saving and sharing the piece, undo and redo, the keyboard shortcuts.
 import { EXAMPLES } from './examples.js';
+import { setProperty } from './page-writes.js';
 
 // actions: {openExample(id), openFile(file), save(), share(), undo(), redo()}
 export function attachToolbar(elements, editor, actions) {
@@ -24,8 +25,8 @@ export function attachToolbar(elements, editor, actions) {
   redo.addEventListener('click', actions.redo);
 
   const render = () => {
-    undo.disabled = !editor.history.canUndo;
-    redo.disabled = !editor.history.canRedo;
+    setProperty(undo, 'disabled', !editor.history.canUndo);
+    setProperty(redo, 'disabled', !editor.history.canRedo);
   };
   editor.listen(({ committed, choreography }) => {
     if (committed || choreography) render();

@@ -240,9 +240,11 @@ export function attachRoster(elements, editor, drawn) {
   }
 
   // The table is for reading, not for the edit's own feedback: brought up to date once the edit is
-  // drawn and the page is idle, PLACE_ROWS_PER_TASK rows at a time (the thousand rows of the drone
-  // show took 67 ms at once). A later edit starts the table over.
-  const PLACE_ROWS_PER_TASK = 200;
+  // drawn and the page is idle, PLACE_ROWS rows at a time for at most PLACES_MS a task (the thousand
+  // rows of the drone show took 67 ms at once; 200 rows a task, up to 53 ms in a profile on a busy
+  // machine). A later edit starts the table over.
+  const PLACE_ROWS = 50;
+  const PLACES_MS = 8;
   const idle = () => new Promise((resolve) => requestIdleCallback(resolve, { timeout: 500 }));
   let placesPending = false;
   let placesRun = 0;
@@ -256,7 +258,9 @@ export function attachRoster(elements, editor, drawn) {
         const run = ++placesRun;
         let next = 0;
         while (run === placesRun) {
-          next = renderPlaces(next, PLACE_ROWS_PER_TASK);
+          const began = performance.now();
+          do next = renderPlaces(next, PLACE_ROWS);
+          while (next < editor.dancerCount && performance.now() - began < PLACES_MS);
           if (next >= editor.dancerCount) break;
           await idle();
         }

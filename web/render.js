@@ -164,8 +164,11 @@ export class StageView {
       }
       this.drawTrajectories(choreography, result, dots);
     });
-    this.drawLayer(formations, [choreography, formation], () => {
-      for (const f of formationsInOrder(choreography)) if (f !== formation) this.drawFormation(choreography, f, { strong: false, selected: new Set() });
+    // The faint formations change with their own places and the dancers only: a drag in the
+    // formation edited leaves them as they are.
+    const faint = formationsInOrder(choreography).filter((f) => f !== formation);
+    this.drawLayer(formations, [formation, choreography.dancers, ...faint.map((f) => placesOf(choreography, f))], () => {
+      for (const f of faint) this.drawFormation(choreography, f, { strong: false, selected: new Set() });
     });
     g.setTransform(1, 0, 0, 1, 0, 0);
     g.clearRect(0, 0, this.canvas.width, this.canvas.height);
@@ -202,7 +205,7 @@ export class StageView {
   drawLayer(layer, key, paint) {
     const { scale, offset, size } = this.view;
     const fullKey = [...key, scale, offset[0], offset[1], size[0], size[1]];
-    if (layer.key && fullKey.every((value, k) => value === layer.key[k])) return;
+    if (layer.key?.length === fullKey.length && fullKey.every((value, k) => value === layer.key[k])) return;
     layer.key = fullKey;
     const main = this.context;
     this.context = layer.context;

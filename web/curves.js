@@ -166,8 +166,11 @@ export function sampleTrajectories(result, steps = result.n > CROWD_DANCERS ? 1 
           }
         }
       : (i, flat) => times.forEach((time, s) => positionInto(frames, n, i, time, result.times, flat, 2 * s));
+  // One buffer for all the paths, each dancer's a view of it: a buffer each cost the browser
+  // microseconds apiece.
+  const all = new Float64Array(2 * times.length * n);
   const points = Array.from({ length: n }, (_, i) => {
-    const flat = new Float64Array(2 * times.length);
+    const flat = all.subarray(2 * times.length * i, 2 * times.length * (i + 1));
     sample(i, flat);
     return flat;
   });

@@ -320,7 +320,8 @@ export class StageView {
         y = nextY;
       }
     });
-    for (let k = 1; k <= dots; ++k) for (const [x, y] of this.pointsAt(result, k / (dots + 1))) pixels.square(x * ratio, y * ratio, Math.round(ratio), DOT_PIXEL);
+    const at = [];
+    for (let k = 1; k <= dots; ++k) for (const [x, y] of this.pointsAt(result, k / (dots + 1), at)) pixels.square(x * ratio, y * ratio, Math.round(ratio), DOT_PIXEL);
     this.drawPixels();
   }
 

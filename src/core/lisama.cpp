@@ -51,6 +51,15 @@ constexpr double kScalarTurn = 1e-6;
 // by 29 units on a drag of half a unit.
 constexpr double kExplainsNothing = 0.3;
 constexpr double kExplainsAll = 0.8;
+// The affine fit counts as far as it rests on more than two neighbours in effect: not at all at 1.3
+// (one neighbour, or two of which one is faint), half at 2 (two alike), fully from 2.7. A fit of two
+// neighbours explains any motion of theirs, so each of them moves it as much as the motion does: an
+// edge dancer of a 1000-dancer crowd whose two neighbours lay nearly side by side was predicted
+// squeezed across by 0.1 to 0.8 from pass to pass and held the crowd at 51 passes (now 15), and 4 of
+// 200 random pairs of 20 to 40 dancers took more than 30 passes (now none; the paper's error rose
+// from 0.293 to 0.318 of the first pass's over them, as the paper follows such fits).
+constexpr double kFewestNeighbours = 1.3;
+constexpr double kEnoughNeighbours = 2.7;
 // The prediction strays from linear motion by at most about kStray * e / (1 - e) chords, e being
 // the share of the neighbours' motion its fit explains: exact fits are untouched, a loose one near
 // a half turn threw a dancer half the stage's size off it.
@@ -108,7 +117,11 @@ LocalFit fitWithWeights(const Formation& a, const Formation& c, int i, const int
   const double traceN = n00 + n11;
   if (!(traceN > 0)) return fit;
   fit.hasNeighbours = true;
-  for (int j = 0; j < count; ++j) fit.weight += weight[j];
+  double squares = 0;
+  for (int j = 0; j < count; ++j) {
+    fit.weight += weight[j];
+    squares += weight[j] * weight[j];
+  }
   const double p = (m00 + m11) / traceN, q = (m10 - m01) / traceN;
   fit.similarity << p, -q, q, p;
   // The similarity's least-squares residual is c2 - tr N (p^2 + q^2).
@@ -131,6 +144,8 @@ LocalFit fitWithWeights(const Formation& a, const Formation& c, int i, const int
   // are always exact and smooth motion makes others so: freed of the pull, lines of eight and eleven
   // beside circles jumped by 19 to 37 units on half-unit drags.
   const bool evidence = count + 1 == static_cast<int>(a.size());
+  // (squares is 0 only for weights under 1e-162, which count for nothing: see kLeastWeight.)
+  if (!evidence && squares > 0) fit.effectiveNeighbours = fit.weight * fit.weight / squares;
   if (evidence && thin > collinear && detN > 0 && c2 > 0) {
     const double e00 = (m00 * n11 - m01 * n01) / detN, e01 = (m01 * n00 - m00 * n01) / detN,
                  e10 = (m10 * n11 - m11 * n01) / detN, e11 = (m11 * n00 - m10 * n01) / detN;
@@ -295,7 +310,9 @@ Matrix2d continuousFactor(const LocalFit& fit, double u, int sense, SharedPowers
   if (!fit.hasNeighbours) return linear;
   const double present = smoothStep(fit.weight / kLeastWeight);
   const double affineShare = powerMargin(fit.affine) * smoothStep((fit.affineExplains - kExplainsNothing) /
-                                                                  (kExplainsAll - kExplainsNothing));
+                                                                  (kExplainsAll - kExplainsNothing)) *
+                             smoothStep((fit.effectiveNeighbours - kFewestNeighbours) /
+                                        (kEnoughNeighbours - kFewestNeighbours));
   const bool folded = fit.affine(0, 0) * fit.affine(1, 1) - fit.affine(0, 1) * fit.affine(1, 0) <= 0;
   PrincipalFactor* principal = shared ? &shared->affine : nullptr;
   const auto affine = !(affineShare > 0) ? std::nullopt

@@ -24,6 +24,9 @@
 //   on the negative axis) it blends towards S's power, S weighted by the share of the neighbours'
 //   motion it explains, linear motion for the rest;
 // - a loose affine fit (explaining under 80% of the neighbours' motion) counts less, none under 30%;
+// - so does one that rests on fewer than three neighbours in effect: two neighbours determine L
+//   exactly, whatever their motion, so its fit is no evidence of an affinity (unless they are the
+//   whole group, as for SAM);
 // - the prediction strays from linear motion only as far as its fit explains the motion;
 // - within 10 degrees of a half turn it blends both ways round, leaning the way the whole group turns
 //   (groupSense), so neighbours whose fits straddle pi move together and a formation crossing it
@@ -36,6 +39,7 @@
 
 #include <Eigen/Core>
 
+#include <limits>
 #include <vector>
 
 namespace samba {
@@ -54,6 +58,9 @@ struct LocalFit {
   double similarityExplains = 1;
   double affineExplains = 1;  // the same for the affine fit
   double weight = 0;  // the sum of the neighbours' kernel weights (each at most 1)
+  // How many neighbours the fit rests on in effect, (sum w)^2 / sum w^2 (k for k equal weights);
+  // infinite where they are the whole group (eq. 7 then fits every dancer).
+  double effectiveNeighbours = std::numeric_limits<double>::infinity();
 };
 
 // Weights from the dancer's neighbours (found in formation b).

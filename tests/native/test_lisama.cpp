@@ -174,6 +174,35 @@ TEST_CASE("neighbours moved by an exact affinity are predicted by its steady pow
   CHECK(checked > 500);
 }
 
+TEST_CASE("a fit of two neighbours counts half, of three or more fully, of the whole group fully") {
+  // Neighbours at equal distances (equal weights) moved by a stretch, which the similarity cannot
+  // follow; the last dancer is outside the radius, so the neighbours are not the whole group.
+  Matrix2d L;
+  L << 1.5, 0, 0, 0.7;
+  auto fitOf = [&](const Formation& a) {
+    Formation c;
+    for (const Point& p : a) c.push_back(L * p + Point(30, -20));
+    return fitLocal(a, a, c, 0, 150);
+  };
+  const Matrix2d power = steadyPowerFactors(L, 0.5)->translation;
+  const Point far(1000, 1000);
+  const LocalFit two = fitOf({Point(0, 0), Point(40, 0), Point(0, 40), far});
+  CHECK(two.effectiveNeighbours == doctest::Approx(2).epsilon(1e-12));
+  CHECK((two.affine - L).norm() < 1e-12);  // two neighbours determine L exactly
+  // Half the affine's power, half what the fit gives without it (the similarity's share of it).
+  LocalFit withoutAffine = two;
+  withoutAffine.affineExplains = 0;
+  const Matrix2d half = predictionFactor(two, 0.5, 1);
+  CHECK((half - (power + predictionFactor(withoutAffine, 0.5, 1)) / 2).norm() < 1e-12);
+  CHECK((half - power).norm() > 0.01);
+  // Four alike, or the two as the whole group (SAM): the affine's power itself.
+  const LocalFit four = fitOf({Point(0, 0), Point(40, 0), Point(0, 40), Point(-40, 0), Point(0, -40), far});
+  CHECK(four.effectiveNeighbours == doctest::Approx(4).epsilon(1e-12));
+  CHECK((predictionFactor(four, 0.5, 1) - power).norm() < 1e-12);
+  const LocalFit trio = fitOf({Point(0, 0), Point(40, 0), Point(0, 40)});
+  CHECK((predictionFactor(trio, 0.5, 1) - power).norm() < 1e-12);
+}
+
 TEST_CASE("across a half turn the prediction changes continuously, the group's way round") {
   const Point pa(0, 0), pc(30, 40);
   auto at = [&](double degrees, int sense) {

@@ -1,8 +1,8 @@
 // pieces.js: which piece is open and what it is called, and opening one: from the address at
-// start (or the link the tab keeps, address.js), a link pasted into the address bar, a file, an example or the New dialog; and saving it,
-// under a file name made from its name. Untrusted text (a link, a file) is read by files.js and
-// judged against the page's budget (budget.js): refused when too large to solve, opened only when
-// the user confirms it when over the budget.
+// start (or the link the tab keeps, address.js), a link pasted into the address bar, a file, an
+// example or the New dialog; and saving it, under a file name made from its name. Untrusted text (a
+// link, a file) is read by files.js and judged against the page's budget (budget.js): refused when
+// too large to solve, opened only when the user confirms it when over the budget.
 import { IN_THIS_TAB, keptLink } from './address.js';
 import { EXAMPLES, example } from './examples.js';
 import { fileNameFor, readChosenFile, readPiece, saveFile } from './files.js';

@@ -209,6 +209,7 @@ AnchoredSolve solveAnchored(Frames& frames, double radius, double tolerance, int
   std::vector<double> x(unknowns), f(unknowns), next(unknowns);
   const int workers = std::min(threadsFor(threads, static_cast<double>(n) * (last + 1)), std::max(1, std::max(n, last - 1)));
   WorkerPool pool(workers);
+  solve.threads = pool.threads();
   std::vector<std::vector<Point>> paths(workers, std::vector<Point>(last + 1));
   AndersonMixing mixing(unknowns);
   std::vector<PathSolver> solvers(workers, PathSolver(last + 1));

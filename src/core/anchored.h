@@ -38,6 +38,7 @@ struct AnchoredSolve {
   int passes = 1;
   std::vector<double> history;
   double anchor = kAnchor;  // the kappa of the returned solution
+  int threads = 1;          // how many shared the passes
 };
 
 // threads: how many share each pass (0: as parallel.h threadsFor chooses); the same bits for any number.

@@ -113,6 +113,7 @@ struct Result {
   int passes = 0;
   double error = 0;
   std::vector<double> history;    // steadiness error after each pass
+  int threads = 1;                 // how many threads shared the passes (the bits do not depend on it)
 };
 
 }  // namespace samba

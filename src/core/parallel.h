@@ -11,7 +11,7 @@
 // for any number of threads. The threads wait for the
 // next loop spinning for a while before they sleep: a solve's passes call two loops a few hundred
 // microseconds apart, and waking a sleeping thread costs tens of microseconds.
-// threadsToUse(0) is the machine's cores; threadsFor(asked, samples) is the threads of a solve over
+// threadsToUse(0) is the machine's cores (in WebAssembly at most kMostWebThreads); threadsFor(asked, samples) is the threads of a solve over
 // that many samples (dancers x frames): `asked` when given, else one below kThreadedSamples (a pass
 // then takes less than handing a chunk to another thread costs), else the machine's cores.
 #pragma once
@@ -26,10 +26,19 @@
 
 namespace samba {
 
+// A WebAssembly build with threads starts its pool of threads with the module, one fewer than the
+// cores and at most kMostWebThreads - 1 (src/wasm/CMakeLists.txt, PTHREAD_POOL_SIZE): a thread
+// started later would begin only once the solve had returned to the browser's event loop, so a
+// solve uses no more. Measured on two cores only (docs/benchmarks.md).
+constexpr int kMostWebThreads = 4;
+
 inline int threadsToUse(int asked) {
 #if defined(__EMSCRIPTEN__) && !defined(__EMSCRIPTEN_PTHREADS__)
   (void)asked;
   return 1;
+#elif defined(__EMSCRIPTEN_PTHREADS__)
+  const int most = std::clamp(static_cast<int>(std::thread::hardware_concurrency()), 1, kMostWebThreads);
+  return asked > 0 ? std::min(asked, most) : most;
 #else
   if (asked > 0) return asked;
   return std::max(1, static_cast<int>(std::thread::hardware_concurrency()));

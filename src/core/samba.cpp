@@ -40,6 +40,7 @@ Result steady(const Choreography& choreography, int threads, const PassObserver&
         AnchoredSolve solve = solveAnchored(frames, s.radius, s.tolerance, s.maxPasses, size, threads, onPass);
         result.passes = solve.passes;
         result.history = std::move(solve.history);
+        result.threads = solve.threads;
         contain(heldBox(choreography), frames.positions);
       }
     }

@@ -19,6 +19,7 @@
 #include "choreography.h"
 #include "choreography_json.h"
 #include "choreography_text.h"
+#include "parallel.h"
 #include "samba.h"
 #include "validation.h"
 
@@ -64,12 +65,13 @@ std::string textArgument(const val& text, std::string& bytes) {
 }
 
 // Reads a choreography's JSON text (a file, a link, or the page's own state) with the core's one
-// reader and solves it. Returns {message, frames, times, passes, error, history} with frames flat:
+// reader and solves it. Returns {message, frames, times, passes, error, history, threads} with frames flat:
 // one formation of n (x, y) pairs per time (f + 2 of them, more when pins or key formations add
 // frames, see src/core/timeline.h). onPass, when a function, is called (pass, error) after each
 // SAMBA pass (samba.h), on this thread, while the solve runs; {message, outOfMemory: true} when the
-// memory ran out.
-val solve(const val& text, const val& onPass) {
+// memory ran out. threads: how many share the passes (0: as parallel.h threadsFor chooses; the module
+// without threads always uses one); the same bits for any number.
+val solveOnThreads(const val& text, const val& onPass, int threads) {
   try {
     std::string bytes;
     if (std::string message = textArgument(text, bytes); !message.empty()) return failure(message);
@@ -79,7 +81,7 @@ val solve(const val& text, const val& onPass) {
     samba::PassObserver observer;
     if (onPass.typeOf().as<std::string>() == "function")
       observer = [&onPass](int pass, double error) { onPass(pass, error); };
-    const samba::Result result = samba::steady(parsed.value, 0, observer);
+    const samba::Result result = samba::steady(parsed.value, threads, observer);
     std::vector<double> frames;
     frames.reserve(result.frames.size() * parsed.value.start.size() * 2);
     for (const samba::Formation& frame : result.frames)
@@ -92,6 +94,7 @@ val solve(const val& text, const val& onPass) {
     out.set("passes", result.passes);
     out.set("error", result.error);
     out.set("history", float64Array(result.history));
+    out.set("threads", result.threads);
     return out;
   } catch (const std::bad_alloc&) {
     return outOfMemory();
@@ -100,7 +103,12 @@ val solve(const val& text, const val& onPass) {
   }
 }
 
+val solve(const val& text, const val& onPass) { return solveOnThreads(text, onPass, 0); }
 val solveUnobserved(const val& text) { return solve(text, val::undefined()); }
+
+// The threads a large solve shares its passes among: the cores up to the module's pool of threads
+// (parallel.h), 1 in the module without threads.
+int threads() { return samba::threadsToUse(0); }
 
 // Reads a choreography file's or link's text with the core (choreography_text.h). Returns {message,
 // json, cost}: json is the normalized choreography (every default filled in) and cost what solving
@@ -290,9 +298,12 @@ val rules() {
 }  // namespace
 
 EMSCRIPTEN_BINDINGS(samba) {
-  // _solve(text) and _solve(text, onPass): Embind tells them apart by their number of arguments.
+  // _solve(text), _solve(text, onPass) and _solve(text, onPass, threads): Embind tells them apart by
+  // their number of arguments.
   emscripten::function("_solve", &solveUnobserved);
   emscripten::function("_solve", &solve);
+  emscripten::function("_solve", &solveOnThreads);
+  emscripten::function("_threads", &threads);
   emscripten::function("_validate", &validate);
   emscripten::function("_assign", &assign);
   emscripten::function("_check", &check);

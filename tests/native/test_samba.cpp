@@ -371,6 +371,10 @@ TEST_CASE("one thread and two give the same bits") {
       CHECK(one.passes == other->passes);
     }
   }
+  // The result says how many shared the passes: as asked, for 60 dancers of 32 frames.
+  const Choreography pair = randomPair(60, 4);
+  CHECK(steady(pair, 1).threads == 1);
+  CHECK(steady(pair, 3).threads == 3);
 }
 
 TEST_CASE("degenerate input is solved with finite output and exact ends") {

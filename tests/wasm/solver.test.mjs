@@ -302,3 +302,15 @@ test('assign gives the places samba-choreo assign gives, keeps the kept, and ref
   refused('0,1', 'keep: must be a list of dancer indices');
   assert.throws(() => solver.assign({ start: [[0, 0]], end: [] }), (error) => error instanceof SambaError && /end/.test(error.message));
 });
+
+// The module without threads (Node loads it; the page's worker loads the one with threads where it
+// may, tests/web/threads.test.mjs) says so, and a solve asked for more threads runs on its one.
+test('the module without threads solves on one whatever is asked, and refuses a bad count', () => {
+  assert.equal(solver.threads, 1);
+  const crowd = shrunkAndTurned(randomPoints(250, 23).map(([x, y]) => [2 * x, 3.3 * y]));
+  const asked = solver.solveFlat(crowd, null, { threads: 4 });
+  assert.equal(asked.threads, 1);
+  assert.deepEqual(bits(asked.frames), bits(solver.solveFlat(crowd).frames));
+  for (const threads of [-1, 1.5, '2'])
+    assert.throws(() => solver.solveFlat(crowd, null, { threads }), (error) => error instanceof SambaError && /^threads: /.test(error.message));
+});

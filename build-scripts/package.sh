@@ -9,7 +9,8 @@ bash build-scripts/build-wasm.sh
 rm -rf dist
 mkdir -p dist/wasm
 cp web/*.html web/*.js web/*.css web/*.svg web/*.webmanifest dist/
-cp web/wasm/samba-core.js web/wasm/samba-core.wasm dist/wasm/
+cp web/wasm/samba-core.js web/wasm/samba-core.wasm web/wasm/samba-core-threads.js web/wasm/samba-core-threads.wasm \
+  web/wasm/samba-core-threads.worker.js dist/wasm/
 node -e '
 const { readdirSync, writeFileSync } = require("node:fs");
 const files = readdirSync("dist", { recursive: true, withFileTypes: true })

@@ -2,9 +2,12 @@
 //
 //   node build-scripts/serve.mjs [port]      (PORT=... also works; 0 picks a free port)
 //
-// Also importable: `startServer({root, port, host})` resolves to {server, url}, used by the browser
-// tests. Serves only files below root, with the MIME types the browser insists on for ES modules
-// and streaming WebAssembly compilation, and the page's Content-Security-Policy.
+// Also importable: `startServer({root, port, host, isolated})` resolves to {server, url}, used by the
+// browser tests. Serves only files below root, with the MIME types the browser insists on for ES
+// modules and streaming WebAssembly compilation, and the page's Content-Security-Policy. And, unless
+// isolated is false, the headers that make the page cross-origin isolated, the condition for memory
+// shared among threads: the solver's worker then shares its passes among the cores (web/samba.js).
+// The page takes nothing from another origin, so requiring that of every response costs nothing.
 import { createServer } from 'node:http';
 import { readFile, stat } from 'node:fs/promises';
 import { extname, join, normalize, resolve, sep } from 'node:path';
@@ -34,7 +37,9 @@ export const CONTENT_SECURITY_POLICY = `${PAGE_POLICY}; frame-ancestors 'none'`;
 
 export const WEB_ROOT = fileURLToPath(new URL('../web/', import.meta.url));
 
-export function startServer({ root = WEB_ROOT, port = 8080, host = '127.0.0.1' } = {}) {
+const ISOLATION_HEADERS = { 'Cross-Origin-Opener-Policy': 'same-origin', 'Cross-Origin-Embedder-Policy': 'require-corp' };
+
+export function startServer({ root = WEB_ROOT, port = 8080, host = '127.0.0.1', isolated = true } = {}) {
   const rootPath = resolve(root);
   const server = createServer(async (request, response) => {
     try {
@@ -48,6 +53,7 @@ export function startServer({ root = WEB_ROOT, port = 8080, host = '127.0.0.1' }
         'Cache-Control': 'no-cache',
         'Content-Security-Policy': CONTENT_SECURITY_POLICY,
         'X-Content-Type-Options': 'nosniff',
+        ...(isolated ? ISOLATION_HEADERS : {}),
       });
       response.end(request.method === 'HEAD' ? undefined : body);
     } catch {

@@ -139,7 +139,8 @@ export function attachAdvanced(elements, editor) {
     showResult(result) {
       history = result.history;
       if (advanced.open) drawConvergence(convergence, history);
-      stats.textContent = `${result.passes} passes · error ${result.error.toPrecision(3)} · ${result.milliseconds.toFixed(1)} ms`;
+      const threads = result.threads > 1 ? ` on ${result.threads} threads` : '';
+      stats.textContent = `${result.passes} passes · error ${result.error.toPrecision(3)} · ${result.milliseconds.toFixed(1)} ms${threads}`;
     },
   };
 }

@@ -6,6 +6,7 @@
 //   const { choreography } = solver.validate(text);   // throws SambaError with the core's message
 //   const result = solver.solve(choreography);         // {frames: [[[x, y], ...], ...], times?, passes, error, history}
 //   solver.solveFlat(choreography, onPass)             // typed arrays; onPass(pass, error) after each pass
+//   solver.threads                                     // threads a large solve shares (createSolver's threads)
 //   solver.memoryBytes                                 // the size of the module's memory now
 //   const { choreography: assigned } = solver.assign(choreography, [0, 4]);  // who goes where
 //   solver.rules                                       // the core's defaults, motions and limits (rules.js)
@@ -38,8 +39,17 @@ export class OutOfMemoryError extends SambaError {
   }
 }
 
-export async function createSolver({ wasmBinary } = {}) {
-  const { default: createSambaModule } = await import('./wasm/samba-core.js');
+// threads: load the module whose passes share the cores (samba-core-threads.js) where it can run:
+// in a worker (a page's own thread may not wait for the others) of a cross-origin isolated page (its
+// memory is shared) on more than one core. Elsewhere, and in Node, the module without threads: the
+// same bits on one thread. solver.threads tells how many a large solve uses.
+export async function createSolver({ wasmBinary, threads = false } = {}) {
+  const shared =
+    threads &&
+    globalThis.crossOriginIsolated === true &&
+    typeof globalThis.WorkerGlobalScope === 'function' &&
+    (globalThis.navigator?.hardwareConcurrency ?? 1) > 1;
+  const { default: createSambaModule } = await (shared ? import('./wasm/samba-core-threads.js') : import('./wasm/samba-core.js'));
   const module = await createSambaModule(wasmBinary ? { wasmBinary } : {});
   return new Solver(module);
 }
@@ -66,6 +76,7 @@ class Solver {
   constructor(module) {
     this.module = module;
     this.rules = deepFreeze(module._rules());
+    this.threads = module._threads();
   }
 
   // Parses and checks a choreography file's text with the core's validator. Returns
@@ -101,16 +112,19 @@ class Solver {
   }
 
   // The choreography's frames with flat typed arrays: {n, frames: Float64Array, passes, error,
-  // history: Float64Array, times?: Float64Array (each frame's time, when the solver gives them)}.
+  // history: Float64Array, times?: Float64Array (each frame's time, when the solver gives them),
+  // threads (how many shared the passes)}.
   // onPass(pass, error), when given, is called after each SAMBA pass while the solve runs. Throws
   // SambaError when the core rejects the input or (never expected) a coordinate comes out
   // non-finite, so no NaN reaches a drawing; OutOfMemoryError when the module's memory ran out.
-  solveFlat(choreography, onPass) {
+  // threads: how many share the passes (at most solver.threads; 0 or none: as the core chooses).
+  solveFlat(choreography, onPass, { threads = 0 } = {}) {
     // As JSON text, so that the core's one reader checks it, with the messages samba-choreo gives.
+    if (!Number.isInteger(threads) || threads < 0) throw new SambaError('threads: must be a whole number, 0 or more');
     const text = JSON.stringify(choreography);
     let answer;
     try {
-      answer = onPass ? this.module._solve(text, onPass) : this.module._solve(text);
+      answer = this.module._solve(text, onPass ?? null, threads);
     } catch (error) {
       if (this.memoryBytes > MAX_MODULE_BYTES - NEARLY_FULL_BYTES) throw new OutOfMemoryError('the solver ran out of memory');
       throw error;
@@ -119,7 +133,7 @@ class Solver {
     if (answer.message) throw new SambaError(answer.message);
     const n = choreography.start.length;
     if (!answer.frames.every(Number.isFinite)) throw new SambaError('the solver produced a non-finite coordinate');
-    const out = { n, frames: answer.frames, passes: answer.passes, error: answer.error, history: answer.history };
+    const out = { n, frames: answer.frames, passes: answer.passes, error: answer.error, history: answer.history, threads: answer.threads };
     // The solver gives each frame's time when pins or key formations fall between evenly spaced
     // frames; without `times` frame k is at k / (f + 1).
     if (answer.times !== undefined && answer.times !== null) {

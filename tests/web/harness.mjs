@@ -9,8 +9,9 @@ import { startServer } from '../../build-scripts/serve.mjs';
 
 const CHROMIUM_ARGS = ['--no-sandbox', '--disable-gpu', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run'];
 
-export async function launch() {
-  const { server, url } = await startServer({ port: 0 });
+// isolated: whether the server makes the page cross-origin isolated (serve.mjs), as it does unless told.
+export async function launch({ isolated = true } = {}) {
+  const { server, url } = await startServer({ port: 0, isolated });
   const browser = await chromium.launch({ executablePath: process.env.CHROMIUM ?? '/usr/bin/chromium', args: CHROMIUM_ARGS });
   return {
     url,

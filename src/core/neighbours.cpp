@@ -82,6 +82,9 @@ void NeighbourGrid::build(const Formation& formation, double radius) {
   // Counting sort: each cell lists its dancers in increasing order.
   next_.assign(cellStart_.begin(), cellStart_.end() - 1);
   places_.resize(n);
+  // Room for every dancer weighed by a query, twice over for an averaged one: each is written, and
+  // counted only when kept (no branch, as listNeighbours).
+  if (kept_.size() < 2 * static_cast<size_t>(n)) kept_.resize(2 * static_cast<size_t>(n));
   for (int i = 0; i < n; ++i) {
     const int s = next_[cellOf(formation[i])]++;
     dancers_[s] = i;
@@ -101,10 +104,9 @@ void NeighbourGrid::forEachNear(const Point& p, Visit visit) const {
   }
 }
 
-void NeighbourGrid::writeKept(Neighbours& out) const {
-  std::sort(kept_.begin(), kept_.end(),
+void NeighbourGrid::writeKept(int count, Neighbours& out) const {
+  std::sort(kept_.begin(), kept_.begin() + count,
             [](const std::pair<int, double>& x, const std::pair<int, double>& y) { return x.first < y.first; });
-  const int count = static_cast<int>(kept_.size());
   if (static_cast<int>(out.neighbour.size()) < count) {
     out.neighbour.resize(count);
     out.weight.resize(count);
@@ -122,26 +124,28 @@ void NeighbourGrid::writeKept(Neighbours& out) const {
 
 void NeighbourGrid::find(int dancer, Neighbours& out) const {
   const Point center = (*formation_)[dancer];
-  kept_.clear();
+  int count = 0;
   forEachNear(center, [&](int s) {
     const double w = kernelWeight(center, places_[s], radiusSquared_, inverseRadiusSquared_);
-    if (w > 0 && dancers_[s] != dancer) kept_.emplace_back(dancers_[s], w);
+    kept_[count] = {dancers_[s], w};
+    count += (w > 0) & (dancers_[s] != dancer);
   });
-  writeKept(out);
+  writeKept(count, out);
 }
 
 void NeighbourGrid::findAveraged(const NeighbourGrid& other, int dancer, Neighbours& out) const {
   const Formation& a = *formation_;
   const Formation& c = *other.formation_;
-  kept_.clear();
+  int count = 0;
   auto weigh = [&](int k) {
     const double w = (kernelWeight(a[dancer], a[k], radiusSquared_, inverseRadiusSquared_) +
                       kernelWeight(c[dancer], c[k], radiusSquared_, inverseRadiusSquared_)) / 2;
-    if (w > 0 && k != dancer) kept_.emplace_back(k, w);
+    kept_[count] = {k, w};
+    count += (w > 0) & (k != dancer);
   };
   forEachNear(a[dancer], [&](int s) { weigh(dancers_[s]); });
   other.forEachNear(c[dancer], [&](int s) { weigh(other.dancers_[s]); });
-  writeKept(out);
+  writeKept(count, out);
 }
 
 void FormationNeighbours::build(const Formation& formation, double radius) {

@@ -1,7 +1,7 @@
 // arrange.js: formations made for the choreographer: a line, a circle or a block of dancers, a
 // selection rearranged into one of them, a free place for a new dancer, and a new piece. Pure
 // functions; places are in stage units (x right, y down) on the STAGE of state.js.
-import { STAGE, withDefaults } from './state.js';
+import { STAGE, engineNeutral, withDefaults } from './state.js';
 
 export const ARRANGEMENTS = ['line', 'circle', 'block'];
 
@@ -23,7 +23,7 @@ export function arrangement(kind, count, center, spacing = SPACING) {
     const radius = spacing / (2 * Math.sin(Math.PI / count));
     return Array.from({ length: count }, (_, i) => {
       const angle = -Math.PI / 2 + (2 * Math.PI * i) / count;
-      return [cx + radius * Math.cos(angle), cy + radius * Math.sin(angle)];
+      return [engineNeutral(cx + radius * Math.cos(angle)), engineNeutral(cy + radius * Math.sin(angle))];
     });
   }
   if (kind === 'block') {

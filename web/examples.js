@@ -1,12 +1,12 @@
 // examples.js: the paper's configurations (Rossignac, Luffel, Vinacua 2012), in stage units like the
 // paper's pixels on a stage of 800 x 500, radius 150. The paper prints no coordinates, so these are
 // re-creations of what its figures show.
-import { withDefaults } from './state.js';
+import { engineNeutral, withDefaults } from './state.js';
 
 function ring(count, center, radius, firstAngle = 0) {
   return Array.from({ length: count }, (_, i) => {
     const angle = firstAngle + (2 * Math.PI * i) / count;
-    return [center[0] + radius * Math.cos(angle), center[1] + radius * Math.sin(angle)];
+    return [engineNeutral(center[0] + radius * Math.cos(angle)), engineNeutral(center[1] + radius * Math.sin(angle))];
   });
 }
 
@@ -59,7 +59,7 @@ function lineCircleV() {
   // Around the circle in line order: the middle dancer lowest, the outer ones meeting at the top.
   const circle = Array.from({ length: count }, (_, i) => {
     const angle = Math.PI / 2 - (2 * Math.PI * (i - (count - 1) / 2)) / count;
-    return [400 + 130 * Math.cos(angle), 250 + 130 * Math.sin(angle)];
+    return [engineNeutral(400 + 130 * Math.cos(angle)), engineNeutral(250 + 130 * Math.sin(angle))];
   });
   // The V opens upward: its point (the middle dancer) is lowest.
   const end = Array.from({ length: count }, (_, i) => {
@@ -87,7 +87,7 @@ function droneShow() {
       const t = (2 * Math.PI * j) / count;
       const x = 16 * Math.sin(t) ** 3;
       const y = 13 * Math.cos(t) - 5 * Math.cos(2 * t) - 2 * Math.cos(3 * t) - Math.cos(4 * t);
-      heart.push([400 + 9 * scale * x, 160 - 9 * scale * y]);
+      heart.push([engineNeutral(400 + 9 * scale * x), engineNeutral(160 - 9 * scale * y)]);
     }
   });
   const leftToRight = (a, b) => a[0] - b[0] || a[1] - b[1];

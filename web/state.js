@@ -5,6 +5,11 @@ import { motionProblem, rules } from './rules.js';
 
 export const STAGE = { width: 800, height: 500 };
 
+// A coordinate made with Math.sin or Math.cos, to a millionth of a unit: engines' sines and cosines
+// differ in the last bit (V8's and Firefox's do on the drone show's heart), while a product and a
+// quotient round the same everywhere, so a piece made in any browser is the very same piece.
+export const engineNeutral = (value) => Math.round(value * 1e6) / 1e6;
+
 // A choreography with every optional field present, the settings' defaults those of the core (the
 // links default to a chain in dancer order, as in the file format). The stage, timing and limits are
 // kept when given (timing and limits completed with the core's defaults); a piece without them is

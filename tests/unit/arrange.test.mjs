@@ -15,14 +15,16 @@ test('a line, a circle and a block: neighbours one spacing apart, centred where 
   const line = arrangement('line', 5, [400, 250], 50);
   line.forEach((point, i) => assert.deepEqual(point, [300 + 50 * i, 250]));
   for (const count of [2, 3, 7, 12]) {
+    // A circle's places are kept to a millionth of a unit (state.js engineNeutral).
     const circle = arrangement('circle', count, [400, 250], 50);
     const radius = distance(circle[0], [400, 250]);
     circle.forEach((point, i) => {
-      assert.ok(close(distance(point, [400, 250]), radius), 'on one circle');
-      assert.ok(close(distance(point, circle[(i + 1) % count]), 50), 'neighbours a spacing apart');
+      assert.ok(point.every((value) => value === Math.round(value * 1e6) / 1e6), 'to a millionth');
+      assert.ok(close(distance(point, [400, 250]), radius, 2e-6), 'on one circle');
+      assert.ok(close(distance(point, circle[(i + 1) % count]), 50, 2e-6), 'neighbours a spacing apart');
     });
     assert.ok(close(circle[0][0], 400) && circle[0][1] < 250, 'the first at the top');
-    assert.ok(centroid(circle).every((value, axis) => close(value, [400, 250][axis])));
+    assert.ok(centroid(circle).every((value, axis) => close(value, [400, 250][axis], 2e-6)));
   }
   const block = arrangement('block', 7, [400, 250], 40);
   // 7 dancers: rows of 3 (ceil(sqrt(7))), the last row of one, centred.

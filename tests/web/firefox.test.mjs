@@ -75,6 +75,61 @@ test('Firefox computes the default example and an edit with the same bits as Chr
   }
 });
 
+// Opens each example from the menu and gives back its piece as text, and for the last its drawn
+// frames and what the Advanced panel tells. Chromium's page is Playwright's, Firefox's Puppeteer's:
+// each picks from the menu and reads the panel its own way.
+async function openExamples(page, ids) {
+  await page.goto(session.url);
+  await page.waitForFunction(() => window.sambaApp !== undefined);
+  await settled(page);
+  const pieces = [];
+  for (const id of ids) {
+    await (page.selectOption ? page.selectOption('#example', id) : page.select('#example', id));
+    await settled(page);
+    pieces.push(await page.evaluate(() => JSON.stringify(window.sambaApp.state())));
+  }
+  await page.click('#advanced summary');
+  const seen = await page.evaluate(() => ({
+    isolated: crossOriginIsolated,
+    cores: navigator.hardwareConcurrency,
+    frames: JSON.stringify(window.sambaApp.result().frames),
+    told: document.getElementById('stats').textContent,
+  }));
+  return { ...seen, pieces };
+}
+
+// Every example is made by the page (rings and the heart with Math.sin and Math.cos, whose last bit
+// differs between engines); each must be the very same piece in both. The last, the drone show, is
+// solved on every core where the page is cross-origin isolated (threads.test.mjs), to the same bits.
+test('every example is the same piece in Firefox as in Chromium, and the 1000 drones solve on its cores to the same bits', { timeout: 300000 }, async () => {
+  const chromiumContext = await session.browser.newContext({ viewport: { width: 1200, height: 800 } });
+  const chromiumPage = await chromiumContext.newPage();
+  await chromiumPage.goto(session.url);
+  await chromiumPage.waitForFunction(() => window.sambaApp !== undefined);
+  await settled(chromiumPage);
+  const ids = await chromiumPage.evaluate(() => [...document.querySelectorAll('#example option')].map((option) => option.value).filter((id) => id && id !== 'drone-show'));
+  ids.push('drone-show');
+  const firefoxContext = await firefox.createBrowserContext();
+  try {
+    const inChromium = await openExamples(chromiumPage, ids);
+    const firefoxPage = await firefoxContext.newPage();
+    await firefoxPage.setViewport({ width: 1200, height: 800 });
+    const problems = [];
+    firefoxPage.on('pageerror', (error) => problems.push(String(error)));
+    const inFirefox = await openExamples(firefoxPage, ids);
+    assert.deepEqual(problems, []);
+    assert.ok(ids.length >= 10, `${ids.length} examples`);
+    ids.forEach((id, k) => assert.equal(inFirefox.pieces[k], inChromium.pieces[k], id));
+    assert.equal(JSON.parse(inFirefox.pieces.at(-1)).start.length, 1000);
+    assert.equal(inFirefox.isolated, true, 'the page is cross-origin isolated in Firefox');
+    if (inFirefox.cores > 1) assert.match(inFirefox.told, / on \d threads$/);
+    assert.equal(inFirefox.frames, inChromium.frames);
+  } finally {
+    await firefoxContext.close();
+    await chromiumContext.close();
+  }
+});
+
 test('in Firefox a broken link is told and the piece kept, and a failing worker recovers', async () => {
   const context = await firefox.createBrowserContext();
   try {

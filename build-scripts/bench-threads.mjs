@@ -1,9 +1,10 @@
 // bench-threads.mjs: the crowd cases of `samba-choreo bench crowds` (src/samples/samples.h) solved by
-// the app's own solver worker (web/worker.js) in Debian's Chromium, headless: on a cross-origin
-// isolated page, where the passes share the cores (the module with threads, up to 4), and on a
-// plain one (the module without), side by side, each case on both pages in turn. Checks that both
-// give the same bits. Each page's worker first solves the smallest case once, so that both run
-// optimised code, as the app's long-lived worker does.
+// the app's own worker for whole computations (web/worker.js, named as samba.js's
+// THREADED_WORKER_NAME) in Debian's Chromium, headless: on a cross-origin isolated page, where the
+// passes share the cores (the module with threads, up to 4), and on a plain one (the module
+// without), side by side, each case on both pages in turn. Checks that both give the same bits.
+// Each page's worker first solves the smallest case twice, so that both run optimised code, as the
+// app's long-lived worker does.
 //
 //   node build-scripts/bench-threads.mjs [MOST_DANCERS] [RUNS]   (default 1000 and 1; needs build-wasm.sh)
 //
@@ -12,7 +13,7 @@
 import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 
-import { createSolver } from '../web/samba.js';
+import { THREADED_WORKER_NAME, createSolver } from '../web/samba.js';
 import { launch } from '../tests/web/harness.mjs';
 
 const root = fileURLToPath(new URL('../', import.meta.url));
@@ -35,8 +36,8 @@ const median = (values) => {
 async function solverPage(session) {
   const page = await session.browser.newPage();
   await page.goto(`${session.url}index.html`);
-  await page.evaluate(() => {
-    const worker = new Worker('./worker.js', { type: 'module' });
+  await page.evaluate((name) => {
+    const worker = new Worker('./worker.js', { type: 'module', name });
     let next = 0;
     window.benchSolve = (choreography) =>
       new Promise((resolve) => {
@@ -48,12 +49,15 @@ async function solverPage(session) {
         });
         worker.postMessage({ id, choreography });
       });
-  });
+  }, THREADED_WORKER_NAME);
   const solve = async (choreography) => {
     const answer = await page.evaluate((c) => window.benchSolve(c), choreography);
     if (!answer.ok) throw new Error(answer.message);
     return answer;
   };
+  // The worker's first solve is on the module without threads, its later ones on the module with
+  // (worker.js): two warm-ups.
+  await solve(cases[0].choreography);
   await solve(cases[0].choreography);
   return { solve, isolated: await page.evaluate(() => crossOriginIsolated) };
 }

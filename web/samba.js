@@ -43,12 +43,19 @@ export class OutOfMemoryError extends SambaError {
 // in a worker (a page's own thread may not wait for the others) of a cross-origin isolated page (its
 // memory is shared) on more than one core. Elsewhere, and in Node, the module without threads: the
 // same bits on one thread. solver.threads tells how many a large solve uses.
+// The name of a solver worker (web/worker.js) that loads the module with threads where it can: the
+// page's one for whole computations. Its others (first passes, reading files) run on one thread
+// each, so that only one of them starts the module's pool of threads.
+export const THREADED_WORKER_NAME = 'samba-solver-on-every-core';
+
+// Whether the module with threads can run here (see createSolver).
+export const canShareCores = () =>
+  globalThis.crossOriginIsolated === true &&
+  typeof globalThis.WorkerGlobalScope === 'function' &&
+  (globalThis.navigator?.hardwareConcurrency ?? 1) > 1;
+
 export async function createSolver({ wasmBinary, threads = false } = {}) {
-  const shared =
-    threads &&
-    globalThis.crossOriginIsolated === true &&
-    typeof globalThis.WorkerGlobalScope === 'function' &&
-    (globalThis.navigator?.hardwareConcurrency ?? 1) > 1;
+  const shared = threads && canShareCores();
   const { default: createSambaModule } = await (shared ? import('./wasm/samba-core-threads.js') : import('./wasm/samba-core.js'));
   const module = await createSambaModule(wasmBinary ? { wasmBinary } : {});
   return new Solver(module);

@@ -10,7 +10,11 @@
 // answered {ok: false, message, restarted: true} (cancelled: true when cancelled) and the waiting
 // one goes to the new worker.
 
-const startWorker = () => new Worker(new URL('./worker.js', import.meta.url), { type: 'module' });
+import { THREADED_WORKER_NAME } from './samba.js';
+
+// threads: the worker that shares a large computation's passes among the cores (samba.js).
+const startWorker = (threads) =>
+  new Worker(new URL('./worker.js', import.meta.url), { type: 'module', ...(threads ? { name: THREADED_WORKER_NAME } : {}) });
 
 // How long a computation may go without reporting a pass before it is taken to hang.
 export const SILENCE_BUDGET_MS = 30000;
@@ -19,8 +23,8 @@ export class SolverClient {
   // onAnswer(answer): an answer (see worker.js) with {current, context}. Options: onProgress({id,
   // pass, error, current, context}) while a SAMBA computation runs; createWorker makes the worker
   // (something with postMessage, terminate, onmessage and onerror), the solver's worker.js unless
-  // another is given; budgetMs as above.
-  constructor(onAnswer, { onProgress = () => {}, createWorker = startWorker, budgetMs = SILENCE_BUDGET_MS } = {}) {
+  // another is given, with threads (see startWorker) when `threads`; budgetMs as above.
+  constructor(onAnswer, { onProgress = () => {}, threads = false, createWorker = () => startWorker(threads), budgetMs = SILENCE_BUDGET_MS } = {}) {
     this.onAnswer = onAnswer;
     this.onProgress = onProgress;
     this.createWorker = createWorker;

@@ -49,7 +49,7 @@ export class Solving {
     this.lastPass = null; // {pass, error} of the newest progress heard
     const onProgress = (progress) => this.progressed(progress);
     this.first = new SolverClient((answer) => this.answered(answer, false), { onProgress });
-    this.full = new SolverClient((answer) => this.answered(answer, true), { onProgress });
+    this.full = new SolverClient((answer) => this.answered(answer, true), { onProgress, threads: true });
     editor.listen(({ choreography, gesture, committed }) => {
       if (choreography && editor.choreography !== this.requested) this.request({ gesture });
       // A gesture's end commits the piece it last showed: compute it to the end now.

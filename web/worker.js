@@ -17,14 +17,30 @@
 // long. And {id, assign: {choreography, kept}}: answers {id, ok: true, choreography, travelBefore,
 // travelAfter} (samba.js's assign) or {id, ok: false, message}.
 //
+// The worker named THREADED_WORKER_NAME loads the module with threads where the page allows it
+// (samba.js createSolver); the others the module without.
+//
 // For the browser tests a request may carry `fault`, which makes this worker fail as a real one
 // can: 'throw' (an error escapes the worker), 'hang' (it never answers), 'memory' (the module's
 // memory is taken until it can grow no more, then the solve runs in what is left).
-import { OutOfMemoryError, SambaError, createSolver } from './samba.js';
+import { OutOfMemoryError, SambaError, THREADED_WORKER_NAME, canShareCores, createSolver } from './samba.js';
 
 const PROGRESS_MS = 100;
 
-const solverReady = createSolver({ threads: true });
+// Every request but a solve, and this worker's first solve, go to the module without threads: it
+// is ready soonest, so that the page's first drawing never waits for a pool of threads to start
+// (docs/benchmarks.md, "On the cores of a cross-origin isolated page"). The worker named
+// THREADED_WORKER_NAME starts the module with threads, where the page allows it, once its first
+// answer is sent, and solves with it from then on: the same bits, a large piece on every core.
+const solverReady = createSolver();
+let everyCore = null;
+
+const solverForSolving = () => everyCore ?? solverReady;
+
+function startEveryCore() {
+  if (everyCore !== null || self.name !== THREADED_WORKER_NAME || !canShareCores()) return;
+  everyCore = createSolver({ threads: true }).catch(() => solverReady);
+}
 
 const FAULTS = {
   throw() {
@@ -36,13 +52,13 @@ const FAULTS = {
 };
 
 async function takeAllMemory() {
-  const { module } = await solverReady;
+  const { module } = await solverForSolving();
   for (let size = 64 * 1024 * 1024; size >= 8; size /= 2) while (module._malloc(size) !== 0);
 }
 
 async function solve(id, choreography) {
   try {
-    const solver = await solverReady;
+    const solver = await solverForSolving();
     const began = performance.now();
     let told = began;
     const result = solver.solveFlat(choreography, (pass, error) => {
@@ -61,6 +77,7 @@ async function solve(id, choreography) {
     const message = known ? error.message : `the solver failed: ${error?.message ?? error}`;
     self.postMessage({ id, ok: false, message, restart: !known || error instanceof OutOfMemoryError });
   }
+  startEveryCore();
 }
 
 async function validate(id, text) {

@@ -257,7 +257,8 @@ test('the convergence plot shows the error per pass, the passes and the time', (
     const computed = await result(page);
     assert.ok(computed.history.length === computed.passes && computed.passes > 1);
     const stats = await page.textContent('#stats');
-    assert.match(stats, new RegExp(`^${computed.passes} passes · error [0-9.e+-]+ · [0-9.]+ ms$`));
+    // "on 2 threads" where the passes were shared (threads.test.mjs).
+    assert.match(stats, new RegExp(`^${computed.passes} passes · error [0-9.e+-]+ · [0-9.]+ ms( on \\d threads)?$`));
     const inked = await page.evaluate(() => {
       const canvas = document.getElementById('convergence');
       const data = canvas.getContext('2d').getImageData(0, 0, canvas.width, canvas.height).data;

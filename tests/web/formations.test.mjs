@@ -328,7 +328,8 @@ test('the example of three formations: a line, a circle at t = 0.5, a V', () =>
     assert.ok(start.every(([, y]) => y === start[0][1]), 'a line');
     const center = formations[0].at.reduce(([sx, sy], [x, y]) => [sx + x / n, sy + y / n], [0, 0]);
     const radii = formations[0].at.map(([x, y]) => Math.hypot(x - center[0], y - center[1]));
-    assert.ok(radii.every((r) => close(r, radii[0], 1e-9)), 'a circle');
+    // Its places are kept to a millionth of a unit (state.js engineNeutral).
+    assert.ok(radii.every((r) => close(r, radii[0], 2e-6)), 'a circle');
     const apex = end[(n - 1) / 2];
     assert.ok(end.every(([, y]) => y <= apex[1]), 'a V with its point lowest');
     assert.ok(await placeAt(page, 0, 0.25));

@@ -98,7 +98,8 @@ test('New makes a blank piece of the chosen size and arrangements; Undo brings t
     assert.ok(piece.start.every(([, y]) => y === piece.start[0][1]), 'a line at the start');
     const center = [0, 1].map((axis) => piece.end.reduce((sum, point) => sum + point[axis], 0) / 6);
     const radii = piece.end.map(([x, y]) => Math.hypot(x - center[0], y - center[1]));
-    assert.ok(radii.every((r) => close(r, radii[0], 1e-9)), 'a circle at the end');
+    // Its places are kept to a millionth of a unit (state.js engineNeutral).
+    assert.ok(radii.every((r) => close(r, radii[0], 2e-6)), 'a circle at the end');
     assert.deepEqual(piece.dancers, Array.from({ length: 6 }, () => ({ name: '', color: '' })));
     assert.equal(await page.textContent('#piece'), 'New piece');
     assert.match(await statusText(page), /New piece: 6 dancers from a line to a circle/);

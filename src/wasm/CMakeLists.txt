@@ -30,7 +30,8 @@ set_target_properties(samba_wasm PROPERTIES
 # elsewhere, with the same bits (parallel.h). The core is built again for it: code that shares its
 # memory is compiled with atomics. PTHREAD_POOL_SIZE: the threads a solve may use besides its own,
 # started with the module (parallel.h kMostWebThreads); STRICT=2: a thread asked beyond them fails
-# instead of waiting for ever.
+# instead of waiting for ever. Emscripten warns that a growing shared memory slows the JS that reads
+# it: the bindings read and write it a few times a solve (the text in, the frames out).
 add_library(samba_core_threads STATIC ${SAMBA_CORE_SOURCES})
 target_include_directories(samba_core_threads PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/.. ${CMAKE_CURRENT_SOURCE_DIR}/../core)
 target_link_libraries(samba_core_threads PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)

@@ -42,11 +42,14 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)
 
 file(GLOB SAMBA_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/core/*.cpp)
-add_library(samba_core STATIC ${SAMBA_CORE_SOURCES})
-target_include_directories(samba_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src
-                                             ${CMAKE_CURRENT_SOURCE_DIR}/src/core)
-target_link_libraries(samba_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
-target_compile_options(samba_core PRIVATE -Wall -Wextra)
+# The core as a static library (the WebAssembly build makes a second one, with threads).
+function(add_samba_core name)
+  add_library(${name} STATIC ${SAMBA_CORE_SOURCES})
+  target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/src/core)
+  target_link_libraries(${name} PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
+  target_compile_options(${name} PRIVATE -Wall -Wextra)
+endfunction()
+add_samba_core(samba_core)
 if(NOT EMSCRIPTEN)
   # The passes share their frames and paths among threads (parallel.h).
   find_package(Threads REQUIRED)

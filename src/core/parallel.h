@@ -11,9 +11,10 @@
 // for any number of threads. The threads wait for the
 // next loop spinning for a while before they sleep: a solve's passes call two loops a few hundred
 // microseconds apart, and waking a sleeping thread costs tens of microseconds.
-// threadsToUse(0) is the machine's cores (in WebAssembly at most kMostWebThreads); threadsFor(asked, samples) is the threads of a solve over
-// that many samples (dancers x frames): `asked` when given, else one below kThreadedSamples (a pass
-// then takes less than handing a chunk to another thread costs), else the machine's cores.
+// threadsToUse(0) is the machine's cores (in WebAssembly at most kMostWebThreads);
+// threadsFor(asked, samples) is the threads of a solve over that many samples (dancers x frames):
+// `asked` when given, else one below kThreadedSamples (a pass then takes less than handing a chunk
+// to another thread costs), else the machine's cores.
 #pragma once
 
 #include <algorithm>
@@ -26,11 +27,13 @@
 
 namespace samba {
 
+#if defined(__EMSCRIPTEN_PTHREADS__)
 // A WebAssembly build with threads starts its pool of threads with the module, one fewer than the
-// cores and at most kMostWebThreads - 1 (src/wasm/CMakeLists.txt, PTHREAD_POOL_SIZE): a thread
-// started later would begin only once the solve had returned to the browser's event loop, so a
-// solve uses no more. Measured on two cores only (docs/benchmarks.md).
-constexpr int kMostWebThreads = 4;
+// cores and at most kMostWebThreads - 1 (src/wasm/CMakeLists.txt sets both, PTHREAD_POOL_SIZE): a
+// thread started later would begin only once the solve had returned to the browser's event loop, so
+// a solve uses no more. Measured on two cores only (docs/benchmarks.md).
+constexpr int kMostWebThreads = SAMBA_MOST_WEB_THREADS;
+#endif
 
 inline int threadsToUse(int asked) {
 #if defined(__EMSCRIPTEN__) && !defined(__EMSCRIPTEN_PTHREADS__)

@@ -39,10 +39,6 @@ export class OutOfMemoryError extends SambaError {
   }
 }
 
-// threads: load the module whose passes share the cores (samba-core-threads.js) where it can run:
-// in a worker (a page's own thread may not wait for the others) of a cross-origin isolated page (its
-// memory is shared) on more than one core. Elsewhere, and in Node, the module without threads: the
-// same bits on one thread. solver.threads tells how many a large solve uses.
 // The name of a solver worker (web/worker.js) that loads the module with threads where it can: the
 // page's one for whole computations. Its others (first passes, reading files) run on one thread
 // each, so that only one of them starts the module's pool of threads.
@@ -54,6 +50,10 @@ export const canShareCores = () =>
   typeof globalThis.WorkerGlobalScope === 'function' &&
   (globalThis.navigator?.hardwareConcurrency ?? 1) > 1;
 
+// threads: load the module whose passes share the cores (samba-core-threads.js) where it can run:
+// in a worker (a page's own thread may not wait for the others) of a cross-origin isolated page (its
+// memory is shared) on more than one core. Elsewhere, and in Node, the module without threads: the
+// same bits on one thread. solver.threads tells how many a large solve uses.
 export async function createSolver({ wasmBinary, threads = false } = {}) {
   const shared = threads && canShareCores();
   const { default: createSambaModule } = await (shared ? import('./wasm/samba-core-threads.js') : import('./wasm/samba-core.js'));
@@ -126,8 +126,8 @@ class Solver {
   // non-finite, so no NaN reaches a drawing; OutOfMemoryError when the module's memory ran out.
   // threads: how many share the passes (at most solver.threads; 0 or none: as the core chooses).
   solveFlat(choreography, onPass, { threads = 0 } = {}) {
-    // As JSON text, so that the core's one reader checks it, with the messages samba-choreo gives.
     if (!Number.isInteger(threads) || threads < 0) throw new SambaError('threads: must be a whole number, 0 or more');
+    // As JSON text, so that the core's one reader checks it, with the messages samba-choreo gives.
     const text = JSON.stringify(choreography);
     let answer;
     try {

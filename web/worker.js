@@ -4,10 +4,10 @@
 // error, history, milliseconds, threads, memoryBytes} (frames, times and history as transferred
 // Float64Arrays) or {id, ok: false, message, restart?}. restart: the module is not fit for another
 // solve (its memory ran out and stays grown, or it trapped): the page terminates this worker and
-// starts a fresh one (solver-client.js). threads: how many shared the passes (more than one only for a
-// large dance where the page is cross-origin isolated, samba.js). memoryBytes: the module's memory after the solve;
-// liveHandles: the JS values the module holds (Embind's handles), which must not grow from solve to
-// solve (tests/web/leaks.test.mjs).
+// starts a fresh one (solver-client.js). threads: how many shared the passes (more than one only
+// for a large dance where the page is cross-origin isolated, see solverReady below). memoryBytes:
+// the module's memory after the solve; liveHandles: the JS values the module holds (Embind's
+// handles), which must not grow from solve to solve (tests/web/leaks.test.mjs).
 //
 // Also receives {id, validate: text} (the text of a link or a file): answers {id, ok: true,
 // choreography, cost} (samba.js's validate, without the stage, timing and limits the text did not
@@ -16,9 +16,6 @@
 // true, checks, totals} (see check below) or {id, ok: false, message}; checking a crowd takes as
 // long. And {id, assign: {choreography, kept}}: answers {id, ok: true, choreography, travelBefore,
 // travelAfter} (samba.js's assign) or {id, ok: false, message}.
-//
-// The worker named THREADED_WORKER_NAME loads the module with threads where the page allows it
-// (samba.js createSolver); the others the module without.
 //
 // For the browser tests a request may carry `fault`, which makes this worker fail as a real one
 // can: 'throw' (an error escapes the worker), 'hang' (it never answers), 'memory' (the module's

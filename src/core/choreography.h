@@ -113,7 +113,7 @@ struct Result {
   int passes = 0;
   double error = 0;
   std::vector<double> history;    // steadiness error after each pass
-  int threads = 1;                 // how many threads shared the passes (the bits do not depend on it)
+  int threads = 1;                 // how many threads shared the passes (the bits are the same)
 };
 
 }  // namespace samba

@@ -66,7 +66,8 @@ class NeighbourGrid {
   // Calls visit(s) for every slot s (an index into dancers_ and places_) of the 3 x 3 cells about p.
   template <class Visit>
   void forEachNear(const Point& p, Visit visit) const;
-  // Writes the first count (dancer, weight) pairs of kept_, sorted by dancer and without repeats, to out.
+  // Writes the first count (dancer, weight) pairs of kept_, sorted by dancer and without repeats,
+  // to out.
   void writeKept(int count, Neighbours& out) const;
 
   const Formation* formation_ = nullptr;

@@ -217,45 +217,82 @@ double largestShift(const samba::Result& a, const samba::Result& b, int except =
   return worst;
 }
 
-// For each drag family and solver: 19 drags of dancer 0's end by (0.5, 0.25), how many of them
+// What 19 drags of dancer 0's end by (0.5, 0.25) do to a family with a solver: how many of them
 // moved another dancer's path by more than ten times the drag and the largest such move; the
 // farthest sample outside the box of the held places; the largest move of a sample when the
 // tolerance is 100 times tighter (in units of the stage's size); the most passes a solve took.
-int runDragBench() {
+struct DragMeasure {
+  int jumps = 0, passes = 0;
+  double largest = 0, outside = 0, converged = 0;
+};
+
+DragMeasure measureDrags(samba::Choreography c) {
   const samba::Point drag(0.5, 0.25);
+  DragMeasure m;
+  samba::Result previous = samba::steady(c);
+  samba::Choreography tighter = c;
+  tighter.settings.tolerance /= 100;
+  m.converged = largestShift(previous, samba::steady(tighter)) / samba::stageSize(c.start, c.end);
+  m.passes = previous.passes;
+  m.outside = outsideHeldBox(c, previous.frames);
+  for (int k = 0; k < 19; ++k) {
+    c.end[0] += drag;
+    const samba::Result next = samba::steady(c);
+    const double moved = largestShift(previous, next, 0);
+    m.jumps += moved > 10 * drag.norm();
+    m.largest = std::max(m.largest, moved);
+    m.outside = std::max(m.outside, outsideHeldBox(c, next.frames));
+    m.passes = std::max(m.passes, next.passes);
+    previous = next;
+  }
+  return m;
+}
+
+int writeDragLine(const std::string& family, const char* solver, const DragMeasure& m) {
+  const nlohmann::ordered_json line = {{"family", family},
+                                       {"solver", solver},
+                                       {"jumps", m.jumps},
+                                       {"largestMove", rounded(m.largest, 100)},
+                                       {"outsideBox", rounded(m.outside, 1e3)},
+                                       {"tighterMove", rounded(m.converged, 1e6)},
+                                       {"mostPasses", m.passes}};
+  return writeOutput(line.dump());
+}
+
+// Each drag family (samples.h) with both solvers.
+int runDragBench() {
   for (const samba::NamedChoreography& family : samba::dragFamilies()) {
     for (samba::Solver solver : {samba::Solver::Steady, samba::Solver::Paper}) {
       samba::Choreography c = family.choreography;
       c.settings.solver = solver;
-      samba::Result previous = samba::steady(c);
-      samba::Choreography tighter = c;
-      tighter.settings.tolerance /= 100;
-      const double size = samba::stageSize(c.start, c.end);
-      const double converged = largestShift(previous, samba::steady(tighter)) / size;
-      int jumps = 0, passes = previous.passes;
-      double largest = 0, outside = outsideHeldBox(c, previous.frames);
-      for (int k = 0; k < 19; ++k) {
-        c.end[0] += drag;
-        const samba::Result next = samba::steady(c);
-        const double moved = largestShift(previous, next, 0);
-        jumps += moved > 10 * drag.norm();
-        largest = std::max(largest, moved);
-        outside = std::max(outside, outsideHeldBox(c, next.frames));
-        passes = std::max(passes, next.passes);
-        previous = next;
-      }
-      nlohmann::ordered_json line = {{"family", family.name},
-                                     {"solver", solver == samba::Solver::Paper ? "paper" : "steady"},
-                                     {"jumps", jumps},
-                                     {"largestMove", rounded(largest, 100)},
-                                     {"outsideBox", rounded(outside, 1e3)},
-                                     {"tighterMove", rounded(converged, 1e6)},
-                                     {"mostPasses", passes}};
-      int written = writeOutput(line.dump());
+      const int written = writeDragLine(family.name, solver == samba::Solver::Paper ? "paper" : "steady", measureDrags(c));
       if (written != 0) return written;
     }
   }
   return 0;
+}
+
+// The drag variants of seeds 1..seeds (samples.h) with the default solver, a line each, then how
+// many of them broke a promise of the drag families: more than one jump, a sample more than a
+// quarter of the held box's diagonal outside it, a move of more than 1% of the size under a 100
+// times tighter tolerance, a solve at the pass cap.
+int runDragVariantsBench(int seeds) {
+  int families = 0, jumpy = 0, offStage = 0, unconverged = 0, capped = 0;
+  for (int seed = 1; seed <= seeds; ++seed) {
+    for (const samba::NamedChoreography& family : samba::dragVariants(seed)) {
+      const DragMeasure m = measureDrags(family.choreography);
+      ++families;
+      jumpy += m.jumps > 1;
+      offStage += m.outside > 0.25;
+      unconverged += m.converged > 0.01;
+      capped += m.passes >= family.choreography.settings.maxPasses;
+      const int written = writeDragLine(family.name, "steady", m);
+      if (written != 0) return written;
+    }
+  }
+  const nlohmann::ordered_json line = {{"families", families}, {"moreThanOneJump", jumpy}, {"offStage", offStage},
+                                       {"unconverged", unconverged}, {"capped", capped}};
+  return writeOutput(line.dump());
 }
 
 // The property run: `count` random dances of every kind (samples.h, randomDance), each solved with
@@ -373,6 +410,11 @@ int runBenchCommand(const std::vector<std::string>& args) {
   if (args.size() == 1 && args[0] == "assign") return runAssignBench();
   if (args.size() == 1 && args[0] == "checks") return runChecksBench();
   if (args.size() == 1 && args[0] == "drags") return runDragBench();
+  if (args.size() == 2 && args[0] == "drags") {
+    const int seeds = std::atoi(args[1].c_str());
+    if (seeds < 1 || seeds > 100000) return fail(kBadInput, "bench drags takes a count of seeds of 1..100000");
+    return runDragVariantsBench(seeds);
+  }
   if (args.size() == 1 && args[0] == "threads") return runThreadsBench();
   if ((args.size() == 1 || args.size() == 2) && args[0] == "crowds")
     return runCrowdBench(args.size() == 2 ? std::atoi(args[1].c_str()) : 0);
@@ -382,7 +424,7 @@ int runBenchCommand(const std::vector<std::string>& args) {
     return runRandomBench(count);
   }
   if (!args.empty())
-    return fail(kBadInput, "bench takes no arguments but assign, checks, formations, digest, drags, threads, random [COUNT] or crowds [THREADS]");
+    return fail(kBadInput, "bench takes no arguments but assign, checks, formations, digest, drags [SEEDS], threads, random [COUNT] or crowds [THREADS]");
   return runBench();
 }
 

@@ -67,6 +67,8 @@ Usage:
                                    expected one: a change of the solver's bits is a decision)
   samba-choreo bench drags         drag continuity, the stage and convergence on the drag families
                                    (src/samples/samples.h), the steady solver beside the paper's
+  samba-choreo bench drags S       the same, steady solver, on the families at random sizes and
+                                   offsets of seeds 1..S, then how many broke a promise
   samba-choreo bench threads       line to circle and random pairs of 10 to 100 dancers on one
                                    thread and on two by turns, median of 21 runs each
   samba-choreo bench random [N]    N random dances of every kind (default 600): pass caps, samples

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 namespace samba {
@@ -276,6 +277,45 @@ std::vector<NamedChoreography> dragFamilies() {
   families.push_back({"reversed line 12", reversedLine(12, 100)});
   families.push_back({"reversed line in place 9", reversedLine(9, 0)});
   return families;
+}
+
+std::vector<NamedChoreography> dragVariants(std::uint64_t seed) {
+  std::mt19937_64 bits(seed);
+  auto unit = [&bits] { return unitInterval(bits()); };
+  auto between = [&](int least, int most) { return least + static_cast<int>(bits() % (most - least + 1)); };
+  auto number = [](double x) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.17g", x);
+    return std::string(text);
+  };
+  std::vector<NamedChoreography> variants;
+  for (int k = 0; k < 12; ++k) {
+    const int n = between(8, 30);
+    const double lineY = 40 + 60 * unit(), cx = 150 + 100 * unit(), cy = 220 + 100 * unit(), radius = 70 + 70 * unit();
+    variants.push_back({"line of " + std::to_string(n) + " at y " + number(lineY) + " beside circle (" + number(cx) +
+                            ", " + number(cy) + ") radius " + number(radius),
+                        lineBesideCircle(n, lineY, cx, cy, radius)});
+  }
+  for (int k = 0; k < 20; ++k) {
+    const int n = between(10, 40);
+    const std::uint64_t pairSeed = bits();
+    variants.push_back({"random " + std::to_string(n) + " seed " + std::to_string(pairSeed), randomPair(n, pairSeed)});
+  }
+  for (int k = 0; k < 3; ++k) {
+    const std::uint64_t clusterSeed = bits();
+    const double gap = 300 + 300 * unit();
+    variants.push_back({"two clusters seed " + std::to_string(clusterSeed) + " gap " + number(gap), twoClusters(clusterSeed, gap)});
+  }
+  for (int k = 0; k < 3; ++k) {
+    const double angle = 0.3 + 2.8 * unit();
+    variants.push_back({"grid to grid turned by " + number(angle), gridToTurnedGrid(angle)});
+  }
+  for (int k = 0; k < 3; ++k) {
+    const int n = between(6, 16);
+    const double dy = 150 * unit();
+    variants.push_back({"reversed line " + std::to_string(n) + " moved by " + number(dy), reversedLine(n, dy)});
+  }
+  return variants;
 }
 
 Choreography crowd(int dancers, bool turned, std::uint64_t seed) {

@@ -74,6 +74,12 @@ struct NamedChoreography {
   Choreography choreography;
 };
 std::vector<NamedChoreography> dragFamilies();
+// The same kinds at sizes and offsets drawn from seed (std::mt19937_64), so that the continuity
+// measured is not that of a few chosen cases: 12 lines of 8 to 30 beside circles (line at y 40 to
+// 100, centre x 150 to 250 and y 220 to 320, radius 70 to 140), 20 random pairs of 10 to 40 dancers,
+// 3 pairs of clusters (gap 300 to 600), 3 grids turned by 0.3 to 3.1 and 3 reversed lines of 6 to
+// 16 moved by 0 to 150; each named with its parameters.
+std::vector<NamedChoreography> dragVariants(std::uint64_t seed);
 
 // The cases in the order bench prints them: for 10, 30, 100 and 300 dancers, line-circle then random.
 std::vector<BenchCase> benchCases();

@@ -142,6 +142,8 @@ TEST_CASE("bad usage exits 2 with one line") {
   checkRefused(runTool("steady a.json b.json"), "steady takes at most one FILE");
   checkRefused(runTool("steadiness a.json b.json"), "steadiness takes at most one FILE");
   checkRefused(runTool("bench 10"), "bench takes no arguments");
+  checkRefused(runTool("bench drags 0"), "bench drags takes a count of seeds of 1..100000");
+  checkRefused(runTool("bench drags many"), "bench drags takes a count of seeds of 1..100000");
 }
 
 TEST_CASE("unreadable files") {

@@ -28,6 +28,11 @@ constexpr double kMixing = 0.5;
 // drag switch kappa back and forth.
 constexpr int kStallPasses = 12;
 constexpr int kAttemptPasses = 200;
+// After a stall, the kappa returned is found to within 2^(1 / 2^kRefinements) by bisection. Over
+// 492 drag families at random sizes and offsets (`samba-choreo bench drags 12`), 5 jumped more than
+// once with no bisection, 2 with one, 1 with two, three or four; each costs an attempt more where
+// an attempt stalls (random dances: 12.8 passes on average with none, 13.9 with two, 15.1 with four).
+constexpr int kRefinements = 2;
 
 // The dot product of x and y (of the same size) in four interleaved sums added pairwise: the order
 // is fixed (Eigen's reductions sum in another order when vectorised natively than in WebAssembly),
@@ -217,6 +222,11 @@ AnchoredSolve solveAnchored(Frames& frames, double radius, double tolerance, int
   std::vector<double> frameErrors(last + 1, 0.0), largestOf(workers, 0.0);
   const double threshold = tolerance * size;
   std::vector<double> corrections;  // the largest correction of each pass of this attempt
+  // The largest kappa whose attempt stalled (0: none yet), the least whose attempt converged (0:
+  // none yet) with its solution, and how many bisections between them have run.
+  double stalledAnchor = 0, keptAnchor = 0;
+  std::vector<Formation> kept;
+  int refinements = 0;
 
   while (true) {
     std::vector<Formation>& p = frames.positions;
@@ -243,7 +253,13 @@ AnchoredSolve solveAnchored(Frames& frames, double radius, double tolerance, int
     for (int b = 1; b < last; ++b) error += frameErrors[b];
     solve.history.push_back(last > 1 ? error / (static_cast<double>(last - 1) * n) : 0);
     if (onPass) onPass(solve.passes, solve.history.back());
-    if (solve.passes >= maxPasses) break;
+    if (solve.passes >= maxPasses) {
+      if (keptAnchor > 0) {
+        p = kept;
+        solve.anchor = keptAnchor;
+      }
+      break;
+    }
 
     std::fill(largestOf.begin(), largestOf.end(), 0.0);
     pool.forEachChunk(n, [&](int begin, int end, int worker) {
@@ -264,25 +280,48 @@ AnchoredSolve solveAnchored(Frames& frames, double radius, double tolerance, int
     });
     const double largest = *std::max_element(largestOf.begin(), largestOf.end());
     ++solve.passes;
-    if (largest <= threshold) {
+    const bool converged = largest <= threshold;
+    bool stalled = false;
+    if (converged) {
       for (int b = 1; b < last; ++b)
         for (int i = 0; i < n; ++i) {
           const size_t j = 2 * (static_cast<size_t>(b) * n + i);
           p[b][i] += Point(f[j], f[j + 1]);
         }
-      break;
+      // The first kappa converges: the common case, with no attempt to compare.
+      if (stalledAnchor == 0) break;
+    } else {
+      corrections.push_back(largest);
+      const int attempt = static_cast<int>(corrections.size());
+      stalled = attempt >= kAttemptPasses;
+      if (attempt > kStallPasses) {
+        const auto lately = corrections.end() - kStallPasses;
+        stalled = stalled || *std::min_element(lately, corrections.end()) >
+                                 0.5 * *std::min_element(corrections.begin(), lately);
+      }
     }
-    corrections.push_back(largest);
-    const int attempt = static_cast<int>(corrections.size());
-    bool stalled = attempt >= kAttemptPasses;
-    if (attempt > kStallPasses) {
-      const auto lately = corrections.end() - kStallPasses;
-      stalled = stalled || *std::min_element(lately, corrections.end()) >
-                               0.5 * *std::min_element(corrections.begin(), lately);
-    }
-    if (stalled) {
+    if (converged || stalled) {
+      // The attempt has ended: double kappa until one converges, then bisect (geometrically, by
+      // square roots, which round alike everywhere) between the last that stalled and the least that
+      // converged, kRefinements times, and return the least kappa's solution.
+      if (converged) {
+        kept = p;
+        keptAnchor = solve.anchor;
+      } else {
+        stalledAnchor = solve.anchor;
+      }
+      double nextAnchor = 2 * solve.anchor;
+      if (keptAnchor > 0) {
+        if (refinements == kRefinements) {
+          if (!converged) p = kept;
+          solve.anchor = keptAnchor;
+          break;
+        }
+        ++refinements;
+        nextAnchor = std::sqrt(stalledAnchor * keptAnchor);
+      }
       corrections.clear();
-      setAnchor(2 * solve.anchor);
+      setAnchor(nextAnchor);
       p = first;
       mixing.clear();
       continue;

@@ -16,12 +16,14 @@
 // solveAnchored solves (A) by passes of a lagged iteration: each pass takes the factors G at the
 // current choreography and solves the linear system of (A) per dancer exactly (a banded LU solve
 // over its path), mixed with the previous passes' corrections (Anderson
-// acceleration). It stops once no sample's correction exceeds tolerance * size, after maxPasses
-// passes in all (counting the first pass), or, where the iteration does not settle (12 passes that
-// do not halve the largest correction, or 200 passes), starts again from the first pass with kappa
-// doubled: the result is then the solution with the weakest pull of kappa * 2^k that the passes
-// reach. frames.positions holds the result; history[p] the paper's steadiness error
-// (steadiness.h) after pass p + 1, the first pass's first.
+// acceleration). It stops once no sample's correction exceeds tolerance * size, or after maxPasses
+// passes in all (counting the first pass). Where the iteration does not settle (12 passes that do
+// not halve the largest correction, or 200 passes) it starts again from the first pass with kappa
+// doubled until an attempt converges, then bisects kappa between the last that stalled and the
+// least that converged, twice: the result is then the solution with the weakest pull, to within
+// 2^(1/4), that the passes reach from the first pass. frames.positions holds the result;
+// history[p] the paper's steadiness error (steadiness.h) after pass p + 1 of all attempts, the first
+// pass's first.
 #pragma once
 
 #include "frames.h"

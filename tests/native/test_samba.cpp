@@ -188,26 +188,46 @@ TEST_CASE("a rotated, translated and scaled input gives the same transform of th
   }
 }
 
-TEST_CASE("dragging one end moves the others continuously") {
-  // 19 drags of dancer 0's end by (0.5, 0.25): in at most one of them (a switch of the way round)
-  // does another dancer's path move by more than ten times the drag.
+namespace {
+
+// Over 19 drags of dancer 0's end by (0.5, 0.25): in how many another dancer's path moved by more
+// than ten times the drag.
+int jumpsUnderDrags(Choreography c) {
   const Point drag(0.5, 0.25);
+  Result previous = steady(c);
+  int jumps = 0;
+  for (int k = 0; k < 19; ++k) {
+    c.end[0] += drag;
+    const Result next = steady(c);
+    if (largestDistance(previous.frames, next.frames, 0) > 10 * drag.norm()) ++jumps;
+    previous = next;
+  }
+  return jumps;
+}
+
+}  // namespace
+
+TEST_CASE("dragging one end moves the others continuously") {
+  // In at most one of the drags (a switch of the way round).
   for (const NamedChoreography& family : dragFamilies()) {
-    Choreography c = family.choreography;
-    Result previous = steady(c);
-    int jumps = 0;
-    double largest = 0;
-    for (int k = 0; k < 19; ++k) {
-      c.end[0] += drag;
-      const Result next = steady(c);
-      const double moved = largestDistance(previous.frames, next.frames, 0);
-      largest = std::max(largest, moved);
-      if (moved > 10 * drag.norm()) ++jumps;
-      previous = next;
-    }
     CAPTURE(family.name);
-    CAPTURE(largest);
-    CHECK(jumps <= 1);
+    CHECK(jumpsUnderDrags(family.choreography) <= 1);
+  }
+}
+
+TEST_CASE("dragging, on the stage and converged: the drag families at random sizes and offsets") {
+  // Seed 9 of dragVariants: while kappa was only doubled after a stall (no bisection, anchored.cpp),
+  // a line of 8 beside its circle there jumped on 4 of the drags, by up to 14 units.
+  for (const NamedChoreography& family : dragVariants(9)) {
+    const Choreography& c = family.choreography;
+    const Result r = steady(c);
+    Choreography tighter = c;
+    tighter.settings.tolerance /= 100;
+    CAPTURE(family.name);
+    CHECK(jumpsUnderDrags(c) <= 1);
+    CHECK(outsideHeldBox(c, r.frames) <= 0.25);
+    CHECK(r.passes < c.settings.maxPasses);
+    CHECK(largestDistance(r.frames, steady(tighter).frames) <= 0.01 * heldBox(c).diagonal());
   }
 }
 

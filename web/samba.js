@@ -99,9 +99,11 @@ class Solver {
     return { choreography: JSON.parse(answer.json), cost: answer.cost };
   }
 
-  // The size of the module's WebAssembly memory in bytes (it grows, never shrinks).
+  // The size of the module's WebAssembly memory in bytes (it grows, never shrinks). The module with
+  // threads exports its memory: a pool thread may grow it, and the length of this thread's view of a
+  // shared buffer stays as it was until Emscripten's glue next refreshes the views.
   get memoryBytes() {
-    return this.module.HEAPU8.buffer.byteLength;
+    return (this.module.wasmMemory ?? this.module.HEAPU8).buffer.byteLength;
   }
 
   // The choreography with the places of its end and of every key formation given to the dancers so

@@ -33,8 +33,8 @@ constexpr int kAttemptPasses = 200;
 // or not: only kAttemptPasses ends it. Without this, a finer tolerance kept an attempt going until
 // the stall test fired, and kappa, so the dance, depended on the tolerance: randomDance(10750)
 // moved by 3.5% of its size under a 100 times finer one (kappa 800, then 1600). Over 20,000 random
-// dances no other figure of `bench random` changed but the most passes of one (242 to 322); 1e-4
-// let a few attempts creep to kAttemptPasses.
+// dances (`bench random 20000`) that dance was the one unconverged, and the only other figure that
+// changed is the most passes of one (242 to 322); 1e-4 let a few attempts creep to kAttemptPasses.
 constexpr double kConverging = 1e-5;
 // After a stall, the kappa returned is found to within 2^(1 / 2^kRefinements) by bisection. Over
 // 492 drag families at random sizes and offsets (`samba-choreo bench drags 12`), 5 jumped more than

@@ -31,6 +31,10 @@ void listNeighbours(const int* order, int count, int i, Weight weightOf, Neighbo
 // Cells at least this many times r wide: a pair closer than r then lies in neighbouring cells even
 // after the rounding of (x - origin) / cell.
 constexpr double kCellMargin = 1 + 1e-9;
+// Cell coordinates are clamped to this (2^62) before they become integers: far beyond any offset on
+// a valid stage over the least radius (2e7 / 1e-6 = 2e13), so only a dancer thrown more than 4.6e18
+// radii from the first is clamped (with any others as far, into one row or column).
+constexpr double kFarthestCell = 4611686018427387904.0;
 
 // FormationNeighbours weighs every dancer where the grid's queries would weigh at least 1 / kAllFactor
 // of all the pairs: sorting those kept costs about as much as weighing them (by instruction counts,
@@ -63,19 +67,32 @@ void NeighbourGrid::build(const Formation& formation, double radius) {
     low = low.cwiseMin(p);
     high = high.cwiseMax(p);
   }
-  // At most about 4 n cells: wider cells where the radius is small against the formation.
-  const double extent = std::max(high.x() - low.x(), high.y() - low.y());
+  cell_ = radius * kCellMargin;
+  // Cells r wide in rows over the formation's box while they are at most about 4 n; else (a stage
+  // many radii across for its dancers, or a few dancers far out) hashed into 2 n to 4 n buckets.
   const double cellsAcross = 2 * std::ceil(std::sqrt(static_cast<double>(n)));
-  cell_ = std::max(radius * kCellMargin, extent / cellsAcross);
-  origin_ = low;
-  columns_ = static_cast<int>((high.x() - low.x()) / cell_) + 1;
-  rows_ = static_cast<int>((high.y() - low.y()) / cell_) + 1;
-  cellStart_.assign(static_cast<size_t>(columns_) * rows_ + 1, 0);
+  const double columns = std::floor((high.x() - low.x()) / cell_) + 1;
+  const double rows = std::floor((high.y() - low.y()) / cell_) + 1;
+  hashed_ = columns * rows > cellsAcross * cellsAcross;
+  // Rows start at the box's corner; hashed cells about the first dancer, so that one dancer far out
+  // does not move the others' cells out to the clamp.
+  origin_ = hashed_ ? formation[0] : low;
+  size_t buckets = 1;
+  if (hashed_) {
+    while (buckets < 2 * static_cast<size_t>(n)) buckets *= 2;
+    bucketMask_ = buckets - 1;
+    columns_ = rows_ = 0;
+  } else {
+    columns_ = static_cast<int>(columns);
+    rows_ = static_cast<int>(rows);
+    buckets = static_cast<size_t>(columns_) * rows_;
+  }
+  cellStart_.assign(buckets + 1, 0);
   dancers_.resize(n);
   auto cellOf = [&](const Point& p) {
-    const int column = std::min(columns_ - 1, static_cast<int>((p.x() - origin_.x()) / cell_));
-    const int row = std::min(rows_ - 1, static_cast<int>((p.y() - origin_.y()) / cell_));
-    return row * columns_ + column;
+    const std::int64_t column = cellIndex(p.x() - origin_.x()), row = cellIndex(p.y() - origin_.y());
+    if (hashed_) return bucketOf(column, row);
+    return static_cast<int>(std::min<std::int64_t>(rows_ - 1, row) * columns_ + std::min<std::int64_t>(columns_ - 1, column));
   };
   for (const Point& p : formation) ++cellStart_[cellOf(p) + 1];
   for (size_t cell = 1; cell < cellStart_.size(); ++cell) cellStart_[cell] += cellStart_[cell - 1];
@@ -92,14 +109,41 @@ void NeighbourGrid::build(const Formation& formation, double radius) {
   }
 }
 
+std::int64_t NeighbourGrid::cellIndex(double offset) const {
+  // Clamped far out (kFarthestCell either way): clamping keeps the cells of a pair within r adjacent,
+  // and the cast (and a neighbouring cell's index) defined.
+  return static_cast<std::int64_t>(std::floor(std::clamp(offset / cell_, -kFarthestCell, kFarthestCell)));
+}
+
+int NeighbourGrid::bucketOf(std::int64_t column, std::int64_t row) const {
+  // Integer arithmetic modulo 2^64 (the same on every platform); multipliers from the golden ratio
+  // and a prime, the high bits folded in.
+  std::uint64_t h = static_cast<std::uint64_t>(column) * 0x9E3779B97F4A7C15ull +
+                    static_cast<std::uint64_t>(row) * 0xC2B2AE3D27D4EB4Full;
+  h ^= h >> 31;
+  return static_cast<int>(h & bucketMask_);
+}
+
 template <class Visit>
 void NeighbourGrid::forEachNear(const Point& p, Visit visit) const {
-  const int column = static_cast<int>((p.x() - origin_.x()) / cell_);
-  const int row = static_cast<int>((p.y() - origin_.y()) / cell_);
-  for (int r = std::max(0, row - 1); r <= std::min(rows_ - 1, row + 1); ++r) {
+  const std::int64_t column = cellIndex(p.x() - origin_.x()), row = cellIndex(p.y() - origin_.y());
+  if (hashed_) {
+    // The 3 x 3 cells' buckets, each visited once (two cells may share one).
+    int buckets[9], count = 0;
+    for (std::int64_t r = row - 1; r <= row + 1; ++r)
+      for (std::int64_t c = column - 1; c <= column + 1; ++c) {
+        const int bucket = bucketOf(c, r);
+        if (std::find(buckets, buckets + count, bucket) == buckets + count) buckets[count++] = bucket;
+      }
+    for (int b = 0; b < count; ++b)
+      for (int s = cellStart_[buckets[b]]; s < cellStart_[buckets[b] + 1]; ++s) visit(s);
+    return;
+  }
+  const int atRow = static_cast<int>(row), atColumn = static_cast<int>(column);
+  for (int r = std::max(0, atRow - 1); r <= std::min(rows_ - 1, atRow + 1); ++r) {
     // The three cells of a row are adjacent slots.
-    const int first = r * columns_ + std::max(0, column - 1);
-    const int last = r * columns_ + std::min(columns_ - 1, column + 1);
+    const int first = r * columns_ + std::max(0, atColumn - 1);
+    const int last = r * columns_ + std::min(columns_ - 1, atColumn + 1);
     for (int s = cellStart_[first]; s < cellStart_[last + 1]; ++s) visit(s);
   }
 }
@@ -153,8 +197,17 @@ void FormationNeighbours::build(const Formation& formation, double radius) {
   radius_ = radius;
   const int n = static_cast<int>(formation.size());
   grid_.build(formation, radius);
-  // The dancers the grid's queries would weigh: each cell's dancers, each weighing its 3 x 3 cells'.
+  // The dancers the grid's queries would weigh: each cell's dancers, each weighing its 3 x 3 cells'
+  // (in hashed buckets, counted query by query).
   double weighed = 0;
+  if (grid_.hashed_) {
+    // A query weighs at most 9 buckets' dancers: where that bound is already too few, no count.
+    int fullest = 0;
+    for (size_t b = 0; b + 1 < grid_.cellStart_.size(); ++b)
+      fullest = std::max(fullest, grid_.cellStart_[b + 1] - grid_.cellStart_[b]);
+    if (static_cast<double>(n) * n <= kAllFactor * 9.0 * n * fullest)
+      for (int i = 0; i < n; ++i) grid_.forEachNear(formation[i], [&](int) { ++weighed; });
+  }
   for (int row = 0; row < grid_.rows_; ++row)
     for (int column = 0; column < grid_.columns_; ++column) {
       const int cell = row * grid_.columns_ + column;

@@ -4,12 +4,16 @@
 // A Neighbours list holds neighbour[j] with weight weight[j] > 0 for j < count, in increasing dancer
 // order, the dancer itself left out; its storage is reused, so a frame's fits allocate nothing after
 // the first. findNeighbours weighs every dancer (n per query: the reference). NeighbourGrid sorts a
-// formation's dancers into a uniform grid of cells at least r wide, so a query looks at the 3 x 3
-// cells about the dancer: the same neighbours, with the same weights in the same order (so the fits
-// sum the same terms in the same order: the same bits), in time proportional to the neighbours. It
-// weighs the cells' dancers from a copy of their places in cell order (memory read in sequence) and
-// sorts only those kept into dancer order. build reuses the grid's storage. Averaged weights (SAMBA's first pass) are those of two
-// formations, (w_a + w_c) / 2, over the dancers within the radius in either.
+// formation's dancers into cells r wide, in rows over the formation's box where that takes at most
+// about 4 n cells, else hashed into 2 n to 4 n buckets: a stage many radii across for its dancers,
+// or a few dancers thrown far out by a wandering pass (cells widened to fit the box instead were up
+// to 5.8 radii wide in the random crowd of 10,000, so its queries weighed up to 34 times the
+// dancers). A query looks at the 3 x 3 cells about the dancer: the same neighbours, with the same
+// weights in the same order (so the fits sum the same terms in the same order: the same bits), in
+// time proportional to the neighbours. It weighs the cells' dancers from a copy of their places in
+// cell order (memory read in sequence) and sorts only those kept into dancer order. build reuses
+// the grid's storage. Averaged weights (SAMBA's first pass) are those of two formations,
+// (w_a + w_c) / 2, over the dancers within the radius in either.
 // FormationNeighbours answers every dancer's query of one formation, for fits that take them all:
 // where the grid's 3 x 3 cells would weigh at least half of all the pairs (a stage a few radii
 // across), it weighs every dancer in dancer order as findNeighbours does, with no sort of those
@@ -66,6 +70,9 @@ class NeighbourGrid {
   // Calls visit(s) for every slot s (an index into dancers_ and places_) of the 3 x 3 cells about p.
   template <class Visit>
   void forEachNear(const Point& p, Visit visit) const;
+  // The cell of a coordinate offset from the origin, and the bucket of a cell (hashed_ grids).
+  std::int64_t cellIndex(double offset) const;
+  int bucketOf(std::int64_t column, std::int64_t row) const;
   // Writes the first count (dancer, weight) pairs of kept_, sorted by dancer and without repeats,
   // to out.
   void writeKept(int count, Neighbours& out) const;
@@ -73,7 +80,9 @@ class NeighbourGrid {
   const Formation* formation_ = nullptr;
   double radiusSquared_ = 0, inverseRadiusSquared_ = 0, cell_ = 1;
   Point origin_ = Point::Zero();
-  int columns_ = 1, rows_ = 1;
+  int columns_ = 1, rows_ = 1;  // of a grid in rows (0 when hashed_)
+  bool hashed_ = false;
+  std::uint64_t bucketMask_ = 0;
   std::vector<int> cellStart_, dancers_;
   std::vector<Point> places_;  // places_[s] = formation[dancers_[s]]
   std::vector<int> next_;      // build's counting sort

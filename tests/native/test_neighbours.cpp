@@ -65,6 +65,14 @@ TEST_CASE("the grid and a formation's queries find what the brute-force search f
       a[1] = a[0] + Point(radius, 0);
       a[2] = a[0];
     }
+    // A few dancers thrown far out, as a wandering pass can (the grid then hashes its cells): a pair
+    // within the radius of each other, and two on one spot beyond the cells' clamp.
+    if (trial % 4 == 1 && n > 6) {
+      a[3] = Point(1e8, 5);
+      a[4] = Point(1e8 + 100, 5);
+      a[5] = a[6] = Point(1e21, -1e21);
+      c[5] = Point(-3e15, 0);
+    }
     grid.build(a, radius);
     other.build(c, radius);
     formation.build(a, radius);

@@ -77,6 +77,11 @@ const agreementCases = {
   },
   // A stage ten radii across: the fits query the neighbour grid, not every dancer (neighbours.h).
   'a crowd of 250 on the neighbour grid, shrunk and turned, samba': shrunkAndTurned(randomPoints(250, 23).map(([x, y]) => [2 * x, 3.3 * y])),
+  // Two groups of 40 dancers 40 radii apart: more cells over the box than 4 n, so the grid hashes them.
+  'two groups far apart on hashed cells, samba': shrunkAndTurned([
+    ...randomPoints(40, 29).map(([x, y]) => [0.75 * x, 0.75 * y]),
+    ...randomPoints(40, 31).map(([x, y]) => [6000 + 0.75 * x, 6000 + 0.75 * y]),
+  ]),
 };
 
 describe('native and WebAssembly agree bit for bit', () => {

@@ -35,6 +35,8 @@ constexpr int kAttemptPasses = 200;
 // moved by 3.5% of its size under a 100 times finer one (kappa 800, then 1600). Over 20,000 random
 // dances (`bench random 20000`) that dance was the one unconverged, and the only other figure that
 // changed is the most passes of one (242 to 322); 1e-4 let a few attempts creep to kAttemptPasses.
+// Its cost falls on the random crowds, whose last attempts come this near and then wander until
+// kAttemptPasses (crowd-random 2000: 413 passes against 237, 10,000: 740 against 311).
 constexpr double kConverging = 1e-5;
 // After a stall, the kappa returned is found to within 2^(1 / 2^kRefinements) by bisection. Over
 // 492 drag families at random sizes and offsets (`samba-choreo bench drags 12`), 5 jumped more than

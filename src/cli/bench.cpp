@@ -13,12 +13,13 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
-#include <cstdlib>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -105,8 +106,8 @@ int runThreadsBench() {
   return 0;
 }
 
-// The crowd cases (samples.h) to convergence on one thread and on `threads` (0: every core), and
-// the log-log slope of the time per pass against the dancers over the cases of each kind.
+// The crowd cases (samples.h) to convergence on one thread and on `threads` (0: every core), a line
+// each with the time per pass (docs/benchmarks.md fits the log-log slope against the dancers).
 int runCrowdBench(int threads) {
   const int many = samba::threadsToUse(threads);
   for (const samba::BenchCase& crowdCase : samba::crowdCases()) {
@@ -402,6 +403,15 @@ int runFormationBench() {
   return 0;
 }
 
+// A count given on the command line: the whole text a decimal integer in [least, most].
+std::optional<int> countArgument(const std::string& text, int least, int most) {
+  int count = 0;
+  const char* end = text.data() + text.size();
+  const auto [stop, error] = std::from_chars(text.data(), end, count);
+  if (error != std::errc() || stop != end || count < least || count > most) return std::nullopt;
+  return count;
+}
+
 }  // namespace
 
 int runBenchCommand(const std::vector<std::string>& args) {
@@ -411,17 +421,20 @@ int runBenchCommand(const std::vector<std::string>& args) {
   if (args.size() == 1 && args[0] == "checks") return runChecksBench();
   if (args.size() == 1 && args[0] == "drags") return runDragBench();
   if (args.size() == 2 && args[0] == "drags") {
-    const int seeds = std::atoi(args[1].c_str());
-    if (seeds < 1 || seeds > 100000) return fail(kBadInput, "bench drags takes a count of seeds of 1..100000");
-    return runDragVariantsBench(seeds);
+    const std::optional<int> seeds = countArgument(args[1], 1, 100000);
+    if (!seeds) return fail(kBadInput, "bench drags takes a count of seeds of 1..100000");
+    return runDragVariantsBench(*seeds);
   }
   if (args.size() == 1 && args[0] == "threads") return runThreadsBench();
-  if ((args.size() == 1 || args.size() == 2) && args[0] == "crowds")
-    return runCrowdBench(args.size() == 2 ? std::atoi(args[1].c_str()) : 0);
+  if ((args.size() == 1 || args.size() == 2) && args[0] == "crowds") {
+    const std::optional<int> threads = args.size() == 2 ? countArgument(args[1], 0, 1024) : 0;
+    if (!threads) return fail(kBadInput, "bench crowds takes a count of threads of 0..1024 (0: every core)");
+    return runCrowdBench(*threads);
+  }
   if ((args.size() == 1 || args.size() == 2) && args[0] == "random") {
-    const int count = args.size() == 2 ? std::atoi(args[1].c_str()) : 600;
-    if (count < 1 || count > 10000000) return fail(kBadInput, "bench random takes a count of 1..10000000");
-    return runRandomBench(count);
+    const std::optional<int> count = args.size() == 2 ? countArgument(args[1], 1, 10000000) : 600;
+    if (!count) return fail(kBadInput, "bench random takes a count of 1..10000000");
+    return runRandomBench(*count);
   }
   if (!args.empty())
     return fail(kBadInput, "bench takes no arguments but assign, checks, formations, digest, drags [SEEDS], threads, random [COUNT] or crowds [THREADS]");

@@ -144,6 +144,11 @@ TEST_CASE("bad usage exits 2 with one line") {
   checkRefused(runTool("bench 10"), "bench takes no arguments");
   checkRefused(runTool("bench drags 0"), "bench drags takes a count of seeds of 1..100000");
   checkRefused(runTool("bench drags many"), "bench drags takes a count of seeds of 1..100000");
+  checkRefused(runTool("bench drags 5x"), "bench drags takes a count of seeds of 1..100000");
+  checkRefused(runTool("bench random 0"), "bench random takes a count of 1..10000000");
+  checkRefused(runTool("bench random 1e3"), "bench random takes a count of 1..10000000");
+  checkRefused(runTool("bench crowds two"), "bench crowds takes a count of threads of 0..1024 (0: every core)");
+  checkRefused(runTool("bench crowds -1"), "bench crowds takes a count of threads of 0..1024 (0: every core)");
 }
 
 TEST_CASE("unreadable files") {

@@ -38,10 +38,20 @@ if [ ${#missing[@]} -gt 0 ]; then
   apt-get install -y "${missing[@]}"
 fi
 
-# npm ci when the lockfile is newer than the last install (npm writes node_modules/.package-lock.json).
+# npm ci when the lockfile is newer than the last install (npm writes node_modules/.package-lock.json),
+# tried three times: a connection reset mid-download fails the whole install, and npm's own fetch
+# retries do not cover a body cut short.
 if [ -f package.json ] && [ -f package-lock.json ]; then
   if [ ! -d node_modules ] || [ ! -f node_modules/.package-lock.json ] ||
      [ package-lock.json -nt node_modules/.package-lock.json ]; then
-    npm ci --no-audit --no-fund
+    for try in 1 2 3; do
+      npm ci --no-audit --no-fund && break
+      if [ "$try" = 3 ]; then
+        echo "setup.sh: npm ci failed three times" >&2
+        exit 1
+      fi
+      echo "setup.sh: npm ci failed; trying again in 10 s" >&2
+      sleep 10
+    done
   fi
 fi

@@ -208,7 +208,15 @@ std::optional<Matrix2d> halfwayTranslationFactor(const Matrix2d& L, Branch branc
   const double det = L(0, 0) * L(1, 1) - L(0, 1) * L(1, 0);
   if (!(det > 0) || !L.allFinite()) return std::nullopt;
   const double s = std::sqrt(det);
-  const double tau = L(0, 0) + L(1, 1) + 2 * s;
+  // tau = tr L + 2 s = 2 (mu + s). Turning by more than a quarter (mu < 0, complex eigenvalues
+  // mu +- i omega) mu + s cancels as the turn nears a half: there it is omega^2 / (s - mu), and
+  // L + s I = (mu + s) I + N with N = L - mu I (the relative error then stays about 1e-16 up to
+  // within 1e-14 radians of a half turn, where tr L + 2 s lost all of it at 1e-8).
+  const double mu = (L(0, 0) + L(1, 1)) / 2, half = (L(0, 0) - L(1, 1)) / 2;
+  const double D = half * half + L(0, 1) * L(1, 0);  // -omega^2 for complex eigenvalues
+  const bool turnsFar = mu < 0 && D < 0;
+  const double muPlusS = turnsFar ? -D / (s - mu) : mu + s;
+  const double tau = turnsFar ? 2 * muPlusS : L(0, 0) + L(1, 1) + 2 * s;
   // tau = 0 for -c I (a half turn, handled by the general formula) and for a negative Jordan block;
   // tau < 0 for two distinct negative eigenvalues.
   if (!(tau > 0)) {
@@ -219,9 +227,12 @@ std::optional<Matrix2d> halfwayTranslationFactor(const Matrix2d& L, Branch branc
   const double r = std::sqrt(tau);
   // The other way round only differs for complex eigenvalues: its root is -sqrt(L).
   const double root = branch == Branch::OtherWay && turnOf(L, 0).sense != 0 ? -r : r;
-  // sqrt(L) + I = (L + (s + root) I) / root; its inverse is root adj(L + (s + root) I) / det(...).
-  const double a = L(0, 0) + s + root, b = L(0, 1), c = L(1, 0), d = L(1, 1) + s + root;
-  const double scale = root / (a * d - b * c);
+  // sqrt(L) + I = (L + (s + root) I) / root; its inverse is root adj(L + (s + root) I) / det(...),
+  // that determinant (mu + s + root)^2 - D a sum of two positive terms where L turns far.
+  const double b = L(0, 1), c = L(1, 0);
+  const double a = turnsFar ? muPlusS + root + half : L(0, 0) + s + root;
+  const double d = turnsFar ? muPlusS + root - half : L(1, 1) + s + root;
+  const double scale = root / (turnsFar ? (muPlusS + root) * (muPlusS + root) - D : a * d - b * c);
   Matrix2d result;
   result << d * scale, -b * scale, -c * scale, a * scale;
   if (!result.allFinite()) return std::nullopt;

@@ -56,7 +56,9 @@ std::optional<PowerFactors> steadyPowerFactors(const Eigen::Matrix2d& L, double 
 
 // G_(1/2)(L) = (sqrt(L) + I)^(-1), the factor of the halfway point, with the principal square root
 // sqrt(L) = (L + sqrt(det L) I) / sqrt(tr L + 2 sqrt(det L)) (the other branch's root is -sqrt(L)):
-// square roots only, so it is exact to rounding and fast. Nothing when no real steady power exists.
+// square roots only, so it is exact to rounding and fast, up to a half turn (where tr L + 2 sqrt(det L)
+// would cancel, it is taken as 2 omega^2 / (sqrt(det L) - mu), L's eigenvalues mu +- i omega). Nothing
+// when no real steady power exists.
 std::optional<Eigen::Matrix2d> halfwayTranslationFactor(const Eigen::Matrix2d& L,
                                                         Branch branch = Branch::Principal);
 

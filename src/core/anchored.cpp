@@ -21,23 +21,16 @@ namespace {
 constexpr int kMixedPasses = 5;
 constexpr double kMixing = 0.5;
 // An attempt whose last kStallPasses passes have not halved the largest correction of the passes
-// before them (unless it is converging, below), or that has run kAttemptPasses, has stalled: it
-// starts again with kappa doubled.
+// before them, or that has run kAttemptPasses, has stalled: it starts again with kappa doubled.
 // Converging passes halve it every one or two passes; stalled ones wandered (a random 30-dancer
 // case for 80 passes before this test, 12 passes without halving, caught it at 36). Waiting 25
 // passes without a new least correction took 2.5 times as long on those; 8 let a random 38-dancer
-// drag switch kappa back and forth.
+// drag switch kappa back and forth. Slow passes are not spared once the correction is small: such
+// an attempt of randomDance(10750) (kappa 673, a 100 times finer tolerance) wandered between 1e-7
+// and 3e-5 of the size for 400 passes, and sparing attempts within 1e-5 sent the random crowds'
+// last attempts on to kAttemptPasses (crowd-random 2000: 413 passes against 237).
 constexpr int kStallPasses = 12;
 constexpr int kAttemptPasses = 200;
-// An attempt whose largest correction has come within this share of the size is converging, slowly
-// or not: only kAttemptPasses ends it. Without this, a finer tolerance kept an attempt going until
-// the stall test fired, and kappa, so the dance, depended on the tolerance: randomDance(10750)
-// moved by 3.5% of its size under a 100 times finer one (kappa 800, then 1600). Over 20,000 random
-// dances (`bench random 20000`) that dance was the one unconverged, and the only other figure that
-// changed is the most passes of one (242 to 322); 1e-4 let a few attempts creep to kAttemptPasses.
-// Its cost falls on the random crowds, whose last attempts come this near and then wander until
-// kAttemptPasses (crowd-random 2000: 413 passes against 237, 10,000: 740 against 311).
-constexpr double kConverging = 1e-5;
 // After a stall, the kappa returned is found to within 2^(1 / 2^kRefinements) by bisection. Over
 // 492 drag families at random sizes and offsets (`samba-choreo bench drags 12`), 5 jumped more than
 // once with no bisection, 2 with one, 1 with two, three or four; each costs an attempt more where
@@ -304,8 +297,7 @@ AnchoredSolve solveAnchored(Frames& frames, double radius, double tolerance, int
       corrections.push_back(largest);
       const int attempt = static_cast<int>(corrections.size());
       stalled = attempt >= kAttemptPasses;
-      const bool converging = *std::min_element(corrections.begin(), corrections.end()) <= kConverging * size;
-      if (attempt > kStallPasses && !converging) {
+      if (attempt > kStallPasses) {
         const auto lately = corrections.end() - kStallPasses;
         stalled = stalled || *std::min_element(lately, corrections.end()) >
                                  0.5 * *std::min_element(corrections.begin(), lately);

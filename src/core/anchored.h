@@ -18,8 +18,8 @@
 // over its path), mixed with the previous passes' corrections (Anderson
 // acceleration). It stops once no sample's correction exceeds tolerance * size, or after maxPasses
 // passes in all (counting the first pass). Where the iteration does not settle (12 passes that do
-// not halve the largest correction before it has come within 1e-5 of the size, or 200 passes) it
-// starts again from the first pass with kappa doubled until an attempt converges, then bisects
+// not halve the largest correction, or 200 passes) it starts again from the first pass with kappa
+// doubled until an attempt converges, then bisects
 // kappa between the last that stalled and the least that converged, twice: the result is then the
 // solution with the weakest pull, to within 2^(1/4), that the passes reach from the first pass.
 // frames.positions holds the result; history[p] the paper's steadiness error (steadiness.h) after

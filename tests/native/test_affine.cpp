@@ -283,6 +283,25 @@ TEST_CASE("the halfway factor (sqrt(L) + I)^-1 equals G_1/2 of the general formu
   CHECK((*halfTurn - general->translation).norm() < 1e-15);
 }
 
+TEST_CASE("the halfway factor keeps its precision as a turn nears a half turn") {
+  // L = rho S R(theta) S^-1, sheared so that it is not a similarity, theta up to 1e-14 short of pi:
+  // (sqrt(L) + I)^-1 against Eigen's principal square root in long double (the independent oracle).
+  using Matrix2l = Eigen::Matrix<long double, 2, 2>;
+  for (int digits = 1; digits <= 14; ++digits)
+    for (int sample = 0; sample < 20; ++sample) {
+      const double shortOfHalf = std::pow(10.0, -digits) * (1 + sample / 20.0);
+      const double theta = (sample % 2 == 0 ? 1 : -1) * (M_PI - shortOfHalf);
+      Matrix2d shear;
+      shear << 1, 0.3 * (sample % 7 - 3), 0.1 * (sample % 3), 1;
+      const Matrix2d l = (0.3 + 0.2 * sample) * shear * rotationScale(theta, 1, Vector2d::Zero()).linear * shear.inverse();
+      const Matrix2l root = l.cast<long double>().sqrt();
+      const Matrix2d expected = (root + Matrix2l::Identity()).inverse().cast<double>();
+      const auto halfway = samba::halfwayTranslationFactor(l);
+      REQUIRE(halfway);
+      CHECK((*halfway - expected).norm() < 1e-14 * expected.norm());
+    }
+}
+
 TEST_CASE("the other way round is the real power of the other logarithm, exp(t (log L - 2 pi J))") {
   using Matrix2l = Eigen::Matrix<long double, 2, 2>;
   std::mt19937_64 rng(31);

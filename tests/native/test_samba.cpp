@@ -268,19 +268,6 @@ TEST_CASE("on the stage and converged: 400 random dances of every kind") {
   CHECK(moved == 0);
 }
 
-TEST_CASE("a finer tolerance does not change which kappa a dance converges at") {
-  // randomDance(10750): 60 dancers and 2 pins whose first attempts stall. Its attempt at kappa 800
-  // converges slowly; with a 100 times finer tolerance the stall test used to end it, and kappa 1600
-  // moved the dance by 3.5% of its size.
-  const Choreography c = randomDance(10750);
-  Choreography tighter = c;
-  tighter.settings.tolerance /= 100;
-  const Result r = steady(c), t = steady(tighter);
-  CHECK(r.passes > 100);
-  CHECK(t.passes < c.settings.maxPasses);
-  CHECK(largestDistance(r.frames, t.frames) <= 0.01 * heldBox(c).diagonal());
-}
-
 TEST_CASE("the solution satisfies the anchored equations and is steadier than the first pass") {
   // (A) of anchored.h at the returned frames, each sample against its own spread-1 prediction,
   // written out: (1 + e) P = Q(P) + e F to within the tolerance's scale.

@@ -9,7 +9,9 @@
 // JSON line per case, then a Markdown table with the WebAssembly-to-native ratio when the native
 // tool is there. With `crowds`: the crowd cases of `samba-choreo bench crowds` (250 to 10,000
 // dancers at a constant density, src/samples/samples.h), each solved once (they take seconds), beside
-// the native tool's one-thread figures.
+// the native tool's one-thread figures; then the random crowds of up to 2000 dancers after the
+// assignment of end places (`solver.assign`), as the app's "Assign end places" leaves them, beside
+// the native tool's `bench assign`.
 import { execFileSync } from 'node:child_process';
 import { existsSync, readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
@@ -56,8 +58,25 @@ for (const { name, json } of crowds ? solver.module._crowdCases() : solver.modul
   console.log(JSON.stringify(line));
 }
 
+const assignedLines = [];
+if (crowds) {
+  for (const { name, json } of solver.module._crowdCases()) {
+    const { choreography } = solver.validate(json);
+    if (name !== 'crowd-random' || choreography.start.length > 2000) continue;
+    const assignedJson = JSON.stringify(solver.assign(choreography).choreography);
+    const began = performance.now();
+    const answer = solver.module._solve(assignedJson);
+    const ms = performance.now() - began;
+    if (answer.message) throw new Error(`${name} assigned: ${answer.message}`);
+    const line = { case: `${name} assigned`, dancers: choreography.start.length, passes: answer.passes, ms: Number(ms.toFixed(3)) };
+    assignedLines.push(line);
+    console.log(JSON.stringify(line));
+  }
+}
+
+const runNative = (args) => execFileSync(nativeTool, args, { encoding: 'utf8' }).trim().split('\n').map((text) => JSON.parse(text));
 if (existsSync(nativeTool)) {
-  const nativeLines = execFileSync(nativeTool, crowds ? ['bench', 'crowds', '1'] : ['bench'], { encoding: 'utf8' }).trim().split('\n').map((text) => JSON.parse(text));
+  const nativeLines = runNative(crowds ? ['bench', 'crowds', '1'] : ['bench']);
   console.log('\n| case | dancers | passes (wasm / native) | native ms | wasm ms | wasm / native |');
   console.log('| --- | ---: | ---: | ---: | ---: | ---: |');
   wasmLines.forEach((wasm, k) => {
@@ -65,6 +84,14 @@ if (existsSync(nativeTool)) {
     const passes = wasm.passes === native.passes ? `${wasm.passes}` : `${wasm.passes} / ${native.passes}`;
     console.log(`| ${wasm.case} | ${wasm.dancers} | ${passes} | ${native.ms.toFixed(2)} | ${wasm.ms.toFixed(2)} | ${(wasm.ms / native.ms).toFixed(2)} |`);
   });
+  if (crowds) {
+    const nativeAssigned = runNative(['bench', 'assign']).filter((line) => line.case === 'crowd-random');
+    assignedLines.forEach((wasm, k) => {
+      const native = nativeAssigned[k];
+      const passes = wasm.passes === native.assignedPasses ? `${wasm.passes}` : `${wasm.passes} / ${native.assignedPasses}`;
+      console.log(`| ${wasm.case} | ${wasm.dancers} | ${passes} | ${native.assignedSolveMs.toFixed(2)} | ${wasm.ms.toFixed(2)} | ${(wasm.ms / native.assignedSolveMs).toFixed(2)} |`);
+    });
+  }
 } else {
   console.log(`(no native tool at ${nativeTool}: build it to print the ratio)`);
 }

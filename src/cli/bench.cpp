@@ -335,24 +335,35 @@ double closestApproach(const samba::Result& result) {
   return std::sqrt(closest);
 }
 
-// The assignment's median time on the crowds (samples.h) of 250 to 2000 dancers, then for lines to
-// circles and random pairs the solve before and after assignment: passes, steadiness error, closest
+// The assignment's median time on the random crowds of the crowd bench (samples.h) of 250 to 2000
+// dancers, and the assigned crowd's solve on one thread (passes, time); then for lines to circles
+// and random pairs the solve before and after assignment: passes, steadiness error, closest
 // approach of two dancers, total squared travel.
 int runAssignBench() {
   using Clock = std::chrono::steady_clock;
-  for (int dancers : {250, 500, 1000, 2000}) {
-    const samba::Choreography c = samba::crowd(dancers, false, samba::kBenchSeed);
+  auto since = [](Clock::time_point begin) {
+    return std::chrono::duration<double, std::milli>(Clock::now() - begin).count();
+  };
+  for (const samba::BenchCase& crowdCase : samba::crowdCases()) {
+    const samba::Choreography& c = crowdCase.choreography;
+    if (crowdCase.name != "crowd-random" || c.start.size() > 2000) continue;
     std::vector<double> milliseconds;
+    samba::AssignedChoreography assigned;
     for (int run = 0; run < 5; ++run) {
       const Clock::time_point begin = Clock::now();
-      const samba::AssignedChoreography assigned = samba::assignEndPlaces(c, {});
-      milliseconds.push_back(std::chrono::duration<double, std::milli>(Clock::now() - begin).count());
+      assigned = samba::assignEndPlaces(c, {});
+      milliseconds.push_back(since(begin));
       if (!assigned.error.empty()) return fail(kFailure, "internal error: " + assigned.error);
     }
     std::sort(milliseconds.begin(), milliseconds.end());
+    const Clock::time_point begin = Clock::now();
+    const samba::Result solved = samba::steady(assigned.value, 1);
+    const double solveMs = since(begin);
     const int written = writeOutput(nlohmann::ordered_json{{"case", "crowd-random"},
-                                                           {"dancers", dancers},
-                                                           {"assignMs", rounded(milliseconds[2], 10)}}
+                                                           {"dancers", c.start.size()},
+                                                           {"assignMs", rounded(milliseconds[2], 10)},
+                                                           {"assignedPasses", solved.passes},
+                                                           {"assignedSolveMs", rounded(solveMs, 10)}}
                                         .dump());
     if (written != 0) return written;
   }

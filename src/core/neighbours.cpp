@@ -222,6 +222,52 @@ void FormationNeighbours::build(const Formation& formation, double radius) {
   byAll_ = static_cast<double>(n) * n <= kAllFactor * weighed;
   byTable_ = byAll_ && n <= kPairTableDancers;
   if (byTable_) buildTable(formation, radius);
+  if (!byAll_) buildLists(formation);
+}
+
+void FormationNeighbours::buildLists(const Formation& formation) {
+  const int n = static_cast<int>(formation.size());
+  rowStart_.resize(n + 1);
+  rowStart_[0] = 0;
+  int used = 0;
+  for (int j = 0; j < n; ++j) {
+    // A query visits each slot once, so at most n entries more (written branch-free, as find does).
+    if (rowNeighbour_.size() < static_cast<size_t>(used) + n) {
+      const size_t grown = std::max(2 * rowNeighbour_.size(), static_cast<size_t>(used) + n);
+      rowNeighbour_.resize(grown);
+      rowWeight_.resize(grown);
+    }
+    const Point center = formation[j];
+    grid_.forEachNear(center, [&](int s) {
+      const int k = grid_.dancers_[s];
+      const double w = kernelWeight(center, grid_.places_[s], grid_.radiusSquared_, grid_.inverseRadiusSquared_);
+      rowNeighbour_[used] = k;
+      rowWeight_[used] = w;
+      used += (w > 0) & (k != j);
+    });
+    rowStart_[j + 1] = used;
+  }
+  // Dancer k's list takes j from row j, rows in increasing j: in increasing dancer order.
+  listedCount_.assign(n, 0);
+  for (int e = 0; e < used; ++e) ++listedCount_[rowNeighbour_[e]];
+  listFrom_.resize(n);
+  int from = 0;
+  for (int k = 0; k < n; ++k) {
+    listFrom_[k] = from;
+    from += listedCount_[k];
+  }
+  if (listed_.size() < static_cast<size_t>(used)) {
+    listed_.resize(used);
+    listedWeight_.resize(used);
+  }
+  std::fill(listedCount_.begin(), listedCount_.end(), 0);
+  for (int j = 0; j < n; ++j)
+    for (int e = rowStart_[j]; e < rowStart_[j + 1]; ++e) {
+      const int k = rowNeighbour_[e];
+      const int at = listFrom_[k] + listedCount_[k]++;
+      listed_[at] = j;
+      listedWeight_[at] = rowWeight_[e];
+    }
 }
 
 void FormationNeighbours::buildTable(const Formation& formation, double radius) {
@@ -251,21 +297,19 @@ void FormationNeighbours::buildTable(const Formation& formation, double radius) 
 }
 
 void FormationNeighbours::find(int dancer, Neighbours& out) const {
-  if (byTable_) {
-    const int count = listedCount_[dancer];
-    if (static_cast<int>(out.neighbour.size()) < count) {
-      out.neighbour.resize(count);
-      out.weight.resize(count);
-    }
-    const size_t from = static_cast<size_t>(dancer) * formation_->size();
-    std::copy_n(listed_.begin() + from, count, out.neighbour.begin());
-    std::copy_n(listedWeight_.begin() + from, count, out.weight.begin());
-    out.count = count;
-  } else if (byAll_) {
+  if (byAll_ && !byTable_) {
     findNeighbours(*formation_, dancer, radius_, out);
-  } else {
-    grid_.find(dancer, out);
+    return;
   }
+  const int count = listedCount_[dancer];
+  if (static_cast<int>(out.neighbour.size()) < count) {
+    out.neighbour.resize(count);
+    out.weight.resize(count);
+  }
+  const size_t from = byTable_ ? static_cast<size_t>(dancer) * formation_->size() : listFrom_[dancer];
+  std::copy_n(listed_.begin() + from, count, out.neighbour.begin());
+  std::copy_n(listedWeight_.begin() + from, count, out.weight.begin());
+  out.count = count;
 }
 
 }  // namespace samba

@@ -18,8 +18,11 @@
 // where the grid's 3 x 3 cells would weigh at least half of all the pairs (a stage a few radii
 // across), it weighs every dancer in dancer order as findNeighbours does, with no sort of those
 // kept, and for at most kPairTableDancers dancers weighs each pair once instead (w is symmetric to
-// the bit: d^2 is the same either way round) into every dancer's list when built; else it queries
-// the grid. The same lists every way.
+// the bit: d^2 is the same either way round) into every dancer's list when built. Else it lists
+// every dancer's neighbours when built, with no sort: it weighs each dancer j's 3 x 3 cells in
+// increasing j and adds j, with its weight, to the list of each neighbour found, so that every
+// list fills in increasing dancer order (sorting each query's kept neighbours was a quarter of a
+// pass of the crowds). The same lists every way.
 #pragma once
 
 #include "choreography.h"
@@ -104,14 +107,19 @@ class FormationNeighbours {
 
  private:
   void buildTable(const Formation& formation, double radius);
+  void buildLists(const Formation& formation);
 
   NeighbourGrid grid_;
   const Formation* formation_ = nullptr;
   double radius_ = 0;
   bool byAll_ = false, byTable_ = false;
-  // Dancer i's list at listed_ / listedWeight_[i * n, i * n + listedCount_[i]) when byTable_.
-  std::vector<int> listed_, listedCount_;
+  // Unless byAll_ without byTable_: dancer i's list at listed_ / listedWeight_[listFrom_[i],
+  // listFrom_[i] + listedCount_[i]) (the table's at i * n).
+  std::vector<int> listed_, listedCount_, listFrom_;
   std::vector<double> listedWeight_;
+  // buildLists' neighbours of each dancer j in the order its cells give them, at rowStart_[j] on.
+  std::vector<int> rowNeighbour_, rowStart_;
+  std::vector<double> rowWeight_;
 };
 
 }  // namespace samba

@@ -6,10 +6,21 @@ import { dancersPhrase } from './dancers.js';
 import { formationName } from './editor.js';
 import { rules } from './rules.js';
 
+// Calls act() when the dialog's form is submitted by the button of value `value`: on the
+// submission itself, within the click's handling, not on the dialog's close event, which the
+// browser fires a task later (a wait for the page to settle begun between the two missed the
+// change: the browser tests of New and of Delete failed so, now and then).
+function onSubmitBy(dialog, value, act) {
+  dialog.querySelector('form').addEventListener('submit', (event) => {
+    if (event.submitter?.value === value) act();
+  });
+}
+
 // The New dialog: how many dancers, how they stand at the start and at the end. `created(piece)`
-// receives the new choreography.
+// receives the new choreography. Enter in a field creates (the form's first button, the one an
+// implicit submission would press, is Cancel).
 export function attachNewDialog(elements, created) {
-  const { newDialog: dialog, newCount: count, newStart: start, newEnd: end, new: open } = elements;
+  const { newDialog: dialog, newCount: count, newStart: start, newEnd: end, new: open, newCreate: create } = elements;
   for (const select of [start, end]) for (const kind of ARRANGEMENTS) select.add(new Option(kind, kind));
   start.value = 'line';
   end.value = 'circle';
@@ -19,8 +30,13 @@ export function attachNewDialog(elements, created) {
     dialog.showModal();
     count.select();
   });
-  dialog.addEventListener('close', () => {
-    if (dialog.returnValue !== 'create') return;
+  dialog.addEventListener('keydown', (event) => {
+    if (event.key !== 'Enter' || event.shiftKey || event.ctrlKey || event.altKey || event.metaKey) return;
+    if (event.target instanceof HTMLButtonElement) return;
+    event.preventDefault();
+    create.form.requestSubmit(create);
+  });
+  onSubmitBy(dialog, 'create', () => {
     const dancers = Math.round(Number(count.value));
     if (!(dancers >= 1 && dancers <= rules().limits.maxDancers)) return;
     created(newPiece({ count: dancers, start: start.value, end: end.value }), `${dancers} ${dancers === 1 ? 'dancer' : 'dancers'} from a ${start.value} to a ${end.value}`);
@@ -31,10 +47,8 @@ export function attachNewDialog(elements, created) {
 // to the stage (the button that was pressed may be disabled now). Returns the function that does it.
 export function attachDeleteConfirmation(elements, editor) {
   const { confirmDialog: dialog, confirmText: text, stage } = elements;
-  dialog.addEventListener('close', () => {
-    if (dialog.returnValue === 'remove') editor.deleteSelection({ confirmed: true });
-    stage.focus();
-  });
+  onSubmitBy(dialog, 'remove', () => editor.deleteSelection({ confirmed: true }));
+  dialog.addEventListener('close', () => stage.focus());
   return function deleteSelected() {
     const outcome = editor.deleteSelection();
     if (outcome === 'confirm') {
@@ -56,7 +70,15 @@ export function attachCostDialog(elements) {
     new Promise((resolve) => {
       text.textContent = `This piece is large: ${reason}. While it is computed the page stays usable, shows the progress and can stop it.`;
       dialog.returnValue = '';
-      dialog.addEventListener('close', () => resolve(dialog.returnValue === 'open'), { once: true });
+      // Answered on the submission where a button answers (as onSubmitBy), on the close event where
+      // Escape does; whichever comes first removes both listeners.
+      const listening = new AbortController();
+      const answer = (open) => {
+        listening.abort();
+        resolve(open);
+      };
+      dialog.querySelector('form').addEventListener('submit', (event) => answer(event.submitter?.value === 'open'), { signal: listening.signal });
+      dialog.addEventListener('close', () => answer(dialog.returnValue === 'open'), { signal: listening.signal });
       dialog.showModal();
     });
 }

@@ -113,6 +113,19 @@ test('New makes a blank piece of the chosen size and arrangements; Undo brings t
     await page.keyboard.press('Escape');
     await settle(page);
     assert.deepEqual(await state(page), old);
+    await page.click('#new');
+    await page.click('#new-dialog button[value=cancel]');
+    await settle(page);
+    assert.deepEqual(await state(page), old);
+
+    // Enter in a field creates, as Create does (the form's first button is Cancel).
+    await page.click('#new');
+    await page.keyboard.press('Control+a');
+    await page.keyboard.type('12');
+    await page.keyboard.press('Enter');
+    await settle(page);
+    assert.equal((await state(page)).start.length, 12);
+    assert.equal(await page.isVisible('#new-dialog'), false);
   }));
 
 test('Add dancer puts each new dancer where nobody stands, in every formation; × removes one and the focus moves on', () =>

@@ -38,7 +38,9 @@ constexpr double kFarthestCell = 4611686018427387904.0;
 
 // FormationNeighbours weighs every dancer where the grid's queries would weigh at least 1 / kAllFactor
 // of all the pairs: sorting those kept costs about as much as weighing them (by instruction counts,
-// 2 and 3 chose the same on the bench cases, 1 left random-100 on the grid at 40% more).
+// 2 and 3 chose the same on the bench cases, 1 left random-100 on the grid at 40% more). Measured
+// while the grid's lists were sorted query by query; buildLists no longer sorts, and the factor
+// has not been measured again since.
 constexpr double kAllFactor = 2;
 
 }  // namespace

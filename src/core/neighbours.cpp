@@ -224,18 +224,20 @@ void FormationNeighbours::build(const Formation& formation, double radius) {
   byAll_ = static_cast<double>(n) * n <= kAllFactor * weighed;
   byTable_ = byAll_ && n <= kPairTableDancers;
   if (byTable_) buildTable(formation, radius);
-  if (!byAll_) buildLists(formation);
+  byLists_ = !byAll_ && buildLists(formation);
 }
 
-void FormationNeighbours::buildLists(const Formation& formation) {
+bool FormationNeighbours::buildLists(const Formation& formation) {
   const int n = static_cast<int>(formation.size());
+  const size_t most = static_cast<size_t>(kMostListedPerDancer) * n;
   rowStart_.resize(n + 1);
   rowStart_[0] = 0;
   int used = 0;
   for (int j = 0; j < n; ++j) {
+    if (static_cast<size_t>(used) > most) return false;
     // A query visits each slot once, so at most n entries more (written branch-free, as find does).
     if (rowNeighbour_.size() < static_cast<size_t>(used) + n) {
-      const size_t grown = std::max(2 * rowNeighbour_.size(), static_cast<size_t>(used) + n);
+      const size_t grown = std::min(std::max(2 * rowNeighbour_.size(), static_cast<size_t>(used) + n), most + n);
       rowNeighbour_.resize(grown);
       rowWeight_.resize(grown);
     }
@@ -270,6 +272,7 @@ void FormationNeighbours::buildLists(const Formation& formation) {
       listed_[at] = j;
       listedWeight_[at] = rowWeight_[e];
     }
+  return true;
 }
 
 void FormationNeighbours::buildTable(const Formation& formation, double radius) {
@@ -299,8 +302,12 @@ void FormationNeighbours::buildTable(const Formation& formation, double radius) 
 }
 
 void FormationNeighbours::find(int dancer, Neighbours& out) const {
-  if (byAll_ && !byTable_) {
-    findNeighbours(*formation_, dancer, radius_, out);
+  if (!byTable_ && !byLists_) {
+    if (byAll_) {
+      findNeighbours(*formation_, dancer, radius_, out);
+    } else {
+      grid_.find(dancer, out);
+    }
     return;
   }
   const int count = listedCount_[dancer];

@@ -22,7 +22,9 @@
 // every dancer's neighbours when built, with no sort: it weighs each dancer j's 3 x 3 cells in
 // increasing j and adds j, with its weight, to the list of each neighbour found, so that every
 // list fills in increasing dancer order (sorting each query's kept neighbours was a quarter of a
-// pass of the crowds). The same lists every way.
+// pass of the crowds); where they would hold more than kMostListedPerDancer neighbours a dancer on
+// average (a few thousand dancers bunched on a large stage), it queries the grid instead, so that
+// its memory stays proportional to the dancers. The same lists every way.
 #pragma once
 
 #include "choreography.h"
@@ -99,6 +101,10 @@ class NeighbourGrid {
 // grid, 48 ms by the table, best of 15 solves), so the table is kept to the small stages.
 constexpr int kPairTableDancers = 64;
 
+// At most this many neighbours a dancer on average in the lists FormationNeighbours builds: 24
+// bytes each while built, 31 MB for 10,000 dancers (the crowds have 10 to 40).
+constexpr int kMostListedPerDancer = 128;
+
 class FormationNeighbours {
  public:
   void build(const Formation& formation, double radius);
@@ -107,13 +113,14 @@ class FormationNeighbours {
 
  private:
   void buildTable(const Formation& formation, double radius);
-  void buildLists(const Formation& formation);
+  // Whether the lists were built (not over kMostListedPerDancer).
+  bool buildLists(const Formation& formation);
 
   NeighbourGrid grid_;
   const Formation* formation_ = nullptr;
   double radius_ = 0;
-  bool byAll_ = false, byTable_ = false;
-  // Unless byAll_ without byTable_: dancer i's list at listed_ / listedWeight_[listFrom_[i],
+  bool byAll_ = false, byTable_ = false, byLists_ = false;
+  // With byTable_ or byLists_: dancer i's list at listed_ / listedWeight_[listFrom_[i],
   // listFrom_[i] + listedCount_[i]) (the table's at i * n).
   std::vector<int> listed_, listedCount_, listFrom_;
   std::vector<double> listedWeight_;

@@ -42,6 +42,30 @@ TEST_CASE("a dancer's neighbours are those inside the radius, with eq. 3's weigh
   CHECK(found.weight[3] == 1);
 }
 
+TEST_CASE("a formation bunched on a large stage is queried by the grid, its lists over the bound") {
+  // 667 of 2000 dancers within a unit, the rest spread over 200 radii: the bunch has 666 neighbours
+  // each (222 a dancer on average, over kMostListedPerDancer), and the grid's queries weigh far
+  // fewer than half of all pairs, so neither every dancer nor the lists: the grid's own queries.
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> unit(0, 1);
+  const double radius = 150;
+  Formation b;
+  for (int i = 0; i < 2000; ++i)
+    b.emplace_back(i % 3 == 0 ? Point(unit(rng), unit(rng)) : Point(30000 * unit(rng), 30000 * unit(rng)));
+  FormationNeighbours formation;
+  formation.build(b, radius);
+  Neighbours found, expected;
+  long listed = 0;
+  for (int i = 0; i < static_cast<int>(b.size()); ++i) {
+    CAPTURE(i);
+    formation.find(i, found);
+    findNeighbours(b, i, radius, expected);
+    checkSame(found, expected);
+    listed += expected.count;
+  }
+  CHECK(listed > static_cast<long>(samba::kMostListedPerDancer) * static_cast<long>(b.size()));
+}
+
 TEST_CASE("the grid and a formation's queries find what the brute-force search finds, bit for bit") {
   std::mt19937_64 rng(21);
   std::uniform_real_distribution<double> unit(0, 1);

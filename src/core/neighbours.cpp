@@ -168,15 +168,20 @@ void NeighbourGrid::writeKept(int count, Neighbours& out) const {
   out.count = written;
 }
 
-void NeighbourGrid::find(int dancer, Neighbours& out) const {
+template <class Write>
+int NeighbourGrid::weighNear(int dancer, int count, Write write) const {
   const Point center = (*formation_)[dancer];
-  int count = 0;
   forEachNear(center, [&](int s) {
+    const int k = dancers_[s];
     const double w = kernelWeight(center, places_[s], radiusSquared_, inverseRadiusSquared_);
-    kept_[count] = {dancers_[s], w};
-    count += (w > 0) & (dancers_[s] != dancer);
+    write(count, k, w);
+    count += (w > 0) & (k != dancer);
   });
-  writeKept(count, out);
+  return count;
+}
+
+void NeighbourGrid::find(int dancer, Neighbours& out) const {
+  writeKept(weighNear(dancer, 0, [&](int at, int k, double w) { kept_[at] = {k, w}; }), out);
 }
 
 void NeighbourGrid::findAveraged(const NeighbourGrid& other, int dancer, Neighbours& out) const {
@@ -235,19 +240,15 @@ bool FormationNeighbours::buildLists(const Formation& formation) {
   int used = 0;
   for (int j = 0; j < n; ++j) {
     if (static_cast<size_t>(used) > most) return false;
-    // A query visits each slot once, so at most n entries more (written branch-free, as find does).
+    // A query visits each slot once, so at most n entries more (weighNear writes one past those kept).
     if (rowNeighbour_.size() < static_cast<size_t>(used) + n) {
       const size_t grown = std::min(std::max(2 * rowNeighbour_.size(), static_cast<size_t>(used) + n), most + n);
       rowNeighbour_.resize(grown);
       rowWeight_.resize(grown);
     }
-    const Point center = formation[j];
-    grid_.forEachNear(center, [&](int s) {
-      const int k = grid_.dancers_[s];
-      const double w = kernelWeight(center, grid_.places_[s], grid_.radiusSquared_, grid_.inverseRadiusSquared_);
-      rowNeighbour_[used] = k;
-      rowWeight_[used] = w;
-      used += (w > 0) & (k != j);
+    used = grid_.weighNear(j, used, [&](int at, int k, double w) {
+      rowNeighbour_[at] = k;
+      rowWeight_[at] = w;
     });
     rowStart_[j + 1] = used;
   }

@@ -78,6 +78,11 @@ class NeighbourGrid {
   // The cell of a coordinate offset from the origin, and the bucket of a cell (hashed_ grids).
   std::int64_t cellIndex(double offset) const;
   int bucketOf(std::int64_t column, std::int64_t row) const;
+  // Weighs the dancers of the 3 x 3 cells about the dancer, calling write(at, k, w) for each with
+  // at from count on; at moves past those kept (w > 0, not the dancer itself), written branch-free
+  // (whether a dancer is kept is as good as random to a branch predictor). Returns where at ended.
+  template <class Write>
+  int weighNear(int dancer, int count, Write write) const;
   // Writes the first count (dancer, weight) pairs of kept_, sorted by dancer and without repeats,
   // to out.
   void writeKept(int count, Neighbours& out) const;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace samba {
 
@@ -64,11 +65,17 @@ void NeighbourGrid::build(const Formation& formation, double radius) {
   radiusSquared_ = radius * radius;
   inverseRadiusSquared_ = 1 / radiusSquared_;
   const int n = static_cast<int>(formation.size());
-  Point low = formation[0], high = formation[0];
+  // The box and the first place of the finite places only (none in an empty formation): a place
+  // that is not finite is no one's neighbour (its weights are 0), and its cell is the clamp's.
+  const double infinity = std::numeric_limits<double>::infinity();
+  Point low(infinity, infinity), high(-infinity, -infinity), firstFinite = Point::Zero();
   for (const Point& p : formation) {
+    if (!p.allFinite()) continue;
+    if (!(low.x() <= high.x())) firstFinite = p;
     low = low.cwiseMin(p);
     high = high.cwiseMax(p);
   }
+  if (!(low.x() <= high.x())) low = high = Point::Zero();
   cell_ = radius * kCellMargin;
   // Cells r wide in rows over the formation's box while they are at most about 4 n; else (a stage
   // many radii across for its dancers, or a few dancers far out) hashed into 2 n to 4 n buckets.
@@ -76,9 +83,9 @@ void NeighbourGrid::build(const Formation& formation, double radius) {
   const double columns = std::floor((high.x() - low.x()) / cell_) + 1;
   const double rows = std::floor((high.y() - low.y()) / cell_) + 1;
   hashed_ = columns * rows > cellsAcross * cellsAcross;
-  // Rows start at the box's corner; hashed cells about the first dancer, so that one dancer far out
-  // does not move the others' cells out to the clamp.
-  origin_ = hashed_ ? formation[0] : low;
+  // Rows start at the box's corner; hashed cells about the first finite place, so that one dancer
+  // far out does not move the others' cells out to the clamp.
+  origin_ = hashed_ ? firstFinite : low;
   size_t buckets = 1;
   if (hashed_) {
     while (buckets < 2 * static_cast<size_t>(n)) buckets *= 2;
@@ -94,7 +101,9 @@ void NeighbourGrid::build(const Formation& formation, double radius) {
   auto cellOf = [&](const Point& p) {
     const std::int64_t column = cellIndex(p.x() - origin_.x()), row = cellIndex(p.y() - origin_.y());
     if (hashed_) return bucketOf(column, row);
-    return static_cast<int>(std::min<std::int64_t>(rows_ - 1, row) * columns_ + std::min<std::int64_t>(columns_ - 1, column));
+    // Clamped to the rows (only a place that is not finite lies outside them).
+    return static_cast<int>(std::clamp<std::int64_t>(row, 0, rows_ - 1) * columns_ +
+                            std::clamp<std::int64_t>(column, 0, columns_ - 1));
   };
   for (const Point& p : formation) ++cellStart_[cellOf(p) + 1];
   for (size_t cell = 1; cell < cellStart_.size(); ++cell) cellStart_[cell] += cellStart_[cell - 1];
@@ -112,9 +121,11 @@ void NeighbourGrid::build(const Formation& formation, double radius) {
 }
 
 std::int64_t NeighbourGrid::cellIndex(double offset) const {
-  // Clamped far out (kFarthestCell either way): clamping keeps the cells of a pair within r adjacent,
-  // and the cast (and a neighbouring cell's index) defined.
-  return static_cast<std::int64_t>(std::floor(std::clamp(offset / cell_, -kFarthestCell, kFarthestCell)));
+  // Clamped far out (kFarthestCell either way, NaN to the far end): clamping keeps the cells of a
+  // pair within r adjacent, and the cast (and a neighbouring cell's index) defined.
+  const double at = offset / cell_;
+  const double clamped = std::isnan(at) ? kFarthestCell : std::clamp(at, -kFarthestCell, kFarthestCell);
+  return static_cast<std::int64_t>(std::floor(clamped));
 }
 
 int NeighbourGrid::bucketOf(std::int64_t column, std::int64_t row) const {
@@ -141,7 +152,9 @@ void NeighbourGrid::forEachNear(const Point& p, Visit visit) const {
       for (int s = cellStart_[buckets[b]]; s < cellStart_[buckets[b] + 1]; ++s) visit(s);
     return;
   }
-  const int atRow = static_cast<int>(row), atColumn = static_cast<int>(column);
+  // Only a place that is not finite lies outside the rows (its cell clamped far out).
+  const int atRow = static_cast<int>(std::clamp<std::int64_t>(row, -1, rows_));
+  const int atColumn = static_cast<int>(std::clamp<std::int64_t>(column, -1, columns_));
   for (int r = std::max(0, atRow - 1); r <= std::min(rows_ - 1, atRow + 1); ++r) {
     // The three cells of a row are adjacent slots.
     const int first = r * columns_ + std::max(0, atColumn - 1);

@@ -3,6 +3,7 @@
 
 #include <doctest/doctest.h>
 
+#include <limits>
 #include <random>
 
 using namespace samba;
@@ -97,6 +98,15 @@ TEST_CASE("the grid and a formation's queries find what the brute-force search f
       a[5] = a[6] = Point(1e21, -1e21);
       c[5] = Point(-3e15, 0);
     }
+    // Places that are not finite, as no valid input has but a failing pass might make: no one's
+    // neighbours, the first dancer's among them.
+    if (trial % 4 == 3 && n > 8) {
+      const double nan = std::numeric_limits<double>::quiet_NaN(), infinity = std::numeric_limits<double>::infinity();
+      a[7] = Point(nan, 3);
+      a[8] = Point(-infinity, 3);
+      c[7] = Point(infinity, nan);
+      if (trial % 8 == 3) a[0] = Point(nan, nan);
+    }
     grid.build(a, radius);
     other.build(c, radius);
     formation.build(a, radius);
@@ -112,5 +122,24 @@ TEST_CASE("the grid and a formation's queries find what the brute-force search f
       findNeighboursAveraged(a, c, i, radius, fromAll);
       checkSame(fromGrid, fromAll);
     }
+  }
+}
+
+TEST_CASE("an empty formation builds, and a formation of places none finite finds no neighbours") {
+  NeighbourGrid grid;
+  FormationNeighbours formation;
+  const Formation empty;
+  grid.build(empty, 150);
+  formation.build(empty, 150);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const Formation lost{Point(nan, 0), Point(nan, 0), Point(0, std::numeric_limits<double>::infinity())};
+  grid.build(lost, 150);
+  formation.build(lost, 150);
+  Neighbours found;
+  for (int i = 0; i < 3; ++i) {
+    grid.find(i, found);
+    CHECK(found.count == 0);
+    formation.find(i, found);
+    CHECK(found.count == 0);
   }
 }

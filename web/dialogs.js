@@ -31,7 +31,7 @@ export function attachNewDialog(elements, created) {
     count.select();
   });
   dialog.addEventListener('keydown', (event) => {
-    if (event.key !== 'Enter' || event.shiftKey || event.ctrlKey || event.altKey || event.metaKey) return;
+    if (event.key !== 'Enter' || event.isComposing || event.shiftKey || event.ctrlKey || event.altKey || event.metaKey) return;
     if (event.target instanceof HTMLButtonElement) return;
     event.preventDefault();
     create.form.requestSubmit(create);

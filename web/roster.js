@@ -301,7 +301,8 @@ export function attachRoster(elements, editor, drawn) {
     if (!(editor.selection.length === 1 && editor.selection[0] === i)) editor.select([i]);
   });
   list.addEventListener('keydown', (event) => {
-    if (!event.target.classList.contains('name')) return;
+    // Enter and Escape while an input method composes (a name typed in kana, say) are the method's.
+    if (!event.target.classList.contains('name') || event.isComposing) return;
     if (event.key === 'Enter') {
       event.preventDefault();
       saveName(event.target);

@@ -61,7 +61,7 @@ test('with nothing selected, every field of the roster belongs to a dancer: type
     assert.equal(await page.locator('#roster-list .mark').nth(0).textContent(), '1');
   }));
 
-test('Escape takes back what was typed; a name that breaks the rules is refused with a message and nothing is lost', () =>
+test('Escape takes back what was typed; an input method\'s Enter is its own; a name that breaks the rules is refused with a message and nothing is lost', () =>
   withApp({}, async ({ page }) => {
     await loadExample(page, 'figure-1b');
     await nameField(page, 0).fill('Ana');
@@ -70,6 +70,16 @@ test('Escape takes back what was typed; a name that breaks the rules is refused 
     await nameField(page, 0).fill('Anna');
     await nameField(page, 0).press('Escape');
     assert.equal(await nameField(page, 0).inputValue(), 'Ana');
+    // Enter and Escape that end an input method's composition are the method's: the field keeps
+    // its focus and its typing, and the name is saved by the Enter after.
+    await nameField(page, 0).fill('アナ');
+    for (const key of ['Enter', 'Escape'])
+      await nameField(page, 0).dispatchEvent('keydown', { key, isComposing: true, bubbles: true, cancelable: true });
+    assert.equal(await nameField(page, 0).inputValue(), 'アナ');
+    assert.equal(await nameField(page, 0).evaluate((input) => input === document.activeElement), true);
+    await nameField(page, 0).press('Enter');
+    await settle(page);
+    assert.deepEqual(await names(page), ['アナ', '']);
     // A pasted name with a control character (typing cannot make one).
     await nameField(page, 1).evaluate((input) => {
       input.value = 'Ben\u0007';
@@ -78,7 +88,7 @@ test('Escape takes back what was typed; a name that breaks the rules is refused 
     await settle(page);
     assert.match(await statusText(page), /cannot be used: a name cannot hold control characters/);
     assert.equal(await nameField(page, 1).inputValue(), '', 'the field shows the name kept');
-    assert.deepEqual(await names(page), ['Ana', '']);
+    assert.deepEqual(await names(page), ['アナ', '']);
     // The field takes at most 100 characters.
     await nameField(page, 1).fill('x'.repeat(150));
     assert.equal((await nameField(page, 1).inputValue()).length, 100);

@@ -38,10 +38,9 @@ constexpr double kCellMargin = 1 + 1e-9;
 constexpr double kFarthestCell = 4611686018427387904.0;
 
 // FormationNeighbours weighs every dancer where the grid's queries would weigh at least 1 / kAllFactor
-// of all the pairs: sorting those kept costs about as much as weighing them (by instruction counts,
-// 2 and 3 chose the same on the bench cases, 1 left random-100 on the grid at 40% more). Measured
-// while the grid's lists were sorted query by query; buildLists no longer sorts, and the factor
-// has not been measured again since.
+// of all the pairs. By instruction counts of whole solves (the bench cases, the crowds of 250 and
+// 500, random pairs of 100 and 300 dancers with radii of 75, 45 and 30 on the 400-unit stage), with
+// the lists built without a sort: 1.5 and 2 chose alike, 3 took 1.1% more, 4 2.3% and 1 2.7%.
 constexpr double kAllFactor = 2;
 
 }  // namespace

@@ -87,8 +87,10 @@ void NeighbourGrid::build(const Formation& formation, double radius) {
   origin_ = hashed_ ? firstFinite : low;
   size_t buckets = 1;
   if (hashed_) {
-    while (buckets < 2 * static_cast<size_t>(n)) buckets *= 2;
-    bucketMask_ = buckets - 1;
+    size_t groups = 1;
+    while (kBlockCells * groups < 2 * static_cast<size_t>(n)) groups *= 2;
+    groupMask_ = groups - 1;
+    buckets = kBlockCells * groups;
     columns_ = rows_ = 0;
   } else {
     columns_ = static_cast<int>(columns);
@@ -99,7 +101,7 @@ void NeighbourGrid::build(const Formation& formation, double radius) {
   dancers_.resize(n);
   auto cellOf = [&](const Point& p) {
     const std::int64_t column = cellIndex(p.x() - origin_.x()), row = cellIndex(p.y() - origin_.y());
-    if (hashed_) return bucketOf(column, row);
+    if (hashed_) return bucketOf(blockOf(column), blockOf(row));
     // Clamped to the rows (only a place that is not finite lies outside them).
     return static_cast<int>(std::clamp<std::int64_t>(row, 0, rows_ - 1) * columns_ +
                             std::clamp<std::int64_t>(column, 0, columns_ - 1));
@@ -127,28 +129,33 @@ std::int64_t NeighbourGrid::cellIndex(double offset) const {
   return static_cast<std::int64_t>(std::floor(clamped));
 }
 
-int NeighbourGrid::bucketOf(std::int64_t column, std::int64_t row) const {
+NeighbourGrid::BlockCoordinate NeighbourGrid::blockOf(std::int64_t cell) {
+  // Offset to be positive for every clamped cell and its neighbours (from -2^62 - 1), so that the
+  // division by 3 is unsigned (a multiplication by the compiler).
+  const std::uint64_t shifted = static_cast<std::uint64_t>(cell) + (std::uint64_t{1} << 62) + 3;
+  return {shifted / 3, static_cast<int>(shifted % 3)};
+}
+
+int NeighbourGrid::bucketOf(const BlockCoordinate& column, const BlockCoordinate& row) const {
   // Integer arithmetic modulo 2^64 (the same on every platform); multipliers from the golden ratio
   // and a prime, the high bits folded in.
-  std::uint64_t h = static_cast<std::uint64_t>(column) * 0x9E3779B97F4A7C15ull +
-                    static_cast<std::uint64_t>(row) * 0xC2B2AE3D27D4EB4Full;
+  std::uint64_t h = column.block * 0x9E3779B97F4A7C15ull + row.block * 0xC2B2AE3D27D4EB4Full;
   h ^= h >> 31;
-  return static_cast<int>(h & bucketMask_);
+  return static_cast<int>(h & groupMask_) * kBlockCells + 3 * row.within + column.within;
 }
 
 template <class Visit>
 void NeighbourGrid::forEachNear(const Point& p, Visit visit) const {
   const std::int64_t column = cellIndex(p.x() - origin_.x()), row = cellIndex(p.y() - origin_.y());
   if (hashed_) {
-    // The 3 x 3 cells' buckets, each visited once (two cells may share one).
-    int buckets[9], count = 0;
-    for (std::int64_t r = row - 1; r <= row + 1; ++r)
-      for (std::int64_t c = column - 1; c <= column + 1; ++c) {
+    // The 3 x 3 cells' buckets: nine different ones, so each is visited once.
+    const BlockCoordinate columns[3] = {blockOf(column - 1), blockOf(column), blockOf(column + 1)};
+    const BlockCoordinate rows[3] = {blockOf(row - 1), blockOf(row), blockOf(row + 1)};
+    for (const BlockCoordinate& r : rows)
+      for (const BlockCoordinate& c : columns) {
         const int bucket = bucketOf(c, r);
-        if (std::find(buckets, buckets + count, bucket) == buckets + count) buckets[count++] = bucket;
+        for (int s = cellStart_[bucket]; s < cellStart_[bucket + 1]; ++s) visit(s);
       }
-    for (int b = 0; b < count; ++b)
-      for (int s = cellStart_[buckets[b]]; s < cellStart_[buckets[b] + 1]; ++s) visit(s);
     return;
   }
   // Only a place that is not finite lies outside the rows (its cell clamped far out).

@@ -75,9 +75,19 @@ class NeighbourGrid {
   // Calls visit(s) for every slot s (an index into dancers_ and places_) of the 3 x 3 cells about p.
   template <class Visit>
   void forEachNear(const Point& p, Visit visit) const;
-  // The cell of a coordinate offset from the origin, and the bucket of a cell (hashed_ grids).
+  // The cell of a coordinate offset from the origin.
   std::int64_t cellIndex(double offset) const;
-  int bucketOf(std::int64_t column, std::int64_t row) const;
+  // hashed_ grids hash blocks of 3 x 3 cells, each to a group of kBlockCells buckets, one bucket for
+  // each place in the block: the 3 x 3 cells about any cell lie at nine different places in their
+  // blocks, so in nine different buckets, and a query needs no check for a bucket seen twice (that
+  // check took 3% of a pass of the random crowd of 10,000 while some of its dancers were far out).
+  static constexpr int kBlockCells = 9;
+  struct BlockCoordinate {
+    std::uint64_t block;  // the cell's block along the axis
+    int within;           // the cell's place in it, 0 to 2
+  };
+  static BlockCoordinate blockOf(std::int64_t cell);
+  int bucketOf(const BlockCoordinate& column, const BlockCoordinate& row) const;
   // Weighs the dancers of the 3 x 3 cells about the dancer, calling write(at, k, w) for each with
   // at from count on; at moves past those kept (w > 0, not the dancer itself), written branch-free
   // (whether a dancer is kept is as good as random to a branch predictor). Returns where at ended.
@@ -92,7 +102,7 @@ class NeighbourGrid {
   Point origin_ = Point::Zero();
   int columns_ = 1, rows_ = 1;  // of a grid in rows (0 when hashed_)
   bool hashed_ = false;
-  std::uint64_t bucketMask_ = 0;
+  std::uint64_t groupMask_ = 0;  // groups of buckets, a power of 2, less 1
   std::vector<int> cellStart_, dancers_;
   std::vector<Point> places_;  // places_[s] = formation[dancers_[s]]
   std::vector<int> next_;      // build's counting sort

@@ -80,7 +80,8 @@ class NeighbourGrid {
   // hashed_ grids hash blocks of 3 x 3 cells, each to a group of kBlockCells buckets, one bucket for
   // each place in the block: the 3 x 3 cells about any cell lie at nine different places in their
   // blocks, so in nine different buckets, and a query needs no check for a bucket seen twice (that
-  // check took 3% of a pass of the random crowd of 10,000 while some of its dancers were far out).
+  // check was 3% of the instructions of a pass of the random crowd of 10,000 while some of its
+  // dancers were far out).
   static constexpr int kBlockCells = 9;
   struct BlockCoordinate {
     std::uint64_t block;  // the cell's block along the axis

@@ -4,6 +4,7 @@
 import { ARRANGEMENTS, newPiece } from './arrange.js';
 import { dancersPhrase } from './dancers.js';
 import { formationName } from './editor.js';
+import { composing } from './keyboard.js';
 import { rules } from './rules.js';
 
 // Calls act() when the dialog's form is submitted by the button of value `value`: on the
@@ -31,7 +32,7 @@ export function attachNewDialog(elements, created) {
     count.select();
   });
   dialog.addEventListener('keydown', (event) => {
-    if (event.key !== 'Enter' || event.isComposing || event.shiftKey || event.ctrlKey || event.altKey || event.metaKey) return;
+    if (event.key !== 'Enter' || composing(event) || event.shiftKey || event.ctrlKey || event.altKey || event.metaKey) return;
     if (event.target instanceof HTMLButtonElement) return;
     event.preventDefault();
     create.form.requestSubmit(create);

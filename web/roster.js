@@ -5,6 +5,7 @@
 // selected or recoloured together. And the table of every dancer's places, for screen readers.
 import { formationName } from './editor.js';
 import { MAX_NAME_LENGTH, dancerColor, dancerLabel, dancerName } from './dancers.js';
+import { composing } from './keyboard.js';
 import { setAttribute, setProperty, setText } from './page-writes.js';
 import { textColorOn } from './render.js';
 import { formationsInOrder, placesOf } from './state.js';
@@ -302,7 +303,7 @@ export function attachRoster(elements, editor, drawn) {
   });
   list.addEventListener('keydown', (event) => {
     // Enter and Escape while an input method composes (a name typed in kana, say) are the method's.
-    if (!event.target.classList.contains('name') || event.isComposing) return;
+    if (!event.target.classList.contains('name') || composing(event)) return;
     if (event.key === 'Enter') {
       event.preventDefault();
       saveName(event.target);

@@ -70,11 +70,13 @@ test('Escape takes back what was typed; an input method\'s Enter is its own; a n
     await nameField(page, 0).fill('Anna');
     await nameField(page, 0).press('Escape');
     assert.equal(await nameField(page, 0).inputValue(), 'Ana');
-    // Enter and Escape that end an input method's composition are the method's: the field keeps
-    // its focus and its typing, and the name is saved by the Enter after.
+    // Enter and Escape that end an input method's composition are the method's (as Chromium and
+    // Firefox send them, and Safari's Enter after the composition's end, keyCode 229): the field
+    // keeps its focus and its typing, and the name is saved by the Enter after.
     await nameField(page, 0).fill('アナ');
     for (const key of ['Enter', 'Escape'])
       await nameField(page, 0).dispatchEvent('keydown', { key, isComposing: true, bubbles: true, cancelable: true });
+    await nameField(page, 0).dispatchEvent('keydown', { key: 'Enter', keyCode: 229, bubbles: true, cancelable: true });
     assert.equal(await nameField(page, 0).inputValue(), 'アナ');
     assert.equal(await nameField(page, 0).evaluate((input) => input === document.activeElement), true);
     await nameField(page, 0).press('Enter');

@@ -1,6 +1,7 @@
 // timing.js: the dance in counts and seconds (the file's `timing`, src/core/choreography.h): time t in
 // [0, 1] is count 1 + t * counts, a count lasts 60 / tempo seconds. Counts are written in eights as
 // dancers call them: "3-5" is count 5 of eight 3 (count 21). Pure functions of a choreography.
+import { composing } from './keyboard.js';
 import { setText } from './page-writes.js';
 import { rules } from './rules.js';
 
@@ -113,7 +114,7 @@ export function attachTiming(elements, editor, validator) {
   counts.addEventListener('change', () => setTiming(counts, 'counts'));
 
   goCount.addEventListener('keydown', (event) => {
-    if (event.key !== 'Enter') return;
+    if (event.key !== 'Enter' || composing(event)) return;
     event.preventDefault();
     const timing = timingOf(editor.choreography);
     const count = parseCount(goCount.value);

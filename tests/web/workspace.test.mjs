@@ -84,6 +84,12 @@ test('stage, timing and roster round-trip through a file; a bad tempo keeps the 
     assert.deepEqual(await state(page), before);
     await typeInto(page, '#go-count', '99-9', 'Enter');
     assert.match(await statusText(page), /is not a count of this piece: give 1 to 33/);
+    // The Enter that ends an input method's composition is the method's; the Enter after goes.
+    await page.fill('#go-count', '5');
+    await page.locator('#go-count').dispatchEvent('keydown', { key: 'Enter', isComposing: true, bubbles: true, cancelable: true });
+    assert.equal(await page.textContent('#count-label'), '1-1 · 0.0 s');
+    await page.press('#go-count', 'Enter');
+    assert.match(await page.textContent('#count-label'), /^1-5 · /);
   }));
 
 test('a file from before stages opens on the stage that fits it, with the whole piece in view', () =>

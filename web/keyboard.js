@@ -45,8 +45,6 @@ function ownsArrows(target) {
 
 const ARROWS = { ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, -1], ArrowDown: [0, 1] };
 
-// actions: {undo, redo, deleteSelected, showKeys, nameSelected, zoomIn, zoomOut, fit, pan(dx, dy)};
-// the rest are the editor's own.
 // Whether a key press belongs to an input method's composition (a name typed in kana, say), whose
 // Enter and Escape commit or cancel it. Safari sends the Enter that commits after compositionend,
 // with isComposing false but keyCode 229.
@@ -54,6 +52,8 @@ export function composing(event) {
   return event.isComposing || event.keyCode === 229;
 }
 
+// actions: {undo, redo, deleteSelected, showKeys, nameSelected, zoomIn, zoomOut, fit, pan(dx, dy)};
+// the rest are the editor's own.
 export function attachKeyboard(stageCanvas, editor, actions) {
   let nudging = false;
   const valueOnFocus = new WeakMap();

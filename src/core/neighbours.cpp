@@ -68,13 +68,15 @@ void NeighbourGrid::build(const Formation& formation, double radius) {
   // that is not finite is no one's neighbour (its weights are 0), and its cell is the clamp's.
   const double infinity = std::numeric_limits<double>::infinity();
   Point low(infinity, infinity), high(-infinity, -infinity), firstFinite = Point::Zero();
+  bool anyFinite = false;
   for (const Point& p : formation) {
     if (!p.allFinite()) continue;
-    if (!(low.x() <= high.x())) firstFinite = p;
+    if (!anyFinite) firstFinite = p;
+    anyFinite = true;
     low = low.cwiseMin(p);
     high = high.cwiseMax(p);
   }
-  if (!(low.x() <= high.x())) low = high = Point::Zero();
+  if (!anyFinite) low = high = Point::Zero();
   cell_ = radius * kCellMargin;
   // Cells r wide in rows over the formation's box while they are at most about 4 n; else (a stage
   // many radii across for its dancers, or a few dancers far out) hashed into 2 n to 4 n buckets.

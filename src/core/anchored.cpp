@@ -143,8 +143,8 @@ class PathSolver {
       : dimension_(2 * frames), band_(dimension_ * bandRowWidth(kBelow, kAbove)), rhs_(dimension_) {}
 
   void correct(const Frames& frames, const std::vector<Formation>& first,
-               const std::vector<Matrix2d>& factors, const std::vector<double>& anchor, int dancer,
-               std::vector<Point>& correction) {
+               const std::vector<Matrix2d>& factors, const std::vector<double>& anchor,
+               double stiffness, int dancer, std::vector<Point>& correction) {
     constexpr int kWidth = bandRowWidth(kBelow, kAbove);
     const std::vector<Formation>& p = frames.positions;
     const int last = frames.last(), n = frames.dancers;
@@ -161,7 +161,7 @@ class PathSolver {
         continue;
       }
       const Matrix2d& G = factors[b * n + dancer];
-      const double e = anchor[b], diagonal = 1 + e;
+      const double e = stiffness * anchor[b], diagonal = 1 + e;
       // The residual of (A) and its derivatives by the samples of frames b - 1, b and b + 1.
       const double jacobian[3][2][2] = {{{G(0, 0) - 1, G(0, 1)}, {G(1, 0), G(1, 1) - 1}},
                                         {{diagonal, 0}, {0, diagonal}},
@@ -197,6 +197,18 @@ class PathSolver {
 
 }  // namespace
 
+std::vector<double> travelStiffness(const std::vector<Formation>& first, double radius) {
+  const int dancers = first.empty() ? 0 : static_cast<int>(first[0].size());
+  std::vector<double> stiffness(dancers, 1.0);
+  for (int i = 0; i < dancers; ++i) {
+    double length = 0;
+    for (size_t b = 1; b < first.size(); ++b) length += (first[b][i] - first[b - 1][i]).norm();
+    const double radii = length / (kTravelRadii * radius);
+    if (radii > 1) stiffness[i] = radii * radii;
+  }
+  return stiffness;
+}
+
 AnchoredSolve solveAnchored(Frames& frames, double radius, double tolerance, int maxPasses,
                             double size, int threads, const PassObserver& onPass) {
   const std::vector<Formation> first = frames.positions;
@@ -211,6 +223,7 @@ AnchoredSolve solveAnchored(Frames& frames, double radius, double tolerance, int
     }
   };
   setAnchor(kAnchor);
+  const std::vector<double> stiffness = travelStiffness(first, radius);
 
   const size_t unknowns = 2 * static_cast<size_t>(n) * (last + 1);
   std::vector<Matrix2d> factors((last + 1) * n, Matrix2d::Identity());
@@ -269,7 +282,7 @@ AnchoredSolve solveAnchored(Frames& frames, double radius, double tolerance, int
       std::vector<Point>& path = paths[worker];
       double largest = 0;
       for (int i = begin; i < end; ++i) {
-        solvers[worker].correct(frames, first, factors, anchor, i, path);
+        solvers[worker].correct(frames, first, factors, anchor, stiffness[i], i, path);
         for (int b = 0; b <= last; ++b) {
           const size_t j = 2 * (static_cast<size_t>(b) * n + i);
           x[j] = p[b][i].x();

@@ -7,11 +7,13 @@
 //     Q_b,i(P) = P_b-1,i + G_b,i(P) (P_b+1,i - P_b-1,i),
 // G the factor of lisama.h's predictionFactor (weights from frame b, time u of frame b between its
 // neighbours). The solution satisfies, for every sample not held,
-//     (1 + e_b) P_b,i = Q_b,i(P) + e_b F_b,i,                                            (A)
-// F the frames as given (the first pass), e_b = kappa h_b^2 / 2 with h_b the mean spacing of the
-// frame times around b: a pull towards the first pass, scaled so that it means the same in
-// continuous time for any number of frames. A steady choreography (Q = P, as the paper's closed
-// forms are) that is also the first pass solves (A) exactly.
+//     (1 + e_b,i) P_b,i = Q_b,i(P) + e_b,i F_b,i,                                        (A)
+// F the frames as given (the first pass), e_b,i = kappa s_i h_b^2 / 2 with h_b the mean spacing of
+// the frame times around b: a pull towards the first pass, scaled so that it means the same in
+// continuous time for any number of frames, and stiffened by s_i = max(1, (l_i / (3 r))^2) for a
+// dancer whose first-pass path is l_i long, more than 3 radii r (travelStiffness). A steady
+// choreography (Q = P, as the paper's closed forms are) that is also the first pass solves (A)
+// exactly, whatever the pull.
 //
 // solveAnchored solves (A) by passes of a lagged iteration: each pass takes the factors G at the
 // current choreography and solves the linear system of (A) per dancer exactly (a banded LU solve
@@ -35,6 +37,11 @@ namespace samba {
 // kappa of (A): measured in docs/solver.md (100 keeps every drag family continuous and converged;
 // 30 let the lines beside circles jump, 300 left the steadiness error twice as high).
 constexpr double kAnchor = 100;
+// How many radii a dancer's first pass may travel before its pull is stiffened (docs/solver.md):
+// at 3 the turned crowds of 2000 to 10,000 dancers converge at kappa 100 (at 4.5 and 6 the turned
+// 10,000 stalled and restarted), and the random dances with a dancer that travels farther are as
+// steady as before.
+constexpr double kTravelRadii = 3;
 
 struct AnchoredSolve {
   int passes = 1;
@@ -42,6 +49,10 @@ struct AnchoredSolve {
   double anchor = kAnchor;  // the kappa of the returned solution
   int threads = 1;          // how many shared the passes
 };
+
+// s_i of (A) for each dancer of the first pass (frames 0..m of n dancers): max(1, (l_i / (3 r))^2),
+// l_i the length of dancer i's path, r the radius.
+std::vector<double> travelStiffness(const std::vector<Formation>& first, double radius);
 
 // threads: how many share each pass (0: as parallel.h threadsFor chooses); the same bits for any number.
 // onPass is told each entry of history as it is made.

@@ -18,8 +18,8 @@ constexpr double kFixed = 4096;
 
 // The steady solver (anchored.cpp) holds 20 copies of the frames: the frames and the first pass, the
 // fitted factors (two points' worth), the unknowns, their images and the next iterate, Anderson's
-// 5 + 5 differences and the last iterate and image, and the result; per worker a path, its band
-// and the neighbour grid's cells and lists.
+// 5 + 5 differences and the last iterate and image, and the result; per dancer the stiffness of its
+// pull; per worker a path, its band and the neighbour grid's cells and lists.
 constexpr double kSteadyCopies = 20;
 constexpr double kSteadyWorkerPerFrame = 64;
 constexpr double kSteadyWorkerPerDancer = 80;
@@ -58,8 +58,9 @@ SolveCost estimateSolveCost(const Choreography& c) {
   if (anchored) {
     // One worker: the figure is the same for every build (WebAssembly has one thread); each further
     // thread holds another path, band and grid, a few kilobytes beside the frames.
-    cost.bytes = kSteadyCopies * frames * (n * sizeof(Point) + kPerFrame) + frames * n + n * kPerDancer +
-                 frames * kSteadyWorkerPerFrame + n * kSteadyWorkerPerDancer + kFixed;
+    cost.bytes = kSteadyCopies * frames * (n * sizeof(Point) + kPerFrame) + frames * n +
+                 n * (kPerDancer + sizeof(double)) + frames * kSteadyWorkerPerFrame +
+                 n * kSteadyWorkerPerDancer + kFixed;
   }
   // Every motion's fits (its steadiness error at least) may keep a small formation's lists of every
   // dancer (neighbours.h).

@@ -270,26 +270,34 @@ TEST_CASE("on the stage and converged: 400 random dances of every kind") {
 
 TEST_CASE("the solution satisfies the anchored equations and is steadier than the first pass") {
   // (A) of anchored.h at the returned frames, each sample against its own spread-1 prediction,
-  // written out: (1 + e) P = Q(P) + e F to within the tolerance's scale.
+  // written out: (1 + e) P = Q(P) + e F to within the tolerance's scale, e stiffened for a dancer
+  // whose first pass travels more than 3 radii (in the clusters 500 apart, every dancer).
+  int stiffened = 0;
   for (const Choreography& c : {lineToCircle(12), randomPair(25, 7), twoClusters(3, 500)}) {
     Choreography tight = c;
     tight.settings.tolerance = 1e-10;
     const Result r = steady(tight);
     const auto first = solve(c, Motion::Lisama).frames;
     const int last = static_cast<int>(r.frames.size()) - 1;
-    const double h = 1.0 / last, e = kAnchor * h * h / 2;
+    const double h = 1.0 / last;
     const int sense = groupSense(c.start, c.end);
     double worst = 0;
     Neighbours scratch;
-    for (int b = 1; b < last; ++b)
-      for (int i = 0; i < static_cast<int>(c.start.size()); ++i) {
+    for (int i = 0; i < static_cast<int>(c.start.size()); ++i) {
+      double length = 0;
+      for (int b = 1; b <= last; ++b) length += (first[b][i] - first[b - 1][i]).norm();
+      const double e = kAnchor * std::max(1.0, std::pow(length / 450, 2)) * h * h / 2;
+      if (length > 450) ++stiffened;
+      for (int b = 1; b < last; ++b) {
         findNeighbours(r.frames[b], i, 150, scratch);
         const LocalFit fit = fitLocal(r.frames[b - 1], r.frames[b + 1], i, scratch);
         const Point q = r.frames[b - 1][i] + predictionFactor(fit, 0.5, sense) * (r.frames[b + 1][i] - r.frames[b - 1][i]);
         worst = std::max(worst, ((1 + e) * r.frames[b][i] - q - e * first[b][i]).norm());
       }
+    }
     CHECK(worst < 1e-7 * size(c));
   }
+  CHECK(stiffened == 16);
   // Measured with the paper's own steadiness error, which the solver's choices do not change.
   int steadier = 0;
   std::vector<Choreography> structured{lineToCircle(12), twoClusters(3, 500), gridToTurnedGrid(0.9)};
@@ -307,6 +315,31 @@ TEST_CASE("the solution satisfies the anchored equations and is steadier than th
     if (steady(c).error < solve(c, Motion::Lisama).error) ++steadier;
   }
   CHECK(steadier >= 18);
+}
+
+TEST_CASE("turned crowds converge at the first kappa: far travellers' pull is stiffened") {
+  // At a constant density the edge dancers of a turned square travel the farther the larger the
+  // crowd; with one pull for every dancer the crowds of 2000 and more stalled at kappa 100 and
+  // restarted with a stronger pull for all (docs/solver.md).
+  for (const int dancers : {2000, 3000})
+    for (const std::uint64_t seed : {3, 4}) {
+      const Choreography c = crowd(dancers, true, seed);
+      Frames frames = initialFrames(c, Motion::Samba, Prediction::Continuous);
+      int farTravellers = 0;
+      for (int i = 0; i < dancers; ++i) {
+        double length = 0;
+        for (size_t b = 1; b < frames.positions.size(); ++b)
+          length += (frames.positions[b][i] - frames.positions[b - 1][i]).norm();
+        farTravellers += length > 3 * c.settings.radius;
+      }
+      const AnchoredSolve solve =
+          solveAnchored(frames, c.settings.radius, c.settings.tolerance, c.settings.maxPasses, size(c));
+      CAPTURE(dancers);
+      CAPTURE(seed);
+      CHECK(farTravellers > dancers / 10);
+      CHECK(solve.anchor == kAnchor);
+      CHECK(solve.passes < 40);
+    }
 }
 
 TEST_CASE("passes, history, the pass cap and the first pass alone") {

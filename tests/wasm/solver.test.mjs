@@ -75,7 +75,8 @@ const agreementCases = {
     end: randomPoints(30, 17),
     formations: [{ t: 0.4, at: randomPoints(30, 19) }],
   },
-  // A stage ten radii across: the fits query the neighbour grid, not every dancer (neighbours.h).
+  // A stage ten radii across: the fits query the neighbour grid, not every dancer (neighbours.h);
+  // the dancers near its corners travel more than 3 radii, so their pull is stiffened (anchored.h).
   'a crowd of 250 on the neighbour grid, shrunk and turned, samba': shrunkAndTurned(randomPoints(250, 23).map(([x, y]) => [2 * x, 3.3 * y])),
   // Two groups of 40 dancers 40 radii apart: more cells over the box than 4 n, so the grid hashes them.
   'two groups far apart on hashed cells, samba': shrunkAndTurned([

@@ -86,7 +86,7 @@ else()
 
   # Counts every allocation of its own process (tests/memory), so it is a program of its own.
   add_executable(samba_memory_tests tests/memory/test_memory.cpp)
-  target_link_libraries(samba_memory_tests PRIVATE samba_core samba_doctest_main)
+  target_link_libraries(samba_memory_tests PRIVATE samba_core samba_samples samba_doctest_main)
   target_compile_options(samba_memory_tests PRIVATE ${SAMBA_TEST_OPTIONS})
   add_test(NAME samba_memory_tests COMMAND samba_memory_tests)
 

@@ -2,6 +2,7 @@
 
 #include "banded.h"
 #include "lisama.h"
+#include "neighbours.h"
 #include "parallel.h"
 #include "timeline.h"
 
@@ -235,6 +236,9 @@ AnchoredSolve solveAnchored(Frames& frames, double radius, double tolerance, int
   AndersonMixing mixing(unknowns);
   std::vector<PathSolver> solvers(workers, PathSolver(last + 1));
   std::vector<FitScratch> scratch(workers);
+  // Each frame's neighbour lists, kept from pass to pass while its places move little (each frame is
+  // fitted by one worker in a pass).
+  std::vector<ReusedNeighbours> lists(last + 1);
   std::vector<double> frameErrors(last + 1, 0.0), largestOf(workers, 0.0);
   const double threshold = tolerance * size;
   std::vector<double> corrections;  // the largest correction of each pass of this attempt
@@ -252,10 +256,10 @@ AnchoredSolve solveAnchored(Frames& frames, double radius, double tolerance, int
       FitScratch& fits = scratch[worker];
       for (int b = begin + 1; b < end + 1; ++b) {
         const double u = fractionBetween(frames.times, b - 1, b, b + 1);
-        fits.queries.build(p[b], radius);
+        lists[b].update(p[b], radius, fits.queries, fits.neighbours);
         double frameError = 0;
         for (int i = 0; i < n; ++i) {
-          fits.queries.find(i, fits.neighbours);
+          lists[b].find(i, fits.neighbours);
           const LocalFit fit = fitLocal(p[b - 1], p[b + 1], i, fits.neighbours);
           const PredictionFactors both = predictionFactors(fit, u, frames.sense[b]);
           factors[b * n + i] = both.continuous;

@@ -25,6 +25,13 @@
 // pass of the crowds); where they would hold more than kMostListedPerDancer neighbours a dancer on
 // average (a few thousand dancers bunched on a large stage), it queries the grid instead, so that
 // its memory stays proportional to the dancers. The same lists every way.
+// ReusedNeighbours keeps a formation's lists from pass to pass of the steady solver, whose places
+// move little from one pass to the next: it lists each dancer's candidates, the dancers within
+// (1 + kSkin) r, and while no dancer has moved kSkin r / 2 since, every dancer now within r of
+// another was within (1 + kSkin) r of it then, so weighing the candidates at the current places,
+// in their dancer order, gives the same lists and weights (the same bits). Else, and where the
+// candidates would be more than kMostReusedPerDancer a dancer on average (a small stage, where every
+// dancer is weighed anyway), it lists them anew.
 #pragma once
 
 #include "choreography.h"
@@ -143,6 +150,35 @@ class FormationNeighbours {
   // buildLists' neighbours of each dancer j in the order its cells give them, at rowStart_[j] on.
   std::vector<int> rowNeighbour_, rowStart_;
   std::vector<double> rowWeight_;
+};
+
+// How far beyond r ReusedNeighbours lists candidates, in radii (a quarter, not tuned): a dancer then
+// weighs about (1 + kSkin)^2 = 1.6 times its neighbours, and by a trace beside the solver no frame
+// of the turned 10,000's passes moved a dancer kSkin r / 2 from where its candidates were listed,
+// and 175 of the random 1000's 3900 (frames times passes) did.
+constexpr double kSkin = 0.25;
+// At most this many candidates a dancer on average in ReusedNeighbours' lists (the crowds have
+// about 16).
+constexpr int kMostReusedPerDancer = 64;
+
+class ReusedNeighbours {
+ public:
+  // The lists of formation, of the same dancers as the last call's (or any on the first) and with
+  // the same radius; builder (overwritten) lists the candidates, or the neighbours where there are
+  // too many candidates, and scratch is overwritten. formation and builder are read by find until
+  // the next update. Returns whether the candidates were kept (not listed anew).
+  bool update(const Formation& formation, double radius, FormationNeighbours& builder, Neighbours& scratch);
+  // The dancer's neighbours in the formation of the last update.
+  void find(int dancer, Neighbours& out) const;
+
+ private:
+  const Formation* formation_ = nullptr;
+  const FormationNeighbours* builder_ = nullptr;  // answers find where reused_ is false
+  double radiusSquared_ = 0, inverseRadiusSquared_ = 0;
+  bool reused_ = false;  // whether find weighs the candidates
+  bool dense_ = false;   // the candidates were too many once: listed anew every pass from then on
+  Formation builtAt_;    // the places the candidates were listed at
+  std::vector<int> candidates_, from_;  // dancer i's at [from_[i], from_[i + 1])
 };
 
 }  // namespace samba

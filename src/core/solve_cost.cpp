@@ -23,6 +23,8 @@ constexpr double kFixed = 4096;
 constexpr double kSteadyCopies = 20;
 constexpr double kSteadyWorkerPerFrame = 64;
 constexpr double kSteadyWorkerPerDancer = 80;
+// A neighbour listed by FormationNeighbours while it lists them (neighbours.h).
+constexpr double kListedBytes = 24;
 
 // Ordered pairs (i, j), i itself included, within r of each other in a formation: the kernel's work
 // for one frame like it.
@@ -70,10 +72,21 @@ SolveCost estimateSolveCost(const Choreography& c) {
   // densest.
   Formation halfway(c.start.size());
   for (size_t i = 0; i < c.start.size(); ++i) halfway[i] = (c.start[i] + c.end[i]) / 2;
-  double framePairs = std::max({pairsWithin(c.start, s.radius), pairsWithin(c.end, s.radius),
-                                pairsWithin(halfway, s.radius)});
-  for (const KeyFormation& formation : c.formations)
-    framePairs = std::max(framePairs, pairsWithin(formation.at, s.radius));
+  auto mostPairs = [&](double radius) {
+    double pairs = std::max({pairsWithin(c.start, radius), pairsWithin(c.end, radius), pairsWithin(halfway, radius)});
+    for (const KeyFormation& formation : c.formations) pairs = std::max(pairs, pairsWithin(formation.at, radius));
+    return pairs;
+  };
+  const double framePairs = mostPairs(s.radius);
+  if (anchored && n > kPairTableDancers) {
+    // The lists kept from pass to pass (neighbours.h ReusedNeighbours) where the candidates are not
+    // too many: each intermediate frame's places and candidates, and the one worker's lists of them
+    // while they are listed.
+    const double candidates = mostPairs((1 + kSkin) * s.radius);
+    if (candidates <= kMostReusedPerDancer * n)
+      cost.bytes += intermediate * (n * (sizeof(Point) + sizeof(int)) + candidates * sizeof(int)) +
+                    candidates * kListedBytes;
+  }
   const double transitions = static_cast<double>(c.formations.size()) + 1;
   cost.pairsBeforePasses =
       (firstPass && s.maxPasses > 0 ? transitions * framePairs : 0) + intermediate * framePairs;

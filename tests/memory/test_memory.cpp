@@ -5,6 +5,7 @@
 #include "core/choreography_json.h"
 #include "core/samba.h"
 #include "core/solve_cost.h"
+#include "samples/samples.h"
 
 #include <doctest/doctest.h>
 
@@ -111,6 +112,19 @@ TEST_CASE("estimateSolveCost's bytes bound steady()'s peak, within 1.5 times it"
     CAPTURE(test.dancers);
     CAPTURE(test.frames);
     CAPTURE(static_cast<int>(test.motion));
+    CHECK(cost.bytes >= peak);
+    CHECK(cost.bytes <= 1.5 * peak + 8192);
+  }
+}
+
+TEST_CASE("estimateSolveCost's bytes bound a crowd's peak, within 1.5 times it") {
+  // Crowds at the bench's density: the grid's lists, and the lists kept from pass to pass.
+  for (const bool turned : {true, false}) {
+    Choreography c = crowd(1000, turned, 3);
+    if (!turned) c.settings.maxPasses = 40;
+    const SolveCost cost = estimateSolveCost(c);
+    const double peak = static_cast<double>(peakOf([&] { steady(c, 1); }));
+    CAPTURE(turned);
     CHECK(cost.bytes >= peak);
     CHECK(cost.bytes <= 1.5 * peak + 8192);
   }

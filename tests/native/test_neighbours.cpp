@@ -143,3 +143,50 @@ TEST_CASE("an empty formation builds, and a formation of places none finite find
     CHECK(found.count == 0);
   }
 }
+
+TEST_CASE("lists kept from pass to pass find what the brute-force search finds, bit for bit") {
+  // A formation moved as a solver's passes move it: by small steps that keep the candidates (some
+  // pairs crossing the radius on the way), by steps that list them anew, through places that are
+  // not finite and back; on a crowd's stage, and on a small stage where the candidates are too many.
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> unit(0, 1);
+  const double radius = 150, nan = std::numeric_limits<double>::quiet_NaN();
+  for (const double span : {3000.0, 400.0}) {
+    const int n = 400;
+    Formation places;
+    for (int i = 0; i < n; ++i) places.emplace_back(span * unit(rng), span * unit(rng));
+    // Pairs at the radius, and just inside and outside it, so that small steps carry them across.
+    places[1] = places[0] + Point(radius, 0);
+    places[2] = places[0] + Point(0, radius * (1 - 1e-12));
+    places[3] = places[0] + Point(-radius * (1 + 1e-12), 0);
+    ReusedNeighbours kept;
+    FormationNeighbours builder;
+    Neighbours fromKept, fromAll;
+    int keptPasses = 0;
+    for (int pass = 0; pass < 40; ++pass) {
+      const double step = pass % 10 == 9 ? 2 * kSkin * radius : 0.02 * kSkin * radius;
+      Formation moved = places;
+      for (Point& p : moved) p += step * Point(unit(rng) - 0.5, unit(rng) - 0.5);
+      if (pass == 20) moved[5] = Point(nan, 0);
+      places = moved;
+      const bool candidatesKept = kept.update(places, radius, builder, fromKept);
+      keptPasses += candidatesKept;
+      // A step of 2 kSkin r, and a place that is not finite, list them anew.
+      if (pass % 10 == 9 || pass == 20) CHECK_FALSE(candidatesKept);
+      for (int i = 0; i < n; ++i) {
+        CAPTURE(span);
+        CAPTURE(pass);
+        CAPTURE(i);
+        kept.find(i, fromKept);
+        findNeighbours(places, i, radius, fromAll);
+        checkSame(fromKept, fromAll);
+      }
+      if (pass == 20) places[5] = Point(span / 2, span / 2);
+    }
+    // On the crowd's stage the passes of small steps keep them (nine such steps move a dancer by at
+    // most 0.13 kSkin r); on the small stage every dancer's candidates are nearly all, too many.
+    CAPTURE(span);
+    if (span > 1000) CHECK(keptPasses >= 30);
+    if (span < 1000) CHECK(keptPasses == 0);
+  }
+}

@@ -153,9 +153,9 @@ class FormationNeighbours {
 };
 
 // How far beyond r ReusedNeighbours lists candidates, in radii (a quarter, not tuned): a dancer then
-// weighs about (1 + kSkin)^2 = 1.6 times its neighbours, and by a trace beside the solver no frame
-// of the turned 10,000's passes moved a dancer kSkin r / 2 from where its candidates were listed,
-// and 175 of the random 1000's 3900 (frames times passes) did.
+// weighs about (1 + kSkin)^2 = 1.6 times its neighbours, and (by a counter beside the solver) the
+// turned 10,000 lists them anew only at its first pass (30 of 420 frame passes), the random 1000 in
+// 205 of 3900 (each attempt starts again from the first pass).
 constexpr double kSkin = 0.25;
 // At most this many candidates a dancer on average in ReusedNeighbours' lists (the crowds have
 // about 16).

@@ -92,7 +92,7 @@ else()
 
   # The command-line tests run the built samba-choreo (exit codes, messages, files, pipes).
   add_executable(samba_cli_tests tests/cli/test_cli.cpp)
-  target_link_libraries(samba_cli_tests PRIVATE samba_core samba_doctest_main)
+  target_link_libraries(samba_cli_tests PRIVATE samba_core samba_samples samba_doctest_main)
   target_compile_options(samba_cli_tests PRIVATE ${SAMBA_TEST_OPTIONS})
   target_compile_definitions(samba_cli_tests PRIVATE
                              SAMBA_CHOREO_PATH="$<TARGET_FILE:samba-choreo>"

@@ -9,6 +9,7 @@
 #include "core/containment.h"
 #include "core/parallel.h"
 #include "core/samba.h"
+#include "core/validation.h"
 
 #include <nlohmann/json.hpp>
 
@@ -106,29 +107,41 @@ int runThreadsBench() {
   return 0;
 }
 
-// The crowd cases (samples.h) to convergence on one thread and on `threads` (0: every core), a line
-// each with the time per pass (docs/benchmarks.md fits the log-log slope against the dancers).
-int runCrowdBench(int threads) {
+// One crowd solved to convergence on one thread and on `threads` (0: every core), written as a line
+// with the time per pass.
+int writeCrowdLine(nlohmann::ordered_json line, const samba::Choreography& crowd, int threads) {
   const int many = samba::threadsToUse(threads);
+  line["dancers"] = crowd.start.size();
+  line["frames"] = crowd.settings.frames;
+  for (int t : {1, many}) {
+    using Clock = std::chrono::steady_clock;
+    const Clock::time_point begin = Clock::now();
+    const samba::Result result = samba::steady(crowd, t);
+    const double ms = std::chrono::duration<double, std::milli>(Clock::now() - begin).count();
+    const std::string suffix = t == 1 ? "" : "Threads" + std::to_string(t);
+    line["passes"] = result.passes;
+    line["ms" + suffix] = rounded(ms, 10);
+    line["msPerPass" + suffix] = rounded(ms / std::max(result.passes, 1), 100);
+    if (many == 1) break;
+  }
+  return writeOutput(line.dump());
+}
+
+// The crowd cases (samples.h) to convergence, a line each (docs/benchmarks.md fits the log-log slope
+// of the time per pass against the dancers).
+int runCrowdBench(int threads) {
   for (const samba::BenchCase& crowdCase : samba::crowdCases()) {
-    nlohmann::ordered_json line = {{"case", crowdCase.name},
-                                   {"dancers", crowdCase.choreography.start.size()},
-                                   {"frames", crowdCase.choreography.settings.frames}};
-    for (int t : {1, many}) {
-      using Clock = std::chrono::steady_clock;
-      const Clock::time_point begin = Clock::now();
-      const samba::Result result = samba::steady(crowdCase.choreography, t);
-      const double ms = std::chrono::duration<double, std::milli>(Clock::now() - begin).count();
-      const std::string suffix = t == 1 ? "" : "Threads" + std::to_string(t);
-      line["passes"] = result.passes;
-      line["ms" + suffix] = rounded(ms, 10);
-      line["msPerPass" + suffix] = rounded(ms / std::max(result.passes, 1), 100);
-      if (many == 1) break;
-    }
-    int written = writeOutput(line.dump());
+    const int written = writeCrowdLine({{"case", crowdCase.name}}, crowdCase.choreography, threads);
     if (written != 0) return written;
   }
   return 0;
+}
+
+// samba::crowd(dancers, kind == "turn", seed) as the crowd bench times its cases (whose seeds are
+// kBenchSeed + dancers), so that a crowd at any size and seed can be measured again.
+int runOneCrowdBench(const std::string& kind, int dancers, std::uint64_t seed, int threads) {
+  const samba::Choreography crowd = samba::crowd(dancers, kind == "turn", seed);
+  return writeCrowdLine({{"case", "crowd-" + kind}, {"seed", seed}}, crowd, threads);
 }
 
 // The spacing and speed checks on the crowd cases moved in straight lines (the motion is not what
@@ -423,6 +436,15 @@ std::optional<int> countArgument(const std::string& text, int least, int most) {
   return count;
 }
 
+// A seed given on the command line: the whole text a decimal integer that fits 64 bits unsigned.
+std::optional<std::uint64_t> seedArgument(const std::string& text) {
+  std::uint64_t seed = 0;
+  const char* end = text.data() + text.size();
+  const auto [stop, error] = std::from_chars(text.data(), end, seed);
+  if (error != std::errc() || stop != end) return std::nullopt;
+  return seed;
+}
+
 }  // namespace
 
 int runBenchCommand(const std::vector<std::string>& args) {
@@ -442,13 +464,23 @@ int runBenchCommand(const std::vector<std::string>& args) {
     if (!threads) return fail(kBadInput, "bench crowds takes a count of threads of 0..1024 (0: every core)");
     return runCrowdBench(*threads);
   }
+  if ((args.size() == 4 || args.size() == 5) && args[0] == "crowd") {
+    const std::optional<int> dancers = countArgument(args[2], 1, samba::kMaxDancers);
+    const std::optional<std::uint64_t> seed = seedArgument(args[3]);
+    const std::optional<int> threads = args.size() == 5 ? countArgument(args[4], 0, 1024) : 0;
+    if ((args[1] != "turn" && args[1] != "random") || !dancers || !seed || !threads)
+      return fail(kBadInput, "bench crowd takes turn or random, a count of dancers of 1.." + std::to_string(samba::kMaxDancers) +
+                                 ", a seed of 0.." + std::to_string(std::numeric_limits<std::uint64_t>::max()) +
+                                 " and optionally a count of threads of 0..1024");
+    return runOneCrowdBench(args[1], *dancers, *seed, *threads);
+  }
   if ((args.size() == 1 || args.size() == 2) && args[0] == "random") {
     const std::optional<int> count = args.size() == 2 ? countArgument(args[1], 1, 10000000) : 600;
     if (!count) return fail(kBadInput, "bench random takes a count of 1..10000000");
     return runRandomBench(*count);
   }
   if (!args.empty())
-    return fail(kBadInput, "bench takes no arguments but assign, checks, formations, digest, drags [SEEDS], threads, random [COUNT] or crowds [THREADS]");
+    return fail(kBadInput, "bench takes no arguments but assign, checks, formations, digest, drags [SEEDS], threads, random [COUNT], crowds [THREADS] or crowd KIND DANCERS SEED [THREADS]");
   return runBench();
 }
 

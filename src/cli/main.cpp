@@ -77,6 +77,9 @@ Usage:
                                    10000 dancers) moved in straight lines, median of five runs
   samba-choreo bench crowds [T]    the crowd cases (250 to 10000 dancers at a constant density), on
                                    one thread and on T (default: every core)
+  samba-choreo bench crowd K N S [T]
+                                   one crowd as those: K turn or random, N dancers, seed S (the
+                                   crowd cases' seed is 20120101 + N), on one thread and on T
   samba-choreo bench assign        the assignment's time (250 to 2000 dancers) and what it does to
                                    SAMBA (passes, error, closest approach of two dancers, travel)
                                    on lines to circles and random pairs, before and after

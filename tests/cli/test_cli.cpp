@@ -2,6 +2,8 @@
 // exit codes, the one-line messages on standard error, files, standard input, and degenerate but
 // valid choreographies solved to finite frames that start and end exactly where they must.
 #include "core/choreography_json.h"
+#include "core/samba.h"
+#include "samples/samples.h"
 
 #include "../native/utf8_oracle.h"
 
@@ -149,6 +151,29 @@ TEST_CASE("bad usage exits 2 with one line") {
   checkRefused(runTool("bench random 1e3"), "bench random takes a count of 1..10000000");
   checkRefused(runTool("bench crowds two"), "bench crowds takes a count of threads of 0..1024 (0: every core)");
   checkRefused(runTool("bench crowds -1"), "bench crowds takes a count of threads of 0..1024 (0: every core)");
+  const std::string crowdUsage = "bench crowd takes turn or random, a count of dancers of 1..10000, a seed of "
+                                 "0..18446744073709551615 and optionally a count of threads of 0..1024";
+  checkRefused(runTool("bench crowd"), "bench takes no arguments");
+  checkRefused(runTool("bench crowd walk 250 1"), crowdUsage);
+  checkRefused(runTool("bench crowd turn 0 1"), crowdUsage);
+  checkRefused(runTool("bench crowd turn 10001 1"), crowdUsage);
+  checkRefused(runTool("bench crowd random 250 -1"), crowdUsage);
+  checkRefused(runTool("bench crowd random 250 18446744073709551616"), crowdUsage);
+  checkRefused(runTool("bench crowd random 250 7 two"), crowdUsage);
+}
+
+TEST_CASE("bench crowd solves the crowd it names, at its size and seed") {
+  for (const bool turned : {true, false}) {
+    const samba::Result expected = samba::steady(samba::crowd(250, turned, 7), 1);
+    const Run run = runTool(std::string("bench crowd ") + (turned ? "turn" : "random") + " 250 7 1");
+    REQUIRE(run.exitCode == 0);
+    const json line = json::parse(run.out);
+    CHECK(line["case"] == (turned ? "crowd-turn" : "crowd-random"));
+    CHECK(line["dancers"] == 250);
+    CHECK(line["seed"] == 7);
+    CHECK(line["passes"] == expected.passes);
+    CHECK(line["ms"].get<double>() > 0);
+  }
 }
 
 TEST_CASE("unreadable files") {

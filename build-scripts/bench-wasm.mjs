@@ -3,6 +3,7 @@
 //
 //   node build-scripts/bench-wasm.mjs [path/to/samba-choreo]   (default build/native/samba-choreo)
 //   node build-scripts/bench-wasm.mjs crowds [path/to/samba-choreo]
+//   node build-scripts/bench-wasm.mjs files FILE...
 //
 // Each case is timed like the native bench: the median wall time of one _solve call (the JSON text
 // read by the core, then solved to convergence), over at least 5 runs and about 0.5 s. Prints one
@@ -11,7 +12,9 @@
 // dancers at a constant density, src/samples/samples.h), each solved once (they take seconds), beside
 // the native tool's one-thread figures; then the random crowds of up to 2000 dancers after the
 // assignment of end places (`solver.assign`), as the app's "Assign end places" leaves them, beside
-// the native tool's `bench assign`.
+// the native tool's `bench assign`. With `files`: each choreography file given, timed as the cases
+// are (for a crowd at another size or seed, write it with `samba-choreo bench crowd K N S --write`
+// and compare with `samba-choreo bench crowd K N S 1`).
 import { execFileSync } from 'node:child_process';
 import { existsSync, readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
@@ -23,6 +26,7 @@ const MIN_MILLISECONDS_PER_CASE = 500;
 
 const root = fileURLToPath(new URL('../', import.meta.url));
 const crowds = process.argv[2] === 'crowds';
+const files = process.argv[2] === 'files' ? process.argv.slice(3) : null;
 const nativeTool = process.argv[crowds ? 3 : 2] ?? `${root}build/native/samba-choreo`;
 const solver = await createSolver({ wasmBinary: readFileSync(`${root}web/wasm/samba-core.wasm`) });
 
@@ -33,7 +37,9 @@ const median = (values) => {
 };
 
 const wasmLines = [];
-for (const { name, json } of crowds ? solver.module._crowdCases() : solver.module._benchCases()) {
+const cases = files ? files.map((file) => ({ name: file, json: readFileSync(file, 'utf8') }))
+  : crowds ? solver.module._crowdCases() : solver.module._benchCases();
+for (const { name, json } of cases) {
   const { choreography } = solver.validate(json);
   const milliseconds = [];
   let answer;
@@ -75,7 +81,8 @@ if (crowds) {
 }
 
 const runNative = (args) => execFileSync(nativeTool, args, { encoding: 'utf8' }).trim().split('\n').map((text) => JSON.parse(text));
-if (existsSync(nativeTool)) {
+// Given files have no native bench lines to set beside them.
+if (!files && existsSync(nativeTool)) {
   const nativeLines = runNative(crowds ? ['bench', 'crowds', '1'] : ['bench']);
   console.log('\n| case | dancers | passes (wasm / native) | native ms | wasm ms | wasm / native |');
   console.log('| --- | ---: | ---: | ---: | ---: | ---: |');
@@ -92,6 +99,6 @@ if (existsSync(nativeTool)) {
       console.log(`| ${wasm.case} | ${wasm.dancers} | ${passes} | ${native.assignedSolveMs.toFixed(2)} | ${wasm.ms.toFixed(2)} | ${(wasm.ms / native.assignedSolveMs).toFixed(2)} |`);
     });
   }
-} else {
+} else if (!files) {
   console.log(`(no native tool at ${nativeTool}: build it to print the ratio)`);
 }

@@ -6,6 +6,7 @@
 
 #include "core/assignment.h"
 #include "core/checks.h"
+#include "core/choreography_json.h"
 #include "core/containment.h"
 #include "core/parallel.h"
 #include "core/samba.h"
@@ -138,10 +139,13 @@ int runCrowdBench(int threads) {
 }
 
 // samba::crowd(dancers, kind == "turn", seed) as the crowd bench times its cases (whose seeds are
-// kBenchSeed + dancers), so that a crowd at any size and seed can be measured again.
-int runOneCrowdBench(const std::string& kind, int dancers, std::uint64_t seed, int threads) {
+// kBenchSeed + dancers), so that a crowd at any size and seed can be measured again; or (threads
+// nullopt) the crowd itself written as a choreography file, for a whole process or the browser's
+// build to be timed on.
+int runOneCrowdBench(const std::string& kind, int dancers, std::uint64_t seed, std::optional<int> threads) {
   const samba::Choreography crowd = samba::crowd(dancers, kind == "turn", seed);
-  return writeCrowdLine({{"case", "crowd-" + kind}, {"seed", seed}}, crowd, threads);
+  if (!threads) return writeOutput(samba::writeChoreography(crowd));
+  return writeCrowdLine({{"case", "crowd-" + kind}, {"seed", seed}}, crowd, *threads);
 }
 
 // The spacing and speed checks on the crowd cases moved in straight lines (the motion is not what
@@ -467,12 +471,13 @@ int runBenchCommand(const std::vector<std::string>& args) {
   if ((args.size() == 4 || args.size() == 5) && args[0] == "crowd") {
     const std::optional<int> dancers = countArgument(args[2], 1, samba::kMaxDancers);
     const std::optional<std::uint64_t> seed = seedArgument(args[3]);
-    const std::optional<int> threads = args.size() == 5 ? countArgument(args[4], 0, 1024) : 0;
+    const bool write = args.size() == 5 && args[4] == "--write";
+    const std::optional<int> threads = write ? 0 : args.size() == 5 ? countArgument(args[4], 0, 1024) : 0;
     if ((args[1] != "turn" && args[1] != "random") || !dancers || !seed || !threads)
       return fail(kBadInput, "bench crowd takes turn or random, a count of dancers of 1.." + std::to_string(samba::kMaxDancers) +
                                  ", a seed of 0.." + std::to_string(std::numeric_limits<std::uint64_t>::max()) +
-                                 " and optionally a count of threads of 0..1024");
-    return runOneCrowdBench(args[1], *dancers, *seed, *threads);
+                                 " and optionally a count of threads of 0..1024 or --write");
+    return runOneCrowdBench(args[1], *dancers, *seed, write ? std::nullopt : threads);
   }
   if ((args.size() == 1 || args.size() == 2) && args[0] == "random") {
     const std::optional<int> count = args.size() == 2 ? countArgument(args[1], 1, 10000000) : 600;
@@ -480,7 +485,7 @@ int runBenchCommand(const std::vector<std::string>& args) {
     return runRandomBench(*count);
   }
   if (!args.empty())
-    return fail(kBadInput, "bench takes no arguments but assign, checks, formations, digest, drags [SEEDS], threads, random [COUNT], crowds [THREADS] or crowd KIND DANCERS SEED [THREADS]");
+    return fail(kBadInput, "bench takes no arguments but assign, checks, formations, digest, drags [SEEDS], threads, random [COUNT], crowds [THREADS] or crowd KIND DANCERS SEED [THREADS | --write]");
   return runBench();
 }
 

@@ -80,6 +80,8 @@ Usage:
   samba-choreo bench crowd K N S [T]
                                    one crowd as those: K turn or random, N dancers, seed S (the
                                    crowd cases' seed is 20120101 + N), on one thread and on T
+  samba-choreo bench crowd K N S --write
+                                   that crowd as a choreography file, to standard output
   samba-choreo bench assign        the assignment's time (250 to 2000 dancers) and what it does to
                                    SAMBA (passes, error, closest approach of two dancers, travel)
                                    on lines to circles and random pairs, before and after

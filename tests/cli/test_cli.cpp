@@ -152,7 +152,7 @@ TEST_CASE("bad usage exits 2 with one line") {
   checkRefused(runTool("bench crowds two"), "bench crowds takes a count of threads of 0..1024 (0: every core)");
   checkRefused(runTool("bench crowds -1"), "bench crowds takes a count of threads of 0..1024 (0: every core)");
   const std::string crowdUsage = "bench crowd takes turn or random, a count of dancers of 1..10000, a seed of "
-                                 "0..18446744073709551615 and optionally a count of threads of 0..1024";
+                                 "0..18446744073709551615 and optionally a count of threads of 0..1024 or --write";
   checkRefused(runTool("bench crowd"), "bench takes no arguments");
   checkRefused(runTool("bench crowd walk 250 1"), crowdUsage);
   checkRefused(runTool("bench crowd turn 0 1"), crowdUsage);
@@ -160,6 +160,8 @@ TEST_CASE("bad usage exits 2 with one line") {
   checkRefused(runTool("bench crowd random 250 -1"), crowdUsage);
   checkRefused(runTool("bench crowd random 250 18446744073709551616"), crowdUsage);
   checkRefused(runTool("bench crowd random 250 7 two"), crowdUsage);
+  checkRefused(runTool("bench crowd random 250 7 --writ"), crowdUsage);
+  checkRefused(runTool("bench crowd random 250 7 --write 2"), "bench takes no arguments");
 }
 
 TEST_CASE("bench crowd solves the crowd it names, at its size and seed") {
@@ -174,6 +176,25 @@ TEST_CASE("bench crowd solves the crowd it names, at its size and seed") {
     CHECK(line["passes"] == expected.passes);
     CHECK(line["ms"].get<double>() > 0);
   }
+}
+
+TEST_CASE("bench crowd --write writes the crowd as a file that steady solves as the bench does") {
+  const samba::Choreography crowd = samba::crowd(300, false, 11);
+  const Run written = runTool("bench crowd random 300 11 --write");
+  REQUIRE(written.exitCode == 0);
+  CHECK(written.err == "");
+  const samba::ParsedChoreography parsed = samba::parseChoreography(written.out);
+  REQUIRE(parsed.error.empty());
+  CHECK(parsed.value.start == crowd.start);
+  CHECK(parsed.value.end == crowd.end);
+  CHECK(parsed.value.settings.frames == crowd.settings.frames);
+  CHECK(parsed.value.settings.radius == crowd.settings.radius);
+  const fs::path file = writeFile("crowd-random-300.json", written.out);
+  const Run solved = runTool("steady " + quotedForShell(file.string()));
+  REQUIRE(solved.exitCode == 0);
+  const Run timed = runTool("bench crowd random 300 11 1");
+  REQUIRE(timed.exitCode == 0);
+  CHECK(json::parse(solved.out)["passes"] == json::parse(timed.out)["passes"]);
 }
 
 TEST_CASE("unreadable files") {

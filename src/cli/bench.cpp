@@ -138,14 +138,13 @@ int runCrowdBench(int threads) {
   return 0;
 }
 
-// samba::crowd(dancers, kind == "turn", seed) as the crowd bench times its cases (whose seeds are
-// kBenchSeed + dancers), so that a crowd at any size and seed can be measured again; or (threads
-// nullopt) the crowd itself written as a choreography file, for a whole process or the browser's
-// build to be timed on.
-int runOneCrowdBench(const std::string& kind, int dancers, std::uint64_t seed, std::optional<int> threads) {
+// A crowd as the crowd bench draws its cases (samba::crowd; the cases' seeds are kBenchSeed + dancers),
+// timed as they are, so that a crowd at any size and seed can be measured again; or, with `write`,
+// written as a choreography file, for a whole process or the browser's build to be timed on.
+int runOneCrowdBench(const std::string& kind, int dancers, std::uint64_t seed, int threads, bool write) {
   const samba::Choreography crowd = samba::crowd(dancers, kind == "turn", seed);
-  if (!threads) return writeOutput(samba::writeChoreography(crowd));
-  return writeCrowdLine({{"case", "crowd-" + kind}, {"seed", seed}}, crowd, *threads);
+  if (write) return writeOutput(samba::writeChoreography(crowd));
+  return writeCrowdLine({{"case", "crowd-" + kind}, {"seed", seed}}, crowd, threads);
 }
 
 // The spacing and speed checks on the crowd cases moved in straight lines (the motion is not what
@@ -472,12 +471,12 @@ int runBenchCommand(const std::vector<std::string>& args) {
     const std::optional<int> dancers = countArgument(args[2], 1, samba::kMaxDancers);
     const std::optional<std::uint64_t> seed = seedArgument(args[3]);
     const bool write = args.size() == 5 && args[4] == "--write";
-    const std::optional<int> threads = write ? 0 : args.size() == 5 ? countArgument(args[4], 0, 1024) : 0;
+    const std::optional<int> threads = args.size() == 5 && !write ? countArgument(args[4], 0, 1024) : 0;
     if ((args[1] != "turn" && args[1] != "random") || !dancers || !seed || !threads)
       return fail(kBadInput, "bench crowd takes turn or random, a count of dancers of 1.." + std::to_string(samba::kMaxDancers) +
                                  ", a seed of 0.." + std::to_string(std::numeric_limits<std::uint64_t>::max()) +
                                  " and optionally a count of threads of 0..1024 or --write");
-    return runOneCrowdBench(args[1], *dancers, *seed, write ? std::nullopt : threads);
+    return runOneCrowdBench(args[1], *dancers, *seed, *threads, write);
   }
   if ((args.size() == 1 || args.size() == 2) && args[0] == "random") {
     const std::optional<int> count = args.size() == 2 ? countArgument(args[1], 1, 10000000) : 600;

@@ -145,7 +145,8 @@ class PathSolver {
 
   void correct(const Frames& frames, const std::vector<Formation>& first,
                const std::vector<Matrix2d>& factors, const std::vector<double>& anchor,
-               double stiffness, int dancer, std::vector<Point>& correction) {
+               double stiffness, const std::vector<double>& passing, int dancer,
+               std::vector<Point>& correction) {
     constexpr int kWidth = bandRowWidth(kBelow, kAbove);
     const std::vector<Formation>& p = frames.positions;
     const int last = frames.last(), n = frames.dancers;
@@ -162,7 +163,7 @@ class PathSolver {
         continue;
       }
       const Matrix2d& G = factors[b * n + dancer];
-      const double e = stiffness * anchor[b], diagonal = 1 + e;
+      const double e = stiffness * passing[b * n + dancer] * anchor[b], diagonal = 1 + e;
       // The residual of (A) and its derivatives by the samples of frames b - 1, b and b + 1.
       const double jacobian[3][2][2] = {{{G(0, 0) - 1, G(0, 1)}, {G(1, 0), G(1, 1) - 1}},
                                         {{diagonal, 0}, {0, diagonal}},
@@ -210,6 +211,19 @@ std::vector<double> travelStiffness(const std::vector<Formation>& first, double 
   return stiffness;
 }
 
+double passingStiffness(const Formation& before, const Formation& after, double dt, int dancer,
+                        const Neighbours& neighbours, double radius) {
+  const Point own = (after[dancer] - before[dancer]) / dt;
+  double squares = 0, weight = 0;
+  for (int j = 0; j < neighbours.count; ++j) {
+    const int k = neighbours.neighbour[j];
+    squares += neighbours.weight[j] * ((after[k] - before[k]) / dt - own).squaredNorm();
+    weight += neighbours.weight[j];
+  }
+  const double reach = kPassingRadii * radius;
+  return std::max(1.0, squares / std::max(weight, kLeastWeight) / (reach * reach));
+}
+
 AnchoredSolve solveAnchored(Frames& frames, double radius, double tolerance, int maxPasses,
                             double size, int threads, const PassObserver& onPass) {
   const std::vector<Formation> first = frames.positions;
@@ -228,6 +242,8 @@ AnchoredSolve solveAnchored(Frames& frames, double radius, double tolerance, int
 
   const size_t unknowns = 2 * static_cast<size_t>(n) * (last + 1);
   std::vector<Matrix2d> factors((last + 1) * n, Matrix2d::Identity());
+  // c_b,i of (A), from the first pass's neighbours as its first fits find them.
+  std::vector<double> passing((last + 1) * n, 1.0);
   std::vector<double> x(unknowns), f(unknowns), next(unknowns);
   const int workers = std::min(threadsFor(threads, static_cast<double>(n) * (last + 1)), std::max(1, std::max(n, last - 1)));
   WorkerPool pool(workers);
@@ -263,6 +279,9 @@ AnchoredSolve solveAnchored(Frames& frames, double radius, double tolerance, int
           const LocalFit fit = fitLocal(p[b - 1], p[b + 1], i, fits.neighbours);
           const PredictionFactors both = predictionFactors(fit, u, frames.sense[b]);
           factors[b * n + i] = both.continuous;
+          if (solve.passes == 1)
+            passing[b * n + i] = passingStiffness(p[b - 1], p[b + 1], frames.times[b + 1] - frames.times[b - 1], i,
+                                                  fits.neighbours, radius);
           const Point q = p[b - 1][i] + both.paper * (p[b + 1][i] - p[b - 1][i]);
           frameError += (q - p[b][i]).squaredNorm();
         }
@@ -286,7 +305,7 @@ AnchoredSolve solveAnchored(Frames& frames, double radius, double tolerance, int
       std::vector<Point>& path = paths[worker];
       double largest = 0;
       for (int i = begin; i < end; ++i) {
-        solvers[worker].correct(frames, first, factors, anchor, stiffness[i], i, path);
+        solvers[worker].correct(frames, first, factors, anchor, stiffness[i], passing, i, path);
         for (int b = 0; b <= last; ++b) {
           const size_t j = 2 * (static_cast<size_t>(b) * n + i);
           x[j] = p[b][i].x();

@@ -8,10 +8,12 @@
 // G the factor of lisama.h's predictionFactor (weights from frame b, time u of frame b between its
 // neighbours). The solution satisfies, for every sample not held,
 //     (1 + e_b,i) P_b,i = Q_b,i(P) + e_b,i F_b,i,                                        (A)
-// F the frames as given (the first pass), e_b,i = kappa s_i h_b^2 / 2 with h_b the mean spacing of
-// the frame times around b: a pull towards the first pass, scaled so that it means the same in
-// continuous time for any number of frames, and stiffened by s_i = max(1, (l_i / (3 r))^2) for a
-// dancer whose first-pass path is l_i long, more than 3 radii r (travelStiffness). A steady
+// F the frames as given (the first pass), e_b,i = kappa s_i c_b,i h_b^2 / 2 with h_b the mean
+// spacing of the frame times around b: a pull towards the first pass, scaled so that it means the
+// same in continuous time for any number of frames, stiffened by s_i = max(1, (l_i / (3 r))^2) for a
+// dancer whose first-pass path is l_i long, more than 3 radii r (travelStiffness), and by
+// c_b,i = max(1, (v_b,i / (1.5 r))^2) where the first pass's neighbours pass the dancer at a mean
+// speed v_b,i of more than 1.5 radii per unit of the dance's time (passingStiffness). A steady
 // choreography (Q = P, as the paper's closed forms are) that is also the first pass solves (A)
 // exactly, whatever the pull.
 //
@@ -43,6 +45,12 @@ constexpr double kAnchor = 100;
 // steady as before.
 constexpr double kTravelRadii = 3;
 
+// How fast, in radii per unit of the dance's time (time runs over [0, 1]), a dancer's neighbours may
+// pass it in the first pass before its pull is stiffened (docs/solver.md): at 1.5 the random crowds
+// of 1000 dancers converge at kappa 100 (at 3 some stalled as before), and the drag families jump
+// less; the lines to circles are less steady by up to a third.
+constexpr double kPassingRadii = 1.5;
+
 struct AnchoredSolve {
   int passes = 1;
   std::vector<double> history;
@@ -53,6 +61,14 @@ struct AnchoredSolve {
 // s_i of (A) for each dancer of the first pass (frames 0..m of n dancers): max(1, (l_i / (3 r))^2),
 // l_i the length of dancer i's path, r the radius.
 std::vector<double> travelStiffness(const std::vector<Formation>& first, double radius);
+
+// c_b,i of (A) for dancer i at frame b of the first pass, from the formations before and after it
+// (frames b - 1 and b + 1, dt apart in time) and its neighbours at frame b (their kernel weights w_k):
+// max(1, (v / (1.5 r))^2) with v^2 = sum_k w_k |V_k - V_i|^2 / max(sum_k w_k, kLeastWeight),
+// V = (after - before) / dt. The floor is the prediction's own (lisama.h): a lone faint neighbour
+// counts as little here as in the fit, so c is continuous as neighbours enter the radius.
+double passingStiffness(const Formation& before, const Formation& after, double dt, int dancer,
+                        const Neighbours& neighbours, double radius);
 
 // threads: how many share each pass (0: as parallel.h threadsFor chooses); the same bits for any number.
 // onPass is told each entry of history as it is made.

@@ -72,10 +72,6 @@ constexpr double kStray = 0.05;
 // box, where 0.6 reached 0.24 and a circle reaches 0.5).
 constexpr double kHalfTurnBand = 0.17453292519943295;  // 10 degrees
 constexpr double kGroupWayAtHalfTurn = 0.55;
-// Below this total kernel weight (one neighbour at 95% of the radius) the prediction blends towards
-// linear motion, reached with no neighbour: a lone neighbour entering the radius would otherwise
-// decide the whole fit at once.
-constexpr double kLeastWeight = 1e-3;
 
 double smoothStep(double x) { return x <= 0 ? 0 : x >= 1 ? 1 : x * x * (3 - 2 * x); }
 

@@ -271,8 +271,9 @@ TEST_CASE("on the stage and converged: 400 random dances of every kind") {
 TEST_CASE("the solution satisfies the anchored equations and is steadier than the first pass") {
   // (A) of anchored.h at the returned frames, each sample against its own spread-1 prediction,
   // written out: (1 + e) P = Q(P) + e F to within the tolerance's scale, e stiffened for a dancer
-  // whose first pass travels more than 3 radii (in the clusters 500 apart, every dancer).
-  int stiffened = 0;
+  // whose first pass travels more than 3 radii (in the clusters 500 apart, every dancer), and for a
+  // sample whose first-pass neighbours pass it faster than 1.5 radii per unit time.
+  int stiffened = 0, passed = 0;
   for (const Choreography& c : {lineToCircle(12), randomPair(25, 7), twoClusters(3, 500)}) {
     Choreography tight = c;
     tight.settings.tolerance = 1e-10;
@@ -286,9 +287,20 @@ TEST_CASE("the solution satisfies the anchored equations and is steadier than th
     for (int i = 0; i < static_cast<int>(c.start.size()); ++i) {
       double length = 0;
       for (int b = 1; b <= last; ++b) length += (first[b][i] - first[b - 1][i]).norm();
-      const double e = kAnchor * std::max(1.0, std::pow(length / 450, 2)) * h * h / 2;
+      const double travel = std::max(1.0, std::pow(length / 450, 2));
       if (length > 450) ++stiffened;
       for (int b = 1; b < last; ++b) {
+        findNeighbours(first[b], i, 150, scratch);
+        double squares = 0, weight = 0;
+        for (int j = 0; j < scratch.count; ++j) {
+          const int k = scratch.neighbour[j];
+          const Point relative = (first[b + 1][k] - first[b - 1][k]) - (first[b + 1][i] - first[b - 1][i]);
+          squares += scratch.weight[j] * (relative / (2 * h)).squaredNorm();
+          weight += scratch.weight[j];
+        }
+        const double passing = std::max(1.0, squares / std::max(weight, 1e-3) / (225.0 * 225.0));
+        if (passing > 1) ++passed;
+        const double e = kAnchor * travel * passing * h * h / 2;
         findNeighbours(r.frames[b], i, 150, scratch);
         const LocalFit fit = fitLocal(r.frames[b - 1], r.frames[b + 1], i, scratch);
         const Point q = r.frames[b - 1][i] + predictionFactor(fit, 0.5, sense) * (r.frames[b + 1][i] - r.frames[b - 1][i]);
@@ -298,6 +310,7 @@ TEST_CASE("the solution satisfies the anchored equations and is steadier than th
     CHECK(worst < 1e-7 * size(c));
   }
   CHECK(stiffened == 16);
+  CHECK(passed > 0);
   // Measured with the paper's own steadiness error, which the solver's choices do not change.
   int steadier = 0;
   std::vector<Choreography> structured{lineToCircle(12), twoClusters(3, 500), gridToTurnedGrid(0.9)};
@@ -340,6 +353,94 @@ TEST_CASE("turned crowds converge at the first kappa: far travellers' pull is st
       CHECK(solve.anchor == kAnchor);
       CHECK(solve.passes < 40);
     }
+}
+
+TEST_CASE("random crowds converge at the first kappa: the pull is stiffened where neighbours pass fast") {
+  // Start and end drawn independently: the neighbours of a sample pass it at several radii per unit
+  // time, and with the travel stiffening alone the crowds of 500 and 1000 converged only after 3 to
+  // 6 stalls, in 119 to 152 passes (these four; docs/solver.md). Now the crowds of 1000 converge at
+  // kappa 100 (12 seeds of 12), and those of 500 in fewer attempts (8 of 12 at kappa 100, the others
+  // in 55 to 82 passes).
+  for (const int dancers : {500, 1000})
+    for (const std::uint64_t seed : {3, 4}) {
+      const Choreography c = crowd(dancers, false, seed);
+      Frames frames = initialFrames(c, Motion::Samba, Prediction::Continuous);
+      const AnchoredSolve solve =
+          solveAnchored(frames, c.settings.radius, c.settings.tolerance, c.settings.maxPasses, size(c));
+      CAPTURE(dancers);
+      CAPTURE(seed);
+      if (dancers == 1000) {
+        CHECK(solve.anchor == kAnchor);
+        CHECK(solve.passes < 40);
+      }
+      CHECK(solve.passes < 100);
+    }
+}
+
+TEST_CASE("the passing stiffening: one for a group turning slower than 1.5 radians per unit time, the square of the neighbours' speed beyond") {
+  const double radius = 10, dt = 0.1;
+  // A small grid turned about its centre at angular speed omega between two frames dt apart: a
+  // neighbour d away passes at the chord's speed 2 sin(omega dt / 2) / dt * d.
+  auto turned = [](double angle) {
+    Formation f;
+    const Eigen::Rotation2Dd rotation(angle);
+    for (int x = -2; x <= 2; ++x)
+      for (int y = -2; y <= 2; ++y) f.push_back(rotation * Point(2.0 * x, 2.0 * y));
+    return f;
+  };
+  Neighbours neighbours;
+  for (const double omega : {1.0, 1.49, 3.0, 6.0}) {
+    const Formation before = turned(-omega * dt / 2), now = turned(0), after = turned(omega * dt / 2);
+    const double speed = 2 * std::sin(omega * dt / 2) / dt;
+    for (int i = 0; i < static_cast<int>(now.size()); ++i) {
+      findNeighbours(now, i, radius, neighbours);
+      double squares = 0, weight = 0;
+      for (int j = 0; j < neighbours.count; ++j) {
+        squares += neighbours.weight[j] * (now[neighbours.neighbour[j]] - now[i]).squaredNorm();
+        weight += neighbours.weight[j];
+      }
+      const double expected = std::max(1.0, speed * speed * squares / weight / (1.5 * 1.5 * radius * radius));
+      CAPTURE(omega);
+      CHECK(passingStiffness(before, after, dt, i, neighbours, radius) == doctest::Approx(expected).epsilon(1e-12));
+      if (omega < 1.5) CHECK(passingStiffness(before, after, dt, i, neighbours, radius) == 1);
+    }
+  }
+  // Two dancers crossing head on at 40 radii per unit time: (40 / 1.5)^2 while the other is in
+  // the radius with weight over kLeastWeight, then falling continuously to 1 as it leaves.
+  double previous = 0;
+  for (const double gap : {0.0, 5.0, 9.0, 9.5, 9.8, 9.95, 9.99, 10.0}) {
+    const Formation before{Point(0, 0), Point(gap + 20, 0)}, now{Point(0, 0), Point(gap, 0)},
+        after{Point(0, 0), Point(gap - 20, 0)};
+    const Formation movingBefore{before[0] - Point(10, 0), before[1] - Point(10, 0)};
+    const Formation movingAfter{after[0] + Point(10, 0), after[1] + Point(10, 0)};
+    findNeighbours(now, 0, radius, neighbours);
+    const double weight = neighbours.count ? neighbours.weight[0] : 0;
+    const double full = (400.0 * 400.0) / (15.0 * 15.0);
+    const double c = passingStiffness(movingBefore, movingAfter, dt, 0, neighbours, radius);
+    CAPTURE(gap);
+    CHECK(c == doctest::Approx(std::max(1.0, full * weight / std::max(weight, kLeastWeight))).epsilon(1e-12));
+    if (weight >= kLeastWeight) CHECK(c == doctest::Approx(full).epsilon(1e-12));
+    if (previous > 0) CHECK(c <= previous);
+    previous = c;
+  }
+  CHECK(previous == 1);
+  // Scaled, turned and moved with the radius: the same stiffening (time is not scaled).
+  Formation before = turned(-0.4), now = turned(0), after = turned(0.4);
+  for (Point& p : after) p += Point(0.3 * p.y() * p.y(), 0);
+  auto transformed = [](const Formation& f) {
+    Formation g;
+    for (const Point& p : f) g.push_back(Eigen::Rotation2Dd(2.1) * (7 * p) + Point(-300, 45));
+    return g;
+  };
+  Neighbours moved;
+  for (int i = 0; i < static_cast<int>(now.size()); ++i) {
+    findNeighbours(now, i, radius, neighbours);
+    findNeighbours(transformed(now), i, 7 * radius, moved);
+    const double c = passingStiffness(before, after, dt, i, neighbours, radius);
+    CHECK(c > 1);
+    CHECK(passingStiffness(transformed(before), transformed(after), dt, i, moved, 7 * radius) ==
+          doctest::Approx(c).epsilon(1e-9));
+  }
 }
 
 TEST_CASE("passes, history, the pass cap and the first pass alone") {

@@ -18,8 +18,9 @@ constexpr double kFixed = 4096;
 
 // The steady solver (anchored.cpp) holds 20 copies of the frames: the frames and the first pass, the
 // fitted factors (two points' worth), the unknowns, their images and the next iterate, Anderson's
-// 5 + 5 differences and the last iterate and image, and the result; per dancer the stiffness of its
-// pull; per worker a path, its band and the neighbour grid's cells and lists.
+// 5 + 5 differences and the last iterate and image, and the result; per sample whether it is held
+// and the passing stiffness of its pull, per dancer the travel stiffness; per worker a path, its
+// band and the neighbour grid's cells and lists.
 constexpr double kSteadyCopies = 20;
 constexpr double kSteadyWorkerPerFrame = 64;
 constexpr double kSteadyWorkerPerDancer = 80;
@@ -60,7 +61,7 @@ SolveCost estimateSolveCost(const Choreography& c) {
   if (anchored) {
     // One worker: the figure is the same for every build (WebAssembly has one thread); each further
     // thread holds another path, band and grid, a few kilobytes beside the frames.
-    cost.bytes = kSteadyCopies * frames * (n * sizeof(Point) + kPerFrame) + frames * n +
+    cost.bytes = kSteadyCopies * frames * (n * sizeof(Point) + kPerFrame) + frames * n * (1 + sizeof(double)) +
                  n * (kPerDancer + sizeof(double)) + frames * kSteadyWorkerPerFrame +
                  n * kSteadyWorkerPerDancer + kFixed;
   }

@@ -45,6 +45,13 @@ constexpr double kDirectionGate = 0.05;
 constexpr double kDeterminantMargin = 0.005;
 constexpr double kFoldMargin = 0.5;
 constexpr double kNormalityMargin = 0.03;
+// A loose fit's normality margin widens as it explains less of its neighbours' motion, linearly from
+// kNormalityMargin for an exact fit to kLooseNormalityMargin at kExplainsNothing (where the affine
+// fit stops counting), so exact affinities keep their power. A loose fit near a half turn (in the
+// random 2000-dancer crowd of the bench, one explaining 74%) has complex eigenvalues that become real
+// as D crosses 0 by 1e-4 of |N|^2 / 2 from pass to pass; with the exact fits' margin its G moved by
+// 0.14 over that, and the crowd stalled at every kappa up to 25,600 (docs/benchmarks.md).
+constexpr double kLooseNormalityMargin = 1;
 constexpr double kScalarTurn = 1e-6;
 // The affine fit counts as far as it explains its neighbours' motion: not at all below 30%, fully
 // from 80% (smoothly between). A loose fit near the loss of its power swung a random dance's dancer
@@ -208,8 +215,9 @@ namespace {
 // for folded L (eigenvalues lambda1 > 0 > lambda2, foldedTranslationFactor) 1 at lambda2 = 0 down to
 // 0 at lambda2 = -kFoldMargin lambda1; and kNormalityMargin (in omega / (|N| / sqrt 2) for
 // L = mu I + N turning by more than a quarter turn, 0 where its complex eigenvalues meet on the
-// negative axis, 1 for a similarity) away.
-double powerMargin(const Matrix2d& L) {
+// negative axis, 1 for a similarity) away, that margin widened for a fit that explains the share
+// explains (in [0, 1]) of its neighbours' motion.
+double powerMargin(const Matrix2d& L, double explains) {
   const double det = L(0, 0) * L(1, 1) - L(0, 1) * L(1, 0);
   // Summed in a fixed order: Eigen's own reduction order differs between vectorised (native) and
   // WebAssembly builds, and so would the bits.
@@ -235,8 +243,9 @@ double powerMargin(const Matrix2d& L) {
     // one), so there the similarity's turn takes over: kScalarTurn * mu^2 keeps the margin near 0
     // within about 0.06 degrees of -c I, where the two agree.
     const double normalSize = half * half + (L(0, 1) * L(0, 1) + L(1, 0) * L(1, 0)) / 2;
-    margin = std::min(margin, smoothStep(-D / (normalSize + kScalarTurn * mu * mu) /
-                                         (kNormalityMargin * kNormalityMargin)));
+    const double loose = std::min(1.0, std::max(0.0, (1 - explains) / (1 - kExplainsNothing)));
+    const double normality = kNormalityMargin + (kLooseNormalityMargin - kNormalityMargin) * loose;
+    margin = std::min(margin, smoothStep(-D / (normalSize + kScalarTurn * mu * mu) / (normality * normality)));
   }
   return margin;
 }
@@ -307,7 +316,7 @@ Matrix2d continuousFactor(const LocalFit& fit, double u, int sense, SharedPowers
   const Matrix2d linear = u * Matrix2d::Identity();
   if (!fit.hasNeighbours) return linear;
   const double present = smoothStep(fit.weight / kLeastWeight);
-  const double affineShare = powerMargin(fit.affine) * smoothStep((fit.affineExplains - kExplainsNothing) /
+  const double affineShare = powerMargin(fit.affine, fit.affineExplains) * smoothStep((fit.affineExplains - kExplainsNothing) /
                                                                   (kExplainsAll - kExplainsNothing)) *
                              smoothStep((fit.effectiveNeighbours - kFewestNeighbours) /
                                         (kEnoughNeighbours - kFewestNeighbours));

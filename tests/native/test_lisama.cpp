@@ -56,6 +56,40 @@ TEST_CASE("the prediction is continuous where the fit loses its real steady powe
   CHECK(predict(fit, Point(0, 0), Point(30, 40), 0.5, 1) == own);
 }
 
+TEST_CASE("a loose fit near a half turn is not steep where its complex eigenvalues become real") {
+  // The fit that held the random crowd of 2000 (docs/benchmarks.md): two eigenvalues near -0.41,
+  // complex or real by the sign of D = ((L00 - L11) / 2)^2 + L01 L10, which crosses 0 at
+  // L10 = -0.006925. Explaining 74% of its neighbours' motion, its factor changes by at most a few
+  // times the change of L across the switch; an exact fit keeps its power up to the narrow margin.
+  auto steepest = [](double explains) {
+    double steepest = 0, previousEntry = 0;
+    Matrix2d previous;
+    for (int k = 0; k <= 2000; ++k) {
+      const double entry = -0.0075 + 0.0011 * k / 2000;
+      LocalFit fit;
+      fit.hasNeighbours = true;
+      fit.affine << -0.465, 0.383, entry, -0.362;
+      fit.paperAffine = fit.affine;
+      const double scale = (fit.affine(0, 0) + fit.affine(1, 1)) / 2;
+      const double turn = (fit.affine(1, 0) - fit.affine(0, 1)) / 2;
+      fit.similarity << scale, -turn, turn, scale;
+      fit.similarityExplains = 0.6;
+      fit.affineExplains = explains;
+      fit.weight = 3;
+      fit.effectiveNeighbours = 7;
+      const Matrix2d G = predictionFactor(fit, 0.5, 1);
+      REQUIRE(G.allFinite());
+      if (k > 0) steepest = std::max(steepest, (G - previous).norm() / (entry - previousEntry));
+      previous = G;
+      previousEntry = entry;
+    }
+    return steepest;
+  };
+  CHECK(steepest(0.74) < 5);
+  CHECK(steepest(0.9) < 100);
+  CHECK(steepest(1) > 1000);
+}
+
 TEST_CASE("a formation's predictions are its dancers' own fits and predictions") {
   const Formation a{Point(0, 0), Point(50, 5), Point(-10, 40), Point(30, -35), Point(400, 0)};
   const Formation b{Point(5, 3), Point(60, 10), Point(-5, 50), Point(40, -30), Point(420, 10)};

@@ -375,6 +375,14 @@ TEST_CASE("random crowds converge at the first kappa: the pull is stiffened wher
       }
       CHECK(solve.passes < 100);
     }
+  // The bench's random 2000, whose attempts one loose fit near a half turn held up to kappa 25,600
+  // (lisama.cpp, kLooseNormalityMargin).
+  const Choreography c = crowd(2000, false, kBenchSeed + 2000);
+  Frames frames = initialFrames(c, Motion::Samba, Prediction::Continuous);
+  const AnchoredSolve solve =
+      solveAnchored(frames, c.settings.radius, c.settings.tolerance, c.settings.maxPasses, size(c));
+  CHECK(solve.anchor == kAnchor);
+  CHECK(solve.passes < 40);
 }
 
 TEST_CASE("the passing stiffening: one for a group turning slower than 1.5 radians per unit time, the square of the neighbours' speed beyond") {

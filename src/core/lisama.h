@@ -21,8 +21,9 @@
 // (anchored.h) predicts with predictionFactor, continuous in the fit and equal to the paper's
 // wherever that is well defined:
 // - as L nears the matrices without a real power (a collapse or flip, complex eigenvalues meeting
-//   on the negative axis) it blends towards S's power, S weighted by the share of the neighbours'
-//   motion it explains, linear motion for the rest;
+//   on the negative axis, there within a margin that widens as the fit explains less) it blends
+//   towards S's power, S weighted by the share of the neighbours' motion it explains, linear motion
+//   for the rest;
 // - a loose affine fit (explaining under 80% of the neighbours' motion) counts less, none under 30%;
 // - so does one that rests on fewer than three neighbours in effect: two neighbours determine L
 //   exactly, whatever their motion, so its fit is no evidence of an affinity (unless they are the

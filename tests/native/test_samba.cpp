@@ -359,8 +359,8 @@ TEST_CASE("random crowds converge at the first kappa: the pull is stiffened wher
   // Start and end drawn independently: the neighbours of a sample pass it at several radii per unit
   // time, and with the travel stiffening alone the crowds of 500 and 1000 converged only after 3 to
   // 6 stalls, in 119 to 152 passes (these four; docs/solver.md). Now the crowds of 1000 converge at
-  // kappa 100 (12 seeds of 12), and those of 500 in fewer attempts (8 of 12 at kappa 100, the others
-  // in 55 to 82 passes).
+  // kappa 100 (12 seeds of 12), and those of 500 in fewer attempts (9 of 12 at kappa 100, the others
+  // in 55 to 61 passes).
   for (const int dancers : {500, 1000})
     for (const std::uint64_t seed : {3, 4}) {
       const Choreography c = crowd(dancers, false, seed);

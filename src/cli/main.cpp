@@ -13,6 +13,7 @@
 #include "core/samba.h"
 #include "core/solve_cost.h"
 #include "core/steadiness.h"
+#include "samples/samples.h"
 
 #include <nlohmann/json.hpp>
 
@@ -79,7 +80,7 @@ Usage:
                                    one thread and on T (default: every core)
   samba-choreo bench crowd K N S [T]
                                    one crowd as those: K turn or random, N dancers, seed S (the
-                                   crowd cases' seed is 20120101 + N), on one thread and on T
+                                   crowd cases' seed is {benchSeed} + N), on one thread and on T
   samba-choreo bench crowd K N S --write
                                    that crowd as a choreography file, to standard output
   samba-choreo bench assign        the assignment's time (250 to 2000 dancers) and what it does to
@@ -218,7 +219,11 @@ int runAssign(const std::vector<std::string>& args) {
 int main(int argc, char** argv) {
   std::vector<std::string> args(argv + 1, argv + argc);
   if (args.empty() || args[0] == "--help" || args[0] == "-h") {
-    std::fputs(kUsage, stdout);
+    // The crowd cases' seed from where the cases are made, so that the two cannot disagree.
+    std::string usage = kUsage;
+    const std::string token = "{benchSeed}";
+    usage.replace(usage.find(token), token.size(), std::to_string(samba::kBenchSeed));
+    std::fputs(usage.c_str(), stdout);
     return 0;
   }
   const std::string& command = args[0];

@@ -136,6 +136,9 @@ TEST_CASE("help") {
     for (const char* word : {"steady [FILE]", "steadiness [FILE]", "bench", "\"start\"", "\"settings\"",
                              "\"pins\"", "\"formations\"", "history", "assign [--keep LIST] [FILE]"})
       CHECK_MESSAGE(run.out.find(word) != std::string::npos, word);
+    // The crowd cases' seed as the samples make them.
+    CHECK(run.out.find("seed is " + std::to_string(samba::kBenchSeed) + " + N") != std::string::npos);
+    CHECK(run.out.find("{benchSeed}") == std::string::npos);
   }
 }
 

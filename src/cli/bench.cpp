@@ -138,6 +138,39 @@ int runCrowdBench(int threads) {
   return 0;
 }
 
+// The cost of a pass on the crowd cases apart from a solve's setup and first pass (which cost about
+// four later passes at every size, so that time over passes depends on how many passes a case
+// takes): each case on one thread capped at 2 and at 8 passes in all, the median of five runs of
+// each, and their difference over the 6 passes between.
+int runPassCostBench() {
+  constexpr int kFewer = 2, kMore = 8, kRuns = 5;
+  for (const samba::BenchCase& crowdCase : samba::crowdCases()) {
+    auto medianMs = [&](int passes, int& taken) {
+      samba::Choreography capped = crowdCase.choreography;
+      capped.settings.maxPasses = passes;
+      std::vector<double> ms;
+      for (int run = 0; run < kRuns; ++run) {
+        using Clock = std::chrono::steady_clock;
+        const Clock::time_point begin = Clock::now();
+        taken = samba::steady(capped, 1).passes;
+        ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - begin).count());
+      }
+      std::sort(ms.begin(), ms.end());
+      return ms[kRuns / 2];
+    };
+    int fewerTaken = 0, moreTaken = 0;
+    const double fewer = medianMs(kFewer, fewerTaken), more = medianMs(kMore, moreTaken);
+    nlohmann::ordered_json line = {{"case", crowdCase.name},
+                                   {"dancers", crowdCase.choreography.start.size()},
+                                   {"passes", moreTaken},
+                                   {"msFewer", rounded(fewer, 10)},
+                                   {"msMore", rounded(more, 10)},
+                                   {"msPerPass", rounded((more - fewer) / std::max(moreTaken - fewerTaken, 1), 100)}};
+    if (int written = writeOutput(line.dump()); written != 0) return written;
+  }
+  return 0;
+}
+
 // A crowd as the crowd bench draws its cases (samba::crowd; the cases' seeds are kBenchSeed + dancers),
 // timed as they are, so that a crowd at any size and seed can be measured again; or, with `write`,
 // written as a choreography file, for a whole process or the browser's build to be timed on.
@@ -462,6 +495,7 @@ int runBenchCommand(const std::vector<std::string>& args) {
     return runDragVariantsBench(*seeds);
   }
   if (args.size() == 1 && args[0] == "threads") return runThreadsBench();
+  if (args.size() == 1 && args[0] == "passes") return runPassCostBench();
   if ((args.size() == 1 || args.size() == 2) && args[0] == "crowds") {
     const std::optional<int> threads = args.size() == 2 ? countArgument(args[1], 0, 1024) : 0;
     if (!threads) return fail(kBadInput, "bench crowds takes a count of threads of 0..1024 (0: every core)");
@@ -484,7 +518,7 @@ int runBenchCommand(const std::vector<std::string>& args) {
     return runRandomBench(*count);
   }
   if (!args.empty())
-    return fail(kBadInput, "bench takes no arguments but assign, checks, formations, digest, drags [SEEDS], threads, random [COUNT], crowds [THREADS] or crowd KIND DANCERS SEED [THREADS | --write]");
+    return fail(kBadInput, "bench takes no arguments but assign, checks, formations, digest, drags [SEEDS], threads, random [COUNT], crowds [THREADS], passes or crowd KIND DANCERS SEED [THREADS | --write]");
   return runBench();
 }
 

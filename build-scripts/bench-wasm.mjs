@@ -4,6 +4,7 @@
 //   node build-scripts/bench-wasm.mjs [path/to/samba-choreo]   (default build/native/samba-choreo)
 //   node build-scripts/bench-wasm.mjs crowds [path/to/samba-choreo]
 //   node build-scripts/bench-wasm.mjs files FILE...
+//   node build-scripts/bench-wasm.mjs passes [path/to/samba-choreo]
 //
 // Each case is timed like the native bench: the median wall time of one _solve call (the JSON text
 // read by the core, then solved to convergence), over at least 5 runs and about 0.5 s. Prints one
@@ -14,7 +15,9 @@
 // assignment of end places (`solver.assign`), as the app's "Assign end places" leaves them, beside
 // the native tool's `bench assign`. With `files`: each choreography file given, timed as the cases
 // are (for a crowd at another size or seed, write it with `samba-choreo bench crowd K N S --write`
-// and compare with `samba-choreo bench crowd K N S 1`).
+// and compare with `samba-choreo bench crowd K N S 1`). With `passes`: the cost of a pass on the
+// crowd cases apart from a solve's setup, as `samba-choreo bench passes` measures it (each case
+// capped at 2 and at 8 passes, median of five runs of each, the difference over 6), beside it.
 import { execFileSync } from 'node:child_process';
 import { existsSync, readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
@@ -26,15 +29,45 @@ const MIN_MILLISECONDS_PER_CASE = 500;
 
 const root = fileURLToPath(new URL('../', import.meta.url));
 const crowds = process.argv[2] === 'crowds';
+const passCost = process.argv[2] === 'passes';
 const files = process.argv[2] === 'files' ? process.argv.slice(3) : null;
-const nativeTool = process.argv[crowds ? 3 : 2] ?? `${root}build/native/samba-choreo`;
+const nativeTool = process.argv[crowds || passCost ? 3 : 2] ?? `${root}build/native/samba-choreo`;
 const solver = await createSolver({ wasmBinary: readFileSync(`${root}web/wasm/samba-core.wasm`) });
 
+const runNative = (args) => execFileSync(nativeTool, args, { encoding: 'utf8' }).trim().split('\n').map((text) => JSON.parse(text));
 const median = (values) => {
   const sorted = [...values].sort((a, b) => a - b);
   const middle = Math.floor(sorted.length / 2);
   return sorted.length % 2 ? sorted[middle] : (sorted[middle - 1] + sorted[middle]) / 2;
 };
+
+if (passCost) {
+  const nativeLines = existsSync(nativeTool) ? runNative(['bench', 'passes']) : [];
+  console.log('| case | dancers | native ms per pass | wasm ms per pass | wasm / native |');
+  console.log('| --- | ---: | ---: | ---: | ---: |');
+  solver.module._crowdCases().forEach(({ name, json }, k) => {
+    const capped = (passes) => {
+      const choreography = JSON.parse(json);
+      choreography.settings = { ...choreography.settings, maxPasses: passes };
+      const text = JSON.stringify(choreography);
+      const milliseconds = [];
+      for (let run = 0; run < MIN_RUNS; ++run) {
+        const began = performance.now();
+        const answer = solver.module._solve(text);
+        milliseconds.push(performance.now() - began);
+        if (answer.message) throw new Error(`${name}: ${answer.message}`);
+      }
+      return median(milliseconds);
+    };
+    const perPass = (capped(8) - capped(2)) / 6;
+    const native = nativeLines[k];
+    const dancers = JSON.parse(json).start.length;
+    const nativeText = native ? native.msPerPass.toFixed(2) : '';
+    const ratio = native ? (perPass / native.msPerPass).toFixed(2) : '';
+    console.log(`| ${name} | ${dancers} | ${nativeText} | ${perPass.toFixed(2)} | ${ratio} |`);
+  });
+  process.exit(0);
+}
 
 const wasmLines = [];
 const cases = files ? files.map((file) => ({ name: file, json: readFileSync(file, 'utf8') }))
@@ -80,7 +113,6 @@ if (crowds) {
   }
 }
 
-const runNative = (args) => execFileSync(nativeTool, args, { encoding: 'utf8' }).trim().split('\n').map((text) => JSON.parse(text));
 // Given files have no native bench lines to set beside them.
 if (!files && existsSync(nativeTool)) {
   const nativeLines = runNative(crowds ? ['bench', 'crowds', '1'] : ['bench']);

@@ -45,23 +45,30 @@ if (passCost) {
   const nativeLines = existsSync(nativeTool) ? runNative(['bench', 'passes']) : [];
   console.log('| case | dancers | native ms per pass | wasm ms per pass | wasm / native |');
   console.log('| --- | ---: | ---: | ---: | ---: |');
-  solver.module._crowdCases().forEach(({ name, json }, k) => {
+  // The module's first solves run while its hot code is still being compiled (the first case's pass
+  // came out negative): a larger crowd solved once, untimed, first.
+  const cases = solver.module._crowdCases();
+  solver.module._solve(cases.find(({ json }) => JSON.parse(json).start.length === 1000).json);
+  cases.forEach(({ name, json }, k) => {
+    const choreography = JSON.parse(json);
+    // The median time of the case capped at `passes`, and the passes it took (all of them, unless
+    // it converged first), as bench passes takes them.
     const capped = (passes) => {
-      const choreography = JSON.parse(json);
-      choreography.settings = { ...choreography.settings, maxPasses: passes };
-      const text = JSON.stringify(choreography);
+      const text = JSON.stringify({ ...choreography, settings: { ...choreography.settings, maxPasses: passes } });
       const milliseconds = [];
+      let answer;
       for (let run = 0; run < MIN_RUNS; ++run) {
         const began = performance.now();
-        const answer = solver.module._solve(text);
+        answer = solver.module._solve(text);
         milliseconds.push(performance.now() - began);
         if (answer.message) throw new Error(`${name}: ${answer.message}`);
       }
-      return median(milliseconds);
+      return { ms: median(milliseconds), passes: answer.passes };
     };
-    const perPass = (capped(8) - capped(2)) / 6;
+    const fewer = capped(2), more = capped(8);
+    const perPass = (more.ms - fewer.ms) / Math.max(more.passes - fewer.passes, 1);
     const native = nativeLines[k];
-    const dancers = JSON.parse(json).start.length;
+    const dancers = choreography.start.length;
     const nativeText = native ? native.msPerPass.toFixed(2) : '';
     const ratio = native ? (perPass / native.msPerPass).toFixed(2) : '';
     console.log(`| ${name} | ${dancers} | ${nativeText} | ${perPass.toFixed(2)} | ${ratio} |`);

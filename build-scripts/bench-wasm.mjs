@@ -51,10 +51,11 @@ if (passCost) {
   solver.module._solve(cases.find(({ json }) => JSON.parse(json).start.length === 1000).json);
   cases.forEach(({ name, json }, k) => {
     const choreography = JSON.parse(json);
-    // The median time of the case capped at `passes`, and the passes it took (all of them, unless
-    // it converged first), as bench passes takes them.
+    // The median time of the case capped at `passes`, and the passes it took, as bench passes takes
+    // them: with a tolerance of 0, so that none converges first (and skips its last pass's fits).
     const capped = (passes) => {
-      const text = JSON.stringify({ ...choreography, settings: { ...choreography.settings, maxPasses: passes } });
+      const settings = { ...choreography.settings, maxPasses: passes, tolerance: 0 };
+      const text = JSON.stringify({ ...choreography, settings });
       const milliseconds = [];
       let answer;
       for (let run = 0; run < MIN_RUNS; ++run) {

@@ -141,13 +141,16 @@ int runCrowdBench(int threads) {
 // The cost of a pass on the crowd cases apart from a solve's setup and first pass (which cost about
 // four later passes at every size, so that time over passes depends on how many passes a case
 // takes): each case on one thread capped at 2 and at 8 passes in all, the median of five runs of
-// each, and their difference over the 6 passes between.
+// each, and their difference over the 6 passes between. The tolerance is 0, so that no case
+// converges before its cap: a converged solve skips its last pass's fits (the random 4000, which
+// converged at 8 passes, was measured with a sixth of its fits missing).
 int runPassCostBench() {
   constexpr int kFewer = 2, kMore = 8, kRuns = 5;
   for (const samba::BenchCase& crowdCase : samba::crowdCases()) {
     auto medianMs = [&](int passes, int& taken) {
       samba::Choreography capped = crowdCase.choreography;
       capped.settings.maxPasses = passes;
+      capped.settings.tolerance = 0;
       std::vector<double> ms;
       for (int run = 0; run < kRuns; ++run) {
         using Clock = std::chrono::steady_clock;

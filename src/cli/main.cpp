@@ -79,8 +79,9 @@ Usage:
   samba-choreo bench crowds [T]    the crowd cases (250 to 10000 dancers at a constant density), on
                                    one thread and on T (default: every core)
   samba-choreo bench passes        the cost of a pass on the crowd cases apart from a solve's setup:
-                                   each capped at 2 and at 8 passes, one thread, median of five runs
-                                   of each, their difference over 6
+                                   each capped at 2 and at 8 passes (tolerance 0, so that none
+                                   converges first), one thread, median of five runs of each, their
+                                   difference over 6
   samba-choreo bench crowd K N S [T]
                                    one crowd as those: K turn or random, N dancers, seed S (the
                                    crowd cases' seed is {benchSeed} + N), on one thread and on T

@@ -133,6 +133,10 @@ std::optional<PowerFactors> steadyPowerFactors(const Matrix2d& L, double t, Bran
   // mu^2 - det near a half turn.
   const double mu = (a + d) / 2, half = (a - d) / 2;
   const double D = half * half + b * c;
+  // Two negative eigenvalues, not a multiple of I: no real log. Checked before the logarithm: the
+  // halfway factor asks here for such matrices only, and nearly all the logarithms of a pass of the
+  // random crowd of 10,000 were of these.
+  if (D >= 0 && mu <= 0) return std::nullopt;
   Matrix2d N;
   N << half, b, c, -half;
   const double muMinusOne = ((a - 1) + (d - 1)) / 2;
@@ -142,7 +146,6 @@ std::optional<PowerFactors> steadyPowerFactors(const Matrix2d& L, double t, Bran
 
   Pair power, translation;
   if (D >= 0) {
-    if (mu <= 0) return std::nullopt;  // two negative eigenvalues, not a multiple of I: no real log
     const double s = std::sqrt(D);
     const double lambda1 = mu + s, lambda2 = det / lambda1;
     const double delta = el::log1p(2 * s / lambda2) / 2;  // half the difference of the logs

@@ -290,8 +290,10 @@ struct PrincipalFactor {
 // where L has no real power.
 std::optional<Matrix2d> translationFactor(const Matrix2d& L, double u, int sense,
                                           PrincipalFactor* principal = nullptr) {
-  const Turn turn = turnOf(L, kOutsideBandTangent);
-  if (sense == 0 || turn.sense == 0 || turn.angle == 0) {
+  // With no sense (the paper's prediction) the turn is not looked at: its angle near a half turn is
+  // an arc tangent, and half of those of a pass of the random crowd of 10,000 were asked for here.
+  const Turn turn = sense == 0 ? Turn{} : turnOf(L, kOutsideBandTangent);
+  if (turn.sense == 0 || turn.angle == 0) {
     const auto factor = branchFactor(L, u, Branch::Principal);
     if (principal) *principal = {true, L, factor};
     return factor;

@@ -37,6 +37,23 @@ double withHigh(double x, std::int32_t h) {
     return fromBits(std::uint64_t(std::uint32_t(h)) << 32 | (bits(x) & 0xffffffffu));
 }
 
+// x 2^k, the same bits as std::ldexp (both round the exact x 2^k once), without a library call
+// where 2^k is a normal double (the calls were 3.5% of the instructions of a pass of the random crowd
+// of 10,000).
+double scaled(double x, int k) {
+    if (k < -1022 || k > 1023) return std::ldexp(x, k);
+    return x * fromBits(std::uint64_t(k + 1023) << 52);
+}
+
+// The exponent std::frexp gives x (x = m 2^e, 0.5 <= |m| < 1), read from the bits of a normal x.
+int frexpExponent(double x) {
+    const int field = static_cast<int>(bits(x) >> 52 & 0x7ff);
+    if (field != 0 && field != 0x7ff) return field - 1022;
+    int e;
+    std::frexp(x, &e);
+    return e;
+}
+
 // ln 2 = ln2Hi + ln2Lo; ln2Hi has 32 significant bits, so k * ln2Hi is exact for |k| < 2^21.
 constexpr double ln2Hi = 6.93147180369123816490e-01;
 constexpr double ln2Lo = 1.90821492927058770002e-10;
@@ -92,18 +109,18 @@ ExpParts expParts(double x, double tail) {
 
 double expKernel(double x, double tail) {
     if (x != x) return x;
-    // Just past the thresholds where e^x rounds to inf or 0, so that with a tail ldexp decides.
+    // Just past the thresholds where e^x rounds to inf or 0, so that with a tail the scaling decides.
     if (x > 709.8) return kInf;
     if (x < -745.2) return 0.0;
     if (std::fabs(x) < 0x1p-28) return 1.0 + x;
     const ExpParts e = expParts(x, tail);
-    return std::ldexp(e.hi + e.lo, e.k);
+    return scaled(e.hi + e.lo, e.k);
 }
 
 // e^x as hi + lo for |x| < 22 (no overflow, so the scaling is exact).
 DD expDD(double x) {
     const ExpParts e = expParts(x, 0.0);
-    return {std::ldexp(e.hi, e.k), std::ldexp(e.lo, e.k)};
+    return {scaled(e.hi, e.k), scaled(e.lo, e.k)};
 }
 
 // log(x) for finite x > 0 as hi + lo, relative error about 2^-65: pow's y * log(x) reaches 745 in
@@ -175,10 +192,9 @@ int remPio2(double x, double& y0, double& y1) {
     // (so n is kept) with at most 20 significant bits, keeping fn * pio2_1 exact; ignoring pio2_2t
     // leaves an error of about 1e-21 x. (fdlibm switches to Payne-Hanek here.)
     while (x >= 0x1.921fb6p20) {
-        int e;
-        std::frexp(x * invPio2, &e);
+        const int e = frexpExponent(x * invPio2);
         const int drop = e - 20 > 2 ? e - 20 : 2;
-        const double fn = std::ldexp(std::floor(std::ldexp(x * invPio2, -drop)), drop);
+        const double fn = scaled(std::floor(scaled(x * invPio2, -drop)), drop);
         x = (x - fn * pio2_1) - fn * pio2_1t;
     }
     const double fn = (x * invPio2 + 0x1.8p52) - 0x1.8p52;  // round to nearest integer
@@ -286,11 +302,11 @@ double expm1(double x) {
     e = (x * (e - c) - c) - hxs;
     if (k == -1) return 0.5 * (x - e) - 0.5;
     if (k == 1) return x < -0.25 ? -2.0 * (e - (x + 0.5)) : 1.0 + 2.0 * (x - e);
-    if (k <= -2 || k > 56) return std::ldexp(1.0 - (e - x), k) - 1.0;
+    if (k <= -2 || k > 56) return scaled(1.0 - (e - x), k) - 1.0;
     // Subtract 1 (as 2^-k before scaling) where it cancels least.
     const double twoMinusK = fromBits(std::uint64_t(0x3ff - k) << 52);
-    if (k < 20) return std::ldexp((1.0 - twoMinusK) - (e - x), k);
-    return std::ldexp((x - (e + twoMinusK)) + 1.0, k);
+    if (k < 20) return scaled((1.0 - twoMinusK) - (e - x), k);
+    return scaled((x - (e + twoMinusK)) + 1.0, k);
 }
 
 double log(double x) {
@@ -433,9 +449,8 @@ double atan2(double y, double x) {
     if (k >= -60) {
         // Add the rounding error of y / x to first order: alone it costs half an ulp. Scaling by a
         // power of 2 keeps both normal (|k| <= 60) so that the remainder ys - q xs is exact.
-        int e;
-        std::frexp(x, &e);
-        const double xs = std::ldexp(std::fabs(x), -e), ys = std::ldexp(std::fabs(y), -e);
+        const int e = frexpExponent(x);
+        const double xs = scaled(std::fabs(x), -e), ys = scaled(std::fabs(y), -e);
         const double q = ys / xs;
         const DD p = twoProd(q, xs);
         z = atanDD(q);

@@ -63,7 +63,7 @@ TEST_CASE("a loose fit near a half turn is not steep where its complex eigenvalu
   // times the change of L across the switch; an exact fit keeps its power up to the narrow margin.
   auto steepest = [](double explains) {
     double steepest = 0, previousEntry = 0;
-    Matrix2d previous;
+    Matrix2d previous = Matrix2d::Zero();
     for (int k = 0; k <= 2000; ++k) {
       const double entry = -0.0075 + 0.0011 * k / 2000;
       LocalFit fit;

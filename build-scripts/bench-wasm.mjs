@@ -17,7 +17,8 @@
 // are (for a crowd at another size or seed, write it with `samba-choreo bench crowd K N S --write`
 // and compare with `samba-choreo bench crowd K N S 1`). With `passes`: the cost of a pass on the
 // crowd cases apart from a solve's setup, as `samba-choreo bench passes` measures it (each case
-// capped at 2 and at 8 passes, median of five runs of each, the difference over 6), beside it.
+// capped at 2 and at 8 passes with a tolerance of 0, median of five runs of each, the difference
+// over 6), beside it.
 import { execFileSync } from 'node:child_process';
 import { existsSync, readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';

@@ -62,7 +62,7 @@ else()
   find_package(doctest REQUIRED)
   enable_testing()
 
-  add_library(samba_samples STATIC src/samples/samples.cpp)
+  add_library(samba_samples STATIC src/samples/samples.cpp src/samples/measures.cpp)
   target_link_libraries(samba_samples PUBLIC samba_core)
 
   add_executable(samba-choreo src/cli/main.cpp src/cli/bench.cpp src/cli/output.cpp src/cli/read_input.cpp)

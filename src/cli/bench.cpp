@@ -2,6 +2,7 @@
 #include "bench.h"
 
 #include "output.h"
+#include "samples/measures.h"
 #include "samples/samples.h"
 
 #include "core/assignment.h"
@@ -466,6 +467,91 @@ int runFormationBench() {
   return 0;
 }
 
+// The choreography moved by x -> scale R(angle) x + shift, its radius scaled alike.
+samba::Choreography similar(samba::Choreography c, double angle, double scale, const samba::Point& shift) {
+  const double cosine = std::cos(angle), sine = std::sin(angle);
+  auto move = [&](samba::Point& p) {
+    p = scale * samba::Point(cosine * p.x() - sine * p.y(), sine * p.x() + cosine * p.y()) + shift;
+  };
+  for (samba::Point& p : c.start) move(p);
+  for (samba::Point& p : c.end) move(p);
+  for (samba::Pin& pin : c.pins) move(pin.at);
+  for (samba::KeyFormation& formation : c.formations)
+    for (samba::Point& p : formation.at) move(p);
+  c.settings.radius *= scale;
+  return c;
+}
+
+// How far the result of the moved input is from the moved result, in units of the moved size;
+// `bent` says whether the stage's square box bent either (containment.h: it does not turn).
+struct Invariance {
+  double shift = 0;
+  bool bent = false;
+};
+
+Invariance invarianceUnder(const samba::Choreography& c, const samba::Result& r, double angle, double scale,
+                           const samba::Point& offset) {
+  const samba::Choreography moved = similar(c, angle, scale, offset);
+  const samba::Result movedResult = samba::steady(moved);
+  std::vector<samba::Formation> expected = r.frames;
+  const double cosine = std::cos(angle), sine = std::sin(angle);
+  for (samba::Formation& frame : expected)
+    for (samba::Point& p : frame) p = scale * samba::Point(cosine * p.x() - sine * p.y(), sine * p.x() + cosine * p.y()) + offset;
+  constexpr double kContainmentOnset = 0.2;  // containment.h: samples within 0.2 D are never moved
+  Invariance result;
+  result.shift = samba::largestShift(expected, movedResult.frames) / samba::stageSize(moved.start, moved.end);
+  result.bent = outsideHeldBox(c, r.frames) > kContainmentOnset || outsideHeldBox(moved, movedResult.frames) > kContainmentOnset;
+  return result;
+}
+
+// What a performer and a choreographer see of one family: pace (the least even dancer's fastest
+// step over its mean), rush (the fastest step over straight lines' fastest), how far the paths move
+// when the middle place of its line is lifted off it by 1e-9 of the size, or the whole input turned
+// by 1e-12 rad, or turned by 37 degrees, scaled by 2.7 and moved; under a 100 times tighter
+// tolerance; and its drags (measureDrags).
+int writeLineFamily(const std::string& family, const samba::Choreography& c) {
+  const samba::Result r = samba::steady(c);
+  samba::Choreography straight = c;
+  straight.settings.motion = samba::Motion::Linear;
+  const samba::Result linear = samba::steady(straight);
+  const double size = samba::stageSize(c.start, c.end);
+  auto isLine = [](const samba::Formation& f) {
+    for (const samba::Point& p : f)
+      if (p.y() != f[0].y()) return false;
+    return true;
+  };
+  samba::Choreography lifted = c;
+  samba::Formation& line = isLine(c.end) ? lifted.end : lifted.start;
+  line[line.size() / 2].y() += 1e-9 * size;
+  const double lift = samba::largestShift(r.frames, samba::steady(lifted).frames) / size;
+  const Invariance turn = invarianceUnder(c, r, 1e-12, 1, samba::Point::Zero());
+  const Invariance moved = invarianceUnder(c, r, 37 * 3.14159265358979323846 / 180, 2.7, samba::Point(-130, 75));
+  const DragMeasure drags = measureDrags(c);
+  const nlohmann::ordered_json out = {{"family", family},
+                                      {"dancers", c.start.size()},
+                                      {"passes", r.passes},
+                                      {"pace", rounded(samba::unevenPace(r.frames, r.times, 1e-9 * size), 100)},
+                                      {"rush", rounded(samba::fastestSpeed(r.frames, r.times) /
+                                                           samba::fastestSpeed(linear.frames, linear.times), 100)},
+                                      {"lift", lift},
+                                      {"turn", turn.shift},
+                                      {"similar", moved.shift},
+                                      {"bent", turn.bent || moved.bent},
+                                      {"tighterMove", rounded(drags.converged, 1e6)},
+                                      {"jumps", drags.jumps},
+                                      {"outsideBox", rounded(drags.outside, 1e3)}};
+  return writeOutput(out.dump());
+}
+
+int runLinesBench(int seeds) {
+  std::vector<samba::NamedChoreography> families = samba::lineFamilies();
+  for (int seed = 1; seed <= seeds; ++seed)
+    for (samba::NamedChoreography& variant : samba::lineVariants(seed)) families.push_back(std::move(variant));
+  for (const samba::NamedChoreography& family : families)
+    if (const int written = writeLineFamily(family.name, family.choreography); written != 0) return written;
+  return 0;
+}
+
 // A count given on the command line: the whole text a decimal integer in [least, most].
 std::optional<int> countArgument(const std::string& text, int least, int most) {
   int count = 0;
@@ -497,6 +583,11 @@ int runBenchCommand(const std::vector<std::string>& args) {
     if (!seeds) return fail(kBadInput, "bench drags takes a count of seeds of 1..100000");
     return runDragVariantsBench(*seeds);
   }
+  if ((args.size() == 1 || args.size() == 2) && args[0] == "lines") {
+    const std::optional<int> seeds = args.size() == 2 ? countArgument(args[1], 0, 100000) : 0;
+    if (!seeds) return fail(kBadInput, "bench lines takes a count of seeds of 0..100000");
+    return runLinesBench(*seeds);
+  }
   if (args.size() == 1 && args[0] == "threads") return runThreadsBench();
   if (args.size() == 1 && args[0] == "passes") return runPassCostBench();
   if ((args.size() == 1 || args.size() == 2) && args[0] == "crowds") {
@@ -521,7 +612,7 @@ int runBenchCommand(const std::vector<std::string>& args) {
     return runRandomBench(*count);
   }
   if (!args.empty())
-    return fail(kBadInput, "bench takes no arguments but assign, checks, formations, digest, drags [SEEDS], threads, random [COUNT], crowds [THREADS], passes or crowd KIND DANCERS SEED [THREADS | --write]");
+    return fail(kBadInput, "bench takes no arguments but assign, checks, formations, digest, drags [SEEDS], lines [SEEDS], threads, random [COUNT], crowds [THREADS], passes or crowd KIND DANCERS SEED [THREADS | --write]");
   return runBench();
 }
 

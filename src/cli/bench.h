@@ -2,7 +2,7 @@
 // line per case to standard output (usage in main.cpp's kUsage).
 //
 // runBenchCommand(args) takes the words after "bench": none (the solver's bench cases, beside the
-// paper's Algorithm 1), "digest", "drags", "random [COUNT]", "checks", "crowds [THREADS]", "passes",
+// paper's Algorithm 1), "digest", "drags", "lines [SEEDS]", "random [COUNT]", "checks", "crowds [THREADS]", "passes",
 // "assign" or "formations". Returns the exit code: 0, 2 on bad usage (one line on standard error),
 // 1 on a failure.
 #pragma once

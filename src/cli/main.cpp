@@ -70,6 +70,12 @@ Usage:
                                    (src/samples/samples.h), the steady solver beside the paper's
   samba-choreo bench drags S       the same, steady solver, on the families at random sizes and
                                    offsets of seeds 1..S, then how many broke a promise
+  samba-choreo bench lines [S]     blocks, circles and hollow squares going to straight lines and
+                                   back (and the same kinds at random sizes of seeds 1..S): pace,
+                                   rush against straight lines, paths moved by a place lifted 1e-9
+                                   of the size off the line, by the input turned by 1e-12 rad or by
+                                   37 degrees (scaled by 2.7 and moved), a 100 times finer tolerance,
+                                   jumps on 19 drags, the stage
   samba-choreo bench threads       line to circle and random pairs of 10 to 100 dancers on one
                                    thread and on two by turns, median of 21 runs each
   samba-choreo bench random [N]    N random dances of every kind (default 600): pass caps, samples

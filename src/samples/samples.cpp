@@ -352,6 +352,183 @@ std::vector<BenchCase> crowdCases() {
   return cases;
 }
 
+namespace {
+
+// n places spacing apart on the horizontal line through centre.
+Formation lineOf(int n, double spacing, const Point& centre) {
+  Formation line;
+  for (int i = 0; i < n; ++i) line.emplace_back(centre.x() + spacing * (i - (n - 1) / 2.0), centre.y());
+  return line;
+}
+
+Choreography toLine(Formation formation, double lineSpacing, const Point& lineCentre, bool reverse) {
+  Formation line = lineOf(static_cast<int>(formation.size()), lineSpacing, lineCentre);
+  return reverse ? benchChoreography(std::move(line), std::move(formation))
+                 : benchChoreography(std::move(formation), std::move(line));
+}
+
+Choreography blockToLineAt(int rows, int columns, double spacing, double lineSpacing, LineOrder order,
+                           bool reverse, const Point& lineCentre) {
+  Formation block;
+  for (int k = 0; k < rows * columns; ++k) {
+    int row = k / columns, column = k % columns;
+    if (order == LineOrder::Columns) {
+      column = k / rows;
+      row = k % rows;
+    } else if (order == LineOrder::Snake && row % 2 == 1) {
+      column = columns - 1 - column;
+    }
+    block.emplace_back(kCentre + spacing * (column - (columns - 1) / 2.0), kCentre + spacing * (row - (rows - 1) / 2.0));
+  }
+  return toLine(std::move(block), lineSpacing, lineCentre, reverse);
+}
+
+Formation circleOf(int n, double radius) {
+  Formation circle;
+  for (int i = 0; i < n; ++i) {
+    const double angle = 2 * kPi * i / n;
+    circle.push_back(Point(kCentre, kCentre) + radius * Point(elementary::cos(angle), elementary::sin(angle)));
+  }
+  return circle;
+}
+
+// The hollow square of side places a side, going round from its top left corner.
+Formation squareOf(int side, double spacing) {
+  Formation square;
+  const double half = spacing * (side - 1) / 2;
+  const Point corner(kCentre - half, kCentre - half);
+  for (int k = 0; k < side - 1; ++k) square.push_back(corner + Point(spacing * k, 0));
+  for (int k = 0; k < side - 1; ++k) square.push_back(corner + Point(2 * half, spacing * k));
+  for (int k = 0; k < side - 1; ++k) square.push_back(corner + Point(2 * half - spacing * k, 2 * half));
+  for (int k = 0; k < side - 1; ++k) square.push_back(corner + Point(0, 2 * half - spacing * k));
+  return square;
+}
+
+const char* orderName(LineOrder order) {
+  return order == LineOrder::Rows ? "rows" : order == LineOrder::Columns ? "columns" : "snake";
+}
+
+}  // namespace
+
+Choreography blockToLine(int rows, int columns, double spacing, double lineSpacing, LineOrder order, bool reverse) {
+  return blockToLineAt(rows, columns, spacing, lineSpacing, order, reverse, Point(kCentre, kCentre));
+}
+
+Choreography circleToLine(int dancers, double radius, double lineSpacing, bool reverse) {
+  return toLine(circleOf(dancers, radius), lineSpacing, Point(kCentre, kCentre), reverse);
+}
+
+Choreography squareToLine(int side, double spacing, double lineSpacing, bool reverse) {
+  return toLine(squareOf(side, spacing), lineSpacing, Point(kCentre, kCentre), reverse);
+}
+
+Choreography rigidTurn(RigidShape shape, int dancers, double degrees, std::uint64_t seed) {
+  std::mt19937_64 bits(seed);
+  Formation start;
+  if (shape == RigidShape::Circle) {
+    start = circleOf(dancers, 60);
+  } else if (shape == RigidShape::Triangle) {
+    start = {Point(170, 180), Point(240, 190), Point(200, 250)};
+  } else {
+    while (static_cast<int>(start.size()) < dancers) {
+      const double x = 120 * unitInterval(bits()) - 60;
+      const Point p(x, 120 * unitInterval(bits()) - 60);
+      if (p.norm() <= 60) start.push_back(Point(kCentre, kCentre) + p);
+    }
+  }
+  const double angle = degrees * kPi / 180, c = elementary::cos(angle), s = elementary::sin(angle);
+  const Point pivot(kCentre + 15, kCentre - 10), shift(20, 10);
+  Formation end;
+  for (const Point& p : start) {
+    const Point v = p - pivot;
+    end.push_back(pivot + Point(c * v.x() - s * v.y(), s * v.x() + c * v.y()) + shift);
+  }
+  return benchChoreography(std::move(start), std::move(end));
+}
+
+Choreography linesPassing(int dancers, double gap) {
+  Formation start, end;
+  for (const double side : {-1.0, 1.0})
+    for (int i = 0; i < dancers; ++i) {
+      const double x = kCentre + (dancers == 1 ? 0 : 120.0 * i / (dancers - 1) - 60) + 20 * side;
+      start.emplace_back(x, kCentre + side * gap);
+      end.emplace_back(x, kCentre - side * gap);
+    }
+  return benchChoreography(std::move(start), std::move(end));
+}
+
+Choreography mirroredGroup(int dancers, double degrees, double shift, std::uint64_t seed) {
+  Choreography group = rigidTurn(RigidShape::Random, dancers, 0, seed);
+  const double angle = 2 * degrees * kPi / 180, c = elementary::cos(angle), s = elementary::sin(angle);
+  for (size_t i = 0; i < group.start.size(); ++i) {
+    const Point v = group.start[i] - Point(kCentre, kCentre);
+    group.end[i] = Point(kCentre + shift, kCentre) + Point(c * v.x() + s * v.y(), s * v.x() - c * v.y());
+  }
+  return group;
+}
+
+std::vector<NamedChoreography> lineFamilies() {
+  std::vector<NamedChoreography> families;
+  for (const bool reverse : {false, true}) {
+    const std::string to = reverse ? " from a line" : " to a line";
+    for (int k = 3; k <= 8; ++k)
+      for (const LineOrder order : {LineOrder::Rows, LineOrder::Columns, LineOrder::Snake})
+        for (const double lineSpacing : {40.0, 20.0})
+          families.push_back({"block " + std::to_string(k) + "x" + std::to_string(k) + " by " + orderName(order) + to +
+                                  " spaced " + std::to_string(static_cast<int>(lineSpacing)),
+                              blockToLine(k, k, 40, lineSpacing, order, reverse)});
+    for (int n : {6, 8, 12, 16, 24})
+      for (const double lineSpacing : {40.0, 20.0})
+        families.push_back({"circle of " + std::to_string(n) + to + " spaced " + std::to_string(static_cast<int>(lineSpacing)),
+                            circleToLine(n, 20.0 * n / kPi, lineSpacing, reverse)});
+    for (int side : {3, 4, 6})
+      families.push_back({"square of side " + std::to_string(side) + to, squareToLine(side, 40, 40, reverse)});
+  }
+  return families;
+}
+
+std::vector<NamedChoreography> lineVariants(std::uint64_t seed) {
+  std::mt19937_64 bits(seed);
+  auto unit = [&bits] { return unitInterval(bits()); };
+  auto between = [&](int least, int most) { return least + static_cast<int>(bits() % (most - least + 1)); };
+  auto number = [](double x) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.6g", x);
+    return std::string(text);
+  };
+  std::vector<NamedChoreography> variants;
+  for (int k = 0; k < 6; ++k) {
+    const int rows = between(2, 9), columns = between(2, 9);
+    const LineOrder order = static_cast<LineOrder>(bits() % 3);
+    const bool reverse = bits() % 2 == 1;
+    const double spacing = 20 + 40 * unit(), lineSpacing = spacing * (0.3 + 1.2 * unit());
+    const Point centre(kCentre + 400 * unit() - 200, kCentre + 400 * unit() - 200);
+    variants.push_back({"block " + std::to_string(rows) + "x" + std::to_string(columns) + " by " + orderName(order) + " spaced " +
+                            number(spacing) + (reverse ? " from" : " to") + " a line spaced " + number(lineSpacing) +
+                            " at (" + number(centre.x()) + ", " + number(centre.y()) + ")",
+                        blockToLineAt(rows, columns, spacing, lineSpacing, order, reverse, centre)});
+  }
+  for (int k = 0; k < 3; ++k) {
+    const int n = between(5, 40);
+    const bool reverse = bits() % 2 == 1;
+    const double radius = 40 + 160 * unit(), lineSpacing = 2 * kPi * radius / n * (0.3 + 1.2 * unit());
+    const Point centre(kCentre + 400 * unit() - 200, kCentre + 400 * unit() - 200);
+    variants.push_back({"circle of " + std::to_string(n) + " radius " + number(radius) + (reverse ? " from" : " to") +
+                            " a line spaced " + number(lineSpacing) + " at (" + number(centre.x()) + ", " + number(centre.y()) + ")",
+                        toLine(circleOf(n, radius), lineSpacing, centre, reverse)});
+  }
+  for (int k = 0; k < 2; ++k) {
+    const int side = between(3, 8);
+    const bool reverse = bits() % 2 == 1;
+    const double spacing = 20 + 40 * unit(), lineSpacing = spacing * (0.3 + 1.2 * unit());
+    const Point centre(kCentre + 400 * unit() - 200, kCentre + 400 * unit() - 200);
+    variants.push_back({"square of side " + std::to_string(side) + " spaced " + number(spacing) + (reverse ? " from" : " to") +
+                            " a line spaced " + number(lineSpacing) + " at (" + number(centre.x()) + ", " + number(centre.y()) + ")",
+                        toLine(squareOf(side, spacing), lineSpacing, centre, reverse)});
+  }
+  return variants;
+}
+
 std::vector<BenchCase> benchCases() {
   std::vector<BenchCase> cases;
   for (int dancers : {10, 30, 100, 300}) {

@@ -81,6 +81,35 @@ std::vector<NamedChoreography> dragFamilies();
 // 16 moved by 0 to 150; each named with its parameters.
 std::vector<NamedChoreography> dragVariants(std::uint64_t seed);
 
+// Formations a choreographer starts from or ends on, going to a straight line: a block of rows x
+// columns (spacing apart) to a line of rows * columns (lineSpacing apart) across its centre, the
+// dancers taking the line's places row by row, column by column, or row by row turning back at the
+// end of each row (snake); a circle of n (radius about the same centre) to a line, in the circle's
+// order; a hollow square of 4 (side - 1) dancers (spacing apart) to a line, going round. `reverse`
+// swaps start and end (the line goes to the block). 30 frames, radius 150.
+enum class LineOrder { Rows, Columns, Snake };
+Choreography blockToLine(int rows, int columns, double spacing, double lineSpacing, LineOrder order, bool reverse);
+Choreography circleToLine(int dancers, double radius, double lineSpacing, bool reverse);
+Choreography squareToLine(int side, double spacing, double lineSpacing, bool reverse);
+// A group within the radius turned rigidly by `degrees` (either way) about a point near its centre and
+// moved: a circle of n (radius 60), a triangle, or n dancers at random in a disc of radius 60.
+enum class RigidShape { Circle, Triangle, Random };
+Choreography rigidTurn(RigidShape shape, int dancers, double degrees, std::uint64_t seed);
+// Two lines of n (40 apart, 120 long) that pass through each other: the upper one moves down by
+// 2 * gap, the lower one up, each keeping its order.
+Choreography linesPassing(int dancers, double gap);
+// n dancers at random within a disc of radius 60 whose end is their start mirrored across a line
+// through the disc's centre at `degrees` (a reflection: the fit's determinant is negative), moved
+// by (shift, 0).
+Choreography mirroredGroup(int dancers, double degrees, double shift, std::uint64_t seed);
+// `samba-choreo bench lines`: blocks of 3 x 3 to 8 x 8 in every order, circles and hollow squares
+// going to lines and back, at the line's spacing equal to the formation's and at half of it.
+std::vector<NamedChoreography> lineFamilies();
+// The same kinds at sizes, spacings and offsets drawn from seed (std::mt19937_64): blocks of 2 to 9
+// rows and columns, circles of 5 to 40 of radius 40 to 200, squares of side 3 to 8, the line's
+// spacing 0.3 to 1.5 times the formation's and its centre moved by up to 200.
+std::vector<NamedChoreography> lineVariants(std::uint64_t seed);
+
 // The cases in the order bench prints them: for 10, 30, 100 and 300 dancers, line-circle then random.
 std::vector<BenchCase> benchCases();
 

@@ -1,0 +1,38 @@
+#include "measures.h"
+
+#include <algorithm>
+
+namespace samba {
+
+double unevenPace(const std::vector<Formation>& frames, const std::vector<double>& times, double still) {
+  double worst = 0;
+  const size_t n = frames.empty() ? 0 : frames[0].size();
+  for (size_t i = 0; i < n; ++i) {
+    double length = 0, fastest = 0;
+    for (size_t k = 1; k < frames.size(); ++k) {
+      const double step = (frames[k][i] - frames[k - 1][i]).norm();
+      length += step;
+      fastest = std::max(fastest, step / (times[k] - times[k - 1]));
+    }
+    const double span = times.back() - times.front();
+    if (length > still) worst = std::max(worst, fastest / (length / span));
+  }
+  return worst;
+}
+
+double fastestSpeed(const std::vector<Formation>& frames, const std::vector<double>& times) {
+  double fastest = 0;
+  for (size_t k = 1; k < frames.size(); ++k)
+    for (size_t i = 0; i < frames[k].size(); ++i)
+      fastest = std::max(fastest, (frames[k][i] - frames[k - 1][i]).norm() / (times[k] - times[k - 1]));
+  return fastest;
+}
+
+double largestShift(const std::vector<Formation>& a, const std::vector<Formation>& b) {
+  double worst = 0;
+  for (size_t k = 0; k < a.size() && k < b.size(); ++k)
+    for (size_t i = 0; i < a[k].size() && i < b[k].size(); ++i) worst = std::max(worst, (a[k][i] - b[k][i]).norm());
+  return worst;
+}
+
+}  // namespace samba

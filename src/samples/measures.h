@@ -1,0 +1,27 @@
+// measures.h: what a performer feels of a computed choreography, measured on its frames (the
+// dancers moving straight between frames): how evenly each dancer paces its path and how much the
+// fastest step exceeds straight lines' at constant speed. `samba-choreo bench lines` and the tests
+// measure with these.
+//
+// Input: frames, a list of formations of n points each (the result's frames, at the result's
+// times). A step is a dancer's move from one frame to the next.
+#pragma once
+
+#include "core/choreography.h"
+
+#include <vector>
+
+namespace samba {
+
+// The largest, over the dancers that move (a path longer than `still`), of a dancer's fastest step
+// over its mean step per unit time: 1 for a dancer at constant speed along its path; frames at
+// uneven times are taken at their speeds.
+double unevenPace(const std::vector<Formation>& frames, const std::vector<double>& times, double still);
+
+// The fastest step of any dancer per unit time.
+double fastestSpeed(const std::vector<Formation>& frames, const std::vector<double>& times);
+
+// The largest distance between the same sample of two results of the same shape.
+double largestShift(const std::vector<Formation>& a, const std::vector<Formation>& b);
+
+}  // namespace samba

@@ -242,30 +242,6 @@ std::optional<Matrix2d> halfwayTranslationFactor(const Matrix2d& L, Branch branc
   return result;
 }
 
-std::optional<Matrix2d> foldedTranslationFactor(const Matrix2d& L, double t) {
-  if (!L.allFinite() || !std::isfinite(t)) return std::nullopt;
-  const double a = L(0, 0), b = L(0, 1), c = L(1, 0), d = L(1, 1);
-  const double det = a * d - b * c;
-  if (det > 0) return std::nullopt;
-  const double mu = (a + d) / 2, half = (a - d) / 2;
-  // D = mu^2 - det >= mu^2, so s >= |mu| and the eigenvalues mu + s, mu - s have opposite signs.
-  const double s = std::sqrt(half * half + b * c);
-  const double lambda1 = mu + s;
-  if (!(lambda1 > 0)) return std::nullopt;
-  const double lambda2 = mu > 0 ? det / lambda1 : mu - s;
-  const double muMinusOne = ((a - 1) + (d - 1)) / 2;
-  // lambda1 - 1 without cancellation, as in steadyPowerFactors; lambda2 - 1 <= -1 has none.
-  const double e1 = muMinusOne >= 0 ? muMinusOne + s : ((a - 1) * (d - 1) - b * c) / (muMinusOne - s);
-  const double g1 = translationFactorAt(e1, t);
-  const double g2 = lambda2 == 0 ? 1 : el::expm1(t * el::log(-lambda2)) / (lambda2 - 1);
-  Matrix2d N;
-  N << half, b, c, -half;
-  // lambda1 - lambda2 = 2 s >= lambda1 > 0.
-  const Matrix2d result = (g1 + g2) / 2 * Matrix2d::Identity() + (g1 - g2) / (2 * s) * N;
-  if (!result.allFinite()) return std::nullopt;
-  return result;
-}
-
 std::optional<Affine> steadyPower(const Affine& a, double t) {
   const auto factors = steadyPowerFactors(a.linear, t);
   if (!factors) return std::nullopt;

@@ -77,13 +77,6 @@ Turn turnOf(const Eigen::Matrix2d& L);
 // elsewhere the angle is left 0 (0 for real eigenvalues, as ever).
 Turn turnOf(const Eigen::Matrix2d& L, double halfTurnTangent);
 
-// G_t(L) for L with real eigenvalues lambda1 > 0 >= lambda2 (det L <= 0), which has no real steady
-// power, with the eigenvalue function taken as g(lambda) = (|lambda|^t - 1) / (lambda - 1): where
-// one eigenvalue crosses 0 (a neighbourhood collapsing onto a line and folding over), g(0) = 1 from
-// both sides, so this continues the principal power's G_t into the folded matrices. Nothing for
-// other L.
-std::optional<Eigen::Matrix2d> foldedTranslationFactor(const Eigen::Matrix2d& L, double t);
-
 // A^t, or nothing when no real steady power exists.
 std::optional<Affine> steadyPower(const Affine& a, double t);
 

@@ -272,12 +272,14 @@ AnchoredSolve solveAnchored(Frames& frames, double radius, double tolerance, int
       FitScratch& fits = scratch[worker];
       for (int b = begin + 1; b < end + 1; ++b) {
         const double u = fractionBetween(frames.times, b - 1, b, b + 1);
+        const double transition = frames.times[frames.formationAfter[b]] - frames.times[frames.formationBefore[b]];
+        const PaceBand band = paceBand((frames.times[b + 1] - frames.times[b - 1]) / transition);
         lists[b].update(p[b], radius, fits.queries, fits.neighbours);
         double frameError = 0;
         for (int i = 0; i < n; ++i) {
           lists[b].find(i, fits.neighbours);
           const LocalFit fit = fitLocal(p[b - 1], p[b + 1], i, fits.neighbours);
-          const PredictionFactors both = predictionFactors(fit, u, frames.sense[b]);
+          const PredictionFactors both = predictionFactors(fit, u, frames.sense[b], band);
           factors[b * n + i] = both.continuous;
           if (solve.passes == 1)
             passing[b * n + i] = passingStiffness(p[b - 1], p[b + 1], frames.times[b + 1] - frames.times[b - 1], i,

@@ -1,14 +1,17 @@
 #include "lisama.h"
 
 #include "affine.h"
+#include "elementary.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <optional>
 #include <vector>
 
 namespace samba {
 
+namespace el = elementary;
 using Eigen::Array2d;
 using Eigen::Matrix2d;
 
@@ -30,20 +33,30 @@ constexpr double kCollinear = 1e-8;
 // 11-dancer dance cycled for ever between two fits of one sample, 12 units apart (docs/solver.md).
 // Exact affinities keep eq. 7 unless one neighbour's direction carries under 1.3% of the weight.
 constexpr double kDirectionGate = 0.05;
-// Where the fit nears the matrices without a continuous steady power the prediction blends from the
-// fit's power to the similarity's: below these margins (see powerMargin), fully where no power is
-// left. The paper switches abruptly. Every exact affinity of the tested range (stretches to 5:1
-// either way, shears to 2, turns to 170 degrees, scales 0.05 to 8, mixed) lies above the first (its
-// least det L / (|L|^2 / 2) was 0.014, and rho^2 is at least det L) and all but 1 in 20,000 above
-// the third (least 0.029).
-// A fit that collapses onto a line keeps its power up to the collapse and, folding over, goes on
-// as the folded factor (affine.h) to the similarity's by lambda2 = -kFoldMargin lambda1. Blending
-// already before the collapse (at det L / (|L|^2 / 2) under 0.005) moved G by up to 0.4 between
-// passes as a fit hovered there, and stalled the random 30-dancer bench case at two anchors (50
-// passes; now 20). Fold margins of 0.05 to 0.25 left one drag family (random 38, seed 4) with two
-// jumps; 0.5 and 1 none, and 0.5 is nearer the paper.
-constexpr double kDeterminantMargin = 0.005;
-constexpr double kFoldMargin = 0.5;
+// A fit that collapses its neighbours towards a line or a point moves the dancer at an even pace
+// instead of by its steady power (steadyShare): fully below a quarter of these, not at all above
+// them. kEvenPaceBelow bounds the smaller eigenvalue (or complex modulus): an exponential pace
+// from 1 to lambda over 31 steps puts 3.0 times the mean step into the first at lambda = 0.05, so
+// above it the power keeps every dancer's fastest step within 3 times its mean. kThinBelow bounds
+// the thinness, the smaller singular value over the larger (1 / 33 of the larger): blocks going to
+// lines row by row, whose fits shear as they collapse, jumped by 10 units on half-unit drags with
+// the eigenvalue alone (docs/solver.md).
+constexpr double kEvenPaceBelow = 0.05;
+constexpr double kThinBelow = 0.03;
+// Between nearby frames the band kEvenPaceBelow^span is narrow (0.75 to 0.82 for neighbouring frames
+// of 31), and fits near a collinear start or a fold crossed it within one pass: its low end is kept
+// at least a factor e below its high end (0.30 there). With the band as it was, lines beside
+// circles stalled and restarted on drags (up to 146 passes) and mirrored groups moved by up to 6% of
+// their size under a 100 times finer tolerance; with e^-2, 16 of 960 mirrored groups did.
+constexpr double kLeastPaceBand = 0.36787944117144233;  // 1 / e
+// The similarity's power, where the prediction falls back on it, counts from kThinBelow of
+// thinness and fully from this (fallbackShare).
+constexpr double kThickFrom = 0.3;
+// Where complex eigenvalues of a fit turning by more than a quarter meet on the negative axis, its
+// power blows up: within this normality margin (see powerMargin) the prediction blends from the
+// fit's power to the similarity's. The paper switches abruptly. Every exact affinity of the tested
+// range (stretches to 5:1 either way, shears to 2, turns to 170 degrees, scales 0.05 to 8, mixed)
+// but 1 in 20,000 lies above it (least 0.029).
 constexpr double kNormalityMargin = 0.03;
 // A loose fit's normality margin widens as it explains less of its neighbours' motion, linearly from
 // kNormalityMargin for an exact fit to kLooseNormalityMargin at kExplainsNothing (where the affine
@@ -79,6 +92,10 @@ constexpr double kStray = 0.05;
 // box, where 0.6 reached 0.24 and a circle reaches 0.5).
 constexpr double kHalfTurnBand = 0.17453292519943295;  // 10 degrees
 constexpr double kGroupWayAtHalfTurn = 0.55;
+// A fit counts as a similarity for the half turn (groupWayShare) from this much of its traceless
+// part being a turn (omega^2 / (|N|^2 / 2)), and not at all below the first.
+constexpr double kSimilarTurnFrom = 0.5;
+constexpr double kSimilarTurnTo = 0.9;
 
 double smoothStep(double x) { return x <= 0 ? 0 : x >= 1 ? 1 : x * x * (3 - 2 * x); }
 
@@ -209,45 +226,93 @@ LocalFit fitLocalAveraged(const Formation& a, const Formation& c, int dancer, do
 
 namespace {
 
-// How far L is from the matrices whose prediction has no continuous steady power, in [0, 1], 0
-// beyond: 1 at least kDeterminantMargin (in rho^2 / (|L|^2 / 2), rho the largest real eigenvalue, or
-// the complex ones' modulus: 0 where L nears a nilpotent matrix, whose power blows up) away;
-// for folded L (eigenvalues lambda1 > 0 > lambda2, foldedTranslationFactor) 1 at lambda2 = 0 down to
-// 0 at lambda2 = -kFoldMargin lambda1; and kNormalityMargin (in omega / (|N| / sqrt 2) for
-// L = mu I + N turning by more than a quarter turn, 0 where its complex eigenvalues meet on the
-// negative axis, 1 for a similarity) away, that margin widened for a fit that explains the share
-// explains (in [0, 1]) of its neighbours' motion.
+// How far L is from the matrices whose steady power the prediction cannot follow continuously, in
+// [0, 1] (the prediction takes the similarity's power at 0): 0 for two negative eigenvalues or
+// eigenvalues of both signs (no real power; steadyShare has already left the power where an
+// eigenvalue nears 0), and kNormalityMargin (in omega / (|N| / sqrt 2) for L = mu I + N turning by
+// more than a quarter turn, 0 where its complex eigenvalues meet on the negative axis, 1 for a
+// similarity) away, that margin widened for a fit that explains the share explains (in [0, 1]) of
+// its neighbours' motion.
 double powerMargin(const Matrix2d& L, double explains) {
   const double det = L(0, 0) * L(1, 1) - L(0, 1) * L(1, 0);
-  // Summed in a fixed order: Eigen's own reduction order differs between vectorised (native) and
-  // WebAssembly builds, and so would the bits.
-  const double size = (L(0, 0) * L(0, 0) + L(0, 1) * L(0, 1) + (L(1, 0) * L(1, 0) + L(1, 1) * L(1, 1))) / 2;
-  if (!(size > 0)) return 0;
   const double mu = (L(0, 0) + L(1, 1)) / 2, half = (L(0, 0) - L(1, 1)) / 2;
   const double D = half * half + L(0, 1) * L(1, 0);
   if (D >= 0) {
     // -c I: a half turn, whose power is taken as a turn by +pi (affine.h).
     if (L(0, 1) == 0 && L(1, 0) == 0 && half == 0 && mu < 0) return 1;
-    const double lambda1 = mu + std::sqrt(D);
-    // Two negative eigenvalues (or none positive): no real power, nor a fold of one.
-    if (!(lambda1 > 0)) return 0;
-    const double margin = smoothStep(lambda1 * lambda1 / size / kDeterminantMargin);
-    if (det >= 0) return margin;
-    return margin * smoothStep(1 + det / (lambda1 * lambda1) / kFoldMargin);
+    // Two negative eigenvalues, or of both signs: no real power.
+    return mu + std::sqrt(D) > 0 && det >= 0 ? 1 : 0;
   }
-  double margin = smoothStep(det / size / kDeterminantMargin);
-  if (mu < 0) {
-    // |N|^2 / 2 = half^2 + (b^2 + c^2) / 2 >= -D; the power grows as 1 / omega near the meeting
-    // point, so the margin is taken in omega^2 (it falls faster than the power grows). At -c I the
-    // half turn has no one axis (every J with J^2 = -I gives a real square root; rounding picks
-    // one), so there the similarity's turn takes over: kScalarTurn * mu^2 keeps the margin near 0
-    // within about 0.06 degrees of -c I, where the two agree.
-    const double normalSize = half * half + (L(0, 1) * L(0, 1) + L(1, 0) * L(1, 0)) / 2;
-    const double loose = std::min(1.0, std::max(0.0, (1 - explains) / (1 - kExplainsNothing)));
-    const double normality = kNormalityMargin + (kLooseNormalityMargin - kNormalityMargin) * loose;
-    margin = std::min(margin, smoothStep(-D / (normalSize + kScalarTurn * mu * mu) / (normality * normality)));
+  if (!(mu < 0)) return 1;
+  // |N|^2 / 2 = half^2 + (b^2 + c^2) / 2 >= -D; the power grows as 1 / omega near the meeting
+  // point, so the margin is taken in omega^2 (it falls faster than the power grows). At -c I the
+  // half turn has no one axis (every J with J^2 = -I gives a real square root; rounding picks
+  // one), so there the similarity's turn takes over: kScalarTurn * mu^2 keeps the margin near 0
+  // within about 0.06 degrees of -c I, where the two agree.
+  const double normalSize = half * half + (L(0, 1) * L(0, 1) + L(1, 0) * L(1, 0)) / 2;
+  const double loose = std::min(1.0, std::max(0.0, (1 - explains) / (1 - kExplainsNothing)));
+  const double normality = kNormalityMargin + (kLooseNormalityMargin - kNormalityMargin) * loose;
+  return smoothStep(-D / (normalSize + kScalarTurn * mu * mu) / (normality * normality));
+}
+
+// L's smaller singular value over its larger (1 for a similarity, 0 for a matrix onto a line).
+double thinnessOf(const Matrix2d& L) {
+  const double det = L(0, 0) * L(1, 1) - L(0, 1) * L(1, 0);
+  // The singular values' squares sum to |L|^2 and multiply to det^2.
+  const double squares = L(0, 0) * L(0, 0) + L(0, 1) * L(0, 1) + (L(1, 0) * L(1, 0) + L(1, 1) * L(1, 1));
+  const double area = std::fabs(det);
+  // (squares >= 2 area; rounding can take a similarity's difference below 0.)
+  const double largest = (squares + std::sqrt(std::max(0.0, squares - 2 * area) * (squares + 2 * area))) / 2;
+  return largest > 0 ? area / largest : 0;
+}
+
+// How much of L's steady power its prediction keeps, in [0, 1], against an even pace (linear
+// motion): 0 where L collapses its neighbours towards a line or a point, 1 once it is well away
+// from both, smooth in between. Two measures, both invariant under turning and scaling the input
+// and continuous in L, the smaller deciding:
+// - L's eigenvalue nearest 0, or its complex eigenvalues' modulus (the two meet at a double
+//   eigenvalue), against the fit's pace band (paceBand): 0 at its low end and below (and for
+//   eigenvalues of both signs), 1 from its high end, smooth in the logarithm between. The steady
+//   power covers that eigenvalue's direction at the rate lambda^t, nearly all of it in the first
+//   instant when lambda is near 0.
+// - L's thinness: 0 below a quarter of kThinBelow, 1 from it. A thin L maps its neighbours nearly
+//   onto a line; where it also shears (a block going to a line row by row), its power strays
+//   sideways and back, and the share of that stray changes fast as a dancer leaves the line.
+// An even pace in the collapsing direction is the limit a performer can dance: no rush at the start,
+// and straight lines where nothing else is steady.
+double steadyShare(const Matrix2d& L, const PaceBand& band, double thinness) {
+  const double det = L(0, 0) * L(1, 1) - L(0, 1) * L(1, 0);
+  const double mu = (L(0, 0) + L(1, 1)) / 2, half = (L(0, 0) - L(1, 1)) / 2;
+  const double D = half * half + L(0, 1) * L(1, 0);
+  // The eigenvalues' magnitudes, nearest 0 and farthest (the complex ones' modulus for both; at a
+  // double eigenvalue the real and complex measures meet); eigenvalues of both signs (a fold) have
+  // none.
+  double nearest, farthest;
+  if (D >= 0) {
+    if (!(det > 0)) return 0;
+    const double s = std::sqrt(D), outer = std::fabs(mu) + s;
+    farthest = outer;
+    nearest = det / outer;  // without cancellation
+  } else {
+    nearest = farthest = std::sqrt(det);
   }
-  return margin;
+  if (!(nearest > band.low) || !(farthest * band.low < 1)) return 0;
+  const double thin = smoothStep((thinness - kThinBelow / 4) / (0.75 * kThinBelow));
+  if (nearest >= band.high && farthest * band.high <= 1) return thin;
+  // Between the band's ends in the logarithm, as the rate of the collapse (or of the growth, the
+  // same motion run backwards).
+  const double rate = std::max(el::log(1 / nearest), el::log(farthest));
+  const double pace = smoothStep((rate + el::log(band.low)) / el::log(band.low / band.high));
+  return std::min(pace, thin);
+}
+
+// How much the similarity's power counts where the prediction falls back on it (a loose fit, too few
+// neighbours, or no real power of L), against an even pace: 0 up to kThinBelow of thinness, 1 from
+// kThickFrom, smooth between. A thin fit's similarity is a poor model of a collapse (a circle going
+// to a line: a turn by 136 degrees at the rim), and it comes in only once the fit is well clear of
+// the collapse, so that a dancer dragged off a line is not swung by it.
+double fallbackShare(double thinness) {
+  return smoothStep((thinness - kThinBelow) / (kThickFrom - kThinBelow));
 }
 
 // Halfway between two frames (equally spaced) the factor takes square roots only, for every turn:
@@ -261,16 +326,36 @@ std::optional<Matrix2d> branchFactor(const Matrix2d& L, double u, Branch branch)
   return factors->translation;
 }
 
+// How near L = mu I + N is to a similarity, omega^2 / (|N|^2 / 2) for complex eigenvalues
+// mu +- i omega (1 for a similarity, 0 where they become real), as a share in [0, 1]: 0 up to
+// kSimilarTurnFrom, 1 from kSimilarTurnTo, smooth between.
+double similarityLikeness(const Matrix2d& L) {
+  const double half = (L(0, 0) - L(1, 1)) / 2;
+  const double D = half * half + L(0, 1) * L(1, 0);
+  const double normalSize = half * half + (L(0, 1) * L(0, 1) + L(1, 0) * L(1, 0)) / 2;
+  if (normalSize == 0) return 1;  // c I
+  if (!(D < 0)) return 0;
+  return smoothStep((-D / normalSize - kSimilarTurnFrom) / (kSimilarTurnTo - kSimilarTurnFrom));
+}
+
 // The share of the turn the group's way round for a fit that turns by psi that way (2 pi - psi the
-// other): 1 up to kHalfTurnBand short of a half turn, 0 beyond it by as much, kGroupWayAtHalfTurn at
-// the half turn itself, smooth in between (C1).
-double groupWayShare(double psi) {
+// other), in (0, 2 pi). A fit far from a similarity (likeness 0) blends both ways round across
+// the half turn: 1 up to kHalfTurnBand short of it, 0 beyond it by as much, kGroupWayAtHalfTurn at
+// the half turn itself, smooth in between (C1). A similarity (likeness 1) keeps its exact power the
+// group's way up to half the band past the half turn, and goes the other way (its shorter) from the
+// band past it on: turning less than a half turn, it is never blended. Between, the two in
+// proportion.
+double groupWayShare(double psi, double likeness) {
   constexpr double kPi = 3.14159265358979323846;
   const double x = (psi - kPi) / kHalfTurnBand;
-  if (x <= -1) return 1;
-  if (x >= 1) return 0;
-  if (x <= 0) return 1 - (1 - kGroupWayAtHalfTurn) * smoothStep(x + 1);
-  return kGroupWayAtHalfTurn * (1 - smoothStep(x));
+  double blended;
+  if (x <= -1) blended = 1;
+  else if (x >= 1) blended = 0;
+  else if (x <= 0) blended = 1 - (1 - kGroupWayAtHalfTurn) * smoothStep(x + 1);
+  else blended = kGroupWayAtHalfTurn * (1 - smoothStep(x));
+  if (likeness == 0) return blended;
+  const double similar = 1 - smoothStep(2 * x - 1);
+  return likeness * similar + (1 - likeness) * blended;
 }
 
 // tan(10.5 degrees): a turn whose eigenvalues mu +- i omega have omega above this times -mu (or
@@ -299,7 +384,7 @@ std::optional<Matrix2d> translationFactor(const Matrix2d& L, double u, int sense
     return factor;
   }
   constexpr double kPi = 3.14159265358979323846;
-  const double share = groupWayShare(turn.sense == sense ? turn.angle : 2 * kPi - turn.angle);
+  const double share = groupWayShare(turn.sense == sense ? turn.angle : 2 * kPi - turn.angle, similarityLikeness(L));
   const Branch groupWay = turn.sense == sense ? Branch::Principal : Branch::OtherWay;
   const Branch otherWay = turn.sense == sense ? Branch::OtherWay : Branch::Principal;
   if (share == 1) return branchFactor(L, u, groupWay);
@@ -309,35 +394,58 @@ std::optional<Matrix2d> translationFactor(const Matrix2d& L, double u, int sense
   return share * *one + (1 - share) * *other;
 }
 
+// G_u of L's steady power, shared with an even pace by steadyShare; nothing where L has no real
+// power and keeps some share of it.
+std::optional<Matrix2d> pacedFactor(const Matrix2d& L, double u, int sense, const PaceBand& band,
+                                    PrincipalFactor* principal) {
+  const Matrix2d linear = u * Matrix2d::Identity();
+  const double steady = steadyShare(L, band, thinnessOf(L));
+  if (steady == 0) return linear;
+  const auto power = translationFactor(L, u, sense, principal);
+  if (!power || steady == 1) return power;
+  return Matrix2d(steady * *power + (1 - steady) * linear);
+}
+
 // The principal powers a fit's continuous prediction took, for its paper's prediction.
 struct SharedPowers {
   PrincipalFactor affine, similarity;
 };
 
-Matrix2d continuousFactor(const LocalFit& fit, double u, int sense, SharedPowers* shared) {
+Matrix2d continuousFactor(const LocalFit& fit, double u, int sense, const PaceBand& band, SharedPowers* shared) {
   const Matrix2d linear = u * Matrix2d::Identity();
   if (!fit.hasNeighbours) return linear;
+  // A fit that collapses its neighbours moves the dancer at an even pace, whatever else holds.
+  const double thinness = thinnessOf(fit.affine);
+  const double steady = steadyShare(fit.affine, band, thinness);
+  // A fit that folds its neighbours over (a reflection, negative determinant) has no steady motion,
+  // nor does its similarity describe one: its dancer goes straight.
+  const double thick = fit.affine(0, 0) * fit.affine(1, 1) - fit.affine(0, 1) * fit.affine(1, 0) > 0 ? fallbackShare(thinness) : 0;
+  if (steady == 0 && thick == 0) return linear;
   const double present = smoothStep(fit.weight / kLeastWeight);
   const double affineShare = powerMargin(fit.affine, fit.affineExplains) * smoothStep((fit.affineExplains - kExplainsNothing) /
                                                                   (kExplainsAll - kExplainsNothing)) *
                              smoothStep((fit.effectiveNeighbours - kFewestNeighbours) /
                                         (kEnoughNeighbours - kFewestNeighbours));
-  const bool folded = fit.affine(0, 0) * fit.affine(1, 1) - fit.affine(0, 1) * fit.affine(1, 0) <= 0;
   PrincipalFactor* principal = shared ? &shared->affine : nullptr;
-  const auto affine = !(affineShare > 0) ? std::nullopt
-                      : folded           ? foldedTranslationFactor(fit.affine, u)
-                                         : translationFactor(fit.affine, u, sense, principal);
+  std::optional<Matrix2d> affine;
+  if (affineShare > 0 && steady == 0) {
+    affine = linear;
+  } else if (affineShare > 0) {
+    if (const auto power = translationFactor(fit.affine, u, sense, principal))
+      affine = steady == 1 ? *power : Matrix2d(steady * *power + (1 - steady) * linear);
+  }
   Matrix2d fitted;
   if (affine && affineShare == 1) {
     // The fallback would count for nothing (most fits): its power is not taken.
     fitted = *affine;
   } else {
-    const auto similar = translationFactor(fit.similarity, u, sense, shared ? &shared->similarity : nullptr);
+    const auto similar = thick > 0 ? pacedFactor(fit.similarity, u, sense, band, shared ? &shared->similarity : nullptr)
+                                   : std::nullopt;
     // The similarity counts as much as it explains, linear motion for the rest: neighbours that
     // move at random give a similarity near 0, a "collapse" whose steady power sends the dancer most
     // of the way at once (one such sample held a random 100-dancer case at 134 passes; with it, 8).
     const Matrix2d fallback =
-        similar ? Matrix2d(fit.similarityExplains * *similar + (1 - fit.similarityExplains) * linear) : linear;
+        similar ? Matrix2d(thick * fit.similarityExplains * (*similar - linear) + linear) : linear;
     fitted = affine ? Matrix2d(affineShare * *affine + (1 - affineShare) * fallback) : fallback;
   }
   // How much of the neighbours' motion the prediction rests on, and so how far it may stray (kStray).
@@ -369,20 +477,26 @@ Matrix2d paperFactor(const LocalFit& fit, double u, const SharedPowers* shared) 
 
 }  // namespace
 
-Matrix2d predictionFactor(const LocalFit& fit, double u, int sense) {
-  return continuousFactor(fit, u, sense, nullptr);
+PaceBand paceBand(double span) {
+  if (span == 1) return {kEvenPaceBelow / 4, kEvenPaceBelow};
+  const double high = el::exp(span * el::log(kEvenPaceBelow));
+  return {std::min(el::exp(span * el::log(kEvenPaceBelow / 4)), high * kLeastPaceBand), high};
 }
 
-Point predict(const LocalFit& fit, const Point& pa, const Point& pc, double u, int sense) {
-  return pa + predictionFactor(fit, u, sense) * (pc - pa);
+Matrix2d predictionFactor(const LocalFit& fit, double u, int sense, const PaceBand& band) {
+  return continuousFactor(fit, u, sense, band, nullptr);
+}
+
+Point predict(const LocalFit& fit, const Point& pa, const Point& pc, double u, int sense, const PaceBand& band) {
+  return pa + predictionFactor(fit, u, sense, band) * (pc - pa);
 }
 
 Matrix2d paperPredictionFactor(const LocalFit& fit, double u) { return paperFactor(fit, u, nullptr); }
 
-PredictionFactors predictionFactors(const LocalFit& fit, double u, int sense) {
+PredictionFactors predictionFactors(const LocalFit& fit, double u, int sense, const PaceBand& band) {
   SharedPowers shared;
   PredictionFactors factors;
-  factors.continuous = continuousFactor(fit, u, sense, &shared);
+  factors.continuous = continuousFactor(fit, u, sense, band, &shared);
   factors.paper = paperFactor(fit, u, &shared);
   return factors;
 }

@@ -7,6 +7,8 @@
 #include "samples/samples.h"
 
 #include <Eigen/Core>
+#include <Eigen/Eigenvalues>
+#include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
 #include <random>
@@ -19,6 +21,21 @@ inline Choreography choreography(Formation start, Formation end) {
   c.start = std::move(start);
   c.end = std::move(end);
   return c;
+}
+
+// Whether the motion of L is one a performer can dance at its own steady pace, by its eigenvalues
+// (or their complex modulus) and singular values as Eigen computes them: every eigenvalue's
+// magnitude within [0.05, 20] (an exponential pace from 1 to 0.05 over 31 steps puts 3 times the
+// mean step into the first), both of one sign, and the smaller singular value at least 0.03 of the
+// larger. Elsewhere SAMBA Studio moves the collapsing direction at an even pace (lisama.h).
+inline bool danceable(const Eigen::Matrix2d& L) {
+  const Eigen::EigenSolver<Eigen::Matrix2d> eigen(L);
+  const auto values = eigen.eigenvalues();
+  for (int k = 0; k < 2; ++k)
+    if (std::abs(values[k]) < 0.05 || std::abs(values[k]) > 20) return false;
+  if (values[0].imag() == 0 && values[0].real() * values[1].real() <= 0) return false;
+  const Eigen::JacobiSVD<Eigen::Matrix2d> svd(L);
+  return svd.singularValues()[1] >= 0.03 * svd.singularValues()[0];
 }
 
 inline Point rotated(const Point& p, double angle) {
@@ -49,6 +66,13 @@ inline double largestTurnDegrees(const std::vector<Formation>& frames) {
       worst = std::max(worst, std::acos(cosine) * 180 / M_PI);
     }
   return worst;
+}
+
+// Whether the stage's box could have bent sample p of a result of c: containment.h moves no sample
+// within 0.2 of the diagonal of the held places' box, and leaves every one it moves farther out.
+inline bool mayBeBent(const Choreography& c, const Point& p) {
+  const HeldBox box = heldBox(c);
+  return (p - p.cwiseMax(box.low).cwiseMin(box.high)).norm() > 0.2 * box.diagonal();
 }
 
 inline double largestDistance(const std::vector<Formation>& a, const std::vector<Formation>& b,

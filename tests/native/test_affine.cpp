@@ -201,56 +201,6 @@ TEST_CASE("no real steady power is reported, never NaN") {
   CHECK_FALSE(samba::steadyPower({Matrix2d::Identity(), Vector2d::Zero()}, INFINITY));
 }
 
-TEST_CASE("the folded factor is g(lambda) = (|lambda|^t - 1) / (lambda - 1) on the eigenvalues") {
-  // Oracle: V diag(g(lambda1), g(lambda2)) V^-1 in long double, from the eigenvalues we put in.
-  std::mt19937_64 rng(17);
-  using Matrix2l = Eigen::Matrix<long double, 2, 2>;
-  for (int trial = 0; trial < 2000; ++trial) {
-    const double lambda1 = uniform(rng, 0.02, 5), lambda2 = uniform(rng, -3, -0.01);
-    const double t = uniform(rng, 0.05, 0.95);
-    Matrix2d V;
-    V << 1, uniform(rng, -0.8, 0.8), uniform(rng, -0.8, 0.8), 1;
-    const Matrix2d L = V * Eigen::Vector2d(lambda1, lambda2).asDiagonal() * V.inverse();
-    auto g = [&](long double lambda) {
-      return (std::pow(std::fabs(lambda), static_cast<long double>(t)) - 1) / (lambda - 1);
-    };
-    const Matrix2l expected = V.cast<long double>() *
-                              Eigen::Matrix<long double, 2, 1>(g(lambda1), g(lambda2)).asDiagonal() *
-                              V.cast<long double>().inverse();
-    const auto folded = samba::foldedTranslationFactor(L, t);
-    REQUIRE(folded);
-    CHECK((*folded - expected.cast<double>()).norm() <= 1e-12 * expected.cast<double>().norm());
-  }
-}
-
-TEST_CASE("the folded factor continues G_t of the principal power as one eigenvalue crosses 0") {
-  Matrix2d V;
-  V << 1, 0.4, -0.3, 1;
-  for (const double t : {0.25, 0.5, 0.8}) {
-    for (const double lambda1 : {0.3, 1.0, 2.5}) {
-      auto withSecond = [&](double lambda2) {
-        return Matrix2d(V * Eigen::Vector2d(lambda1, lambda2).asDiagonal() * V.inverse());
-      };
-      const auto before = samba::steadyPowerFactors(withSecond(1e-12), t);
-      const auto after = samba::foldedTranslationFactor(withSecond(-1e-12), t);
-      REQUIRE((before && after));
-      // g(lambda) = 1 - |lambda|^t + O(lambda) near 0 on both sides.
-      CHECK((before->translation - *after).norm() < 4 * std::pow(1e-12, t));
-      CHECK_FALSE(samba::foldedTranslationFactor(withSecond(1e-12), t));
-    }
-  }
-  Matrix2d bothNegative;
-  bothNegative << -1, 0.5, 0, -0.2;
-  CHECK_FALSE(samba::foldedTranslationFactor(bothNegative, 0.5));
-  Matrix2d noPositive;
-  noPositive << 0, 0, 0, -1;
-  CHECK_FALSE(samba::foldedTranslationFactor(noPositive, 0.5));
-  CHECK_FALSE(samba::foldedTranslationFactor(Matrix2d::Zero(), 0.5));
-  Matrix2d nan;
-  nan << 1, 0, std::nan(""), -1;
-  CHECK_FALSE(samba::foldedTranslationFactor(nan, 0.5));
-}
-
 TEST_CASE("a half turn -I is taken as a turn by +pi") {
   const Affine halfTurn{-2 * Matrix2d::Identity(), Vector2d(4, 0)};
   const auto half = samba::steadyPower(halfTurn, 0.5);

@@ -2,6 +2,7 @@
 #include "lisama.h"
 
 #include "affine.h"
+#include "formations.h"
 
 #include <Eigen/LU>
 #include <doctest/doctest.h>
@@ -11,6 +12,7 @@
 #include <random>
 
 using namespace samba;
+using samba::testing::danceable;
 using Eigen::Matrix2d;
 
 TEST_CASE("neighbours moved by one affinity give that affinity's linear part") {
@@ -144,47 +146,119 @@ Matrix2d turn(double angle, double scale) {
 
 }  // namespace
 
-TEST_CASE("a fit collapsing onto a line keeps its own power, and folding over blends to the similarity") {
-  // L = V diag(0.8, lambda2) V^-1 with a well-explained fit: lambda2 > 0 is the paper's power all
-  // the way to the collapse, lambda2 < 0 (no real power) the folded factor at first, the
-  // similarity's power (explaining all) from lambda2 = -0.4 on.
-  Matrix2d V;
-  V << 1, 0.3, -0.2, 1;
+namespace {
+
+// A fit that explains its neighbours' motion exactly, with linear part L.
+LocalFit exactFit(const Matrix2d& L) {
   LocalFit fit;
   fit.hasNeighbours = true;
   fit.weight = 1;
+  fit.affine = L;
   fit.similarity = turn(0.3, 0.7);
-  auto withSecond = [&](double lambda2) {
-    fit.affine = V * Eigen::Vector2d(0.8, lambda2).asDiagonal() * V.inverse();
-    return predictionFactor(fit, 0.5, 1);
-  };
-  for (const double lambda2 : {0.3, 1e-3, 1e-8}) {
-    const Matrix2d own = withSecond(lambda2);
-    CHECK((own - steadyPowerFactors(fit.affine, 0.5)->translation).norm() < 1e-12);
+  return fit;
+}
+
+}  // namespace
+
+TEST_CASE("a fit that collapses a direction moves its dancer at an even pace, one clear of it keeps its steady power") {
+  // L = V diag(0.8, lambda2) V^-1: from lambda2 = 0.05 up the steady power itself; from a quarter of
+  // it down (and folded over, lambda2 < 0) linear motion, G = u I; continuous between.
+  Matrix2d V;
+  V << 1, 0.3, -0.2, 1;
+  auto withSecond = [&](double lambda2) { return Matrix2d(V * Eigen::Vector2d(0.8, lambda2).asDiagonal() * V.inverse()); };
+  for (const double u : {1.0 / 31, 0.5, 30.0 / 31}) {
+    for (const double lambda2 : {0.0501, 0.051, 0.3, 2.0}) {
+      const Matrix2d L = withSecond(lambda2);
+      REQUIRE(danceable(L));
+      CHECK((predictionFactor(exactFit(L), u, 1) - steadyPowerFactors(L, u)->translation).norm() < 1e-12);
+    }
+    for (const double lambda2 : {0.0125, 0.012, 1e-9, 0.0, -1e-9, -0.3, -2.0})
+      CHECK(predictionFactor(exactFit(withSecond(lambda2)), u, 1) == u * Matrix2d::Identity());
   }
-  for (const double lambda2 : {-1e-8, -1e-3, -0.02}) {
-    const Matrix2d folding = withSecond(lambda2);
-    CHECK((folding - *foldedTranslationFactor(fit.affine, 0.5)).norm() < 0.02);
-  }
-  const Matrix2d similar = steadyPowerFactors(fit.similarity, 0.5)->translation;
-  CHECK((withSecond(-0.4) - similar).norm() < 1e-12);
-  CHECK((withSecond(-2.0) - similar).norm() < 1e-12);
-  // Continuous throughout: no step of 1e-4 in lambda2 moves G by more than sqrt(1e-4), the steady
-  // power's own slope at the collapse (g = 1 - |lambda|^(1/2) + O(lambda)).
+  // Continuous between: no step of 1e-5 in lambda2 moves G by more than 1e-3 (the band's own
+  // slope, 1.5 / log 4 per unit of log lambda, times the power's distance from the even pace).
   double largest = 0;
-  Matrix2d previous = withSecond(0.05);
+  Matrix2d previous = predictionFactor(exactFit(withSecond(0.06)), 1.0 / 31, 1);
   for (int k = 1; k <= 5000; ++k) {
-    const Matrix2d next = withSecond(0.05 - 1e-4 * k);
+    const Matrix2d next = predictionFactor(exactFit(withSecond(0.06 - 1e-5 * k)), 1.0 / 31, 1);
     largest = std::max(largest, (next - previous).norm());
     previous = next;
   }
-  CHECK(largest < 0.015);
+  CHECK(largest < 1e-3);
 }
 
-TEST_CASE("neighbours moved by an exact affinity are predicted by its steady power") {
+TEST_CASE("a fit that grows a direction as fast moves its dancer at an even pace too: the collapse run backwards") {
+  Matrix2d V;
+  V << 1, -0.25, 0.1, 1;
+  auto withSecond = [&](double lambda2) { return Matrix2d(V * Eigen::Vector2d(1.1, lambda2).asDiagonal() * V.inverse()); };
+  for (const double u : {1.0 / 31, 0.5}) {
+    for (const double lambda2 : {8.0, 19.9}) {
+      REQUIRE(danceable(withSecond(lambda2)));
+      CHECK((predictionFactor(exactFit(withSecond(lambda2)), u, 1) - steadyPowerFactors(withSecond(lambda2), u)->translation).norm() < 1e-12);
+    }
+    for (const double lambda2 : {80.0, 1e6})
+      CHECK(predictionFactor(exactFit(withSecond(lambda2)), u, 1) == u * Matrix2d::Identity());
+  }
+}
+
+TEST_CASE("a thin fit, one that shears as it collapses, moves its dancer at an even pace") {
+  // A block going to a line row by row: its eigenvalues are fine (1 and lambda2), its shear makes it
+  // thin (smaller singular value over larger).
+  auto sheared = [](double shear) {
+    Matrix2d L;
+    L << 1, shear, 0, 0.5;
+    return L;
+  };
+  for (const double shear : {0.0, 1.0, 2.0}) {
+    const Matrix2d L = sheared(shear);
+    REQUIRE(danceable(L));
+    CHECK((predictionFactor(exactFit(L), 0.5, 1) - steadyPowerFactors(L, 0.5)->translation).norm() < 1e-12);
+  }
+  for (const double shear : {100.0, 1e4}) {
+    const Matrix2d L = sheared(shear);
+    const Eigen::JacobiSVD<Matrix2d> svd(L);
+    REQUIRE(svd.singularValues()[1] < 0.0075 * svd.singularValues()[0]);
+    CHECK(predictionFactor(exactFit(L), 0.5, 1) == 0.5 * Matrix2d::Identity());
+  }
+}
+
+TEST_CASE("between nearby frames the pace band is the whole transition's, at the power of the span") {
+  // A steady motion with eigenvalue lambda over its transition has lambda^span over a span of it:
+  // it keeps its power at every span alike, while a faster local collapse is even-paced.
+  for (const double span : {2.0 / 31, 0.25, 0.5}) {
+    const PaceBand band = paceBand(span);
+    CHECK(band.high == doctest::Approx(std::pow(0.05, span)).epsilon(1e-14));
+    CHECK(band.low <= std::pow(0.0125, span) * (1 + 1e-14));
+    CHECK(band.low <= band.high / std::exp(1.0) * (1 + 1e-14));
+    for (const double lambda : {0.06, 0.5, 0.9}) {
+      const Matrix2d L = Eigen::Vector2d(1, std::pow(lambda, span)).asDiagonal();
+      CHECK((predictionFactor(exactFit(L), 0.5, 1, band) - steadyPowerFactors(L, 0.5)->translation).norm() < 1e-12);
+    }
+    const Matrix2d collapsing = Eigen::Vector2d(1, 0.9 * band.low).asDiagonal();
+    CHECK(predictionFactor(exactFit(collapsing), 0.5, 1, band) == 0.5 * Matrix2d::Identity());
+  }
+  CHECK(paceBand(1).low == 0.0125);
+  CHECK(paceBand(1).high == 0.05);
+}
+
+TEST_CASE("the even pace turns with the input: a turned fit's factor is the factor turned") {
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> unit(0, 1);
+  for (int trial = 0; trial < 400; ++trial) {
+    Matrix2d L;
+    L << 2 * unit(rng) - 0.5, 3 * unit(rng) - 1.5, 0.2 * unit(rng) - 0.1, 0.3 * unit(rng);
+    const Matrix2d R = turn(2 * M_PI * unit(rng), 1);
+    const Matrix2d G = predictionFactor(exactFit(L), 0.5, 0);
+    LocalFit turned = exactFit(R * L * R.transpose());
+    turned.similarity = R * turned.similarity * R.transpose();
+    CHECK((predictionFactor(turned, 0.5, 0) - R * G * R.transpose()).norm() < 1e-9);
+  }
+}
+
+TEST_CASE("neighbours moved by an exact affinity are predicted by its steady power where a performer can dance it") {
   std::mt19937_64 rng(8);
   std::uniform_real_distribution<double> unit(0, 1);
-  int checked = 0;
+  int checked = 0, paced = 0;
   for (int trial = 0; trial < 400; ++trial) {
     // A stretch up to 5:1, a shear up to 2, a turn up to 170 degrees with a scale of 0.05 to 8.
     const double stretch = std::exp((2 * unit(rng) - 1) * std::log(5.0)), shear = 4 * unit(rng) - 2;
@@ -200,11 +274,16 @@ TEST_CASE("neighbours moved by an exact affinity are predicted by its steady pow
     for (double u : {0.5, 0.2, 0.9}) {
       const auto power = steadyPowerFactors(L, u);
       if (!power) continue;
+      if (!danceable(L)) {
+        ++paced;
+        continue;
+      }
       CHECK((predictionFactor(fit, u, 1) - power->translation).norm() < 1e-9);
       CHECK((predictionFactor(fit, u, -1) - power->translation).norm() < 1e-9);
       ++checked;
     }
   }
+  MESSAGE(checked << " exact, " << paced << " outside the band");
   CHECK(checked > 500);
 }
 
@@ -237,24 +316,30 @@ TEST_CASE("a fit of two neighbours counts half, of three or more fully, of the w
   CHECK((predictionFactor(trio, 0.5, 1) - power).norm() < 1e-12);
 }
 
-TEST_CASE("across a half turn the prediction changes continuously, the group's way round") {
+TEST_CASE("a similarity keeps its exact power the group's way up to past the half turn, and changes continuously") {
   const Point pa(0, 0), pc(30, 40);
   auto at = [&](double degrees, int sense) {
     return predict(affineNeighbourhood(turn(degrees * M_PI / 180, 1.3)), pa, pc, 0.5, sense);
   };
+  auto power = [&](double degrees, Branch branch) {
+    return Point(pa + *halfwayTranslationFactor(turn(degrees * M_PI / 180, 1.3), branch) * (pc - pa));
+  };
   for (int sense : {1, -1}) {
+    // The group's way: exact up to the half turn and 5 degrees past it; the other way (the shorter)
+    // from 10 degrees past it.
+    for (double degrees : {100.0, 169.9, 175.0, 179.9, 180.0}) {
+      if (degrees != 180) CHECK((at(sense * degrees, sense) - power(sense * degrees, Branch::Principal)).norm() < 1e-9);
+      CHECK((at(-sense * degrees, sense) -
+             power(-sense * degrees, degrees >= 175 ? Branch::OtherWay : Branch::Principal)).norm() < 1e-9);
+    }
+    CHECK((at(-sense * 170.0, sense) - power(-sense * 170.0, Branch::Principal)).norm() < 1e-9);
     double largestStep = 0;
     for (double degrees = 150; degrees < 210; degrees += 0.01)
       largestStep = std::max(largestStep, (at(degrees + 0.01, sense) - at(degrees, sense)).norm());
     // A turn by 0.01 degree moves the prediction by well under 1% of the chord of 50.
-    CHECK(largestStep < 0.1);
+    CHECK(largestStep < 0.3);
   }
-  // Turns up to 170 degrees either way keep the principal power exactly.
-  for (double degrees : {100.0, 169.9, -169.9}) {
-    const auto power = halfwayTranslationFactor(turn(degrees * M_PI / 180, 1.3));
-    CHECK((at(degrees, 1) - (pa + *power * (pc - pa))).norm() < 1e-9);
-  }
-  // At the half turn itself both senses lean their own way round: mirror images about the chord.
+  // At the half turn itself the senses go their own ways round: mirror images about the chord.
   const Point up = at(180, 1), down = at(180, -1), mid = (pa + pc) / 2;
   const Point normal(-0.8, 0.6);
   CHECK((up - mid).dot(normal) == doctest::Approx(-(down - mid).dot(normal)).epsilon(1e-9));

@@ -42,9 +42,10 @@ TEST_CASE("two dancers: SAMBA gives SPIRAL") {
     const Point da(offset(rng), offset(rng)), db(offset(rng), offset(rng));
     const Choreography pair = choreography({a, a + da}, {b, b + db});
     const Point v0 = pair.start[1] - pair.start[0], v1 = pair.end[1] - pair.end[0];
-    // Within the radius, and not within 10 degrees of a half turn (where both ways round are as
-    // short: docs/solver.md).
-    if (v0.norm() > 140 || v1.norm() > 140 || v0.dot(v1) < -std::cos(10 * M_PI / 180) * v0.norm() * v1.norm()) continue;
+    // Within the radius, at any turn (the group's way round near a half turn, as SPIRAL), and
+    // growing or shrinking by at most 20 times (a pace a performer can dance: lisama.h).
+    const double growth = v1.norm() / v0.norm();
+    if (v0.norm() > 140 || v1.norm() > 140 || growth < 0.05 || growth > 20) continue;
     const Result samba = solve(pair);
     const auto spiral = spiralMotion(pair.start, pair.end, uniformTimes(pair.settings.frames), 150);
     const auto held = onStage(pair, spiral);
@@ -84,7 +85,9 @@ TEST_CASE("three dancers within the radius: SAMBA gives SAM") {
     if (!bInverse) continue;
     const Eigen::Matrix2d A = compose(c, *bInverse).linear;
     const Turn turn = turnOf(A);
-    if (!steadyPowerFactors(A, 0.5) || (turn.sense != 0 && turn.cosine < -std::cos(10 * M_PI / 180))) continue;
+    // Not within 10 degrees of a half turn (where a fit far from a similarity blends both ways
+    // round), and a motion a performer can dance at its own pace.
+    if (!steadyPowerFactors(A, 0.5) || (turn.sense != 0 && turn.cosine < -std::cos(10 * M_PI / 180)) || !danceable(A)) continue;
     // Triangles far from flat at both ends (a sliver has no well-posed affinity to follow), within
     // the radius all the way (SAM may spread a triangle wider between its ends).
     if (std::abs(b.linear.determinant()) < 2000 || std::abs(c.linear.determinant()) < 2000) continue;
@@ -110,7 +113,7 @@ TEST_CASE("a group moved by an exact affinity follows its steady power, over the
   // of the homogeneous matrix in long double.
   std::mt19937_64 rng(14);
   std::uniform_real_distribution<double> unit(0, 1);
-  int checked = 0, exact = 0;
+  int checked = 0, exact = 0, paced = 0;
   for (int trial = 0; trial < 120; ++trial) {
     Eigen::Matrix2d L = Eigen::Matrix2d::Identity();
     const int parts = 1 + trial % 4;
@@ -137,6 +140,10 @@ TEST_CASE("a group moved by an exact affinity follows its steady power, over the
     }
     const Turn turn = turnOf(L);
     if (!steadyPowerFactors(L, 0.5) || (turn.sense != 0 && turn.cosine < -std::cos(10 * M_PI / 180))) continue;
+    if (!danceable(L)) {
+      ++paced;
+      continue;
+    }
     Choreography group = gridToTurnedGrid(0.9);
     const Point shift(250 * unit(rng) - 125, 250 * unit(rng) - 125);
     for (size_t i = 0; i < group.start.size(); ++i) group.end[i] = L * group.start[i] + shift;
@@ -164,8 +171,8 @@ TEST_CASE("a group moved by an exact affinity follows its steady power, over the
     ++checked;
     exact += held == steadyPower;
   }
-  CHECK(checked > 100);
-  MESSAGE(exact << " of " << checked << " affinities exact");
+  CHECK(checked > 80);
+  MESSAGE(exact << " of " << checked << " affinities exact, " << paced << " outside the band a performer can dance");
   CHECK(exact >= 0.8 * checked);
 }
 
@@ -182,9 +189,16 @@ TEST_CASE("a rotated, translated and scaled input gives the same transform of th
     moved.settings.radius = original.settings.radius * scale;
     const Result a = steady(original), b = steady(moved);
     CAPTURE(original.start.size());
+    // The stage's box is square to the floor, not to the dance: samples it bends are left out.
+    size_t compared = 0, samples = 0;
     for (size_t k = 0; k < a.frames.size(); ++k)
-      for (size_t i = 0; i < a.frames[k].size(); ++i)
+      for (size_t i = 0; i < a.frames[k].size(); ++i) {
+        ++samples;
+        if (mayBeBent(original, a.frames[k][i]) || mayBeBent(moved, b.frames[k][i])) continue;
         CHECK((transform(a.frames[k][i]) - b.frames[k][i]).norm() < 1e-9 * size(moved));
+        ++compared;
+      }
+    CHECK(compared > samples / 2);
   }
 }
 
@@ -303,7 +317,9 @@ TEST_CASE("the solution satisfies the anchored equations and is steadier than th
         const double e = kAnchor * travel * passing * h * h / 2;
         findNeighbours(r.frames[b], i, 150, scratch);
         const LocalFit fit = fitLocal(r.frames[b - 1], r.frames[b + 1], i, scratch);
-        const Point q = r.frames[b - 1][i] + predictionFactor(fit, 0.5, sense) * (r.frames[b + 1][i] - r.frames[b - 1][i]);
+        // A fit between neighbouring frames spans 2 / last of the dance (paceBand).
+        const Point q = r.frames[b - 1][i] +
+                        predictionFactor(fit, 0.5, sense, paceBand(2 * h)) * (r.frames[b + 1][i] - r.frames[b - 1][i]);
         worst = std::max(worst, ((1 + e) * r.frames[b][i] - q - e * first[b][i]).norm());
       }
     }

@@ -24,6 +24,35 @@ std::vector<Formation> transition(Motion motion, const Formation& from, const Fo
   return firstPassMotion(from, to, times, radius, firstPass);
 }
 
+// Each transition's first pass meets the key formation at its own velocity, so a path kinks there.
+// Each dancer's path is made C1 through every key formation: the velocities of the last step into it
+// and the first step out of it are replaced by their turning tangent (pins.h), by adding to the
+// transition before it T (m - v) h11 and to the one after it T (m - v) h10 (Hermite's cubics of an
+// end tangent, which move neither end nor the other end's tangent; T the transition's length, v
+// the step's velocity, m the tangent), so that the path neither kinks nor runs past the place and
+// back.
+void smoothThroughFormations(Frames& frames, const std::vector<int>& heldFrames) {
+  const std::vector<double>& t = frames.times;
+  std::vector<Formation> first = frames.positions;
+  for (size_t s = 1; s + 1 < heldFrames.size(); ++s) {
+    const int from = heldFrames[s - 1], k = heldFrames[s], to = heldFrames[s + 1];
+    const double before = t[k] - t[from], after = t[to] - t[k];
+    for (int i = 0; i < frames.dancers; ++i) {
+      const Point in = (first[k][i] - first[k - 1][i]) / (t[k] - t[k - 1]);
+      const Point out = (first[k + 1][i] - first[k][i]) / (t[k + 1] - t[k]);
+      const Point tangent = turningTangent(in, out, before, after);
+      for (int b = from + 1; b < k; ++b) {
+        const double u = (t[b] - t[from]) / before;
+        frames.positions[b][i] += before * (u * u * (u - 1)) * (tangent - in);
+      }
+      for (int b = k + 1; b < to; ++b) {
+        const double u = (t[b] - t[k]) / after;
+        frames.positions[b][i] += after * (u * (1 - u) * (1 - u)) * (tangent - out);
+      }
+    }
+  }
+}
+
 }  // namespace
 
 Frames initialFrames(const Choreography& c, Motion motion, Prediction firstPass) {
@@ -64,6 +93,7 @@ Frames initialFrames(const Choreography& c, Motion motion, Prediction firstPass)
   }
   for (int frame : heldFrames)
     std::fill_n(frames.held.begin() + frame * frames.dancers, frames.dancers, 1);
+  if (motion == Motion::Lisama || motion == Motion::Samba) smoothThroughFormations(frames, heldFrames);
 
   std::vector<std::vector<PinnedSample>> pinsOf(frames.dancers);
   for (size_t k = 0; k < c.pins.size(); ++k) {

@@ -84,18 +84,19 @@ constexpr double kEnoughNeighbours = 2.7;
 // the share of the neighbours' motion its fit explains: exact fits are untouched, a loose one near
 // a half turn threw a dancer half the stage's size off it.
 constexpr double kStray = 0.05;
-// Near a half turn both ways round are nearly as short, and neighbours whose fits straddle pi would
-// part: within kHalfTurnBand of it the prediction blends the two ways, leaning the way the whole
-// group turns (groupSense), continuous in the fit (groupWayShare). Turns up to 170 degrees keep
-// their exact steady power; a line reversed in place turns as a flattened swirl (2 * 0.55 - 1 = 0.1
-// of the circle's width after the first pass, 0.4 after the passes: 0.21 of its length off its
-// box, where 0.6 reached 0.24 and a circle reaches 0.5).
+// Near a half turn both ways round are nearly as short, and the steady power of a fit there is
+// ill-conditioned: its logarithm moves by about 1 / sin(theta) times a change of the fit. From
+// kHalfTurnBand short of a half turn to half the band short of it the prediction goes over from the
+// affine fit's power to its similarity's (halfTurnShare), whose turn is well-conditioned and which equals
+// the affine fit's on a rigid motion; and every fit or similarity turns the way the whole group
+// turns (groupSense) up to half the band past the half turn, its own way from the band past it on
+// (groupWayShare). A rigid group then keeps its exact power for any turn either way, neighbours whose
+// fits straddle pi go round together, and a line reversed in place turns as a circle about its
+// middle, which the stage's box bends back (containment.h). Blending both ways round across the half
+// turn instead (as the prediction did, 0.55 the group's way at it) shrank a rigid group turned by 179
+// degrees to a quarter of its radius halfway; following the affine fit's power up to the half turn
+// made a grid turned by 178 degrees jump on 19 of 19 half-unit drags of one end place.
 constexpr double kHalfTurnBand = 0.17453292519943295;  // 10 degrees
-constexpr double kGroupWayAtHalfTurn = 0.55;
-// A fit counts as a similarity for the half turn (groupWayShare) from this much of its traceless
-// part being a turn (omega^2 / (|N|^2 / 2)), and not at all below the first.
-constexpr double kSimilarTurnFrom = 0.5;
-constexpr double kSimilarTurnTo = 0.9;
 
 double smoothStep(double x) { return x <= 0 ? 0 : x >= 1 ? 1 : x * x * (3 - 2 * x); }
 
@@ -226,6 +227,24 @@ LocalFit fitLocalAveraged(const Formation& a, const Formation& c, int dancer, do
 
 namespace {
 
+// A turn whose eigenvalues mu +- i omega have omega above this times -mu (or mu >= 0) is more than
+// kHalfTurnBand short of a half turn (with half a degree to spare): neither halfTurnShare nor
+// groupWayShare looks at it, and no angle (an arc tangent) is needed.
+double halfTurnTangent() {
+  static const double tangent = [] {
+    const double angle = kHalfTurnBand + 0.5 * 3.14159265358979323846 / 180;
+    return el::sin(angle) / el::cos(angle);
+  }();
+  return tangent;
+}
+
+// How much of an affine fit turning by theta (in (0, pi]) the similarity's power replaces: 0 up to
+// kHalfTurnBand short of a half turn, 1 from half the band short of it, smooth between.
+double halfTurnShare(double theta) {
+  constexpr double kPi = 3.14159265358979323846;
+  return smoothStep((theta - (kPi - kHalfTurnBand)) / (kHalfTurnBand / 2));
+}
+
 // How far L is from the matrices whose steady power the prediction cannot follow continuously, in
 // [0, 1] (the prediction takes the similarity's power at 0): 0 for two negative eigenvalues or
 // eigenvalues of both signs (no real power; steadyShare has already left the power where an
@@ -237,12 +256,9 @@ double powerMargin(const Matrix2d& L, double explains) {
   const double det = L(0, 0) * L(1, 1) - L(0, 1) * L(1, 0);
   const double mu = (L(0, 0) + L(1, 1)) / 2, half = (L(0, 0) - L(1, 1)) / 2;
   const double D = half * half + L(0, 1) * L(1, 0);
-  if (D >= 0) {
-    // -c I: a half turn, whose power is taken as a turn by +pi (affine.h).
-    if (L(0, 1) == 0 && L(1, 0) == 0 && half == 0 && mu < 0) return 1;
-    // Two negative eigenvalues, or of both signs: no real power.
-    return mu + std::sqrt(D) > 0 && det >= 0 ? 1 : 0;
-  }
+  // Two negative eigenvalues (-c I among them: a half turn), or of both signs: no real power to
+  // follow.
+  if (D >= 0) return mu + std::sqrt(D) > 0 && det >= 0 ? 1 : 0;
   if (!(mu < 0)) return 1;
   // |N|^2 / 2 = half^2 + (b^2 + c^2) / 2 >= -D; the power grows as 1 / omega near the meeting
   // point, so the margin is taken in omega^2 (it falls faster than the power grows). At -c I the
@@ -252,7 +268,11 @@ double powerMargin(const Matrix2d& L, double explains) {
   const double normalSize = half * half + (L(0, 1) * L(0, 1) + L(1, 0) * L(1, 0)) / 2;
   const double loose = std::min(1.0, std::max(0.0, (1 - explains) / (1 - kExplainsNothing)));
   const double normality = kNormalityMargin + (kLooseNormalityMargin - kNormalityMargin) * loose;
-  return smoothStep(-D / (normalSize + kScalarTurn * mu * mu) / (normality * normality));
+  const double margin = smoothStep(-D / (normalSize + kScalarTurn * mu * mu) / (normality * normality));
+  // Near a half turn the similarity's power takes over (halfTurnShare).
+  const double omega = std::sqrt(-D);
+  if (omega > halfTurnTangent() * -mu) return margin;
+  return std::min(margin, 1 - halfTurnShare(el::atan2(omega, mu)));
 }
 
 // L's smaller singular value over its larger (1 for a similarity, 0 for a matrix onto a line).
@@ -326,42 +346,16 @@ std::optional<Matrix2d> branchFactor(const Matrix2d& L, double u, Branch branch)
   return factors->translation;
 }
 
-// How near L = mu I + N is to a similarity, omega^2 / (|N|^2 / 2) for complex eigenvalues
-// mu +- i omega (1 for a similarity, 0 where they become real), as a share in [0, 1]: 0 up to
-// kSimilarTurnFrom, 1 from kSimilarTurnTo, smooth between.
-double similarityLikeness(const Matrix2d& L) {
-  const double half = (L(0, 0) - L(1, 1)) / 2;
-  const double D = half * half + L(0, 1) * L(1, 0);
-  const double normalSize = half * half + (L(0, 1) * L(0, 1) + L(1, 0) * L(1, 0)) / 2;
-  if (normalSize == 0) return 1;  // c I
-  if (!(D < 0)) return 0;
-  return smoothStep((-D / normalSize - kSimilarTurnFrom) / (kSimilarTurnTo - kSimilarTurnFrom));
-}
-
 // The share of the turn the group's way round for a fit that turns by psi that way (2 pi - psi the
-// other), in (0, 2 pi). A fit far from a similarity (likeness 0) blends both ways round across
-// the half turn: 1 up to kHalfTurnBand short of it, 0 beyond it by as much, kGroupWayAtHalfTurn at
-// the half turn itself, smooth in between (C1). A similarity (likeness 1) keeps its exact power the
-// group's way up to half the band past the half turn, and goes the other way (its shorter) from the
-// band past it on: turning less than a half turn, it is never blended. Between, the two in
-// proportion.
-double groupWayShare(double psi, double likeness) {
+// other), in (0, 2 pi): 1 up to half kHalfTurnBand past the half turn, 0 from the band past it (the
+// fit then turns its own, shorter, way), smooth (C1) in between. A fit turning less than a half turn
+// the group's way, or against it by less than a half turn less the band, keeps its own power
+// exactly; neighbours whose fits straddle the half turn go round together, and a fit crossing it
+// changes continuously.
+double groupWayShare(double psi) {
   constexpr double kPi = 3.14159265358979323846;
-  const double x = (psi - kPi) / kHalfTurnBand;
-  double blended;
-  if (x <= -1) blended = 1;
-  else if (x >= 1) blended = 0;
-  else if (x <= 0) blended = 1 - (1 - kGroupWayAtHalfTurn) * smoothStep(x + 1);
-  else blended = kGroupWayAtHalfTurn * (1 - smoothStep(x));
-  if (likeness == 0) return blended;
-  const double similar = 1 - smoothStep(2 * x - 1);
-  return likeness * similar + (1 - likeness) * blended;
+  return 1 - smoothStep((psi - kPi) / (kHalfTurnBand / 2) - 1);
 }
-
-// tan(10.5 degrees): a turn whose eigenvalues mu +- i omega have omega above this times -mu (or
-// mu >= 0) is more than kHalfTurnBand short of a half turn, where groupWayShare is exactly 1 the
-// group's way and 0 the other, and both pick the principal power: no angle is needed.
-constexpr double kOutsideBandTangent = 0.18533904493153439;
 
 // G_u of L's principal power, as taken for one fit, so that its two predictions take it once.
 struct PrincipalFactor {
@@ -377,14 +371,14 @@ std::optional<Matrix2d> translationFactor(const Matrix2d& L, double u, int sense
                                           PrincipalFactor* principal = nullptr) {
   // With no sense (the paper's prediction) the turn is not looked at: its angle near a half turn is
   // an arc tangent, and half of those of a pass of the random crowd of 10,000 were asked for here.
-  const Turn turn = sense == 0 ? Turn{} : turnOf(L, kOutsideBandTangent);
+  const Turn turn = sense == 0 ? Turn{} : turnOf(L, halfTurnTangent());
   if (turn.sense == 0 || turn.angle == 0) {
     const auto factor = branchFactor(L, u, Branch::Principal);
     if (principal) *principal = {true, L, factor};
     return factor;
   }
   constexpr double kPi = 3.14159265358979323846;
-  const double share = groupWayShare(turn.sense == sense ? turn.angle : 2 * kPi - turn.angle, similarityLikeness(L));
+  const double share = groupWayShare(turn.sense == sense ? turn.angle : 2 * kPi - turn.angle);
   const Branch groupWay = turn.sense == sense ? Branch::Principal : Branch::OtherWay;
   const Branch otherWay = turn.sense == sense ? Branch::OtherWay : Branch::Principal;
   if (share == 1) return branchFactor(L, u, groupWay);

@@ -36,7 +36,7 @@
 // - the prediction strays from linear motion only as far as its fit explains the motion;
 // - near a half turn a fit far from a similarity blends both ways round, leaning the way the whole
 //   group turns (groupSense), so neighbours whose fits straddle pi move together; a similarity
-//   keeps its exact power the group's way up to 5 degrees past the half turn;
+//   keeps its exact power the group's way up to 10 degrees past the half turn;
 // - a lone faint neighbour (total weight under 1e-3) counts for little: linear motion at none.
 #pragma once
 

@@ -61,8 +61,9 @@ TEST_CASE("the prediction is continuous where the fit loses its real steady powe
 TEST_CASE("a loose fit near a half turn is not steep where its complex eigenvalues become real") {
   // The fit that held the random crowd of 2000 (docs/benchmarks.md): two eigenvalues near -0.41,
   // complex or real by the sign of D = ((L00 - L11) / 2)^2 + L01 L10, which crosses 0 at
-  // L10 = -0.006925. Explaining 74% of its neighbours' motion, its factor changes by at most a few
-  // times the change of L across the switch; an exact fit keeps its power up to the narrow margin.
+  // L10 = -0.006925. Its factor changes by at most a few times the change of L across the switch,
+  // loose (74% of its neighbours' motion explained) or exact: it turns by nearly a half turn, where
+  // the similarity's power takes over from the fit's.
   auto steepest = [](double explains) {
     double steepest = 0, previousEntry = 0;
     Matrix2d previous = Matrix2d::Zero();
@@ -88,8 +89,8 @@ TEST_CASE("a loose fit near a half turn is not steep where its complex eigenvalu
     return steepest;
   };
   CHECK(steepest(0.74) < 5);
-  CHECK(steepest(0.9) < 100);
-  CHECK(steepest(1) > 1000);
+  CHECK(steepest(0.9) < 5);
+  CHECK(steepest(1) < 5);
 }
 
 TEST_CASE("a formation's predictions are its dancers' own fits and predictions") {

@@ -34,9 +34,10 @@
 //   exactly, whatever their motion, so its fit is no evidence of an affinity (unless they are the
 //   whole group, as for SAM);
 // - the prediction strays from linear motion only as far as its fit explains the motion;
-// - near a half turn a fit far from a similarity blends both ways round, leaning the way the whole
-//   group turns (groupSense), so neighbours whose fits straddle pi move together; a similarity
-//   keeps its exact power the group's way up to 10 degrees past the half turn;
+// - near a half turn, where the steady power is ill-conditioned, the similarity's power takes over
+//   from the affine fit's (from 170 to 175 degrees), and every power turns the way the whole group
+//   turns (groupSense) up to 5 degrees past the half turn, so neighbours whose fits straddle pi
+//   move together and a rigid group keeps its exact power for any turn either way;
 // - a lone faint neighbour (total weight under 1e-3) counts for little: linear motion at none.
 #pragma once
 

@@ -75,7 +75,8 @@ else()
   target_compile_options(samba_doctest_main PRIVATE ${SAMBA_TEST_OPTIONS})
 
   file(GLOB SAMBA_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/native/test_*.cpp)
-  add_executable(samba_tests ${SAMBA_TEST_SOURCES})
+  # The oracle of steady powers (Eigen's unsupported MatrixFunctions), compiled once for the suites.
+  add_executable(samba_tests ${SAMBA_TEST_SOURCES} tests/native/matrix_oracle.cpp)
   target_link_libraries(samba_tests PRIVATE samba_core samba_samples samba_doctest_main)
   target_compile_options(samba_tests PRIVATE ${SAMBA_TEST_OPTIONS})
   # The solver's property tests (random dances by the hundred) as a test of their own, so that CTest

@@ -1,8 +1,9 @@
 // Steady power A^t against Eigen's MatrixPower on the 3x3 homogeneous matrix, and its identities.
 #include "affine.h"
+#include "matrix_oracle.h"
 
+#include <Eigen/LU>
 #include <doctest/doctest.h>
-#include <unsupported/Eigen/MatrixFunctions>
 
 #include <cmath>
 #include <random>
@@ -25,10 +26,7 @@ Matrix3d homogeneous(const Affine& a) {
 // long double: in double it is itself off by up to 2e-10 near the identity (measured against a
 // binomial series), where the closed form is exact to 1e-16.
 Matrix3d oraclePower(const Affine& a, double t) {
-  using Matrix3l = Eigen::Matrix<long double, 3, 3>;
-  const Matrix3l h = homogeneous(a).cast<long double>();
-  Eigen::MatrixPower<Matrix3l> power(h);
-  return power(static_cast<long double>(t)).cast<double>();
+  return samba::testing::matrixPowers(homogeneous(a).cast<long double>(), {static_cast<long double>(t)})[0].cast<double>();
 }
 
 double relativeError(const Affine& got, const Matrix3d& expected) {
@@ -244,7 +242,7 @@ TEST_CASE("the halfway factor keeps its precision as a turn nears a half turn") 
       Matrix2d shear;
       shear << 1, 0.3 * (sample % 7 - 3), 0.1 * (sample % 3), 1;
       const Matrix2d l = (0.3 + 0.2 * sample) * shear * rotationScale(theta, 1, Vector2d::Zero()).linear * shear.inverse();
-      const Matrix2l root = l.cast<long double>().sqrt();
+      const Matrix2l root = samba::testing::matrixSqrt(l.cast<long double>());
       const Matrix2d expected = (root + Matrix2l::Identity()).inverse().cast<double>();
       const auto halfway = samba::halfwayTranslationFactor(l);
       REQUIRE(halfway);
@@ -268,8 +266,8 @@ TEST_CASE("the other way round is the real power of the other logarithm, exp(t (
     // theta - 2 pi about the same J.
     const double mu = l.trace() / 2, omega = std::sqrt(l.determinant() - mu * mu);
     const Matrix2l j = ((l - mu * Matrix2d::Identity()) / omega).cast<long double>();
-    const Matrix2l log = l.cast<long double>().log() - 2 * 3.14159265358979323846264338L * j;
-    const Matrix2l power = (t * log).exp();
+    const Matrix2l log = samba::testing::matrixLog(l.cast<long double>()) - 2 * 3.14159265358979323846264338L * j;
+    const Matrix2l power = samba::testing::matrixExp(t * log);
     const Matrix2l factor = (power - Matrix2l::Identity()) * (l.cast<long double>() - Matrix2l::Identity()).inverse();
     CHECK((other->linear - power.cast<double>()).norm() < 1e-12 * (1 + power.cast<double>().norm()));
     CHECK((other->translation - factor.cast<double>()).norm() < 1e-12 * (1 + factor.cast<double>().norm()));

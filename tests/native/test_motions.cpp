@@ -1,9 +1,10 @@
 // The closed-form motions: LINEAR, DYNAMIC, SPIRAL and SAM (paper, sections 1 and 2).
 #include "formations.h"
 #include "motions.h"
+#include "matrix_oracle.h"
 
+#include <Eigen/LU>
 #include <doctest/doctest.h>
-#include <unsupported/Eigen/MatrixFunctions>
 
 using namespace samba;
 using samba::testing::choreography;
@@ -109,9 +110,11 @@ TEST_CASE("SAM follows A^t B with A = C B^-1, against Eigen's MatrixPower") {
   c.topLeftCorner<2, 2>() << end[1] - end[0], end[2] - end[0];
   c.topRightCorner<2, 1>() = end[0];
   const Eigen::Matrix3d a = c * b.inverse();
-  Eigen::MatrixPower<Eigen::Matrix3d> power(a);
+  std::vector<long double> times;
+  for (int k = 1; k <= f; ++k) times.push_back(static_cast<long double>(k) / (f + 1));
+  const auto powers = samba::testing::matrixPowers(a.cast<long double>(), times);
   for (int k = 1; k <= f; ++k) {
-    const Eigen::Matrix3d at = power(static_cast<double>(k) / (f + 1));
+    const Eigen::Matrix3d at = powers[k - 1].cast<double>();
     for (int i = 0; i < 3; ++i) {
       const Point expected = at.topLeftCorner<2, 2>() * start[i] + at.topRightCorner<2, 1>();
       CHECK((frames[k][i] - expected).norm() < 1e-9 * 400);

@@ -1,6 +1,7 @@
 // SAMBA (paper, section 5, and docs/solver.md): its closed-form cases, invariance, continuity under
 // drags, the stage, convergence, the paper's own Algorithm 1.
 #include "formations.h"
+#include "matrix_oracle.h"
 #include "affine.h"
 #include "anchored.h"
 #include "lisama.h"
@@ -11,7 +12,6 @@
 #include <doctest/doctest.h>
 #include <Eigen/Geometry>
 #include <Eigen/LU>
-#include <unsupported/Eigen/MatrixFunctions>
 
 #include <algorithm>
 #include <cstring>
@@ -152,14 +152,16 @@ TEST_CASE("a group moved by an exact affinity follows its steady power, over the
     Eigen::Matrix<long double, 3, 3> a = Eigen::Matrix<long double, 3, 3>::Identity();
     a.topLeftCorner<2, 2>() = L.cast<long double>();
     a.topRightCorner<2, 1>() = shift.cast<long double>();
-    Eigen::MatrixPower<Eigen::Matrix<long double, 3, 3>> power(a);
     const Result samba = solve(group);
     const int f = group.settings.frames;
+    std::vector<long double> times;
+    for (int k = 1; k <= f; ++k) times.push_back(static_cast<long double>(k) / (f + 1));
+    const auto powers = matrixPowers(a, times);
     std::vector<Formation> steadyPower(f + 2);
     steadyPower.front() = group.start;
     steadyPower.back() = group.end;
     for (int k = 1; k <= f; ++k) {
-      const Eigen::Matrix3d at = power(static_cast<long double>(k) / (f + 1)).cast<double>();
+      const Eigen::Matrix3d at = powers[k - 1].cast<double>();
       for (size_t i = 0; i < group.start.size(); ++i)
         steadyPower[k].push_back(at.topLeftCorner<2, 2>() * group.start[i] + at.topRightCorner<2, 1>());
     }

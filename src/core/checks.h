@@ -12,12 +12,9 @@
 //            second, at its fastest: {dancer, speed in m/s, metres per count, t0 and t1: the times of
 //            the two frames}, sorted by dancer;
 //   fastest: the fastest dancer of all, as a speed warning (dancer 0 at speed 0 when nobody moves).
-// The closest approach between two frames is exact for the straight-line motion: the pair's
-// relative position a + s (b - a), s in [0, 1], is nearest the origin at s = -a.(b - a) / |b - a|^2,
-// clamped. A step between frames longer than the limit is cut into equal parts no longer than it
-// (at most 1000); pairs are found with a uniform grid (neighbours.h) of each part's midpoints with
-// cells of the limit plus the part's longest step, so the cost grows with the dancers times their
-// paths' length over the limit (for a crowd at a bounded density), not with the pairs.
+// The closest approach between two frames is exact for the straight-line motion, and pairs are
+// found as approaches.h finds them, so the cost grows with the dancers times their paths' length
+// over the limit (for a crowd at a bounded density), not with the pairs.
 // Inputs must be valid (validation.h: checkChoreography, and frames and times as checkFrames
 // takes them, with c's n dancers); nothing is thrown.
 #pragma once

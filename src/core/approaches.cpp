@@ -20,15 +20,27 @@ struct Nearest {
 
 }  // namespace
 
-void forEachCloseApproach(const std::vector<Formation>& frames, double limit, const ApproachVisitor& visit) {
+void forEachCloseApproach(const std::vector<Formation>& frames, double limit, const ApproachVisitor& visit,
+                          const std::vector<char>* changed) {
   const int n = frames.empty() ? 0 : static_cast<int>(frames[0].size());
   const double limitSquared = limit * limit;
   Formation middle(n), partFrom(n), partTo(n);
   NeighbourGrid grid;
   Neighbours neighbours;
-  // This interval's nearest approach of each pair under the limit, keyed by a * n + b.
+  std::vector<char> moved(n, 1);
+  // The interval's nearest approach of each pair under the limit where a step is cut into parts,
+  // keyed by a * n + b.
   std::unordered_map<long long, Nearest> nearest;
+  std::vector<std::pair<long long, Nearest>> found;
   for (size_t k = 0; k + 1 < frames.size(); ++k) {
+    if (changed) {
+      bool any = false;
+      for (int i = 0; i < n; ++i) {
+        moved[i] = (*changed)[k * n + i] || (*changed)[(k + 1) * n + i];
+        any = any || moved[i];
+      }
+      if (!any) continue;
+    }
     const Formation& from = frames[k];
     const Formation& to = frames[k + 1];
     double largestStep = 0;
@@ -50,24 +62,32 @@ void forEachCloseApproach(const std::vector<Formation>& frames, double limit, co
       // comes within the limit has midpoints within limit + partStep (a hair more for rounding).
       grid.build(middle, (limit + partStep) * (1 + 1e-9) + 1e-300);
       for (int i = 0; i < n; ++i) {
+        if (!moved[i]) continue;
         grid.find(i, neighbours);
         for (int m = 0; m < neighbours.count; ++m) {
           const int j = neighbours.neighbour[m];
-          if (j < i) continue;
-          const Point a = partFrom[j] - partFrom[i];
-          const Point d = (partTo[j] - partTo[i]) - a;
+          // Each pair once: from its first dancer, or from the one that moved.
+          if (j == i || (moved[j] && j < i)) continue;
+          const int a = std::min(i, j), b = std::max(i, j);
+          const Point r = partFrom[b] - partFrom[a];
+          const Point d = (partTo[b] - partTo[a]) - r;
           const double dd = d.squaredNorm();
-          const double s = dd > 0 ? std::min(std::max(-a.dot(d) / dd, 0.0), 1.0) : 0.0;
-          const double squared = (a + s * d).squaredNorm();
+          const double s = dd > 0 ? std::min(std::max(-r.dot(d) / dd, 0.0), 1.0) : 0.0;
+          const double squared = (r + s * d).squaredNorm();
           if (!(squared < limitSquared)) continue;
           const double along = u0 + s * (u1 - u0);
-          auto [entry, added] = nearest.try_emplace(static_cast<long long>(i) * n + j, Nearest{squared, along});
+          if (parts == 1) {
+            visit(static_cast<int>(k), a, b, squared, along);
+            continue;
+          }
+          auto [entry, added] = nearest.try_emplace(static_cast<long long>(a) * n + b, Nearest{squared, along});
           if (!added && squared < entry->second.squared) entry->second = {squared, along};
         }
       }
     }
+    if (parts == 1) continue;
     // In the order of the pairs, so that the visits are the same on every platform.
-    std::vector<std::pair<long long, Nearest>> found(nearest.begin(), nearest.end());
+    found.assign(nearest.begin(), nearest.end());
     std::sort(found.begin(), found.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
     for (const auto& [key, approach] : found)
       visit(static_cast<int>(k), static_cast<int>(key / n), static_cast<int>(key % n), approach.squared, approach.along);

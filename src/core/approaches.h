@@ -10,6 +10,7 @@
 // found with a uniform grid (neighbours.h) of each part's midpoints with cells of the limit plus the
 // part's longest step, so the cost grows with the dancers times their paths' length over the limit,
 // not with the pairs; a pair whose closest approach falls in two parts is visited for the nearer.
+// The visits come in an order that depends on the frames alone: the same on every platform.
 // frames: m >= 2 formations of n finite points.
 #pragma once
 
@@ -22,6 +23,9 @@ namespace samba {
 
 using ApproachVisitor = std::function<void(int interval, int a, int b, double squaredDistance, double along)>;
 
-void forEachCloseApproach(const std::vector<Formation>& frames, double limit, const ApproachVisitor& visit);
+// changed (optional, frame-major, one per sample): only the pairs with a dancer whose sample changed
+// at either end of the interval are visited, and intervals with none are skipped.
+void forEachCloseApproach(const std::vector<Formation>& frames, double limit, const ApproachVisitor& visit,
+                          const std::vector<char>* changed = nullptr);
 
 }  // namespace samba

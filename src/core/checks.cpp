@@ -13,6 +13,35 @@ namespace {
 // At most this many parts of one step between frames (a step of 1000 limits is not a dance).
 constexpr int kMaxParts = 1000;
 
+// Closer to the stage than this (metres) is on it: a place put on its edge may land a rounding
+// error past it.
+constexpr double kOffStageMetres = 1e-6;
+
+// Each dancer that leaves the stage, at its farthest from it.
+std::vector<OffStageWarning> offStage(const Stage& stage, const std::vector<Formation>& frames,
+                                      const std::vector<double>& times) {
+  const double metres = metresPerFileUnit(stage);
+  const Point low = stage.corner;
+  const Point high = stage.corner + Point(stage.width, stage.depth) * stage.scale;
+  const int n = static_cast<int>(frames[0].size());
+  std::vector<OffStageWarning> warnings;
+  for (int i = 0; i < n; ++i) {
+    OffStageWarning farthest{i, 0, 0, Point::Zero(), Edge::Left};
+    for (size_t k = 0; k < frames.size(); ++k) {
+      const Point& p = frames[k][i];
+      const double dx = p.x() < low.x() ? p.x() - low.x() : p.x() > high.x() ? p.x() - high.x() : 0;
+      const double dy = p.y() < low.y() ? p.y() - low.y() : p.y() > high.y() ? p.y() - high.y() : 0;
+      const double distance = std::sqrt(dx * dx + dy * dy) * metres;
+      if (!(distance > farthest.distance)) continue;
+      const Edge edge = std::fabs(dx) >= std::fabs(dy) ? (dx < 0 ? Edge::Left : Edge::Right)
+                                                       : (dy < 0 ? Edge::Top : Edge::Bottom);
+      farthest = {i, distance, times[k], p, edge};
+    }
+    if (farthest.distance > kOffStageMetres) warnings.push_back(farthest);
+  }
+  return warnings;
+}
+
 }  // namespace
 
 DanceChecks checkDance(const Choreography& c, const std::vector<Formation>& frames,
@@ -91,6 +120,7 @@ DanceChecks checkDance(const Choreography& c, const std::vector<Formation>& fram
     if (dancer.speed > c.limits.speed) checks.speed.push_back(dancer);
     if (dancer.speed > checks.fastest.speed) checks.fastest = dancer;
   }
+  checks.offStage = offStage(c.stage, frames, times);
   return checks;
 }
 

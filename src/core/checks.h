@@ -11,7 +11,12 @@
 //   speed:   every dancer whose fastest speed between two frames is over c.limits.speed metres per
 //            second, at its fastest: {dancer, speed in m/s, metres per count, t0 and t1: the times of
 //            the two frames}, sorted by dancer;
-//   fastest: the fastest dancer of all, as a speed warning (dancer 0 at speed 0 when nobody moves).
+//   fastest: the fastest dancer of all, as a speed warning (dancer 0 at speed 0 when nobody moves);
+//   offStage: every dancer that leaves c.stage's rectangle by more than a micrometre, once each at
+//            its farthest from it: {dancer, distance in metres, t, the place (file units), the edge
+//            it is past as drawn (the one it is farthest past, where it is beyond a corner)}, sorted
+//            by dancer. The rectangle is convex, so a path straight between frames is farthest from
+//            it at a frame: frames are all there is to look at.
 // The closest approach between two frames is exact for the straight-line motion: the pair's
 // relative position a + s (b - a), s in [0, 1], is nearest the origin at s = -a.(b - a) / |b - a|^2,
 // clamped. A step between frames longer than the limit is cut into equal parts no longer than it
@@ -41,10 +46,21 @@ struct SpeedWarning {
   double t0 = 0, t1 = 0;     // between the frames at these times
 };
 
+enum class Edge { Left, Right, Top, Bottom };
+
+struct OffStageWarning {
+  int dancer = 0;
+  double distance = 0;  // metres
+  double t = 0;
+  Point at = Point::Zero();
+  Edge edge = Edge::Left;
+};
+
 struct DanceChecks {
   std::vector<SpacingWarning> spacing;
   std::vector<SpeedWarning> speed;
   SpeedWarning fastest;
+  std::vector<OffStageWarning> offStage;
 };
 
 DanceChecks checkDance(const Choreography& choreography, const std::vector<Formation>& frames,

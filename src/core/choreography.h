@@ -1,16 +1,18 @@
 // choreography.h: the plain data of a choreography and of a computed result.
 //
 // A choreography gives n dancers' start and end positions on the stage (stage units, y down as on a
-// screen, though nothing here depends on the orientation), optional names, colours, hand-holding
-// links, pins (a dancer at a place at a time), key formations (every dancer at a place at a time) and
-// the solver settings. Times run from 0 (start) to 1 (end).
+// screen, though nothing here depends on the orientation), a title, optional names, colours,
+// whether a dancer keeps to straight lines, hand-holding links, pins (a dancer at a place at a
+// time), key formations (every dancer at a place at a time) and the solver settings. Times run from
+// 0 (start) to 1 (end). A straight dancer moves at constant speed along straight lines between its
+// held places (start, key formations, pins, end) whatever the motion of the others.
 //
 // The stage says what the numbers mean on a real floor: file coordinates are stage units; the
 // stage's corner of least x and y (its back-left corner as drawn, audience at the bottom) is at
 // `corner`, and one metre or foot (`unit`) is `scale` file units, so a point (x, y) of the file lies
 // (x - corner.x) / scale units from the stage's left edge and (y - corner.y) / scale from its top
 // edge. `audience` names the edge the audience faces as drawn (y down), or none (drones, in the
-// round). Timing places the dance in counts and seconds: time t in [0, 1] is count 1 + t * counts,
+// round). `hashes` says where a football field's hash marks are (drawn only on a field). Timing places the dance in counts and seconds: time t in [0, 1] is count 1 + t * counts,
 // a count lasts 60 / tempo seconds, and count 1 falls `offset` seconds into the audio file named
 // `audio` (kept by name only). Limits are what the spacing and speed checks warn against (checks.h).
 //
@@ -52,6 +54,9 @@ struct Settings {
 
 enum class Unit { Metre, Foot };
 enum class Audience { Bottom, Top, Left, Right, None };
+// A football field's hash marks: 60 ft from each sideline (college), 53 ft 4 in (high school) or
+// 70 ft 9 in (the professional league).
+enum class Hashes { College, HighSchool, Pro };
 
 struct Stage {
   double width = 16;           // along x, in `unit`, 0.5..100000
@@ -60,6 +65,7 @@ struct Stage {
   Audience audience = Audience::Bottom;
   double scale = 50;           // file units per metre or foot, 1e-6..1e6
   Point corner = Point::Zero();  // file coordinates of the stage's corner of least x and y
+  Hashes hashes = Hashes::College;
 };
 
 struct Timing {
@@ -77,6 +83,7 @@ struct Limits {
 struct Dancer {
   std::string name;
   std::string color;
+  bool straight = false;  // straight lines at constant speed between its held places
 };
 
 struct Pin {
@@ -91,6 +98,7 @@ struct KeyFormation {
 };
 
 struct Choreography {
+  std::string title;  // the piece's name, at most 200 characters of one line ("" for none)
   Formation start;
   Formation end;
   std::vector<Dancer> dancers;               // empty or n entries

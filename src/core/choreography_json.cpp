@@ -178,8 +178,8 @@ json parseText(const std::string& text, const InputShape& shape) {
 // The reader of choreographies: a result's own fields are ignored, so a result reads as its
 // choreography.
 InputShape choreographyShape() {
-  return {{"format", "version", "start", "end", "dancers", "links", "pins", "formations", "settings",
-           "stage", "timing", "limits"},
+  return {{"format", "version", "title", "start", "end", "dancers", "links", "pins", "formations",
+           "settings", "stage", "timing", "limits"},
           {"frames", "times", "passes", "error", "history"},
           true,
           {{"start", kMaxDancers, "dancers"},
@@ -247,6 +247,11 @@ int readInteger(const json& j, const std::string& path) {
 std::string readString(const json& j, const std::string& path) {
   if (!j.is_string()) throw InputError(path + ": must be a string");
   return j.get<std::string>();
+}
+
+bool readBoolean(const json& j, const std::string& path) {
+  if (!j.is_boolean()) throw InputError(path + ": must be true or false");
+  return j.get<bool>();
 }
 
 const json& requireArray(const json& j, const std::string& path, const char* ofWhat) {
@@ -327,9 +332,17 @@ Audience readAudience(const json& j, const std::string& path) {
   throw InputError(path + ": unknown side " + quotedName(name) + " (bottom, top, left, right or none)");
 }
 
+Hashes readHashes(const json& j, const std::string& path) {
+  std::string name = readString(j, path);
+  if (name == "college") return Hashes::College;
+  if (name == "high-school") return Hashes::HighSchool;
+  if (name == "pro") return Hashes::Pro;
+  throw InputError(path + ": unknown hashes " + quotedName(name) + " (college, high-school or pro)");
+}
+
 Stage readStage(const json& j) {
   const std::string path = "stage";
-  requireObject(j, path, {"width", "depth", "unit", "audience", "scale", "corner"});
+  requireObject(j, path, {"width", "depth", "unit", "audience", "scale", "corner", "hashes"});
   Stage s;
   if (j.contains("width")) s.width = readNumber(j["width"], path + ".width");
   if (j.contains("depth")) s.depth = readNumber(j["depth"], path + ".depth");
@@ -337,6 +350,7 @@ Stage readStage(const json& j) {
   if (j.contains("audience")) s.audience = readAudience(j["audience"], path + ".audience");
   if (j.contains("scale")) s.scale = readNumber(j["scale"], path + ".scale");
   if (j.contains("corner")) s.corner = readPoint(j["corner"], path + ".corner");
+  if (j.contains("hashes")) s.hashes = readHashes(j["hashes"], path + ".hashes");
   return s;
 }
 
@@ -365,10 +379,11 @@ std::vector<Dancer> readDancers(const json& j) {
   std::vector<Dancer> dancers;
   for (size_t i = 0; i < j.size(); ++i) {
     const std::string path = at("dancers", i);
-    requireObject(j[i], path, {"name", "color"});
+    requireObject(j[i], path, {"name", "color", "straight"});
     Dancer dancer;
     if (j[i].contains("name")) dancer.name = readString(j[i]["name"], path + ".name");
     if (j[i].contains("color")) dancer.color = readString(j[i]["color"], path + ".color");
+    if (j[i].contains("straight")) dancer.straight = readBoolean(j[i]["straight"], path + ".straight");
     dancers.push_back(dancer);
   }
   return dancers;
@@ -429,6 +444,7 @@ Choreography readChoreography(const json& j, const std::vector<std::string>& fie
   for (const char* key : {"start", "end"})
     if (!j.contains(key)) throw InputError(std::string(key) + ": missing (it is required)");
   Choreography c;
+  if (j.contains("title")) c.title = readString(j["title"], "title");
   c.start = readFormation(j["start"], "start");
   c.end = readFormation(j["end"], "end");
   if (j.contains("dancers")) c.dancers = readDancers(j["dancers"]);
@@ -469,6 +485,15 @@ const char* motionName(Motion motion) {
   return "samba";
 }
 
+const char* hashesName(Hashes hashes) {
+  switch (hashes) {
+    case Hashes::College: return "college";
+    case Hashes::HighSchool: return "high-school";
+    case Hashes::Pro: return "pro";
+  }
+  return "college";
+}
+
 const char* audienceName(Audience audience) {
   switch (audience) {
     case Audience::Bottom: return "bottom";
@@ -484,12 +509,15 @@ ordered_json choreographyJson(const Choreography& c) {
   ordered_json j;
   j["format"] = "samba";
   j["version"] = 1;
+  j["title"] = c.title;
   j["start"] = formationJson(c.start);
   j["end"] = formationJson(c.end);
   ordered_json dancers = ordered_json::array();
   for (size_t i = 0; i < c.start.size(); ++i) {
     const Dancer dancer = i < c.dancers.size() ? c.dancers[i] : Dancer{};
-    dancers.push_back({{"name", dancer.name}, {"color", dancer.color}});
+    ordered_json entry = {{"name", dancer.name}, {"color", dancer.color}};
+    if (dancer.straight) entry["straight"] = true;
+    dancers.push_back(entry);
   }
   j["dancers"] = dancers;
   ordered_json links = ordered_json::array();
@@ -519,7 +547,8 @@ ordered_json choreographyJson(const Choreography& c) {
                 {"unit", stage.unit == Unit::Foot ? "ft" : "m"},
                 {"audience", audienceName(stage.audience)},
                 {"scale", stage.scale},
-                {"corner", pointJson(stage.corner)}};
+                {"corner", pointJson(stage.corner)},
+                {"hashes", hashesName(stage.hashes)}};
   const Timing& timing = c.timing;
   j["timing"] = {{"tempo", timing.tempo}, {"counts", timing.counts}, {"offset", timing.offset},
                  {"audio", timing.audio}};
@@ -617,6 +646,17 @@ std::string writeChecks(const Choreography& c, const DanceChecks& checks) {
   for (const SpeedWarning& w : checks.speed) speed.push_back(speedJson(c.timing, w));
   j["speed"] = speed;
   j["fastest"] = speedJson(c.timing, checks.fastest);
+  ordered_json offStage = ordered_json::array();
+  static const char* const kEdges[] = {"left", "right", "top", "bottom"};
+  for (const OffStageWarning& w : checks.offStage)
+    offStage.push_back({{"dancer", w.dancer},
+                        {"distance", w.distance},
+                        {"t", w.t},
+                        {"seconds", w.t * seconds},
+                        {"count", 1 + w.t * c.timing.counts},
+                        {"at", pointJson(w.at)},
+                        {"edge", kEdges[static_cast<int>(w.edge)]}});
+  j["offStage"] = offStage;
   return dump(j);
 }
 

@@ -1,23 +1,25 @@
 // choreography_json.h: reads and writes the SAMBA file format (JSON text, in memory, no I/O).
 //
 // parseChoreography(text) reads a choreography:
-//   { "format": "samba", "version": 1,
+//   { "format": "samba", "version": 1, "title": "Spring show",
 //     "start": [[x, y], ...], "end": [[x, y], ...],
-//     "dancers": [{"name": "Ana", "color": "#d33"}, ...],
+//     "dancers": [{"name": "Ana", "color": "#d33", "straight": false}, ...],
 //     "links": [[0, 1], [1, 2]],
 //     "pins": [{"dancer": 0, "t": 0.5, "at": [x, y]}],
 //     "formations": [{"t": 0.4, "at": [[x, y], ...]}],
 //     "settings": {"motion": "samba", "frames": 30, "radius": 150, "solver": "steady", "spread": 8,
 //                  "schedule": "halving", "step": 0.5, "maxPasses": 1000, "tolerance": 1e-6},
 //     "stage": {"width": 12, "depth": 8, "unit": "m", "audience": "bottom", "scale": 50,
-//               "corner": [0, 0]},
+//               "corner": [0, 0], "hashes": "college"},
 //     "timing": {"tempo": 120, "counts": 8, "offset": 0, "audio": ""},
 //     "limits": {"spacing": 0.75, "speed": 3} }
-// Only `start` and `end` are required. Defaults: no dancer names or colours (`dancers` stays empty),
+// Only `start` and `end` are required. Defaults: no title, no dancer names or colours and no dancer
+// kept straight (`dancers` stays empty),
 // links a chain in dancer order (0-1, 1-2, ...; written out explicitly into `value.links`), no pins,
 // no key formations, the Settings, Timing and Limits defaults of choreography.h, and without `stage`
 // the stage that fits the places (fittedStage, stage.h); a partial stage takes the Stage defaults
-// for the fields it lacks. unit is m or ft; audience one of bottom, top, left, right, none. motion is one of linear, dynamic,
+// for the fields it lacks. unit is m or ft; audience one of bottom, top, left, right, none; hashes
+// one of college, high-school, pro. motion is one of linear, dynamic,
 // spiral, sam, lisama, samba; solver one of steady, paper; schedule one of halving, fixed. Integers may be written as integral
 // numbers (30 or 30.0 or 3e1). The fields a result adds (frames, times, passes, error, history) are ignored,
 // so a result reads back as its choreography; any other unknown field is refused, to catch typos.
@@ -43,10 +45,10 @@
 // are refused while parsing.
 //
 // writeChoreography(c) writes every field of the format (dancers written as n entries, empty names
-// and colours when c.dancers is empty). writeResult(c, r) writes c's fields followed by `frames`
-// (f + 2 arrays of n [x, y]), `passes`, `error` and `history`. Numbers are written as the shortest
-// text that reads back to the same double, so write-then-parse gives the same bits. The writers do not
-// check their input: a non-finite number would be written as null, and is a bug of the caller.
+// and colours when c.dancers is empty; `straight` only for a dancer kept straight). writeResult(c, r)
+// writes c's fields followed by `frames` (f + 2 arrays of n [x, y]), `passes`, `error` and
+// `history`. Numbers are written as the shortest text that reads back to the same double, so
+// write-then-parse gives the same bits. The writers do not check their input: a non-finite number would be written as null, and is a bug of the caller.
 //
 // writeChecks(c, checks) writes the spacing and speed checks of c's result (checks.h), with each
 // time also in seconds and counts of c.timing (count 1 + t * counts):
@@ -55,7 +57,9 @@
 //    "spacing": [{"dancers": [a, b], "distance": m, "t": t, "seconds": s, "count": k}, ...],
 //    "speed": [{"dancer": i, "speed": m/s, "perCount": m, "t": [t0, t1], "seconds": [s0, s1],
 //               "count": [k0, k1]}, ...],
-//    "fastest": one speed entry (the fastest dancer of all)}
+//    "fastest": one speed entry (the fastest dancer of all),
+//    "offStage": [{"dancer": i, "distance": m, "t": t, "seconds": s, "count": k, "at": [x, y],
+//                  "edge": "left" | "right" | "top" | "bottom"}, ...]}
 #pragma once
 
 #include "checks.h"

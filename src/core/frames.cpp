@@ -53,6 +53,31 @@ void smoothThroughFormations(Frames& frames, const std::vector<int>& heldFrames)
   }
 }
 
+// A straight dancer's path: straight lines at constant speed between its knots (held formations and
+// pins, by frame), each line as the linear motion makes it ((1 - u) a + u b), and every one of its
+// samples held, so that no pass moves it and its neighbours steady around it.
+void holdStraight(Frames& frames, const std::vector<int>& heldFrames, int dancer,
+                  std::vector<PinnedSample> knots) {
+  for (int frame : heldFrames) knots.push_back({frame, frames.positions[frame][dancer]});
+  std::stable_sort(knots.begin(), knots.end(),
+                   [](const PinnedSample& a, const PinnedSample& b) { return a.frame < b.frame; });
+  knots.erase(std::unique(knots.begin(), knots.end(),
+                          [](const PinnedSample& a, const PinnedSample& b) { return a.frame == b.frame; }),
+              knots.end());
+  for (size_t s = 0; s + 1 < knots.size(); ++s) {
+    const PinnedSample& a = knots[s];
+    const PinnedSample& b = knots[s + 1];
+    const double t0 = frames.times[a.frame], span = frames.times[b.frame] - t0;
+    frames.positions[a.frame][dancer] = a.at;
+    for (int k = a.frame + 1; k < b.frame; ++k) {
+      const double u = (frames.times[k] - t0) / span;
+      frames.positions[k][dancer] = (1 - u) * a.at + u * b.at;
+    }
+    frames.positions[b.frame][dancer] = b.at;
+  }
+  for (int k = 0; k <= frames.last(); ++k) frames.held[k * frames.dancers + dancer] = 1;
+}
+
 }  // namespace
 
 Frames initialFrames(const Choreography& c, Motion motion, Prediction firstPass) {
@@ -100,8 +125,12 @@ Frames initialFrames(const Choreography& c, Motion motion, Prediction firstPass)
     pinsOf[c.pins[k].dancer].push_back({timeline.pinFrames[k], c.pins[k].at});
     frames.held[timeline.pinFrames[k] * frames.dancers + c.pins[k].dancer] = 1;
   }
-  for (int i = 0; i < frames.dancers; ++i)
-    bendThroughPins(frames.positions, frames.times, heldFrames, i, pinsOf[i]);
+  for (int i = 0; i < frames.dancers; ++i) {
+    if (i < static_cast<int>(c.dancers.size()) && c.dancers[i].straight)
+      holdStraight(frames, heldFrames, i, pinsOf[i]);
+    else
+      bendThroughPins(frames.positions, frames.times, heldFrames, i, pinsOf[i]);
+  }
   return frames;
 }
 

@@ -8,7 +8,9 @@
 //
 // initialFrames builds the frames before any pass: each transition by the choreography's motion
 // (motions.h; LISAMA's first pass for lisama and samba), then every pinned dancer's path bent
-// through its pins (pins.h).
+// through its pins (pins.h). A straight dancer (Dancer::straight) is put on straight lines at
+// constant speed between its held places and pins instead, and every sample of it is held: the
+// passes steady the others around it and leave it on its lines.
 #pragma once
 
 #include "choreography.h"

@@ -215,7 +215,7 @@ std::string checkTiming(const Timing& t) {
   std::string problem = checkInRange(t.tempo, kMinTempo, kMaxTempo, "timing.tempo", "[20, 400] beats per minute");
   if (problem.empty() && (t.counts < 1 || t.counts > kMaxCounts)) problem = "timing.counts: must be 1..100000";
   if (problem.empty())
-    problem = checkInRange(t.offset, -86400, 86400, "timing.offset", "[-86400, 86400] seconds");
+    problem = checkInRange(t.offset, -kMaxOffsetSeconds, kMaxOffsetSeconds, "timing.offset", "[-86400, 86400] seconds");
   if (problem.empty() && t.audio.size() > 255) problem = "timing.audio: at most 255 bytes";
   return problem;
 }
@@ -228,15 +228,34 @@ std::string checkPositive(double x, double high, const std::string& path, const 
 }
 
 std::string checkLimits(const Limits& l) {
-  std::string problem = checkPositive(l.spacing, 1000, "limits.spacing", "(0, 1000] metres");
+  std::string problem = checkPositive(l.spacing, kMaxSpacingMetres, "limits.spacing", "(0, 1000] metres");
   if (problem.empty())
-    problem = checkPositive(l.speed, 100000, "limits.speed", "(0, 100000] metres per second");
+    problem = checkPositive(l.speed, kMaxSpeedMetresPerSecond, "limits.speed", "(0, 100000] metres per second");
   return problem;
+}
+
+// The title is one line of text, as a dancer's name is in the app: at most kMaxTitleCharacters code
+// points (the reader has made sure it is UTF-8) and no C0, DEL or C1 control character.
+std::string checkTitle(const std::string& title) {
+  int characters = 0;
+  for (size_t k = 0; k < title.size(); ++k) {
+    const auto byte = static_cast<unsigned char>(title[k]);
+    if ((byte & 0xC0) != 0x80) ++characters;
+    const bool c1 = byte == 0xC2 && k + 1 < title.size() &&
+                    static_cast<unsigned char>(title[k + 1]) >= 0x80 &&
+                    static_cast<unsigned char>(title[k + 1]) <= 0x9F;
+    if (byte < 0x20 || byte == 0x7F || c1)
+      return "title: cannot hold control characters (such as tabs or line breaks)";
+  }
+  if (characters > kMaxTitleCharacters) return "title: at most 200 characters";
+  return "";
 }
 
 }  // namespace
 
 std::string checkChoreography(const Choreography& c) {
+  std::string titleProblem = checkTitle(c.title);
+  if (!titleProblem.empty()) return titleProblem;
   if (c.start.empty()) return "start: needs at least 1 dancer";
   if (c.start.size() > static_cast<size_t>(kMaxDancers))
     return "start: at most 10000 dancers";

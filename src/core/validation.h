@@ -7,6 +7,7 @@
 // The first problem found is reported, in the order of the file format's fields. The solver
 // (samba.h) assumes its input passed this check; every limit here exists so that it cannot overflow,
 // run out of memory or produce NaN:
+//   a title of at most 200 characters (code points) without control characters;
 //   1..10,000 dancers; coordinates finite with |x| <= 1e7; dancers empty or one entry per dancer,
 //   colours empty or "#" and 3, 4, 6 or 8 hex digits; at most 100,000 links between two different
 //   existing dancers; at most 10,000 pins, each of an existing dancer at a time strictly inside (0, 1),
@@ -49,6 +50,10 @@ constexpr double kMaxStageSize = 100000;
 constexpr double kMinTempo = 20;
 constexpr double kMaxTempo = 400;
 constexpr int kMaxCounts = 100000;
+constexpr int kMaxTitleCharacters = 200;
+constexpr double kMaxOffsetSeconds = 86400;
+constexpr double kMaxSpacingMetres = 1000;
+constexpr double kMaxSpeedMetresPerSecond = 100000;
 constexpr int kMaxResultFrames = kMaxIntermediateFrames + 2 + kMaxPins + kMaxFormations;
 
 std::string checkChoreography(const Choreography& choreography);

@@ -284,6 +284,10 @@ val rules() {
   limits.set("maxCounts", samba::kMaxCounts);
   limits.set("minStageSize", samba::kMinStageSize);
   limits.set("maxStageSize", samba::kMaxStageSize);
+  limits.set("maxOffset", samba::kMaxOffsetSeconds);
+  limits.set("maxSpacing", samba::kMaxSpacingMetres);
+  limits.set("maxSpeed", samba::kMaxSpeedMetresPerSecond);
+  limits.set("maxTitleCharacters", samba::kMaxTitleCharacters);
   val out = val::object();
   out.set("defaults", writtenSettings(samba::Settings{}));
   out.set("defaultTiming", written["timing"]);

@@ -75,6 +75,40 @@ TEST_CASE("the stage's unit and scale turn file units into metres") {
   CHECK(checks.fastest.speed == doctest::Approx(3.048 / 4).epsilon(1e-9));
 }
 
+TEST_CASE("a dancer off the stage: once, at its farthest, past the edge it crosses") {
+  // A 12 x 8 m stage from (0, 0) to (600, 400). Ana walks from the middle to (700, 200): 2 m past
+  // the right edge at the end; Bo stands on the top edge; Cy walks through the corner (-100, -150)
+  // and back: farthest at t = 0.5, 2 m left and 3 m past the top, past the top.
+  Choreography c = linearDance({Point(300, 200), Point(300, 0), Point(100, 100)},
+                               {Point(700, 200), Point(300, 0), Point(100, 100)});
+  c.pins.push_back({2, 0.5, Point(-100, -150)});
+  c.dancers = {Dancer{}, Dancer{}, Dancer{"Cy", "", true}};
+  DanceChecks checks = checksOf(c);
+  REQUIRE(checks.offStage.size() == 2);
+  CHECK(checks.offStage[0].dancer == 0);
+  CHECK(checks.offStage[0].distance == doctest::Approx(2).epsilon(1e-12));
+  CHECK(checks.offStage[0].t == 1);
+  CHECK(checks.offStage[0].edge == Edge::Right);
+  CHECK(checks.offStage[0].at == Point(700, 200));
+  CHECK(checks.offStage[1].dancer == 2);
+  CHECK(checks.offStage[1].distance == doctest::Approx(std::sqrt(13.0)).epsilon(1e-12));
+  CHECK(checks.offStage[1].t == 0.5);
+  CHECK(checks.offStage[1].edge == Edge::Top);
+
+  // On a stage in feet the distance is in metres; a dancer a micrometre past the edge is on it.
+  c = linearDance({Point(0, 0)}, {Point(-10, 0)});
+  c.stage.unit = Unit::Foot;
+  c.stage.scale = 10;
+  checks = checksOf(c);
+  REQUIRE(checks.offStage.size() == 1);
+  CHECK(checks.offStage[0].distance == doctest::Approx(0.3048).epsilon(1e-12));
+  CHECK(checks.offStage[0].edge == Edge::Left);
+  c.end[0] = Point(-0.5e-6 / 0.3048 * 10, 0);
+  CHECK(checksOf(c).offStage.empty());
+  c.end[0] = Point(-2e-6 / 0.3048 * 10, 0);
+  CHECK(checksOf(c).offStage.size() == 1);
+}
+
 TEST_CASE("every pair under the limit is found, at its closest, as dense sampling finds it") {
   for (std::uint64_t seed : {3u, 11u, 29u}) {
     Choreography c = crowd(150, seed % 2 == 1, seed);

@@ -327,7 +327,9 @@ TEST_CASE("wrong types name the JSON path") {
   CHECK(errorOf(lineFile(3, R"(,"settings":{"motion":3})")) == "settings.motion: must be a string");
   CHECK(errorOf(lineFile(3, R"(,"settings":[])")) == "settings: must be an object");
   CHECK(errorOf(lineFile(3, R"(,"settings":{"frame":30})")) == "settings: unknown field \"frame\"");
-  CHECK(errorOf(lineFile(3, R"(,"title":"x")")) == "input: unknown field \"title\"");
+  CHECK(errorOf(lineFile(3, R"(,"name":"x")")) == "input: unknown field \"name\"");
+  CHECK(errorOf(lineFile(3, R"(,"title":7)")) == "title: must be a string");
+  CHECK(errorOf(lineFile(3, R"(,"dancers":[{"straight": 1}, {}, {}])")) == "dancers[0].straight: must be true or false");
   CHECK(errorOf(lineFile(3, R"(,"dancers":{})")) ==
         "dancers: must be an array of {\"name\", \"color\"} objects");
   CHECK(errorOf(lineFile(3, R"(,"dancers":[{}, {"name": 5}, {}])")) == "dancers[1].name: must be a string");
@@ -415,7 +417,7 @@ TEST_CASE("arrays past their limit are refused as the parser reaches them") {
   CHECK(errorOf(lineFile(3, ",\"dancers\": " + list(10001, "0") + ", oops")) ==
         "dancers: at most 10000 entries");
   // A field the format does not have is refused at its name, before its value is read.
-  CHECK(errorOf("{\"title\": [1, 2, oops") == "input: unknown field \"title\"");
+  CHECK(errorOf("{\"name\": [1, 2, oops") == "input: unknown field \"name\"");
 
   // The limits themselves are allowed.
   CHECK(errorOf(lineFile(2, ",\"links\": " + list(100000, "[0,1]"))) == "");
@@ -526,7 +528,8 @@ TEST_CASE("stage, timing and limits: read, defaults, written, and refused out of
   CHECK(c.limits.speed == 2);
   nlohmann::json j = nlohmann::json::parse(writeChoreography(c));
   CHECK(j["stage"] == nlohmann::json::parse(
-                          R"({"width":12,"depth":8,"unit":"ft","audience":"none","scale":10,"corner":[-60,-40]})"));
+                          R"({"width":12,"depth":8,"unit":"ft","audience":"none","scale":10,"corner":[-60,-40],
+                              "hashes":"college"})"));
   CHECK(j["timing"] == nlohmann::json::parse(R"({"tempo":96,"counts":32,"offset":1.25,"audio":"song.ogg"})"));
   CHECK(j["limits"] == nlohmann::json::parse(R"({"spacing":1.5,"speed":2})"));
 
@@ -553,6 +556,8 @@ TEST_CASE("stage, timing and limits: read, defaults, written, and refused out of
   CHECK(errorOf(lineFile(2, R"(,"stage":{"scale":-1})")) == "stage.scale: must be in [1e-6, 1e6]");
   CHECK(errorOf(lineFile(2, R"(,"stage":{"corner":[0]})")) == "stage.corner: must be [x, y]");
   CHECK(errorOf(lineFile(2, R"(,"stage":{"size":3})")) == "stage: unknown field \"size\"");
+  CHECK(errorOf(lineFile(2, R"(,"stage":{"hashes":"nfl"})")) ==
+        "stage.hashes: unknown hashes \"nfl\" (college, high-school or pro)");
   CHECK(errorOf(lineFile(2, R"(,"stage":[])")) == "stage: must be an object");
   CHECK(errorOf(lineFile(2, R"(,"timing":{"tempo":19.9})")) == "timing.tempo: must be in [20, 400] beats per minute");
   CHECK(errorOf(lineFile(2, R"(,"timing":{"tempo":401})")) == "timing.tempo: must be in [20, 400] beats per minute");
@@ -584,4 +589,25 @@ TEST_CASE("a file from before stages opens on the stage that fits it, in whole m
   CHECK(pinned.stage.corner == Point(-200, -50));   // -2.4 m - 1 m, down to -4 m
   CHECK(pinned.stage.width == 5);                   // to 1 m
   CHECK(pinned.stage.depth == 8);                   // -1 m to 5.2 + 1 m, up to 7 m
+}
+
+TEST_CASE("the title and the dancers kept straight: read, written only where set, read back") {
+  ParsedChoreography parsed = parseChoreography(lineFile(3, R"(,"title":"Spring show: the finale",
+      "dancers":[{"name":"Ana","straight":true},{"straight":false},{}],"stage":{"hashes":"high-school"})"));
+  REQUIRE(parsed.error == "");
+  const Choreography& c = parsed.value;
+  CHECK(c.title == "Spring show: the finale");
+  CHECK(c.dancers[0].straight);
+  CHECK_FALSE(c.dancers[1].straight);
+  CHECK_FALSE(c.dancers[2].straight);
+  CHECK(c.stage.hashes == Hashes::HighSchool);
+  nlohmann::json j = nlohmann::json::parse(writeChoreography(c));
+  CHECK(j["title"] == "Spring show: the finale");
+  CHECK(j["dancers"][0] == nlohmann::json::parse(R"({"name":"Ana","color":"","straight":true})"));
+  CHECK(j["dancers"][1] == nlohmann::json::parse(R"({"name":"","color":""})"));
+  CHECK(j["stage"]["hashes"] == "high-school");
+  CHECK(writeChoreography(parseChoreography(writeChoreography(c)).value) == writeChoreography(c));
+  // No title: an empty one, written as such.
+  CHECK(parseChoreography(lineFile(2)).value.title.empty());
+  CHECK(nlohmann::json::parse(writeChoreography(parseChoreography(lineFile(2)).value))["title"] == "");
 }

@@ -29,6 +29,35 @@ TEST_CASE("a plain choreography is valid") {
   CHECK(checkChoreography(fiveDancers()) == "");
 }
 
+TEST_CASE("a title is one line of at most 200 characters, checked before the places") {
+  Choreography c = fiveDancers();
+  c.title = "Spring show";
+  CHECK(checkChoreography(c) == "");
+  // 200 characters of two bytes each (é) are 200 characters, not 400.
+  std::string accented;
+  for (int k = 0; k < 200; ++k) accented += "\xC3\xA9";
+  c.title = accented;
+  CHECK(checkChoreography(c) == "");
+  c.title = accented + "a";
+  CHECK(checkChoreography(c) == "title: at most 200 characters");
+  c.title = std::string(200, 'a');
+  CHECK(checkChoreography(c) == "");
+  c.title = std::string(201, 'a');
+  CHECK(checkChoreography(c) == "title: at most 200 characters");
+  for (const std::string& control : {std::string("a\nb"), std::string("tab\t"), std::string("\x7F"),
+                                    std::string("c1 \xC2\x85 next line"), std::string(1, '\0')}) {
+    c.title = control;
+    CHECK(checkChoreography(c) == "title: cannot hold control characters (such as tabs or line breaks)");
+  }
+  // U+00A0 (C2 A0) is just past the C1 controls, and allowed.
+  c.title = "no\xC2\xA0" "break";
+  CHECK(checkChoreography(c) == "");
+  // The title is the first field checked, before an empty start.
+  Choreography empty;
+  empty.title = std::string(300, 'a');
+  CHECK(checkChoreography(empty) == "title: at most 200 characters");
+}
+
 TEST_CASE("dancer counts") {
   Choreography c;
   CHECK(checkChoreography(c) == "start: needs at least 1 dancer");

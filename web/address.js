@@ -49,8 +49,9 @@ function show(fragment) {
   if (fragment !== location.hash) window.history.replaceState(null, '', fragment);
 }
 
-// drawn(): resolves once the edit's paths are computed and drawn.
-export function attachAddress(editor, { openFragment, describe, drawn }) {
+// drawn(): resolves once the edit's paths are computed and drawn; written(choreography, link): told
+// each link written, for the piece it holds (the library keeps it, pieces.js).
+export function attachAddress(editor, { openFragment, describe, drawn, written }) {
   let writes = Promise.resolve();
 
   // Writes are chained, so an older, slower encoding never overwrites a newer one. They wait until
@@ -64,6 +65,7 @@ export function attachAddress(editor, { openFragment, describe, drawn }) {
       .then(() => new Promise((resolve) => requestIdleCallback(resolve, { timeout: IDLE_WAIT_MS })))
       .then(async () => {
         const fragment = await encodeFragment(choreography);
+        written(choreography, fragment);
         if (fragment.length > LONG_LINK_CHARS && keep(fragment)) {
           show(IN_THIS_TAB);
         } else {

@@ -2,6 +2,7 @@
 // kernel radius, the frames, the solver, and for the paper's Algorithm 1 the spread and its
 // schedule) and the convergence plot of the paper's figure 6. The motions, solvers, schedules and
 // limits are the core's (rules.js).
+import { controlMessage } from './messages.js';
 import { motionProblem, rules } from './rules.js';
 
 // The motions in words; the core's name where a motion has none here.
@@ -69,8 +70,12 @@ function readInteger(input, low, high) {
   return input.value !== '' && Number.isFinite(value) ? Math.min(Math.max(value, low), high) : null;
 }
 
+// Also the whole-piece choice above the stage between the steadied paths and straight lines at
+// constant speed (motion linear), to compare the two: back to steadied is the motion the piece had
+// before (SAMBA's where it had none other).
 export function attachAdvanced(elements, editor) {
-  const { motion, motionNote, radius, radiusLabel, frames, solver, solverNote, spread, schedule, convergence, stats, advanced } = elements;
+  const { motion, motionNote, radius, radiusLabel, frames, solver, solverNote, spread, schedule, convergence, stats, advanced, pathsSteadied, pathsStraight } = elements;
+  let steadiedMotion = rules().defaults.motion;
   const { motions, solvers, schedules, limits } = rules();
   for (const { name } of motions) motion.add(new Option(MOTION_LABELS[name] ?? name, name));
   for (const name of solvers) solver.add(new Option(SOLVER_LABELS[name] ?? name, name));
@@ -105,6 +110,9 @@ export function attachAdvanced(elements, editor) {
     spread.disabled = schedule.disabled = settings.solver !== 'paper';
     spread.value = String(settings.spread);
     schedule.value = settings.schedule;
+    if (settings.motion !== 'linear') steadiedMotion = settings.motion;
+    pathsStraight.checked = settings.motion === 'linear';
+    pathsSteadied.checked = !pathsStraight.checked;
   }
   editor.listen(({ choreography }) => {
     if (choreography) render();
@@ -112,6 +120,14 @@ export function attachAdvanced(elements, editor) {
   render();
 
   motion.addEventListener('change', () => editor.changeSettings({ motion: motion.value }));
+  pathsStraight.addEventListener('change', () => {
+    editor.changeSettings({ motion: 'linear' });
+    editor.say('Every dancer on straight lines at constant speed, as most formation tools move them: compare the warnings and the paths, then choose Steadied again.');
+  });
+  pathsSteadied.addEventListener('change', () => {
+    editor.changeSettings({ motion: motionProblem(steadiedMotion, editor.dancerCount) ? rules().defaults.motion : steadiedMotion });
+    editor.say('The steadied paths again.');
+  });
   solver.addEventListener('change', () => editor.changeSettings({ solver: solver.value }));
   schedule.addEventListener('change', () => editor.changeSettings({ schedule: schedule.value }));
   // The radius is shown and computed while the slider moves, and made one undo step when let go.
@@ -119,13 +135,15 @@ export function attachAdvanced(elements, editor) {
   radius.addEventListener('change', () => editor.finishGesture());
   frames.addEventListener('change', () => {
     const value = readInteger(frames, 1, limits.maxFrames);
-    if (value === null) render();
-    else editor.changeSettings({ frames: value });
+    if (value !== null) return editor.changeSettings({ frames: value });
+    editor.warn(`${controlMessage('settings.frames: out of range')}: it stays at ${editor.choreography.settings.frames}.`);
+    render();
   });
   spread.addEventListener('change', () => {
     const value = readInteger(spread, 1, limits.maxSpread);
-    if (value === null) render();
-    else editor.changeSettings({ spread: value });
+    if (value !== null) return editor.changeSettings({ spread: value });
+    editor.warn(`${controlMessage('settings.spread: out of range')}: it stays at ${editor.choreography.settings.spread}.`);
+    render();
   });
   // The plot is drawn when the panel is open (a closed panel has no size).
   advanced.addEventListener('toggle', () => {

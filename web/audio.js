@@ -4,6 +4,7 @@
 // waveform is drawn under the timeline over the time the piece lasts (from the offset), and while
 // the piece plays the music plays with it: the time shown follows the audio clock, so the count
 // drawn is the count heard. A video being recorded (video.js) is given the music as a track.
+import { controlMessage, inWords } from './messages.js';
 import { setProperty, setText } from './page-writes.js';
 import { SambaError } from './samba.js';
 import { durationSeconds, timingOf } from './timing.js';
@@ -129,7 +130,7 @@ export function attachAudio(elements, editor, stage, validator) {
       drawWaveform();
       editor.say(`Loaded the music “${next.timing.audio}” (${decoded.duration.toFixed(1)} s). It stays on this computer; the piece keeps its name and offset.`);
     } catch (error) {
-      if (error instanceof SambaError) editor.warn(`This audio file cannot be used: ${error.message}. Your piece is unchanged.`);
+      if (error instanceof SambaError) editor.warn(`This audio file cannot be used: ${inWords(error.message)}. Your piece is unchanged.`);
       else editor.warn('This audio file cannot be decoded: it is not music this browser can play. Your piece is unchanged.');
     }
   });
@@ -141,7 +142,7 @@ export function attachAudio(elements, editor, stage, validator) {
     try {
       validator.validate(JSON.stringify(next));
     } catch (error) {
-      editor.warn(`${error.message}. It stays at ${before}.`);
+      editor.warn(`${controlMessage(error.message)}: it stays at ${before}.`);
       audioOffset.value = String(before);
       return;
     }

@@ -62,8 +62,16 @@ export function dancersPhrase(choreography, indices) {
   return `${indices.length} dancers`;
 }
 
-// A colour for a new section: the first of the palette that no dancer has been given yet.
-export function sectionColor(choreography) {
-  const taken = new Set(choreography.dancers.map(({ color }) => color.toLowerCase()));
-  return PALETTE.find((color) => !taken.has(color)) ?? PALETTE[0];
+// A colour for a new section of the dancers `members`: the first of the palette that no other dancer
+// shows (given by hand, or the palette's own for a dancer without one); where every colour is
+// shown, the one fewest others show.
+export function sectionColor(choreography, members) {
+  const inSection = new Set(members);
+  const shown = new Map(PALETTE.map((color) => [color, 0]));
+  choreography.start.forEach((_, i) => {
+    if (inSection.has(i)) return;
+    const color = dancerColor(choreography, i).toLowerCase();
+    if (shown.has(color)) shown.set(color, shown.get(color) + 1);
+  });
+  return PALETTE.reduce((best, color) => (shown.get(color) < shown.get(best) ? color : best));
 }

@@ -1,11 +1,12 @@
 // dialogs.js: the page's dialogs (native <dialog>: Escape closes them, the focus returns where it
-// was): a new piece, the question before removing dancers while a key formation is edited, the
+// was): a new piece on the stage in use, the question before removing dancers while a key formation is edited, the
 // question before opening a large piece, and the list of keyboard shortcuts.
 import { ARRANGEMENTS, newPiece } from './arrange.js';
 import { dancersPhrase } from './dancers.js';
 import { formationName } from './editor.js';
 import { composing } from './keyboard.js';
 import { rules } from './rules.js';
+import { presetOf } from './stage-units.js';
 
 // Calls act() when the dialog's form is submitted by the button of value `value`: on the
 // submission itself, within the click's handling, not on the dialog's close event, which the
@@ -17,17 +18,44 @@ function onSubmitBy(dialog, value, act) {
   });
 }
 
-// The New dialog: how many dancers, how they stand at the start and at the end. `created(piece)`
-// receives the new choreography. Enter in a field creates (the form's first button, the one an
-// implicit submission would press, is Cancel).
-export function attachNewDialog(elements, created) {
-  const { newDialog: dialog, newCount: count, newStart: start, newEnd: end, new: open, newCreate: create } = elements;
+// The New dialog: a title, how many dancers, how they stand at the start and at the end, on the
+// stage in use (floor()), with the piece's timing and limits. What it will make is said below the
+// fields as they change (how far apart, or why it does not fit the stage: then Create says so and
+// makes nothing). Each dancer gets the end place of least travel (the core's assignment, through
+// `reader`, as Assign end places does). `created(piece, description)` receives the new
+// choreography. Enter in a field creates (the form's first button, the one an implicit submission
+// would press, is Cancel). Returns {settled}: resolves once the last piece asked for is made.
+export function attachNewDialog(elements, editor, floor, reader, created) {
+  const { newDialog: dialog, newTitle: title, newCount: count, newStart: start, newEnd: end, new: open, newCreate: create, newFit: fit } = elements;
   for (const select of [start, end]) for (const kind of ARRANGEMENTS) select.add(new Option(kind, kind));
   start.value = 'line';
   end.value = 'circle';
   count.max = String(rules().limits.maxDancers);
+  let done = Promise.resolve();
+
+  // The piece the fields ask for, as newPiece makes it, or {problem}.
+  function asked() {
+    const dancers = Math.round(Number(count.value));
+    if (!(dancers >= 1 && dancers <= rules().limits.maxDancers)) return { dancers, problem: `give 1 to ${rules().limits.maxDancers.toLocaleString('en')} dancers` };
+    const { choreography } = editor;
+    const made = newPiece({ count: dancers, start: start.value, end: end.value, title: title.value.trim(), stage: floor(), timing: choreography.timing, limits: editor.limits });
+    return { dancers, ...made };
+  }
+
+  function describeFit() {
+    const stage = floor();
+    const made = asked();
+    fit.textContent = made.problem
+      ? `This does not fit: ${made.problem}.`
+      : `On ${presetLabel(stage)}: neighbours ${Number((made.spacing / stage.scale).toPrecision(3))} ${stage.unit} apart.`;
+    return made;
+  }
+  for (const field of [count, start, end]) field.addEventListener('input', describeFit);
+
   open.addEventListener('click', () => {
     dialog.returnValue = '';
+    title.value = '';
+    describeFit();
     dialog.showModal();
     count.select();
   });
@@ -37,11 +65,28 @@ export function attachNewDialog(elements, created) {
     event.preventDefault();
     create.form.requestSubmit(create);
   });
-  onSubmitBy(dialog, 'create', () => {
-    const dancers = Math.round(Number(count.value));
-    if (!(dancers >= 1 && dancers <= rules().limits.maxDancers)) return;
-    created(newPiece({ count: dancers, start: start.value, end: end.value }), `${dancers} ${dancers === 1 ? 'dancer' : 'dancers'} from a ${start.value} to a ${end.value}`);
+  dialog.querySelector('form').addEventListener('submit', (event) => {
+    if (event.submitter?.value !== 'create') return;
+    const made = describeFit();
+    if (made.problem) {
+      // The dialog stays open, saying why.
+      event.preventDefault();
+      count.focus();
+      return;
+    }
+    const description = `${made.dancers} ${made.dancers === 1 ? 'dancer' : 'dancers'} from a ${start.value} to a ${end.value} on ${presetLabel(floor())}, ${Number((made.spacing / floor().scale).toPrecision(3))} ${floor().unit} apart`;
+    done = reader.assign(made.choreography, []).then(
+      ({ choreography: assigned }) => created({ ...made.choreography, end: assigned.end }, `${description}, each given the end place of least travel`),
+      () => created(made.choreography, description),
+    );
   });
+  return { settled: () => done };
+}
+
+// "the dance stage, 12 × 8 m" or "this piece's stage, 16 × 10 m".
+function presetLabel(stage) {
+  const preset = presetOf(stage);
+  return preset ? `the ${preset.label.replace(/^./u, (c) => c.toLowerCase())}` : `this piece’s stage, ${stage.width} × ${stage.depth} ${stage.unit}`;
 }
 
 // Deletes the selection, asking first when a key formation is being edited; the focus then goes

@@ -13,7 +13,7 @@
 // listen(fn) calls fn(changes) after every operation, changes holding true for what changed:
 //   choreography  the piece changed (recompute and redraw)      committed  a finished edit (one undo step)
 //   opened        a whole new piece (fit the view to it)          selection, time, playing, status
-import { arrangeSelection, freeSpot } from './arrange.js';
+import { arrangeSelection, freeSpot, spacingsFor } from './arrange.js';
 import { dancerName, dancersPhrase, nameProblem } from './dancers.js';
 import { rules } from './rules.js';
 import {
@@ -35,21 +35,34 @@ import {
   placesOf,
   recolorDancers,
   renameDancer,
+  retitle,
   retimeFormation,
   roundTime,
   setPlaces,
+  setStraight,
   toggleLink,
 } from './state.js';
 
 // Pasted text larger than this cannot be places copied from the stage.
 const MAX_PASTE_CHARS = 1 << 20;
 const PLACES_FORMAT = 'samba-places';
+// The stage of a piece that has none before the page knows the one the core fits to it: the 800 x
+// 500 units the app first showed, 16 x 10 m.
+const OLD_STAGE = Object.freeze({ width: 16, depth: 10, unit: 'm', audience: 'bottom', scale: 50, corner: [0, 0], hashes: 'college' });
 
 export function formationName(choreography, formation) {
   if (formation === 'start') return 'the start';
   if (formation === 'end') return 'the end';
   return `formation ${formation + 1} (t = ${choreography.formations[formation].t.toFixed(2)})`;
 }
+
+// The first sentence of a message, without its full stop or a closing aside in brackets: "Removed
+// Ana from the piece (Undo brings this dancer back)." gives "Removed Ana from the piece".
+const firstSentence = (text) =>
+  text
+    .split(/(?<=[.:!?])\s/u)[0]
+    .replace(/[.:]$/u, '')
+    .replace(/\s*\([^()]*\)$/u, '');
 
 const sameSelection = (a, b) => a.length === b.length && a.every((value, k) => value === b[k]);
 
@@ -67,6 +80,9 @@ export class Editor {
     // Where a key formation added or retimed at time t goes: the timeline's grid, or the nearest
     // count when formations snap to counts (timing.js).
     this.snapTime = roundTime;
+    // The real stage the piece is on (its own, or the one the core fits to it: stage-units.js sets
+    // this), which new dancers and arrangements are placed on.
+    this.floor = () => this.choreography.stage ?? OLD_STAGE;
   }
 
   get choreography() {
@@ -75,6 +91,11 @@ export class Editor {
 
   get dancerCount() {
     return this.choreography.start.length;
+  }
+
+  // The spacing and speed limits of the piece (the core's defaults where it has none).
+  get limits() {
+    return { ...rules().defaultLimits, ...this.choreography.limits };
   }
 
   listen(listener) {
@@ -90,6 +111,9 @@ export class Editor {
 
   say(text, { problem = false, untilCommit = false } = {}) {
     this.status = { text, problem, untilCommit };
+    // The first thing said after an edit says what the edit did: what Undo says it undid.
+    if (this.unlabelled && !problem) this.history.label(firstSentence(text));
+    this.unlabelled = false;
     this.emit({ status: true });
   }
 
@@ -105,13 +129,16 @@ export class Editor {
 
   // ---- edits ----
 
-  // A finished edit: one undo step. Returns whether the piece changed.
-  commit(next) {
+  // A finished edit: one undo step, called `label` (else by what is said next, see say). Returns
+  // whether the piece changed.
+  commit(next, label = '') {
     const finishing = this.history.previewing;
     if (!this.history.commit(next)) {
       this.emit({ choreography: true });
       return false;
     }
+    this.history.label(label);
+    this.unlabelled = label === '';
     // An edit's message is new; a gesture's was said while it ran (a pin being dragged).
     this.afterEdit({ clearStatus: !finishing });
     return true;
@@ -164,17 +191,24 @@ export class Editor {
 
   undo() {
     this.history.cancelPreview();
-    if (this.history.undo()) this.afterEdit();
+    const label = this.history.undoLabel;
+    if (!this.history.undo()) return;
+    this.afterEdit();
+    this.say(`Undid: ${label || 'the last edit'}. Redo (Ctrl+Shift+Z) does it again.`);
   }
 
   redo() {
     this.history.cancelPreview();
-    if (this.history.redo()) this.afterEdit();
+    const label = this.history.redoLabel;
+    if (!this.history.redo()) return;
+    this.afterEdit();
+    this.say(`Redid: ${label || 'the edit undone'}.`);
   }
 
   // ---- selection ----
 
   selectionChanged() {
+    this.unlabelled = false;
     this.clearStatus();
     this.emit({ selection: true, status: true });
   }
@@ -300,7 +334,9 @@ export class Editor {
       return;
     }
     const occupied = formationsInOrder(choreography).flatMap((formation) => placesOf(choreography, formation));
-    const at = place ?? freeSpot(occupied);
+    const stage = this.floor();
+    const box = { left: stage.corner[0], top: stage.corner[1], right: stage.corner[0] + stage.width * stage.scale, bottom: stage.corner[1] + stage.depth * stage.scale };
+    const at = place ?? freeSpot(occupied, box, spacingsFor(stage, this.limits.spacing).usual);
     this.commit(addDancer(choreography, at));
     const added = this.dancerCount - 1;
     this.selection = [added];
@@ -359,12 +395,64 @@ export class Editor {
       this.warn(`That name cannot be used: ${problem}. ${dancerName(this.choreography, dancer)} keeps the name it had.`);
       return problem;
     }
-    this.commit(renameDancer(this.choreography, dancer, name));
+    const before = dancerName(this.choreography, dancer);
+    this.commit(renameDancer(this.choreography, dancer, name), name ? `renamed ${before} “${name}”` : `took the name of ${before} away`);
+    return '';
+  }
+
+  // The piece's title: refused (returning why) when the core's rule refuses it (problem(title)
+  // gives its message or ""); one over the longest allowed is cut to it, with a message.
+  retitle(title, problem) {
+    const most = rules().limits.maxTitleCharacters;
+    const characters = Array.from(title);
+    const cut = characters.length > most ? characters.slice(0, most).join('') : title;
+    const refused = problem(cut);
+    if (refused) {
+      this.warn(`That title cannot be used: ${refused}. The piece keeps its title.`);
+      return refused;
+    }
+    if (cut === this.choreography.title) return '';
+    this.commit(retitle(this.choreography, cut), `titled the piece “${cut}”`);
+    if (cut !== title) this.warn(`The title was cut to its first ${most} characters: a title has at most ${most}.`);
+    else this.say(cut ? `The piece is called “${cut}”: its files and link carry the name.` : 'The piece has no title now.');
     return '';
   }
 
   recolor(indices, color) {
-    this.commit(recolorDancers(this.choreography, indices, color));
+    this.commit(recolorDancers(this.choreography, indices, color), `recoloured ${dancersPhrase(this.choreography, indices)}`);
+  }
+
+  // The selected dancers on straight lines at constant speed (a straight path), or steadied with the
+  // others again when every one of them is already straight.
+  toggleStraight() {
+    if (this.selection.length === 0) {
+      this.warn('Select the dancers to give a straight path first.');
+      return;
+    }
+    const phrase = dancersPhrase(this.choreography, this.selection);
+    const straight = !this.selection.every((i) => this.choreography.dancers[i].straight);
+    this.commit(setStraight(this.choreography, this.selection, straight));
+    const one = this.selection.length === 1;
+    this.say(straight
+      ? `${phrase} ${one ? 'takes a straight path' : 'take straight paths'}: straight lines at constant speed between ${one ? 'its' : 'their'} places, the others steadied around ${one ? 'it' : 'them'}.`
+      : `${phrase} ${one ? 'moves' : 'move'} with the others again (steadied).`);
+  }
+
+  // Mirrors the selected dancers (every dancer when none is selected) across the stage's centre
+  // line in the formation being edited: x about `centre[0]` (a line across the audience's view is
+  // `axis` 0) or y about centre[1] (axis 1, an audience at the left or right).
+  mirror(centre, axis) {
+    const formation = this.editedFormation('mirror dancers');
+    if (formation === null) return;
+    const dancers = this.selection.length > 0 ? this.selection : Array.from({ length: this.dancerCount }, (_, i) => i);
+    const places = placesOf(this.choreography, formation);
+    const flipped = (point) => (axis === 0 ? [2 * centre[0] - point[0], point[1]] : [point[0], 2 * centre[1] - point[1]]);
+    const phrase = this.selection.length > 0 ? dancersPhrase(this.choreography, dancers) : 'every dancer';
+    if (!this.commit(setPlaces(this.choreography, formation, new Map(dancers.map((i) => [i, flipped(places[i])]))))) {
+      this.say(`${phrase} already ${dancers.length === 1 ? 'stands' : 'stand'} mirrored to ${dancers.length === 1 ? 'itself' : 'themselves'}: nothing changed.`);
+      return;
+    }
+    this.say(`Mirrored ${phrase} across the centre line in ${formationName(this.choreography, formation)}.`);
   }
 
   // Hands held, or let go, between the two selected dancers.
@@ -394,9 +482,15 @@ export class Editor {
       this.warn(`Select the dancers to arrange in a ${kind} (shift-click, drag a box, or Ctrl+A for everyone).`);
       return;
     }
-    const places = arrangeSelection(placesOf(this.choreography, formation), this.selection, kind);
-    this.commit(setPlaces(this.choreography, formation, places));
-    this.say(`Arranged ${dancersPhrase(this.choreography, this.selection)} in a ${kind} in ${formationName(this.choreography, formation)}.`);
+    const stage = this.floor();
+    const arranged = arrangeSelection(placesOf(this.choreography, formation), this.selection, kind, stage, this.limits.spacing);
+    if (arranged.problem) {
+      this.warn(`${dancersPhrase(this.choreography, this.selection)} cannot be arranged in a ${kind} on this stage: ${arranged.problem}. Choose a block, fewer dancers or a larger stage; nothing moved.`);
+      return;
+    }
+    this.commit(setPlaces(this.choreography, formation, arranged.places));
+    const apart = Number((arranged.spacing / stage.scale).toPrecision(3));
+    this.say(`Arranged ${dancersPhrase(this.choreography, this.selection)} in a ${kind} in ${formationName(this.choreography, formation)}, ${apart} ${stage.unit} apart.`);
   }
 
   // The selected dancers' places in the formation being edited, as text for the clipboard, or null.

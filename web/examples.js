@@ -149,6 +149,8 @@ export const EXAMPLES = [
   { id: 'drone-show', title: 'A drone show: 1000 drones, a grid to a heart', make: droneShow },
 ];
 
+// The example's piece, titled as the menu names it.
 export function example(id) {
-  return (EXAMPLES.find((entry) => entry.id === id) ?? EXAMPLES[0]).make();
+  const entry = EXAMPLES.find((candidate) => candidate.id === id) ?? EXAMPLES[0];
+  return { ...entry.make(), title: entry.title };
 }

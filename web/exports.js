@@ -1,13 +1,17 @@
 // exports.js: the piece out of the app, from the paths drawn: a CSV of every dancer's place at every
-// count; SVG and PNG pictures of the stage with the paths, start circles and end squares at print
-// quality; a printable cue sheet per dancer (where to be at each formation and count, across from
-// the centre line and from the front, with the path drawn small; print CSS puts one dancer a page).
+// count (also in a performer's words: stage left or right, the area of the stage); SVG and PNG
+// pictures of the piece at print quality (picture.js); a printable cue sheet per dancer (where to be
+// at each formation and count, across from the centre line and from the front, with its path drawn
+// small on the stage, the audience's side marked; print CSS puts one dancer a page).
 // Names reach the page as text only.
-import { positionAt, sampleTrajectories } from './curves.js';
-import { dancerColor, dancerName } from './dancers.js';
-import { downloadBlob } from './files.js';
+import { positionAt } from './curves.js';
+import { dancerName } from './dancers.js';
+import { baseNameFor, downloadBlob } from './files.js';
 import { formationTime, formationsInOrder } from './state.js';
-import { paintStage, stageBox } from './stage-units.js';
+import { CanvasPen, SvgPen } from './pen.js';
+import { drawPicture, pictureLayout } from './picture.js';
+import { stageBox } from './stage-units.js';
+import { areaWords, sideWords } from './stage-words.js';
 import { countAt, countLabel, secondsAt, timingOf } from './timing.js';
 
 const SVG_NS = 'http://www.w3.org/2000/svg';
@@ -40,81 +44,47 @@ const round = (x, digits = 3) => Number(x.toFixed(digits));
 export function placesCsv(choreography, result, stage) {
   const timing = timingOf(choreography);
   const { unit } = stage;
-  const rows = [['dancer', 'name', 'count', 'eight', 'seconds', `across_${unit}`, `from_front_${unit}`, 'x', 'y']];
+  const rows = [['dancer', 'name', 'count', 'eight', 'seconds', `across_${unit}`, `from_front_${unit}`, 'side', 'area', 'x', 'y']];
   for (let i = 0; i < choreography.start.length; ++i) {
     for (let count = 1; count <= timing.counts + 1; ++count) {
       const t = (count - 1) / timing.counts;
       const at = positionAt(result.frames, result.n, i, t, result.times);
       const { across, fromFront } = stagePlace(stage, at);
-      rows.push([i + 1, dancerName(choreography, i), count, countLabel(count), round(secondsAt(timing, t)), round(across), round(fromFront), at[0], at[1]]);
+      rows.push([i + 1, dancerName(choreography, i), count, countLabel(count), round(secondsAt(timing, t)), round(across), round(fromFront), sideWords(stage, at), areaWords(stage, at), at[0], at[1]]);
     }
   }
   const [header, ...places] = rows;
-  return [header.join(','), ...places.map((row) => row.map((value, k) => (k === 1 || k === 3 ? csvField(value) : String(value))).join(','))].join('\n') + '\n';
+  const text = new Set([1, 3, 7, 8]);
+  return [header.join(','), ...places.map((row) => row.map((value, k) => (text.has(k) ? csvField(value) : String(value))).join(','))].join('\n') + '\n';
 }
 
-// The stage with the paths as an SVG element, in file units (its viewBox the stage and the paths).
-export function stageSvg(choreography, result, stage) {
-  const box = stageBox(stage);
-  const { points } = sampleTrajectories(result);
-  const margin = 0.5 * stage.scale;
+// The picture of the piece (picture.js) as an SVG element, PNG_WIDTH user units wide (its pixels
+// as the PNG's), sized for print at 25 cm across.
+export function stageSvg(choreography, result, stage, width = PNG_WIDTH) {
+  const layout = pictureLayout(choreography, result, stage, width);
   const svg = document.createElementNS(SVG_NS, 'svg');
-  const make = (name, attributes, parent = svg) => {
-    const element = document.createElementNS(SVG_NS, name);
-    for (const [key, value] of Object.entries(attributes)) element.setAttribute(key, String(value));
-    parent.append(element);
-    return element;
-  };
-  const width = box.right - box.left + 2 * margin;
-  const height = box.bottom - box.top + 2 * margin;
   svg.setAttribute('xmlns', SVG_NS);
-  svg.setAttribute('viewBox', `${box.left - margin} ${box.top - margin} ${width} ${height}`);
-  svg.setAttribute('width', `${round(width / stage.scale, 2)}${stage.unit === 'ft' ? 'in' : 'cm'}`);
-  svg.setAttribute('height', `${round(height / stage.scale, 2)}${stage.unit === 'ft' ? 'in' : 'cm'}`);
-  make('rect', { x: box.left, y: box.top, width: box.right - box.left, height: box.bottom - box.top, fill: '#fbfaf7', stroke: '#b9b1a0', 'stroke-width': stage.scale * 0.03 });
-  const centre = (box.left + box.right) / 2;
-  make('line', { x1: centre, y1: box.top, x2: centre, y2: box.bottom, stroke: '#9a8f78', 'stroke-dasharray': `${stage.scale * 0.2} ${stage.scale * 0.1}`, 'stroke-width': stage.scale * 0.02 });
-  const stroke = stage.scale * 0.04;
-  const markSize = stage.scale * 0.15;
-  points.forEach((flat, i) => {
-    const color = dancerColor(choreography, i);
-    const path = [];
-    for (let k = 0; k < flat.length; k += 2) path.push(`${round(flat[k], 4)},${round(flat[k + 1], 4)}`);
-    const line = make('polyline', { class: 'path', points: path.join(' '), fill: 'none', stroke: color, 'stroke-width': stroke });
-    make('title', {}, line).textContent = dancerName(choreography, i);
-    const [sx, sy] = choreography.start[i];
-    const [ex, ey] = choreography.end[i];
-    make('circle', { class: 'start', cx: sx, cy: sy, r: markSize, fill: 'none', stroke: color, 'stroke-width': stroke });
-    make('rect', { class: 'end', x: ex - markSize, y: ey - markSize, width: 2 * markSize, height: 2 * markSize, fill: color });
-  });
+  svg.setAttribute('viewBox', `0 0 ${layout.width} ${layout.height}`);
+  svg.setAttribute('width', '25cm');
+  svg.setAttribute('height', `${round((25 * layout.height) / layout.width, 2)}cm`);
+  const title = document.createElementNS(SVG_NS, 'title');
+  title.textContent = choreography.title || 'Untitled piece';
+  svg.append(title);
+  drawPicture(new SvgPen(svg), choreography, result, stage, layout);
   return svg;
 }
 
-// The stage with the paths drawn onto a canvas PNG_WIDTH pixels wide.
+// The SVG picture as a file's text: an XML declaration, then the element.
+export const svgText = (svg) => `<?xml version="1.0" encoding="UTF-8"?>\n${new XMLSerializer().serializeToString(svg)}\n`;
+
+// The picture of the piece drawn onto a canvas PNG_WIDTH pixels wide, as a PNG blob (null when the
+// browser cannot encode it).
 export function stagePng(choreography, result, stage) {
-  const box = stageBox(stage);
-  const margin = 0.5 * stage.scale;
-  const scale = PNG_WIDTH / (box.right - box.left + 2 * margin);
+  const layout = pictureLayout(choreography, result, stage, PNG_WIDTH);
   const canvas = document.createElement('canvas');
-  canvas.width = PNG_WIDTH;
-  canvas.height = Math.round((box.bottom - box.top + 2 * margin) * scale);
-  const view = { scale, toCanvas: ([x, y]) => [(x - box.left + margin) * scale, (y - box.top + margin) * scale] };
-  const g = canvas.getContext('2d');
-  g.fillStyle = '#ffffff';
-  g.fillRect(0, 0, canvas.width, canvas.height);
-  paintStage(g, view, stage);
-  const { points } = sampleTrajectories(result);
-  g.lineWidth = Math.max(2, PNG_WIDTH / 1000);
-  points.forEach((flat, i) => {
-    g.strokeStyle = dancerColor(choreography, i);
-    g.beginPath();
-    for (let k = 0; k < flat.length; k += 2) {
-      const [x, y] = view.toCanvas([flat[k], flat[k + 1]]);
-      if (k === 0) g.moveTo(x, y);
-      else g.lineTo(x, y);
-    }
-    g.stroke();
-  });
+  canvas.width = layout.width;
+  canvas.height = layout.height;
+  drawPicture(new CanvasPen(canvas.getContext('2d')), choreography, result, stage, layout);
   return new Promise((resolve) => canvas.toBlob(resolve, 'image/png'));
 }
 
@@ -129,7 +99,7 @@ export function cueSheets(container, choreography, result, stage) {
     heading.textContent = `${dancerName(choreography, i)} (dancer ${i + 1})`;
     const table = document.createElement('table');
     const head = table.createTHead().insertRow();
-    for (const title of ['Formation', 'Count', 'Seconds', `Across (${unit}, + right)`, `From the front (${unit})`]) {
+    for (const title of ['Formation', 'Count', 'Seconds', 'Across', `From the front (${unit})`, 'Area']) {
       const cell = document.createElement('th');
       cell.textContent = title;
       head.append(cell);
@@ -138,12 +108,20 @@ export function cueSheets(container, choreography, result, stage) {
     formationsInOrder(choreography).forEach((formation) => {
       const t = formationTime(choreography, formation);
       const at = positionAt(result.frames, result.n, i, t, result.times);
-      const { across, fromFront } = stagePlace(stage, at);
+      const { fromFront } = stagePlace(stage, at);
       const name = formation === 'start' ? 'Start' : formation === 'end' ? 'End' : `Formation ${formation + 1}`;
       const row = body.insertRow();
-      for (const value of [name, countLabel(countAt(timing, t)), secondsAt(timing, t).toFixed(1), across.toFixed(2), fromFront.toFixed(2)]) row.insertCell().textContent = value;
+      for (const value of [name, countLabel(countAt(timing, t)), secondsAt(timing, t).toFixed(1), sideWords(stage, at), fromFront.toFixed(2), areaWords(stage, at)]) row.insertCell().textContent = value;
     });
-    const picture = stageSvg({ ...choreography, start: [choreography.start[i]], end: [choreography.end[i]], dancers: [choreography.dancers[i]] }, onlyDancer(result, i), stage);
+    const alone = {
+      ...choreography,
+      start: [choreography.start[i]],
+      end: [choreography.end[i]],
+      dancers: [choreography.dancers[i]],
+      pins: choreography.pins.filter((pin) => pin.dancer === i).map((pin) => ({ ...pin, dancer: 0 })),
+      ...(choreography.formations ? { formations: choreography.formations.map((formation) => ({ ...formation, at: [formation.at[i]] })) } : {}),
+    };
+    const picture = stageSvg(alone, onlyDancer(result, i), stage, 1000);
     picture.setAttribute('class', 'cue-path');
     picture.removeAttribute('width');
     picture.removeAttribute('height');
@@ -164,11 +142,6 @@ function onlyDancer(result, i) {
   return { ...result, n: 1, frames };
 }
 
-// The name an export of the piece shown is saved under, before its suffix: the piece's title, its
-// letters and digits joined by hyphens.
-export const exportBaseName = () =>
-  (document.getElementById('piece')?.textContent || 'piece').replace(/\.json$/u, '').replace(/[^\p{L}\p{N}]+/gu, '-').slice(0, 60);
-
 export function attachExports(elements, editor, stage, floor) {
   const { exportCsv, exportSvg, exportPng, exportCues, cueSheets: container } = elements;
 
@@ -186,15 +159,15 @@ export function attachExports(elements, editor, stage, floor) {
   exportCsv.addEventListener('click', () => {
     const got = ready();
     if (!got) return;
-    downloadBlob(new Blob([placesCsv(editor.choreography, got.result, got.floorStage)], { type: 'text/csv' }), `${exportBaseName()}-places.csv`);
+    downloadBlob(new Blob([placesCsv(editor.choreography, got.result, got.floorStage)], { type: 'text/csv' }), `${baseNameFor(editor.choreography.title)}-places.csv`);
     editor.say('Saved every dancer’s place at every count as a CSV file.');
   });
   exportSvg.addEventListener('click', () => {
     const got = ready();
     if (!got) return;
-    const text = new XMLSerializer().serializeToString(stageSvg(editor.choreography, got.result, got.floorStage));
-    downloadBlob(new Blob([text], { type: 'image/svg+xml' }), `${exportBaseName()}.svg`);
-    editor.say('Saved the stage and the paths as an SVG picture.');
+    const text = svgText(stageSvg(editor.choreography, got.result, got.floorStage));
+    downloadBlob(new Blob([text], { type: 'image/svg+xml' }), `${baseNameFor(editor.choreography.title)}.svg`);
+    editor.say('Saved the picture of the piece as SVG: the stage, every path, mark and name, and a legend.');
   });
   exportPng.addEventListener('click', async () => {
     const got = ready();
@@ -205,8 +178,8 @@ export function attachExports(elements, editor, stage, floor) {
       editor.warn('The PNG picture could not be made: try the SVG one.');
       return;
     }
-    downloadBlob(png, `${exportBaseName()}.png`);
-    editor.say(`Saved the stage and the paths as a PNG picture, ${PNG_WIDTH} pixels wide.`);
+    downloadBlob(png, `${baseNameFor(editor.choreography.title)}.png`);
+    editor.say(`Saved the picture of the piece as PNG, ${PNG_WIDTH} pixels wide: the stage, every path, mark and name, and a legend.`);
   });
   exportCues.addEventListener('click', () => {
     const got = ready();

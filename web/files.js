@@ -7,12 +7,17 @@ import { withDefaults } from './state.js';
 
 export const FILE_SUFFIX = '.samba.json';
 
-// A file name for a piece called `title`: its letters and digits, words joined by hyphens.
-export function fileNameFor(title) {
-  if (title.toLowerCase().endsWith('.json')) return title;
+// What a piece's files are called: its title's letters and digits, words joined by hyphens ("piece"
+// for an untitled one), without a suffix.
+export function baseNameFor(title) {
   const words = title.normalize('NFKD').replace(/\p{M}/gu, '').replace(/[^\p{L}\p{N}]+/gu, ' ').trim().toLowerCase().split(' ').filter(Boolean);
-  return (words.join('-').slice(0, 60) || 'piece') + FILE_SUFFIX;
+  return words.join('-').slice(0, 60) || 'piece';
 }
+
+export const fileNameFor = (title) => baseNameFor(title) + FILE_SUFFIX;
+
+// The title a piece opened from a file without one takes: the file's name without its suffix.
+export const titleFromFileName = (name) => name.replace(/(\.samba)?\.json$/iu, '');
 
 export function saveFile(choreography, filename) {
   downloadBlob(new Blob([JSON.stringify(choreography, null, 2) + '\n'], { type: 'application/json' }), filename);
@@ -30,10 +35,16 @@ export function downloadBlob(blob, filename) {
   setTimeout(() => URL.revokeObjectURL(url), 60000);
 }
 
-// The text of a file the user picked, refused when it is too large to be a choreography.
+// The text of a file the user picked, refused when it is too large to be a choreography or is not
+// text (UTF-8) at all: a picture or a zip opened by mistake is said to be one, not "too large" (its
+// bytes, read as text with replacement characters, would grow past the limit).
 export async function readChosenFile(file) {
   if (file.size > MAX_TEXT_BYTES) throw new SambaError(`the file is larger than ${MAX_TEXT_BYTES / 1024 / 1024} MiB`);
-  return file.text();
+  try {
+    return new TextDecoder('utf-8', { fatal: true }).decode(await file.arrayBuffer());
+  } catch {
+    throw new SambaError('the file is not text, so it is not a SAMBA piece (a piece is a .samba.json file)');
+  }
 }
 
 // The piece in untrusted text, checked by the core's validator and against the roster's rules

@@ -11,6 +11,8 @@ import { Editor } from './editor.js';
 import { attachExports } from './exports.js';
 import { attachHolds } from './holds.js';
 import { SHORTCUTS, attachKeyboard } from './keyboard.js';
+import { Library } from './library.js';
+import { attachLibraryDialog } from './library-dialog.js';
 import { Pieces, describe, firstPiece } from './pieces.js';
 import { attachPlayback } from './playback.js';
 import { attachRoster } from './roster.js';
@@ -21,11 +23,11 @@ import { Solving } from './solving.js';
 import { Stage } from './stage.js';
 import { ValidatorClient } from './validator-client.js';
 import { attachStageInput } from './stage-input.js';
-import { attachStageUnits } from './stage-units.js';
+import { attachStageUnits, centreLine } from './stage-units.js';
 import { EditTimings } from './stats.js';
 import { attachTimeline } from './timeline.js';
 import { attachTiming } from './timing.js';
-import { attachToolbar } from './toolbar.js';
+import { attachToolbar, titleProblem } from './toolbar.js';
 import { attachVideo } from './video.js';
 import { attachWarnings } from './warnings.js';
 
@@ -40,9 +42,10 @@ async function start() {
   const confirmLarge = attachCostDialog(elements);
   // Links and files are read away from the page's thread; the page's own module gives the rules.
   const reader = new ValidatorClient();
-  const first = await firstPiece(reader, confirmLarge);
+  const library = new Library();
+  const first = await firstPiece(reader, confirmLarge, library);
   const editor = new Editor(first.choreography);
-  const pieces = new Pieces(reader, editor, elements.piece, first, confirmLarge);
+  const pieces = new Pieces(reader, editor, first, confirmLarge, library);
   editor.listen(({ status }) => {
     if (!status) return;
     elements.status.textContent = editor.status.text;
@@ -67,9 +70,14 @@ async function start() {
     solving.cancel();
     elements.stage.focus();
   });
-  const address = attachAddress(editor, { openFragment: (fragment) => pieces.openFragment(fragment), describe, drawn: () => solving.settled() });
+  const address = attachAddress(editor, {
+    openFragment: (fragment) => pieces.openFragment(fragment),
+    describe,
+    drawn: () => solving.settled(),
+    written: (choreography, link) => pieces.keep(choreography, link),
+  });
 
-  attachToolbar(elements, editor, {
+  attachToolbar(elements, editor, core, {
     openExample: (id) => pieces.openExample(id),
     openFile: (file) => pieces.openFile(file),
     save: () => pieces.save(),
@@ -91,7 +99,8 @@ async function start() {
     undo: () => editor.undo(),
     redo: () => editor.redo(),
   });
-  attachNewDialog(elements, (choreography, description) => pieces.openNew(choreography, description));
+  attachLibraryDialog(elements, library, pieces, (title) => editor.retitle(title, (text) => titleProblem(core, text)));
+  const making = attachNewDialog(elements, editor, () => floor.current(), reader, (choreography, description) => pieces.openNew(choreography, description));
 
   // ---- the stage, the timeline, the roster and the keys ----
   attachStageInput(stage, editor);
@@ -100,7 +109,7 @@ async function start() {
   attachHolds(elements, editor);
   attachPlayback(stage, editor, elements.play, timing.duration);
   const audio = attachAudio(elements, editor, stage, core);
-  const warnings = attachWarnings(elements, editor, stage, core, reader);
+  const warnings = attachWarnings(elements, editor, stage, core, reader, () => floor.current());
   attachExports(elements, editor, stage, floor.current);
   attachVideo(elements, editor, stage, audio);
   const roster = attachRoster(elements, editor, () => solving.settled());
@@ -121,6 +130,10 @@ async function start() {
     pan: (dx, dy) => stage.pan(dx, dy),
   });
   elements.addDancer.addEventListener('click', () => editor.addDancer());
+  elements.mirror.addEventListener('click', () => {
+    const { centre, axis } = centreLine(floor.current());
+    editor.mirror(centre, axis);
+  });
   const assigning = attachAssign(elements.assignPlaces, editor, reader);
   elements.zoomIn.addEventListener('click', () => stage.zoomIn());
   elements.zoomOut.addEventListener('click', () => stage.zoomOut());
@@ -148,8 +161,7 @@ async function start() {
     // Resolves once every requested computation has been answered and drawn, and the address
     // holds the piece.
     settled: () =>
-      assigning
-        .settled()
+      Promise.all([assigning.settled(), making.settled()])
         .then(() => solving.settled())
         .then(() => Promise.all([address.written(), warnings.settled()])),
     // Times from an edit to the first drawing of its paths, and to the steadied choreography's.

@@ -4,10 +4,12 @@
 //   start: a hollow circle      end: a filled square      key formation: a filled triangle
 //   pin: a diamond              the dancer at the time shown (between formations): a filled disc
 // The formation being edited is drawn strong, with its links and the dancers' names beside the
-// marks (names that would overlap one already drawn are left out); the other formations faint.
+// marks (names that would cover a mark or a name already drawn are left out); the other formations
+// faint.
 import { CROWD_DANCERS, positionsAt, sampleTrajectories } from './curves.js';
 import { dancerColor, dancerLabel } from './dancers.js';
 import { PIN_RADIUS, markRadius } from './hit-test.js';
+import { LabelPlacer } from './labels.js';
 import { PixelLayer, rgba } from './pixels.js';
 import { STAGE, formationsInOrder, placesOf } from './state.js';
 
@@ -70,36 +72,6 @@ function markPixel(color) {
   return markPixels.get(color);
 }
 const DOT_PIXEL = rgba(0x33, 0x33, 0x33);
-
-const overlaps = (a, b) => a.x < b.x + b.width && b.x < a.x + a.width && a.y < b.y + b.height && b.y < a.y + a.height;
-
-// The names drawn so far, filed by the square cells of the canvas they cover, so that a candidate is
-// checked against the few names near it: with every name checked against every one before it,
-// placing names took 50 to 60 ms of the opening of the 1000-drone example in a CPU profile (16 ms
-// with the cells).
-const NAME_CELL = 64;
-class NameCells {
-  constructor() {
-    this.cells = new Map();
-  }
-
-  *keys({ x, y, width, height }) {
-    for (let cx = Math.floor(x / NAME_CELL); cx <= Math.floor((x + width) / NAME_CELL); ++cx)
-      for (let cy = Math.floor(y / NAME_CELL); cy <= Math.floor((y + height) / NAME_CELL); ++cy) yield `${cx},${cy}`;
-  }
-
-  free(rect) {
-    for (const key of this.keys(rect)) if (this.cells.get(key)?.some((other) => overlaps(rect, other))) return false;
-    return true;
-  }
-
-  add(rect) {
-    for (const key of this.keys(rect)) {
-      if (!this.cells.has(key)) this.cells.set(key, []);
-      this.cells.get(key).push(rect);
-    }
-  }
-}
 
 export class StageView {
   constructor(canvas, view) {
@@ -429,31 +401,24 @@ export class StageView {
     g.textBaseline = 'alphabetic';
   }
 
-  // Names beside their marks (places[i]: dancer i's canvas point): right of the mark, else left,
-  // above or below, wherever no name drawn before it lies; left out where there is no room.
+  // Names beside their marks (places[i]: dancer i's canvas point), where they cover neither a mark
+  // of the formation shown nor a name drawn before (labels.js); left out where there is no room.
   drawNames(choreography, places) {
     const g = this.context;
     g.font = NAME_FONT;
     g.textBaseline = 'middle';
     const drawn = [];
-    const taken = new NameCells();
+    const placer = new LabelPlacer();
+    const r = markRadius(this.view.scale);
+    for (const point of places) placer.takeMark(point, r);
+    const gap = r + 4;
     for (let i = 0; i < places.length; ++i) {
       const name = choreography.dancers[i]?.name;
       if (!name) continue;
-      const [x, y] = places[i];
       const text = shortName(name);
       if (!this.nameWidths.has(text)) this.nameWidths.set(text, g.measureText(text).width);
-      const width = this.nameWidths.get(text);
-      const gap = markRadius(this.view.scale) + 4;
-      const candidates = [
-        { x: x + gap, y: y - NAME_HEIGHT / 2 },
-        { x: x - gap - width, y: y - NAME_HEIGHT / 2 },
-        { x: x - width / 2, y: y - gap - NAME_HEIGHT },
-        { x: x - width / 2, y: y + gap },
-      ].map((corner) => ({ ...corner, width, height: NAME_HEIGHT }));
-      const rect = candidates.find((candidate) => taken.free(candidate));
+      const rect = placer.place(places[i], this.nameWidths.get(text), NAME_HEIGHT, gap);
       if (!rect) continue;
-      taken.add(rect);
       g.fillStyle = 'rgba(251, 250, 247, 0.85)';
       g.fillRect(rect.x - 1, rect.y, rect.width + 2, rect.height);
       g.fillStyle = INK;

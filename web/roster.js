@@ -1,7 +1,8 @@
 // roster.js: the dancers beside the stage. One row per dancer: its mark (colour and initials or
 // number: a button that selects it, shift-click adds it to the selection), its name (saved on
-// change: Enter, Tab or a click elsewhere alike; Enter goes on to the next dancer, Escape takes the
-// typing back), its colour and a button that removes it. Sections: the dancers that share a colour,
+// change: Enter, Tab or a click elsewhere alike; Enter goes on to the next dancer's name, Escape
+// takes the typing back and returns to the stage; typing a name selects nobody, so that the
+// selection is only ever what was clicked or chosen), its colour and a button that removes it. Sections: the dancers that share a colour,
 // selected or recoloured together. And the table of every dancer's places, for screen readers.
 import { formationName } from './editor.js';
 import { MAX_NAME_LENGTH, dancerColor, dancerLabel, dancerName } from './dancers.js';
@@ -21,12 +22,13 @@ function sixDigit(color) {
 
 // drawn(): resolves once the edit's paths are computed and drawn.
 export function attachRoster(elements, editor, drawn) {
-  const { rosterList: list, rosterHeading: heading, sections, sectionList, places } = elements;
+  const { rosterList: list, rosterHeading: heading, sections, sectionList, places, stage } = elements;
   let shownDancers = null;
 
   function makeRow() {
-    const row = document.createElement('li');
+    const row = document.createElement('div');
     row.className = 'dancer';
+    row.setAttribute('role', 'listitem');
     const mark = document.createElement('button');
     mark.type = 'button';
     mark.className = 'mark';
@@ -47,37 +49,34 @@ export function attachRoster(elements, editor, drawn) {
     return row;
   }
 
-  // The rows in blocks of ROWS_PER_BLOCK (an item of the list holding a list of rows, both without
-  // a role, so that assistive technology reads one list of dancers), each block skipped by the
-  // browser while out of view (content-visibility: auto, style.css). Each row its own such element
-  // cost the browser 9 to 13 ms of visibility checks and 6 to 9 ms of painting in every frame of
-  // playback at 5000 dancers (a trace of the page), against under a millisecond for 50 blocks.
+  // The rows in blocks of ROWS_PER_BLOCK (plain elements of no role between the list and its
+  // items, so that assistive technology reads one list of dancers and each row as one of its items),
+  // each block skipped by the browser while out of view (content-visibility: auto, style.css). Each
+  // row its own such element cost the browser 9 to 13 ms of visibility checks and 6 to 9 ms of
+  // painting in every frame of playback at 5000 dancers (a trace of the page), against under a
+  // millisecond for 50 blocks.
   const ROWS_PER_BLOCK = 100;
   const ROW_HEIGHT = 30; // CSS pixels: a block's height until it has been drawn once
   const rowElements = [];
 
   function appendRow() {
-    let block = list.lastElementChild?.firstElementChild;
+    let block = list.lastElementChild;
     if (!block || block.children.length === ROWS_PER_BLOCK) {
-      const item = document.createElement('li');
-      item.className = 'roster-block';
-      item.setAttribute('role', 'none');
-      block = document.createElement('ol');
-      block.setAttribute('role', 'none');
-      item.append(block);
-      list.append(item);
+      block = document.createElement('div');
+      block.className = 'roster-block';
+      list.append(block);
     }
     const row = block.appendChild(makeRow());
-    block.parentElement.style.containIntrinsicSize = `auto ${block.children.length * ROW_HEIGHT}px`;
+    block.style.containIntrinsicSize = `auto ${block.children.length * ROW_HEIGHT}px`;
     rowElements.push(row);
     return row;
   }
 
   function removeLastRow() {
     const row = rowElements.pop();
-    const item = row.parentElement.parentElement;
+    const block = row.parentElement;
     row.remove();
-    if (item.firstElementChild.children.length === 0) item.remove();
+    if (block.children.length === 0) block.remove();
   }
 
   const indexOf = (element) => rowElements.indexOf(element.closest('.dancer'));
@@ -296,11 +295,6 @@ export function attachRoster(elements, editor, drawn) {
     if (event.target.classList.contains('name')) saveName(event.target);
     if (event.target.classList.contains('color')) editor.recolor([indexOf(event.target)], event.target.value);
   });
-  list.addEventListener('focusin', (event) => {
-    if (!event.target.classList.contains('name')) return;
-    const i = indexOf(event.target);
-    if (!(editor.selection.length === 1 && editor.selection[0] === i)) editor.select([i]);
-  });
   list.addEventListener('keydown', (event) => {
     // Enter and Escape while an input method composes (a name typed in kana, say) are the method's.
     if (!event.target.classList.contains('name') || composing(event)) return;
@@ -313,6 +307,7 @@ export function attachRoster(elements, editor, drawn) {
       else event.target.select();
     } else if (event.key === 'Escape') {
       event.target.value = editor.choreography.dancers[indexOf(event.target)].name;
+      stage.focus();
     }
   });
   list.addEventListener('click', (event) => {

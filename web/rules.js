@@ -7,7 +7,7 @@
 //    solvers: [name, ...], schedules: [name, ...],
 //    limits: {maxDancers, maxCoordinate, maxFrames, maxFormations, maxPins, maxLinks, maxSpread,
 //             maxPasses, minRadius, maxRadius, maxInputBytes, minTempo, maxTempo, maxCounts,
-//             minStageSize, maxStageSize},
+//             minStageSize, maxStageSize, maxOffset, maxSpacing, maxSpeed, maxTitleCharacters},
 //    defaultTiming: {tempo, counts, offset, audio}, defaultLimits: {spacing, speed}}
 
 let installed = null;

@@ -1,13 +1,14 @@
 // selection-panel.js: what is selected, in words, and what can be done with it: arrange the
 // selected dancers in a line, a circle or a block (in the formation being edited), make the two of
-// them hold hands or let go, make them a section (a colour of their own), delete them.
+// them hold hands or let go, make them a section (a colour of their own), give them a straight path
+// (or take it back), delete them.
 import { dancerName, dancersPhrase, sectionColor } from './dancers.js';
 import { formationName } from './editor.js';
-import { setProperty, setText } from './page-writes.js';
+import { setAttribute, setProperty, setText } from './page-writes.js';
 import { hasLink } from './state.js';
 
 export function attachSelectionPanel(elements, editor, deleteSelected) {
-  const { selectionSummary: summary, selectionTools: tools, arrangeLine, arrangeCircle, arrangeBlock, link, makeSection, delete: remove } = elements;
+  const { selectionSummary: summary, selectionTools: tools, arrangeLine, arrangeCircle, arrangeBlock, link, makeSection, straightPath, delete: remove } = elements;
 
   let shown = null; // what the panel shows: redrawn only when one of these changes
 
@@ -32,6 +33,8 @@ export function attachSelectionPanel(elements, editor, deleteSelected) {
     setProperty(link, 'disabled', !pair);
     setText(link, pair && hasLink(choreography, selection[0], selection[1]) ? 'Let go' : 'Hold hands');
     setProperty(makeSection, 'disabled', selection.length === 0);
+    setProperty(straightPath, 'disabled', selection.length === 0);
+    setAttribute(straightPath, 'aria-pressed', String(selection.length > 0 && selection.every((i) => choreography.dancers[i]?.straight === true)));
     setProperty(remove, 'disabled', selection.length === 0 && pin === null);
     setText(remove, pin !== null ? 'Delete pin' : selection.length > 1 ? 'Delete dancers' : 'Delete dancer');
   }
@@ -44,9 +47,10 @@ export function attachSelectionPanel(elements, editor, deleteSelected) {
   arrangeCircle.addEventListener('click', () => editor.arrange('circle'));
   arrangeBlock.addEventListener('click', () => editor.arrange('block'));
   link.addEventListener('click', () => editor.toggleLink());
+  straightPath.addEventListener('click', () => editor.toggleStraight());
   makeSection.addEventListener('click', () => {
-    const color = sectionColor(editor.choreography);
     const members = editor.selection;
+    const color = sectionColor(editor.choreography, members);
     editor.recolor(members, color);
     editor.say(`${dancersPhrase(editor.choreography, members)} now form a section of their own colour.`);
   });

@@ -5,13 +5,17 @@
 // of least x and y at `corner`, `scale` file units to the unit. A piece without a stage is shown on
 // the one the core fits to it (src/core/stage.h), asked for once when the piece is opened.
 import { setText } from './page-writes.js';
+import { CanvasPen } from './pen.js';
+import { rules } from './rules.js';
 import { SambaError } from './samba.js';
 import { placesBox } from './view.js';
 
 export const PRESETS = Object.freeze([
-  { id: 'dance', label: 'Dance stage, 12 × 8 m', stage: { width: 12, depth: 8, unit: 'm', audience: 'bottom', scale: 50 } },
-  { id: 'field', label: 'Football field, 360 × 160 ft', stage: { width: 360, depth: 160, unit: 'ft', audience: 'bottom', scale: 2.5 } },
-  { id: 'drones', label: 'Free area for drones, 100 × 100 m', stage: { width: 100, depth: 100, unit: 'm', audience: 'none', scale: 8 } },
+  { id: 'dance', label: 'Dance stage, 12 × 8 m', stage: { width: 12, depth: 8, unit: 'm', audience: 'bottom', scale: 50, hashes: 'college' } },
+  { id: 'field', label: 'Football field, college hashes', stage: { width: 360, depth: 160, unit: 'ft', audience: 'bottom', scale: 2.5, hashes: 'college' } },
+  { id: 'field-high-school', label: 'Football field, high-school hashes', stage: { width: 360, depth: 160, unit: 'ft', audience: 'bottom', scale: 2.5, hashes: 'high-school' } },
+  { id: 'field-pro', label: 'Football field, pro hashes', stage: { width: 360, depth: 160, unit: 'ft', audience: 'bottom', scale: 2.5, hashes: 'pro' } },
+  { id: 'drones', label: 'Free area for drones, 100 × 100 m', stage: { width: 100, depth: 100, unit: 'm', audience: 'none', scale: 8, hashes: 'college' } },
 ]);
 
 const FLOOR = '#fbfaf7';
@@ -22,7 +26,9 @@ const CENTRE = '#9a8f78';
 const MIN_GRID_PIXELS = 6; // finer grids than this are left out
 const FIELD_YARD = 3; // feet
 const END_ZONE = 30; // feet
-const HASH_FROM_SIDELINE = 60; // feet (college hashes)
+// Hash marks from each sideline, in feet: college 60 ft, high school 53 ft 4 in (the field in
+// thirds), the professional league 70 ft 9 in.
+export const HASHES_FROM_SIDELINE = Object.freeze({ college: 60, 'high-school': 53 + 1 / 3, pro: 70.75 });
 // A marcher's step at 8 to 5 (8 steps to the 5 yards between yard lines): 22.5 inches. Counted from
 // the corner, the steps fall on the goal lines, the yard lines and the hashes.
 export const MARCH_STEP = (5 * FIELD_YARD) / 8; // feet
@@ -59,121 +65,130 @@ export function describeStage({ width, depth, unit, audience }) {
   return `${width} × ${depth} ${unit}, ${side}`;
 }
 
-// A preset's stage centred on the piece's places.
-export function placedStage(choreography, preset) {
+// The preset a stage is (its size, unit, scale, audience and hashes), or undefined.
+export const presetOf = (stage) =>
+  PRESETS.find(({ stage: preset }) => ['width', 'depth', 'unit', 'audience', 'scale'].every((key) => preset[key] === stage[key]) && (!isField(stage) || preset.hashes === (stage.hashes ?? 'college')));
+
+// The centre line (front to back through the middle of the stage) as the point it passes through
+// and the axis it is across: x (0) for an audience at the bottom, the top or none, y (1) for one at
+// the left or the right.
+export function centreLine(stage) {
+  const box = stageBox(stage);
+  return { centre: [(box.left + box.right) / 2, (box.top + box.bottom) / 2], axis: stage.audience === 'left' || stage.audience === 'right' ? 1 : 0 };
+}
+
+// The piece put on a preset's stage: every place (start, end, key formations, pins) scaled about
+// the places' centre and moved to the stage's centre, keeping its shape. Its size in metres is
+// kept where it fits (the solver's radius scaled with it, so that the same piece moves the same
+// way); a piece too large for the stage is scaled down until its places, with half the spacing limit
+// of room beyond the outer ones, fit. Returns {choreography, scaled}: scaled the factor of its size in
+// metres (1 when kept).
+export function fittedToStage(choreography, from, preset, spacingLimit) {
   const box = placesBox(choreography);
+  const metres = (stage) => stage.scale / (stage.unit === 'ft' ? 0.3048 : 1); // file units a metre
+  const kept = metres(preset.stage) / metres(from);
+  const room = [preset.stage.width * preset.stage.scale, preset.stage.depth * preset.stage.scale];
+  const margin = spacingLimit * metres(preset.stage);
+  const extent = [box.right - box.left, box.bottom - box.top];
+  const fits = Math.min(...extent.map((size, axis) => (size > 0 ? Math.max(room[axis] - margin, 0) / size : Infinity)));
+  const factor = Math.min(kept, fits);
   const centre = [(box.left + box.right) / 2, (box.top + box.bottom) / 2];
-  const { width, depth, scale } = preset.stage;
-  return { ...preset.stage, corner: [centre[0] - (width * scale) / 2, centre[1] - (depth * scale) / 2] };
+  const stage = { ...preset.stage, corner: [0, 0] };
+  const middle = [(stage.width * stage.scale) / 2, (stage.depth * stage.scale) / 2];
+  const place = ([x, y]) => [middle[0] + (x - centre[0]) * factor, middle[1] + (y - centre[1]) * factor];
+  const radius = Math.min(Math.max(choreography.settings.radius * factor, rules().limits.minRadius), rules().limits.maxRadius);
+  return {
+    choreography: {
+      ...choreography,
+      start: choreography.start.map(place),
+      end: choreography.end.map(place),
+      pins: choreography.pins.map((pin) => ({ ...pin, at: place(pin.at) })),
+      ...(choreography.formations ? { formations: choreography.formations.map((formation) => ({ ...formation, at: formation.at.map(place) })) } : {}),
+      settings: { ...choreography.settings, radius },
+      stage,
+    },
+    scaled: factor / kept,
+  };
 }
 
 // Lines across the box every `step` stage units from the corner, when they are far enough apart.
-function gridLines(g, view, stage, step, color) {
+function gridLines(pen, view, stage, step, color) {
   if (step * stage.scale * view.scale < MIN_GRID_PIXELS) return;
   const box = stageBox(stage);
-  g.strokeStyle = color;
-  g.beginPath();
+  const [x0, y0] = view.toCanvas([box.left, box.top]);
+  const [x1, y1] = view.toCanvas([box.right, box.bottom]);
+  const lines = [];
   for (let u = step; u < stage.width - 1e-9; u += step) {
     const [x] = view.toCanvas([box.left + u * stage.scale, 0]);
-    g.moveTo(x, view.toCanvas([0, box.top])[1]);
-    g.lineTo(x, view.toCanvas([0, box.bottom])[1]);
+    lines.push([x, y0, x, y1]);
   }
   for (let v = step; v < stage.depth - 1e-9; v += step) {
     const [, y] = view.toCanvas([0, box.top + v * stage.scale]);
-    g.moveTo(view.toCanvas([box.left, 0])[0], y);
-    g.lineTo(view.toCanvas([box.right, 0])[0], y);
+    lines.push([x0, y, x1, y]);
   }
-  g.stroke();
+  pen.segments(lines, { stroke: color, width: view.lineScale ?? 1 }, 'grid');
 }
 
-function drawAudience(g, view, stage) {
+function drawAudience(pen, view, stage) {
   if (stage.audience === 'none') return;
   const box = stageBox(stage);
   const [x0, y0] = view.toCanvas([box.left, box.top]);
   const [x1, y1] = view.toCanvas([box.right, box.bottom]);
   const edges = { bottom: [x0, y1, x1, y1], top: [x0, y0, x1, y0], left: [x0, y0, x0, y1], right: [x1, y0, x1, y1] };
   const [ax, ay, bx, by] = edges[stage.audience];
-  g.strokeStyle = CENTRE;
-  g.lineWidth = 4;
-  g.beginPath();
-  g.moveTo(ax, ay);
-  g.lineTo(bx, by);
-  g.stroke();
-  g.lineWidth = 1;
-  g.fillStyle = CENTRE;
-  g.font = '12px system-ui, sans-serif';
-  g.textAlign = 'center';
-  g.textBaseline = stage.audience === 'top' ? 'bottom' : 'top';
+  const k = view.textScale ?? 1;
+  pen.segments([[ax, ay, bx, by]], { stroke: CENTRE, width: 4 * k }, 'audience');
+  const text = { size: 12 * k, fill: CENTRE, anchor: 'middle' };
   const label = 'Audience';
-  if (stage.audience === 'bottom') g.fillText(label, (ax + bx) / 2, ay + 6);
-  else if (stage.audience === 'top') g.fillText(label, (ax + bx) / 2, ay - 6);
-  else {
-    g.save();
-    g.translate(ax + (stage.audience === 'left' ? -8 : 8), (ay + by) / 2);
-    g.rotate(stage.audience === 'left' ? -Math.PI / 2 : Math.PI / 2);
-    g.textBaseline = 'middle';
-    g.fillText(label, 0, 0);
-    g.restore();
-  }
+  if (stage.audience === 'bottom') pen.text((ax + bx) / 2, ay + 6 * k, label, { ...text, baseline: 'top' }, 'audience');
+  else if (stage.audience === 'top') pen.text((ax + bx) / 2, ay - 6 * k, label, { ...text, baseline: 'bottom' }, 'audience');
+  else pen.text(ax + (stage.audience === 'left' ? -8 : 8) * k, (ay + by) / 2, label, { ...text, baseline: 'middle', rotate: stage.audience === 'left' ? -Math.PI / 2 : Math.PI / 2 }, 'audience');
 }
 
 // Yard lines every 5 yards between the goal lines, numbers every 10, hashes at every yard.
-function drawField(g, view, stage) {
+function drawField(pen, view, stage) {
   const box = stageBox(stage);
   const toX = (feet) => view.toCanvas([box.left + feet * stage.scale, 0])[0];
   const toY = (feet) => view.toCanvas([0, box.top + feet * stage.scale])[1];
-  g.strokeStyle = MAJOR;
-  g.beginPath();
-  for (let feet = END_ZONE; feet <= stage.width - END_ZONE + 1e-9; feet += 5 * FIELD_YARD) {
-    g.moveTo(toX(feet), toY(0));
-    g.lineTo(toX(feet), toY(stage.depth));
-  }
-  g.stroke();
-  g.strokeStyle = CENTRE;
-  g.beginPath();
-  for (const hash of [HASH_FROM_SIDELINE, stage.depth - HASH_FROM_SIDELINE]) {
+  const k = view.textScale ?? 1;
+  const yardLines = [];
+  for (let feet = END_ZONE; feet <= stage.width - END_ZONE + 1e-9; feet += 5 * FIELD_YARD) yardLines.push([toX(feet), toY(0), toX(feet), toY(stage.depth)]);
+  pen.segments(yardLines, { stroke: MAJOR, width: view.lineScale ?? 1 }, 'yard-lines');
+  const hashes = [];
+  const fromSideline = HASHES_FROM_SIDELINE[stage.hashes] ?? HASHES_FROM_SIDELINE.college;
+  for (const hash of [fromSideline, stage.depth - fromSideline]) {
     if (hash <= 0 || hash >= stage.depth) continue;
-    for (let feet = END_ZONE; feet <= stage.width - END_ZONE + 1e-9; feet += FIELD_YARD) {
-      g.moveTo(toX(feet), toY(hash) - 3);
-      g.lineTo(toX(feet), toY(hash) + 3);
-    }
+    for (let feet = END_ZONE; feet <= stage.width - END_ZONE + 1e-9; feet += FIELD_YARD) hashes.push([toX(feet), toY(hash) - 3 * k, toX(feet), toY(hash) + 3 * k]);
   }
-  g.stroke();
-  g.fillStyle = CENTRE;
-  g.font = '11px system-ui, sans-serif';
-  g.textAlign = 'center';
-  g.textBaseline = 'bottom';
+  pen.segments(hashes, { stroke: CENTRE, width: view.lineScale ?? 1 }, 'hashes');
   const middle = stage.width / 2;
   for (let feet = END_ZONE + 10 * FIELD_YARD; feet < stage.width - END_ZONE - 1e-9; feet += 10 * FIELD_YARD) {
     const yards = Math.round((middle - Math.abs(feet - middle)) / FIELD_YARD) - END_ZONE / FIELD_YARD;
-    g.fillText(String(yards), toX(feet), toY(stage.depth) - 4);
+    pen.text(toX(feet), toY(stage.depth) - 4 * k, String(yards), { size: 11 * k, fill: CENTRE, anchor: 'middle', baseline: 'bottom' }, 'yard-number');
   }
 }
 
-export function paintStage(g, view, stage) {
+// The floor through a pen (pen.js) and a view ({toCanvas, scale}; a picture's also gives
+// textScale and lineScale, its sizes of text and lines against the stage's CSS pixels).
+export function paintFloor(pen, view, stage) {
   const box = stageBox(stage);
   const [x0, y0] = view.toCanvas([box.left, box.top]);
   const [x1, y1] = view.toCanvas([box.right, box.bottom]);
-  g.fillStyle = FLOOR;
-  g.fillRect(x0, y0, x1 - x0, y1 - y0);
-  g.lineWidth = 1;
+  const line = view.lineScale ?? 1;
+  pen.rect(x0, y0, x1 - x0, y1 - y0, { fill: FLOOR }, 'floor');
   const [fine, coarse] = gridSteps(stage);
-  gridLines(g, view, stage, fine, GRID);
-  if (isField(stage)) drawField(g, view, stage);
-  else gridLines(g, view, stage, coarse, MAJOR);
+  gridLines(pen, view, stage, fine, GRID);
+  if (isField(stage)) drawField(pen, view, stage);
+  else gridLines(pen, view, stage, coarse, MAJOR);
   // The centre line, front to back.
-  const [cx] = view.toCanvas([(box.left + box.right) / 2, 0]);
-  g.strokeStyle = CENTRE;
-  g.setLineDash([6, 4]);
-  g.beginPath();
-  g.moveTo(cx, y0);
-  g.lineTo(cx, y1);
-  g.stroke();
-  g.setLineDash([]);
-  g.strokeStyle = EDGE;
-  g.strokeRect(x0, y0, x1 - x0, y1 - y0);
-  drawAudience(g, view, stage);
+  const { centre, axis } = centreLine(stage);
+  const [cx, cy] = view.toCanvas(centre);
+  pen.segments([axis === 0 ? [cx, y0, cx, y1] : [x0, cy, x1, cy]], { stroke: CENTRE, width: line, dash: [6 * line, 4 * line] }, 'centre-line');
+  pen.rect(x0, y0, x1 - x0, y1 - y0, { stroke: EDGE, width: line }, 'stage-edge');
+  drawAudience(pen, view, stage);
 }
+
+export const paintStage = (g, view, stage) => paintFloor(new CanvasPen(g), view, stage);
 
 export function attachStageUnits(elements, editor, stage, validator) {
   const { stagePreset, stageSize, snapGrid } = elements;
@@ -189,14 +204,17 @@ export function attachStageUnits(elements, editor, stage, validator) {
   }
   const current = () => editor.choreography.stage ?? fitted;
 
-  stagePreset.replaceChildren(
-    new Option('Stage…', ''),
-    ...PRESETS.map((preset) => new Option(preset.label, preset.id)),
-  );
+  // The menu names the stage in use: a preset, or this piece's own.
+  const own = new Option('', '');
+  stagePreset.replaceChildren(own, ...PRESETS.map((preset) => new Option(preset.label, preset.id)));
 
   function show() {
     const floor = current();
     setText(stageSize, floor ? describeStage(floor) : '');
+    const preset = floor ? presetOf(floor) : undefined;
+    own.hidden = preset !== undefined;
+    own.textContent = floor ? `This piece’s stage, ${floor.width} × ${floor.depth} ${floor.unit}` : 'This piece’s stage';
+    if (document.activeElement !== stagePreset || stagePreset.value === (preset?.id ?? '')) stagePreset.value = preset?.id ?? '';
     stage.renderer.floor = floor;
     stage.requestDraw();
   }
@@ -214,14 +232,16 @@ export function attachStageUnits(elements, editor, stage, validator) {
     if (changes.choreography) show();
   });
   fitted = editor.choreography.stage ? null : fittedStage();
+  editor.floor = current;
   show();
 
   stagePreset.addEventListener('change', () => {
     const preset = PRESETS.find((entry) => entry.id === stagePreset.value);
-    stagePreset.value = '';
-    if (!preset) return;
-    editor.commit({ ...editor.choreography, stage: placedStage(editor.choreography, preset) });
-    editor.say(`The piece is on a ${preset.label.toLowerCase()}; the dancers stay where they are.`);
+    if (!preset || !current()) return show();
+    const { choreography, scaled } = fittedToStage(editor.choreography, current(), preset, editor.limits.spacing);
+    editor.commit(choreography, `put the piece on the ${preset.label.toLowerCase()}`);
+    const size = scaled === 1 ? 'at its size' : `scaled to ${Math.round(scaled * 100)}% of its size to fit`;
+    editor.say(`The piece is on the ${preset.label.toLowerCase()}, ${size} and centred. Undo puts it back.`);
     stage.fit();
   });
   // While on, a place dragged on the stage lands on the nearest point of the grid drawn (stage-input.js).

@@ -21,8 +21,13 @@ export class Stage {
     this.drawMilliseconds = []; // how long each of the last drawings took, for measurements
     this.floorBox = null; // () => the real stage as a box in file units (stage-units.js), or null
     this.snapPlace = null; // place => the grid point a dragged place lands on (stage-units.js), or null
+    // Whether the view shows the whole piece as Fit left it: a canvas that changes size (a window
+    // made narrower, a phone turned) then fits the piece again, where a view zoomed or moved by
+    // hand keeps its centre.
+    this.fitted = true;
     new ResizeObserver(() => {
       this.renderer.resize();
+      if (this.fitted) this.fit();
       this.requestDraw();
     }).observe(canvas);
     this.renderer.resize();
@@ -96,11 +101,13 @@ export class Stage {
 
   fit() {
     this.view.fit(contentBox(this.editor.choreography, this.floorBox?.() ?? STAGE));
+    this.fitted = true;
     this.requestDraw();
   }
 
   zoom(factor, canvasPoint) {
     this.view.zoomAt(factor, canvasPoint);
+    this.fitted = false;
     this.requestDraw();
   }
 
@@ -114,6 +121,7 @@ export class Stage {
 
   pan(dx, dy) {
     this.view.panBy(dx, dy);
+    this.fitted = false;
     this.requestDraw();
   }
 

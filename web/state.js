@@ -15,23 +15,27 @@ export const engineNeutral = (value) => Math.round(value * 1e6) / 1e6;
 // kept when given (timing and limits completed with the core's defaults); a piece without them is
 // left without, as files before them were: the core then fits a stage to the places
 // (src/core/stage.h) and takes its default timing and limits.
-export function withDefaults({ start, end, dancers, links, pins, formations, settings, stage, timing, limits }) {
+export function withDefaults({ title, start, end, dancers, links, pins, formations, settings, stage, timing, limits }) {
   const n = start.length;
   return {
     format: 'samba',
     version: 1,
+    title: title ?? '',
     start: start.map(([x, y]) => [x, y]),
     end: end.map(([x, y]) => [x, y]),
-    dancers: Array.from({ length: n }, (_, i) => ({ name: dancers?.[i]?.name ?? '', color: dancers?.[i]?.color ?? '' })),
+    dancers: Array.from({ length: n }, (_, i) => dancerEntry(dancers?.[i]?.name ?? '', dancers?.[i]?.color ?? '', dancers?.[i]?.straight === true)),
     links: links ? links.map(([a, b]) => [a, b]) : Array.from({ length: Math.max(n - 1, 0) }, (_, i) => [i, i + 1]),
     pins: pins ? structuredClone(pins) : [],
     ...(formations?.length ? { formations: structuredClone(formations) } : {}),
     settings: { ...rules().defaults, ...settings },
-    ...(stage ? { stage: structuredClone(stage) } : {}),
+    ...(stage ? { stage: { ...structuredClone(stage), hashes: stage.hashes ?? 'college' } } : {}),
     ...(timing ? { timing: { ...rules().defaultTiming, ...timing } } : {}),
     ...(limits ? { limits: { ...rules().defaultLimits, ...limits } } : {}),
   };
 }
+
+// A dancer's entry as the core writes it: `straight` only for a dancer kept on straight lines.
+const dancerEntry = (name, color, straight) => (straight ? { name, color, straight: true } : { name, color });
 
 // ---- formations: 'start', 'end' or the index of a key formation ----
 
@@ -219,6 +223,16 @@ export function renameDancer(choreography, dancer, name) {
   return { ...choreography, dancers: choreography.dancers.map((entry, i) => (i === dancer ? { ...entry, name } : entry)) };
 }
 
+export function retitle(choreography, title) {
+  return { ...choreography, title };
+}
+
+// The dancers `indices` kept on straight lines (straight) or steadied with the others.
+export function setStraight(choreography, indices, straight) {
+  const chosen = new Set(indices);
+  return { ...choreography, dancers: choreography.dancers.map((entry, i) => (chosen.has(i) ? dancerEntry(entry.name, entry.color, straight) : entry)) };
+}
+
 // Gives the dancers one colour ("" for the palette's).
 export function recolorDancers(choreography, indices, color) {
   const chosen = new Set(indices);
@@ -244,6 +258,23 @@ export class History {
     this.present = initial;
     this.future = [];
     this.previewBase = null;
+    // What each step did, in words (Undo says it): pastLabels[k] made the state after past[k];
+    // futureLabels[k] made future[k].
+    this.pastLabels = [];
+    this.futureLabels = [];
+  }
+
+  // Names the step that made the present ("" leaves it unnamed).
+  label(text) {
+    if (this.past.length > 0 && text) this.pastLabels[this.past.length - 1] = text;
+  }
+
+  get undoLabel() {
+    return this.pastLabels[this.past.length - 1] ?? '';
+  }
+
+  get redoLabel() {
+    return this.futureLabels[this.future.length - 1] ?? '';
   }
 
   // Makes `next` the present as one undo step (after a preview: one step from before the preview).
@@ -256,8 +287,10 @@ export class History {
       return false;
     }
     this.past.push(base);
+    this.pastLabels[this.past.length - 1] = '';
     this.present = next;
     this.future = [];
+    this.futureLabels = [];
     return true;
   }
 
@@ -288,6 +321,8 @@ export class History {
   undo() {
     if (!this.canUndo) return false;
     this.future.push(this.present);
+    this.futureLabels[this.future.length - 1] = this.pastLabels[this.past.length - 1] ?? '';
+    this.pastLabels.length = this.past.length - 1;
     this.present = this.past.pop();
     return true;
   }
@@ -295,6 +330,8 @@ export class History {
   redo() {
     if (!this.canRedo) return false;
     this.past.push(this.present);
+    this.pastLabels[this.past.length - 1] = this.futureLabels[this.future.length - 1] ?? '';
+    this.futureLabels.length = this.future.length - 1;
     this.present = this.future.pop();
     return true;
   }

@@ -2,6 +2,7 @@
 // [0, 1] is count 1 + t * counts, a count lasts 60 / tempo seconds. Counts are written in eights as
 // dancers call them: "3-5" is count 5 of eight 3 (count 21). Pure functions of a choreography.
 import { composing } from './keyboard.js';
+import { controlMessage } from './messages.js';
 import { setText } from './page-writes.js';
 import { rules } from './rules.js';
 
@@ -101,7 +102,7 @@ export function attachTiming(elements, editor, validator) {
     try {
       validator.validate(JSON.stringify(next));
     } catch (error) {
-      editor.warn(`${error.message}. It stays at ${before[field]}.`);
+      editor.warn(`${controlMessage(error.message)}: it stays at ${before[field]}.`);
       input.value = String(before[field]);
       return;
     }
@@ -119,7 +120,9 @@ export function attachTiming(elements, editor, validator) {
     const timing = timingOf(editor.choreography);
     const count = parseCount(goCount.value);
     if (count === null || count < 1 || count > timing.counts + 1) {
-      editor.warn(`“${goCount.value.slice(0, 20)}” is not a count of this piece: give 1 to ${timing.counts + 1}, or eight-count as 2-1.`);
+      const last = countLabel(timing.counts);
+      const end = countLabel(timing.counts + 1);
+      editor.warn(`“${goCount.value.slice(0, 20)}” is not a count of this piece: its ${timing.counts} ${timing.counts === 1 ? 'count is' : 'counts are'} 1 to ${timing.counts} (1-1 to ${last}) and it ends on count ${timing.counts + 1} (${end}).`);
       return;
     }
     editor.setTime(timeOfCount(timing, count));

@@ -1,11 +1,47 @@
-// toolbar.js: the bar above the stage: the piece's name, New (dialogs.js), the examples, opening,
-// saving and sharing the piece, undo and redo, the keyboard shortcuts.
+// toolbar.js: the bar above the stage: the piece's title (saved on Enter or leaving the field,
+// Escape takes the typing back), New (dialogs.js), the pieces kept in this browser
+// (library-dialog.js), the examples, opening, saving and sharing the piece, undo and redo, the
+// keyboard shortcuts.
 import { EXAMPLES } from './examples.js';
+import { composing } from './keyboard.js';
 import { setProperty } from './page-writes.js';
+import { SambaError } from './samba.js';
 
-// actions: {openExample(id), openFile(file), save(), share(), undo(), redo()}
-export function attachToolbar(elements, editor, actions) {
-  const { example, open, openFile, save, share, undo, redo } = elements;
+// What the core says of a title ("" when it takes it): it is checked on a piece of one dancer, so
+// that a crowd is not read again for a title.
+export function titleProblem(core, title) {
+  try {
+    core.validate(JSON.stringify({ title, start: [[0, 0]], end: [[0, 0]] }));
+    return '';
+  } catch (error) {
+    if (!(error instanceof SambaError)) throw error;
+    return error.message.replace(/^title: /u, '');
+  }
+}
+
+// actions: {openExample(id), openFile(file), save(), share(), undo(), redo()}; core: the page's
+// own module (samba.js), which judges a title typed in.
+export function attachToolbar(elements, editor, core, actions) {
+  const { example, open, openFile, save, share, undo, redo, title, skipToStage, stage } = elements;
+  const showTitle = () => {
+    if (document.activeElement !== title) setProperty(title, 'value', editor.choreography.title);
+  };
+  title.addEventListener('change', () => {
+    if (editor.retitle(title.value, (text) => titleProblem(core, text))) title.value = editor.choreography.title;
+    else title.value = editor.choreography.title;
+  });
+  title.addEventListener('keydown', (event) => {
+    if (composing(event)) return;
+    if (event.key === 'Enter') {
+      event.preventDefault();
+      title.blur();
+    } else if (event.key === 'Escape') {
+      title.value = editor.choreography.title;
+      stage.focus();
+    }
+  });
+  title.addEventListener('blur', showTitle);
+  skipToStage.addEventListener('click', () => stage.focus());
   for (const { id, title } of EXAMPLES) example.add(new Option(title, id));
   // The menu of examples names none of them once one is open: the piece's name says what is open.
   example.addEventListener('change', () => {
@@ -29,7 +65,11 @@ export function attachToolbar(elements, editor, actions) {
     setProperty(redo, 'disabled', !editor.history.canRedo);
   };
   editor.listen(({ committed, choreography }) => {
-    if (committed || choreography) render();
+    if (committed || choreography) {
+      render();
+      showTitle();
+    }
   });
   render();
+  showTitle();
 }

@@ -3,8 +3,7 @@
 // recorded with MediaRecorder while the piece plays once from the start, in real time at its tempo;
 // the video is saved as <piece>.webm. While it records the button reads "Stop recording": pressing
 // it, or pausing, stops and saves nothing.
-import { exportBaseName } from './exports.js';
-import { downloadBlob } from './files.js';
+import { baseNameFor, downloadBlob } from './files.js';
 import { durationSeconds, secondsLabel, timingOf } from './timing.js';
 
 const FRAMES_PER_SECOND = 30;
@@ -62,7 +61,7 @@ export function attachVideo(elements, editor, stage, audio) {
     const music = audio.recordingTrack();
     if (music) stream.addTrack(music);
     const recorder = new MediaRecorder(stream, { mimeType: type, videoBitsPerSecond: VIDEO_BITS_PER_SECOND });
-    const ended = { recorder, chunks: [], name: `${exportBaseName()}.webm`, seconds, save: false };
+    const ended = { recorder, chunks: [], name: `${baseNameFor(editor.choreography.title)}.webm`, seconds, save: false };
     recording = ended;
     capturing = frame;
     recorder.addEventListener('dataavailable', (event) => {

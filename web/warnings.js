@@ -1,6 +1,8 @@
-// warnings.js: the spacing and speed warnings of the dance drawn (the core's checks, src/core/checks.h,
-// the same as `samba-choreo check` gives): every pair closer than the spacing limit at its closest,
-// every dancer faster than the speed limit at its fastest, listed with the dancers and the time;
+// warnings.js: the spacing, speed and stage warnings of the dance drawn (the core's checks,
+// src/core/checks.h, the same as `samba-choreo check` gives): every dancer that leaves the stage at
+// its farthest from it (marked on the stage too: a red cross and a line to the edge), every pair
+// closer than the spacing limit at its closest, every dancer faster than the speed limit at its
+// fastest, listed with the dancers, the time and where on the stage in a performer's words;
 // clicking one shows that time and selects those dancers, and marks the place on the stage (a red
 // ring of the limit's size, dashed for a speed). Each is marked on the timeline (a red tick). The
 // limits are the piece's (`limits`, metres and metres per second), set here; the core checks a limit
@@ -8,8 +10,11 @@
 // "N to 5", steps a count to five yards.
 import { positionAt } from './curves.js';
 import { dancerName } from './dancers.js';
+import { controlMessage } from './messages.js';
 import { rules } from './rules.js';
 import { SambaError } from './samba.js';
+import { stageBox } from './stage-units.js';
+import { areaWords, edgeWords } from './stage-words.js';
 import { timeLabel } from './timing.js';
 
 const MARK_COLOR = '#d0021b';
@@ -34,16 +39,27 @@ export function limitsOf(choreography) {
   return { ...rules().defaultLimits, ...choreography.limits };
 }
 
-// The words of a warning, as text (names are the user's and reach the page only as text).
-export function describeWarning(choreography, warning) {
+// Where on the stage a warning is, in a performer's words (", downstage left"), or "".
+function whereWords(stage, place) {
+  const area = stage && place ? areaWords(stage, place) : '';
+  return area ? `, ${area}` : '';
+}
+
+// The words of a warning, as text (names are the user's and reach the page only as text). stage:
+// the stage the piece is on; place: where the warning is (warningPlace), for the stage's words.
+export function describeWarning(choreography, warning, stage = null, place = null) {
+  if (warning.edge) {
+    const words = stage ? edgeWords(stage, warning.edge) : `past the ${warning.edge} edge`;
+    return `${dancerName(choreography, warning.dancer)}: off the stage, ${warning.distance.toFixed(2)} m ${words}, at ${timeLabel(choreography, warning.t)}`;
+  }
   if (warning.dancers) {
     const [a, b] = warning.dancers;
-    return `${dancerName(choreography, a)} and ${dancerName(choreography, b)}: ${warning.distance.toFixed(2)} m apart at ${timeLabel(choreography, warning.t)}`;
+    return `${dancerName(choreography, a)} and ${dancerName(choreography, b)}: ${warning.distance.toFixed(2)} m apart at ${timeLabel(choreography, warning.t)}${whereWords(stage, place)}`;
   }
   const middle = (warning.t[0] + warning.t[1]) / 2;
   const toFive = toFiveOn(choreography, warning.perCount);
   const figures = `${warning.speed.toFixed(2)} m/s (${warning.perCount.toFixed(2)} m a count${toFive ? `, ${toFive}` : ''})`;
-  return `${dancerName(choreography, warning.dancer)}: ${figures} at ${timeLabel(choreography, middle)}`;
+  return `${dancerName(choreography, warning.dancer)}: ${figures} at ${timeLabel(choreography, middle)}${whereWords(stage, place)}`;
 }
 
 // The fastest speed of all: "2.29 m/s", on a field "2.29 m/s, 4 to 5".
@@ -52,22 +68,33 @@ export function fastestWords(choreography, { speed, perCount }) {
   return `${speed.toFixed(2)} m/s${toFive ? `, ${toFive}` : ''}`;
 }
 
-// The time a warning is about: the closest approach, or the middle of the fastest step.
-export const warningTime = (warning) => (warning.dancers ? warning.t : (warning.t[0] + warning.t[1]) / 2);
+// The time a warning is about: the closest approach, the farthest off the stage, or the middle of
+// the fastest step.
+export const warningTime = (warning) => (Array.isArray(warning.t) ? (warning.t[0] + warning.t[1]) / 2 : warning.t);
 
 export const warningDancers = (warning) => warning.dancers ?? [warning.dancer];
 
 // core: the page's own module (samba.js's Solver), for limits typed in; reader: the worker that
 // checks (validator-client.js).
-export function attachWarnings(elements, editor, stage, core, reader) {
+export function attachWarnings(elements, editor, stage, core, reader, floor) {
   const { warningList, warningSummary, spacingLimit, speedLimit, keyframes: track } = elements;
   let checked = { result: null, choreography: null };
   let report = null; // the core's checks of the result drawn, its lists cut to MOST_LISTED each
-  let totals = null; // {spacing, speed}: how many warnings of each the checks found
+  let totals = null; // {spacing, speed, offStage}: how many warnings of each the checks found
   let chosen = null; // the warning last clicked (one of report's)
 
   // The warnings listed: the first MOST_LISTED of each kind.
-  const listed = () => (report ? [...report.spacing, ...report.speed] : []);
+  const listed = () => (report ? [...report.offStage, ...report.spacing, ...report.speed] : []);
+
+  // Where a warning is on the drawn paths: the place off the stage, the pair's middle, the dancer.
+  function warningPlace(warning) {
+    const result = stage.usableResult;
+    if (warning.at) return warning.at;
+    if (!result) return null;
+    const places = warningDancers(warning).map((i) => positionAt(result.frames, result.n, i, warningTime(warning), result.times));
+    return [places.reduce((sum, p) => sum + p[0], 0) / places.length, places.reduce((sum, p) => sum + p[1], 0) / places.length];
+  }
+  const words = (warning) => describeWarning(editor.choreography, warning, floor(), warningPlace(warning));
 
   function showLimits() {
     const limits = limitsOf(editor.choreography);
@@ -78,20 +105,20 @@ export function attachWarnings(elements, editor, stage, core, reader) {
   function renderList() {
     const { choreography } = editor;
     const list = listed();
-    const total = totals ? totals.spacing + totals.speed : 0;
+    const total = totals ? totals.spacing + totals.speed + totals.offStage : 0;
     warningSummary.textContent = !report
       ? 'Checked once the paths are computed.'
       : total === 0
-        ? `No pair closer than ${limitsOf(choreography).spacing} m, nobody faster than ${limitsOf(choreography).speed} m/s (fastest: ${fastestWords(choreography, report.fastest)}).`
-        : `${totals.spacing} too close, ${totals.speed} too fast.`;
+        ? `No pair closer than ${limitsOf(choreography).spacing} m, nobody faster than ${limitsOf(choreography).speed} m/s, everyone on the stage (fastest: ${fastestWords(choreography, report.fastest)}).`
+        : `${totals.offStage > 0 ? `${totals.offStage} off the stage, ` : ''}${totals.spacing} too close, ${totals.speed} too fast.`;
     if (list.length < total) warningSummary.textContent += ` The first ${MOST_LISTED} of each are listed.`;
     warningList.replaceChildren(
       ...list.map((warning) => {
         const item = document.createElement('li');
         const button = document.createElement('button');
         button.type = 'button';
-        button.className = warning.dancers ? 'warning spacing' : 'warning speed';
-        button.textContent = describeWarning(choreography, warning);
+        button.className = warning.edge ? 'warning off-stage' : warning.dancers ? 'warning spacing' : 'warning speed';
+        button.textContent = words(warning);
         button.addEventListener('click', () => {
           chosen = warning;
           editor.setTime(warningTime(warning));
@@ -107,7 +134,7 @@ export function attachWarnings(elements, editor, stage, core, reader) {
       const mark = document.createElement('div');
       mark.className = 'warning-mark';
       mark.style.left = `${warningTime(warning) * 100}%`;
-      mark.title = describeWarning(choreography, warning);
+      mark.title = words(warning);
       track.append(mark);
     });
   }
@@ -151,6 +178,32 @@ export function attachWarnings(elements, editor, stage, core, reader) {
     }
   }
 
+  // Every dancer off the stage: a red cross at its farthest place and a line to the stage's edge.
+  function drawOffStage() {
+    if (!report || report.offStage.length === 0 || !stage.usableResult) return;
+    const { context, ratio } = stage.renderer;
+    const { view } = stage;
+    const box = floor() && stageBox(floor());
+    context.save();
+    context.setTransform(ratio, 0, 0, ratio, 0, 0);
+    context.strokeStyle = MARK_COLOR;
+    context.lineWidth = 2;
+    context.beginPath();
+    for (const { at } of report.offStage) {
+      const [x, y] = view.toCanvas(at);
+      context.moveTo(x - 6, y - 6);
+      context.lineTo(x + 6, y + 6);
+      context.moveTo(x + 6, y - 6);
+      context.lineTo(x - 6, y + 6);
+      if (!box) continue;
+      const edge = view.toCanvas([Math.min(Math.max(at[0], box.left), box.right), Math.min(Math.max(at[1], box.top), box.bottom)]);
+      context.moveTo(x, y);
+      context.lineTo(...edge);
+    }
+    context.stroke();
+    context.restore();
+  }
+
   // The mark of the warning clicked on the stage, drawn over each drawing (marks of every warning
   // would hide the dancers' own in a crowded piece).
   function drawMarks() {
@@ -163,11 +216,7 @@ export function attachWarnings(elements, editor, stage, core, reader) {
     context.setTransform(ratio, 0, 0, ratio, 0, 0);
     context.strokeStyle = MARK_COLOR;
     const warning = chosen;
-    const dancers = warningDancers(warning);
-    const t = warningTime(warning);
-    const places = dancers.map((i) => positionAt(result.frames, result.n, i, t, result.times));
-    const centre = [places.reduce((sum, p) => sum + p[0], 0) / places.length, places.reduce((sum, p) => sum + p[1], 0) / places.length];
-    const [x, y] = view.toCanvas(centre);
+    const [x, y] = view.toCanvas(warningPlace(warning));
     const radius = Math.max((limitsOf(editor.choreography).spacing / metresPerUnit / 2) * view.scale, 10);
     context.lineWidth = 3;
     context.setLineDash(warning.dancers ? [] : [4, 3]);
@@ -179,6 +228,7 @@ export function attachWarnings(elements, editor, stage, core, reader) {
 
   stage.afterDraw.push(() => {
     check();
+    drawOffStage();
     drawMarks();
   });
   editor.listen((changes) => {
@@ -194,7 +244,7 @@ export function attachWarnings(elements, editor, stage, core, reader) {
     try {
       core.validate(JSON.stringify(next, (key, v) => (Number.isNaN(v) ? 'not a number' : v)));
     } catch (error) {
-      editor.warn(`${error.message}. The limit stays at ${limitsOf(editor.choreography)[field]}.`);
+      editor.warn(`${controlMessage(error.message)}: it stays at ${limitsOf(editor.choreography)[field]}.`);
       input.value = String(limitsOf(editor.choreography)[field]);
       return;
     }

@@ -98,9 +98,10 @@ async function check(id, { choreography, frames, times, most }) {
   try {
     const solver = await solverReady;
     const checks = solver.check(choreography, { frames, times });
-    const totals = { spacing: checks.spacing.length, speed: checks.speed.length };
+    const totals = { spacing: checks.spacing.length, speed: checks.speed.length, offStage: checks.offStage.length };
     checks.spacing = checks.spacing.slice(0, most);
     checks.speed = checks.speed.slice(0, most);
+    checks.offStage = checks.offStage.slice(0, most);
     self.postMessage({ id, ok: true, checks, totals });
   } catch (error) {
     self.postMessage({ id, ok: false, message: error instanceof SambaError ? error.message : `the checks failed: ${error?.message ?? error}` });

@@ -3,8 +3,7 @@
 import assert from 'node:assert/strict';
 import { test } from 'node:test';
 
-import { SPACING, arrangeSelection, arrangement, arrangementOnStage, freeSpot, newPiece } from '../../web/arrange.js';
-import { STAGE } from '../../web/state.js';
+import { arrangeSelection, arrangement, arrangementOnStage, freeSpot, newPiece } from '../../web/arrange.js';
 import { coreProblem } from './core.mjs';
 
 const distance = ([ax, ay], [bx, by]) => Math.hypot(ax - bx, ay - by);
@@ -31,24 +30,45 @@ test('a line, a circle and a block: neighbours one spacing apart, centred where 
   assert.deepEqual(block, [[360, 210], [400, 210], [440, 210], [360, 250], [400, 250], [440, 250], [400, 290]]);
 });
 
-test('an arrangement too large for the stage is squeezed onto it', () => {
-  const places = arrangementOnStage('line', 40, [700, 480]);
-  assert.ok(places.every(([x, y]) => x > 0 && x < STAGE.width && y > 0 && y < STAGE.height));
-  const gaps = places.slice(1).map((point, i) => distance(point, places[i]));
-  assert.ok(gaps.every((gap) => close(gap, gaps[0])) && gaps[0] < SPACING);
+// A 12 x 8 m stage at 50 units a metre, corner (0, 0); the spacing limit 0.75 m (37.5 units).
+const DANCE = { width: 12, depth: 8, unit: 'm', audience: 'bottom', scale: 50, corner: [0, 0] };
+const FIELD = { width: 360, depth: 160, unit: 'ft', audience: 'bottom', scale: 2.5, corner: [0, 0] };
+const inside = (stage, [x, y]) => x >= stage.corner[0] && x <= stage.corner[0] + stage.width * stage.scale && y >= stage.corner[1] && y <= stage.corner[1] + stage.depth * stage.scale;
+
+test('an arrangement is made in the stage’s units: 1.2 m apart, closer where the stage is small, never under the limit', () => {
+  const gapsOf = (places) => places.slice(1).map((point, i) => distance(point, places[i]));
+  // 8 in a line: 1.2 m (60 units) apart, moved onto the stage from a centre near its corner.
+  const eight = arrangementOnStage('line', 8, [590, 390], DANCE, 0.75);
+  assert.ok(gapsOf(eight.places).every((gap) => close(gap, 60)));
+  assert.ok(eight.places.every((place) => inside(DANCE, place)));
+  // 16 in a line: 18 m at 1.2 m; the 12 m stage holds them at 12 / 16 = 0.75 m, exactly the limit.
+  const sixteen = arrangementOnStage('line', 16, [300, 200], DANCE, 0.75);
+  assert.ok(gapsOf(sixteen.places).every((gap) => close(gap, 37.5)), `${gapsOf(sixteen.places)}`);
+  assert.ok(sixteen.places.every((place) => inside(DANCE, place)));
+  // 17 would be closer than the limit: refused, saying why.
+  const seventeen = arrangementOnStage('line', 17, [300, 200], DANCE, 0.75);
+  assert.equal(seventeen.places, undefined);
+  assert.equal(seventeen.problem, 'a line of 17 dancers at least 0.75 m apart (the spacing limit) takes 12.8 m across, and the stage is 12 m wide');
+  // A spacing limit of 0.5 m lets 24 fit; a block of 48 fits at 8 / 7 m.
+  assert.ok(gapsOf(arrangementOnStage('line', 24, [300, 200], DANCE, 0.5).places).every((gap) => close(gap, 25)));
+  const block = arrangementOnStage('block', 48, [300, 200], DANCE, 0.75);
+  assert.ok(close(block.spacing, 400 / 7) && block.places.every((place) => inside(DANCE, place)));
+  // On a football field, marchers two steps (3.75 ft) apart.
+  const marchers = arrangementOnStage('block', 48, [450, 200], FIELD, 0.75);
+  assert.ok(close(marchers.spacing, 3.75 * 2.5), `${marchers.spacing}`);
 });
 
 test('arranging a selection keeps its centre and the order of its dancers', () => {
   const points = [[50, 50], [500, 300], [120, 310], [300, 100], [420, 200], [700, 450]];
   const chosen = [1, 2, 3, 4];
   const center = centroid(chosen.map((i) => points[i]));
-  const line = arrangeSelection(points, chosen, 'line');
+  const line = arrangeSelection(points, chosen, 'line', DANCE, 0.75).places;
   assert.deepEqual([...line.keys()].sort(), chosen);
   assert.ok(centroid([...line.values()]).every((value, axis) => close(value, center[axis])));
   // Left to right as they stood: 2 (x 120), 3 (300), 4 (420), 1 (500).
   const xs = [2, 3, 4, 1].map((i) => line.get(i)[0]);
   assert.ok(xs.every((x, k) => k === 0 || x > xs[k - 1]));
-  const circle = arrangeSelection(points, chosen, 'circle');
+  const circle = arrangeSelection(points, chosen, 'circle', DANCE, 0.75).places;
   const radius = distance(circle.get(1), center);
   for (const i of chosen) assert.ok(close(distance(circle.get(i), center), radius));
   // Each dancer goes to the circle's place nearest its own direction from the centre: the places in
@@ -61,25 +81,31 @@ test('arranging a selection keeps its centre and the order of its dancers', () =
 
 test('a new dancer’s place is free: at least the spacing from every dancer, nearest the centre', () => {
   const occupied = [[400, 250], [430, 250], [370, 250], [400, 280], [400, 220]];
-  const spot = freeSpot(occupied, { spacing: 40 });
+  const box = { left: 0, top: 0, right: 800, bottom: 500 };
+  const spot = freeSpot(occupied, box, 40);
   assert.ok(occupied.every((point) => distance(point, spot) >= 40), `${spot}`);
   assert.ok(distance(spot, [400, 250]) < 100);
   // Placing one after another never puts two on one spot.
   const placed = [...occupied];
-  for (let k = 0; k < 30; ++k) placed.push(freeSpot(placed));
+  for (let k = 0; k < 30; ++k) placed.push(freeSpot(placed, box, 40));
   for (let a = 0; a < placed.length; ++a) for (let b = a + 1; b < placed.length; ++b) assert.ok(distance(placed[a], placed[b]) > 1, `${a} and ${b}`);
 });
 
 test('a new piece: the chosen count, arrangement at start and at end, on the stage, valid for the core', () => {
   for (const [start, end] of [['line', 'circle'], ['block', 'line'], ['circle', 'block']]) {
     for (const count of [1, 2, 6, 24, 100]) {
-      const piece = newPiece({ count, start, end });
+      const made = newPiece({ count, start, end, stage: FIELD, limits: { spacing: 0.75, speed: 3 } });
+      const piece = made.choreography;
       assert.equal(piece.start.length, count);
       assert.deepEqual(piece.links, [], 'nobody holds hands yet');
       assert.equal(coreProblem(piece), '');
-      for (const point of [...piece.start, ...piece.end]) assert.ok(point[0] >= 0 && point[0] <= STAGE.width && point[1] >= 0 && point[1] <= STAGE.height);
+      assert.deepEqual(piece.stage, { ...FIELD, hashes: 'college' }, 'on the stage in use');
+      for (const point of [...piece.start, ...piece.end]) assert.ok(inside(FIELD, point));
     }
   }
-  const six = newPiece({ count: 6, start: 'line', end: 'circle' });
+  const six = newPiece({ count: 6, start: 'line', end: 'circle', title: 'Six', stage: DANCE, timing: { tempo: 96, counts: 32 }, limits: { spacing: 0.75, speed: 3 } }).choreography;
   assert.ok(six.start.every(([, y]) => y === six.start[0][1]), 'a line');
+  assert.equal(six.title, 'Six');
+  assert.equal(six.timing.tempo, 96, 'the timing in use is kept');
+  assert.match(newPiece({ count: 30, start: 'line', end: 'block', stage: DANCE, limits: { spacing: 0.75, speed: 3 } }).problem, /^a line of 30 dancers/);
 });

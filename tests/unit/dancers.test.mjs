@@ -68,7 +68,18 @@ test('a name has at most 100 characters and no control characters', () => {
   assert.match(rosterProblem(piece), /^dancers\[1\]\.name: a name has at most 100 characters$/);
 });
 
-test('a new section takes a colour no dancer has yet', () => {
+test('a new section takes a colour no other dancer shows, given or the palette’s own', () => {
   const piece = withDefaults({ start: [[0, 0], [1, 1]], end: [[0, 0], [1, 1]], dancers: [{ color: PALETTE[0] }, { color: PALETTE[1].toUpperCase() }] });
-  assert.equal(sectionColor(piece), PALETTE[2]);
+  assert.equal(sectionColor(piece, []), PALETTE[2]);
+  // Eight dancers without colours show the palette's first eight: a section of dancers 5 to 8 (4 to
+  // 7 from 0) takes none of the colours dancers 1 to 4 show, their own first five being free again.
+  const eight = withDefaults({ start: Array.from({ length: 8 }, (_, i) => [i, 0]), end: Array.from({ length: 8 }, (_, i) => [i, 1]) });
+  assert.equal(sectionColor(eight, [4, 5, 6, 7]), PALETTE[4]);
+  assert.equal(sectionColor(eight, [0]), PALETTE[0], 'a dancer’s own colour, shown by nobody else');
+  // Thirty dancers show every colour: the section takes one the fewest others show. Without 25 and
+  // 26 (24, 25 from 0), dancers 27 to 30 show PALETTE[2..5] a second time, the rest once each.
+  const thirty = withDefaults({ start: Array.from({ length: 30 }, (_, i) => [i, 0]), end: Array.from({ length: 30 }, (_, i) => [i, 1]) });
+  assert.equal(sectionColor(thirty, [24, 25]), PALETTE[0]);
+  assert.equal(sectionColor(thirty, [0, 1, 24, 25]), PALETTE[0], 'shown by nobody else now');
+  assert.equal(sectionColor(thirty, [1, 25]), PALETTE[1], 'the two dancers who showed it are the section');
 });

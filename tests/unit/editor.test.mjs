@@ -204,7 +204,7 @@ test('messages: news lasts until the next edit, a problem until the next choice,
   editor.setTime(0.5);
   assert.match(editor.status.text, /link/);
   editor.undo();
-  assert.equal(editor.status.text, '');
+  assert.equal(editor.status.text, 'Undid: renamed Dancer 1 “Ana”. Redo (Ctrl+Shift+Z) does it again.', 'Undo says what it undid, in place of the link’s message');
   // A gesture's message outlives the gesture's end.
   editor.addPin(0, 0.5, [150, 250]);
   editor.finishGesture();
@@ -224,4 +224,49 @@ test('a new dancer stands in a free place, the same in every formation, and is s
   assert.deepEqual(editor.selection, [4]);
   editor.addDancer([10, 20]);
   assert.deepEqual(editor.choreography.start[5], [10, 20]);
+});
+
+test('Undo and Redo say what they undid and redid: the first thing said after each edit, or its own words', () => {
+  const editor = new Editor(piece());
+  editor.selectAll();
+  editor.arrange('circle');
+  editor.select([1]);
+  editor.say('Dancer 2 (2 of 4).');
+  editor.rename(1, 'Bo');
+  editor.recolor([0], '#112233');
+  editor.undo();
+  assert.equal(editor.status.text, 'Undid: recoloured Dancer 1. Redo (Ctrl+Shift+Z) does it again.');
+  editor.undo();
+  assert.equal(editor.status.text, 'Undid: renamed Dancer 2 “Bo”. Redo (Ctrl+Shift+Z) does it again.');
+  editor.undo();
+  assert.match(editor.status.text, /^Undid: Arranged 4 dancers in a circle in the start, 1\.2 m apart\. Redo/, 'the arrangement’s own message, not the selection’s said after it');
+  editor.redo();
+  assert.match(editor.status.text, /^Redid: Arranged 4 dancers in a circle in the start, 1\.2 m apart\.$/);
+  editor.redo();
+  assert.equal(editor.status.text, 'Redid: renamed Dancer 2 “Bo”.');
+  // A new edit after an undo drops what could be redone, labels included.
+  editor.undo();
+  editor.addDancer();
+  editor.undo();
+  assert.match(editor.status.text, /^Undid: Added Dancer 5/);
+});
+
+test('mirror: the selection, else everyone, across the centre line of the formation edited; straight paths toggle', () => {
+  const editor = new Editor(piece());
+  const before = editor.choreography.start;
+  editor.select([0]);
+  editor.mirror([400, 250], 0);
+  assert.deepEqual(editor.choreography.start[0], [800 - before[0][0], before[0][1]]);
+  assert.deepEqual(editor.choreography.start.slice(1), before.slice(1));
+  editor.clearSelection();
+  editor.mirror([400, 250], 1);
+  assert.deepEqual(editor.choreography.start.map(([, y]) => y), before.map(([, y]) => 500 - y));
+  assert.match(editor.status.text, /^Mirrored every dancer across the centre line in the start\./);
+  editor.select([1, 2]);
+  editor.toggleStraight();
+  assert.deepEqual(editor.choreography.dancers.map((d) => d.straight === true), [false, true, true, false]);
+  editor.select([2]);
+  editor.toggleStraight();
+  assert.deepEqual(editor.choreography.dancers.map((d) => d.straight === true), [false, true, false, false]);
+  assert.equal('straight' in editor.choreography.dancers[2], false, 'written only for a dancer kept straight');
 });

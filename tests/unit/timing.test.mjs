@@ -48,9 +48,11 @@ test('the CSV holds one row per dancer and count, at the places of the paths', (
   // Two frames: straight lines from start to end.
   const result = { n: 2, frames: Float64Array.from([0, 0, 100, 0, 0, 400, 100, 400]) };
   const lines = placesCsv(choreography, result, stage).trimEnd().split('\n');
-  assert.equal(lines[0], 'dancer,name,count,eight,seconds,across_ft,from_front_ft,x,y');
+  assert.equal(lines[0], 'dancer,name,count,eight,seconds,across_ft,from_front_ft,side,area,x,y');
   assert.equal(lines.length, 1 + 2 * 17);
-  // Count 9 of 16 is halfway: 8 counts at 90 bpm, 5.333 s; 4 ft from the front.
-  assert.equal(lines[9], '1,"Ana",9,"2-1",5.333,-1,4,0,200');
-  assert.equal(lines[18], '2,"Dancer 2",1,"1-1",0,1,8,100,0');
+  // Count 9 of 16 is halfway: 8 counts at 90 bpm, 5.333 s; 4 ft from the front, half way back, 1 ft
+  // left of the centre line as the audience sees it: the performer's right.
+  assert.equal(lines[9], '1,"Ana",9,"2-1",5.333,-1,4,"1 ft stage right","stage right",0,200');
+  // At the back edge, 1 ft right of the centre line seen from the audience: upstage left.
+  assert.equal(lines[18], '2,"Dancer 2",1,"1-1",0,1,8,"1 ft stage left","upstage left",100,0');
 });

@@ -20,10 +20,10 @@ const points = (count) => JSON.stringify(Array.from({ length: count }, (_, i) =>
 const good = JSON.stringify({ start: [[100, 100], [200, 120]], end: [[600, 300], [650, 380]] });
 
 const badTexts = {
-  'not JSON': { text: '{"start": [[1, 2]], "end": [[3, ', message: /malformed JSON/ },
-  'NaN coordinates': { text: '{"start": [[NaN, 2]], "end": [[3, 4]]}', message: /malformed JSON/ },
-  'huge coordinates': { text: '{"start": [[1e300, 2]], "end": [[3, 4]]}', message: /start\[0\]\[0\]: out of range/ },
-  'an infinite coordinate': { text: '{"start": [[1, 2]], "end": [[3, 1e999]]}', message: /end\[0\]\[1\]: not a finite number/ },
+  'not JSON': { text: '{"start": [[1, 2]], "end": [[3, ', message: /it is not a SAMBA piece: its text is not JSON \(the first mistake is at byte 33\)/ },
+  'NaN coordinates': { text: '{"start": [[NaN, 2]], "end": [[3, 4]]}', message: /its text is not JSON/ },
+  'huge coordinates': { text: '{"start": [[1e300, 2]], "end": [[3, 4]]}', message: /dancer 1’s start place is wrong: out of range \(\|x\| <= 1e7\) \(start\[0\]\[0\]\)/ },
+  'an infinite coordinate': { text: '{"start": [[1, 2]], "end": [[3, 1e999]]}', message: /dancer 1’s end place is wrong: not a finite number \(end\[0\]\[1\]\)/ },
   'more dancers than the limit': { text: `{"start": ${points(10001)}, "end": ${points(10001)}}`, message: /10,?000|dancers/ },
   'not a choreography': { text: '[1, 2, 3]', message: /./ },
   'over the size limit': { text: `{"start": [[1, 2]], "end": [[3, 4]]}${' '.repeat(MAX_TEXT_BYTES + 10)}`, message: LIMIT },
@@ -142,7 +142,7 @@ test('names are shown as text, never as HTML', async () => {
   const { page, context, problems } = await openApp(session, { fragment: fragmentOf(file) });
   const [x, y] = await page.evaluate(() => window.sambaApp.toScreen(window.sambaApp.state().start[0]));
   await page.mouse.click(x, y);
-  assert.equal(await page.inputValue('#roster-list li:nth-child(1) .name'), name);
+  assert.equal(await page.inputValue('#roster-list .dancer:nth-child(1) .name'), name);
   await page.keyboard.press('Delete');
   await settle(page);
   assert.equal(await statusText(page), `Removed ${name} from the piece (Undo brings this dancer back).`);

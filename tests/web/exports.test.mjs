@@ -38,13 +38,17 @@ test('CSV: every dancer at every count, across the centre line and from the fron
     const { name, bytes } = await downloadOf(page, '#export-csv');
     assert.equal(name, 'three-places.csv');
     const lines = bytes.toString('utf8').trimEnd().split('\n');
-    assert.equal(lines[0], 'dancer,name,count,eight,seconds,across_m,from_front_m,x,y');
+    assert.equal(lines[0], 'dancer,name,count,eight,seconds,across_m,from_front_m,side,area,x,y');
     assert.equal(lines.length, 1 + 3 * 9, 'a header and 3 dancers x 9 counts');
     const rows = lines.slice(1).map((line) => line.match(/("([^"]|"")*"|[^,]+)/gu));
-    // Ana at count 1 is 4 m left of the centre line, 6 m from the front; at count 5, on it.
-    assert.deepEqual(rows[0].slice(0, 7), ['1', '"Ana"', '1', '"1-1"', '0', '-4', '6']);
+    // Ana at count 1 is 4 m left of the centre line as the audience sees it (her right: stage
+    // right), 6 m from the front (2 m from the back: upstage); at count 5, on the centre line.
+    assert.deepEqual(rows[0].slice(0, 9), ['1', '"Ana"', '1', '"1-1"', '0', '-4', '6', '"4 m stage right"', '"upstage right"']);
     assert.ok(close(Number(rows[4][5]), 0, 1e-3) && close(Number(rows[4][6]), 6, 1e-3), `Ana at count 5: ${rows[4]}`);
-    assert.deepEqual(rows[8].slice(2, 7), ['9', '"2-1"', '4', '4', '6']);
+    assert.deepEqual(rows[4].slice(7, 9), ['"on the centre line"', '"upstage centre"']);
+    assert.deepEqual(rows[8].slice(2, 9), ['9', '"2-1"', '4', '4', '6', '"4 m stage left"', '"upstage left"']);
+    // Cy stands in the middle of the stage.
+    assert.deepEqual(rows[2 * 9].slice(7, 9), ['"on the centre line"', '"centre stage"']);
     // A name a spreadsheet would take for a formula is written as text.
     assert.equal(rows[9][1], `"'=Bo, ""B"""`);
   }));
@@ -62,6 +66,7 @@ test('SVG and PNG pictures decode and show the paths', () =>
       image.src = URL.createObjectURL(new Blob([text], { type: 'image/svg+xml' }));
       await image.decode();
       const first = doc.querySelector('polyline.path').getAttribute('points').split(' ');
+      const viewBox = doc.documentElement.getAttribute('viewBox').split(' ').map(Number);
       return {
         errors: doc.querySelectorAll('parsererror').length,
         paths: doc.querySelectorAll('polyline.path').length,
@@ -71,11 +76,16 @@ test('SVG and PNG pictures decode and show the paths', () =>
         last: first.at(-1),
         colour: doc.querySelector('polyline.path').getAttribute('stroke'),
         width: image.naturalWidth,
+        viewBox,
       };
     }, svg.bytes.toString('utf8'));
     await viewer.close();
-    assert.deepEqual(found, { errors: 0, paths: 3, starts: 3, ends: 3, first: '100,100', last: '500,100', colour: '#dd3333', width: found.width });
+    // The stage's 600 units across the 3000 pixels less two margins of 120: 4.6 pixels a unit, the
+    // stage's corner at (120, 196.8), under the title.
+    const picture = ([x, y]) => `${Number((120 + 4.6 * x).toFixed(2))},${Number((196.8 + 4.6 * y).toFixed(2))}`;
+    assert.deepEqual(found, { errors: 0, paths: 3, starts: 3, ends: 3, first: picture([100, 100]), last: picture([500, 100]), colour: '#dd3333', width: found.width, viewBox: found.viewBox });
     assert.ok(found.width > 0, 'the SVG decodes to a picture');
+    assert.equal(found.viewBox[2], 3000);
 
     const png = await downloadOf(page, '#export-png');
     assert.equal(png.name, 'three.png');
@@ -85,13 +95,12 @@ test('SVG and PNG pictures decode and show the paths', () =>
       const canvas = new OffscreenCanvas(bitmap.width, bitmap.height);
       const g = canvas.getContext('2d');
       g.drawImage(bitmap, 0, 0);
-      // 650 x 450 units (the stage and half a metre around it) across 3000 pixels.
-      const scale = bitmap.width / 650;
-      const at = ([x, y]) => Array.from(g.getImageData(Math.round((x + 25) * scale), Math.round((y + 25) * scale), 1, 1).data.slice(0, 3));
+      // As the SVG lays it out: 4.6 pixels a unit from (120, 196.8).
+      const at = ([x, y]) => Array.from(g.getImageData(Math.round(120 + 4.6 * x), Math.round(196.8 + 4.6 * y), 1, 1).data.slice(0, 3));
       return { width: bitmap.width, height: bitmap.height, ana: at([300, 100]), bo: at([300, 300]), empty: at([200, 250]) };
     }, png.bytes.toString('base64'));
     assert.equal(pixels.width, 3000);
-    assert.equal(pixels.height, Math.round(450 * (3000 / 650)));
+    assert.equal(pixels.height, found.viewBox[3], 'the SVG’s size');
     assert.deepEqual(pixels.ana, [221, 51, 51], 'Ana’s path in her colour');
     assert.deepEqual(pixels.bo, [51, 51, 221], 'Bo’s path in his');
     assert.notDeepEqual(pixels.empty, [221, 51, 51]);
@@ -113,8 +122,9 @@ test('cue sheets: one printed page per dancer with the places at each formation'
     assert.equal(await sheets.count(), 3);
     assert.equal(await sheets.nth(1).locator('h2').textContent(), '=Bo, "B" (dancer 2)');
     const rows = await sheets.nth(0).locator('tbody tr').evaluateAll((trs) => trs.map((tr) => [...tr.cells].map((cell) => cell.textContent)));
-    assert.deepEqual(rows, [['Start', '1-1', '0.0', '-4.00', '6.00'], ['End', '2-1', '4.0', '4.00', '6.00']]);
+    assert.deepEqual(rows, [['Start', '1-1', '0.0', '4 m stage right', '6.00', 'upstage right'], ['End', '2-1', '4.0', '4 m stage left', '6.00', 'upstage left']]);
     assert.equal(await sheets.nth(0).locator('svg polyline.path').count(), 1, 'the path drawn small');
+    assert.equal(await sheets.nth(0).locator('svg text.audience').textContent(), 'Audience', 'the audience’s side marked');
     await page.emulateMedia({ media: 'print' });
     assert.equal(await page.locator('#stage').isVisible(), false, 'only the sheets are printed');
     assert.equal(await sheets.nth(2).isVisible(), true);

@@ -21,25 +21,29 @@ async function save(page) {
   return { name: download.suggestedFilename(), text: await readFile(await download.path(), 'utf8') };
 }
 
-test('the examples menu names no example once a file or a link is open; the piece’s name says what is open, and Save uses it', async () => {
+test('the examples menu names no example once a file or a link is open; the piece’s title says what is open, and Save uses it', async () => {
   await withApp({}, async ({ page }) => {
-    assert.equal(await page.textContent('#piece'), 'Example: Figure 4: a group');
+    assert.equal(await page.inputValue('#title'), 'Figure 4: a group');
     await loadExample(page, 'figure-7');
     assert.equal(await page.inputValue('#example'), '', 'the menu is a menu: it shows “Examples…” again');
-    assert.equal(await page.textContent('#piece'), 'Example: Figure 7: two clusters');
+    assert.equal(await page.inputValue('#title'), 'Figure 7: two clusters');
     let saved = await save(page);
-    assert.equal(saved.name, 'figure-7.samba.json');
-    assert.equal(await statusText(page), 'Saved the piece as “figure-7.samba.json” (in your downloads).');
+    assert.equal(saved.name, 'figure-7-two-clusters.samba.json');
+    assert.equal(await statusText(page), 'Saved the piece as “figure-7-two-clusters.samba.json” (in your downloads).');
+    // A file without a title takes its name's.
     await openFile(page, SIX, 'rehearsal 3.json');
-    assert.equal(await page.textContent('#piece'), 'rehearsal 3.json');
+    assert.equal(await page.inputValue('#title'), 'rehearsal 3');
     assert.equal(await page.locator('#example option:checked').textContent(), 'Examples…');
     saved = await save(page);
-    assert.equal(saved.name, 'rehearsal 3.json', 'saved under the name it was opened with');
+    assert.equal(saved.name, 'rehearsal-3.samba.json', 'saved under its title');
     assert.deepEqual(JSON.parse(saved.text), await state(page));
+    assert.equal(JSON.parse(saved.text).title, 'rehearsal 3');
   });
+  // A link of a piece without a title: untitled, saved as "piece".
   await withApp({ fragment: fragmentOf(JSON.stringify(SIX)) }, async ({ page }) => {
-    assert.equal(await page.textContent('#piece'), 'Shared piece');
-    assert.equal((await save(page)).name, 'shared-piece.samba.json');
+    assert.equal(await page.inputValue('#title'), '');
+    assert.equal(await page.getAttribute('#title', 'placeholder'), 'Untitled piece');
+    assert.equal((await save(page)).name, 'piece.samba.json');
   });
 });
 
@@ -51,7 +55,7 @@ test('messages go once they stop being true', () =>
     assert.match(await statusText(page), /Removed Dancer 3 from the piece/);
     await page.keyboard.press('Control+z');
     await settle(page);
-    assert.equal(await statusText(page), '', 'the dancer is back: the message went');
+    assert.equal(await statusText(page), 'Undid: Removed Dancer 3 from the piece. Redo (Ctrl+Shift+Z) does it again.', 'the dancer is back: the message says so');
     // A problem goes once something else is done.
     await page.locator('#stage').focus();
     await page.keyboard.press('Control+v');
@@ -75,14 +79,14 @@ test('the main screen speaks a choreographer’s words; the solver’s terms are
 
 const phone = { viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true, deviceScaleFactor: 3 };
 
-test('on a phone: one toolbar row, the stage as wide as the phone, the roster right under the timeline, names apart', () =>
+test('on a phone: every toolbar button and the title in view, the stage as wide as the phone, the roster right under the timeline, names apart', () =>
   withApp({ contextOptions: phone }, async ({ page }) => {
     await openFile(page, { ...SIX, dancers: SIX.start.map((_, i) => ({ name: ['Ana', 'Ben', 'Cleo', 'Dee', 'Eli', 'Fay'][i] })) }, 'six.json');
     const layout = await page.evaluate(() => {
       const box = (id) => document.getElementById(id).getBoundingClientRect();
       return {
         scrollWidth: document.documentElement.scrollWidth,
-        toolbar: document.querySelector('.toolbar').getBoundingClientRect().height,
+        tools: [...document.querySelectorAll('.toolbar button, .toolbar select, .toolbar input')].map((element) => ({ id: element.id, ...element.getBoundingClientRect().toJSON() })),
         stage: box('stage'),
         timelineBottom: box('timeline').bottom,
         rosterTop: box('roster').top,
@@ -91,7 +95,8 @@ test('on a phone: one toolbar row, the stage as wide as the phone, the roster ri
       };
     });
     assert.ok(layout.scrollWidth <= 390, `no sideways scrolling (${layout.scrollWidth})`);
-    assert.ok(layout.toolbar <= 56, `the toolbar is one row (${layout.toolbar} px)`);
+    for (const tool of layout.tools) assert.ok(tool.left >= 0 && tool.right <= 390 && tool.width > 0, `${tool.id} in view (${tool.left} to ${tool.right})`);
+    assert.ok(layout.tools.find(({ id }) => id === 'title').width >= 300, 'the title across the phone');
     assert.ok(layout.stage.width >= 388 && layout.stage.height >= 260, `stage ${layout.stage.width} x ${layout.stage.height}`);
     // The stage (800 x 500 units) drawn across the phone's width.
     const [left] = await toScreen(page, [0, 0]);

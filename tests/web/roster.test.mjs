@@ -113,7 +113,7 @@ test('New makes a blank piece of the chosen size and arrangements; Undo brings t
     // Its places are kept to a millionth of a unit (state.js engineNeutral).
     assert.ok(radii.every((r) => close(r, radii[0], 2e-6)), 'a circle at the end');
     assert.deepEqual(piece.dancers, Array.from({ length: 6 }, () => ({ name: '', color: '' })));
-    assert.equal(await page.textContent('#piece'), 'New piece');
+    assert.equal(await page.inputValue('#title'), '');
     assert.match(await statusText(page), /New piece: 6 dancers from a line to a circle/);
     assert.equal((await page.evaluate(() => window.sambaApp.result())).frames[0].length, 6);
     await page.keyboard.press('Control+z');

@@ -25,8 +25,8 @@ test('Copy link puts the whole choreography in the address; another browser open
     await mouseDrag(page, first.end[2], [first.end[2][0] + 33.3, first.end[2][1] - 17.7]);
     const [x, y] = await page.evaluate((p) => window.sambaApp.toScreen(p), (await state(page)).start[0]);
     await page.mouse.click(x, y);
-    await page.fill('#roster-list li:nth-child(1) .name', 'Ana “the first” ✓');
-    await page.press('#roster-list li:nth-child(1) .name', 'Enter');
+    await page.fill('#roster-list .dancer:nth-child(1) .name', 'Ana “the first” ✓');
+    await page.press('#roster-list .dancer:nth-child(1) .name', 'Enter');
     await openAdvanced(page);
     await page.locator('#radius').fill('173');
     await settle(page);

@@ -43,9 +43,10 @@ test('start, end and key formation marks differ in shape as well as fill, and ca
     // The same dancer in each formation, edited in turn (its marks drawn strong): the corner of a
     // mark's box lies inside a square (end) but outside a circle (start) and a triangle (key). The
     // corners looked at are away from the dancer's path (it runs up and to the right) and links:
-    // 8 px across and down lies inside the square (10 px across) but 11.3 px from the centre,
-    // outside the circle (10.5 px).
-    const corner = 8;
+    // 0.8 r across and down lies inside the square (r - 1 across) but 1.13 r from the centre,
+    // outside the circle (r - 0.5 with its stroke).
+    const r = await page.evaluate(async () => (await import('./hit-test.js')).markRadius(window.sambaApp.view().scale));
+    const corner = Math.round(0.8 * r);
     await page.click('#go-end');
     await settle(page);
     const [ex, ey] = await toScreen(page, piece.end[0]);

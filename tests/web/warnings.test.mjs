@@ -118,7 +118,7 @@ test('the limits are typed in; a bad one is refused with the core’s message an
     const before = await state(page);
     await page.fill('#spacing-limit', '0');
     await page.keyboard.press('Enter');
-    assert.equal(await statusText(page), 'limits.spacing: must be in (0, 1000] metres. The limit stays at 0.3.');
+    assert.equal(await statusText(page), 'The spacing limit (closer than) must be more than 0 and at most 1,000 m: it stays at 0.3.');
     assert.equal(await page.inputValue('#spacing-limit'), '0.3');
     assert.deepEqual(await state(page), before);
   }));

@@ -79,11 +79,11 @@ test('stage, timing and roster round-trip through a file; a bad tempo keeps the 
 
     const before = await state(page);
     await typeInto(page, '#tempo', '1000');
-    assert.equal(await statusText(page), 'timing.tempo: must be in [20, 400] beats per minute. It stays at 96.');
+    assert.equal(await statusText(page), 'Tempo must be 20 to 400 bpm: it stays at 96.');
     assert.equal(await page.inputValue('#tempo'), '96');
     assert.deepEqual(await state(page), before);
     await typeInto(page, '#go-count', '99-9', 'Enter');
-    assert.match(await statusText(page), /is not a count of this piece: give 1 to 33/);
+    assert.equal(await statusText(page), '“99-9” is not a count of this piece: its 32 counts are 1 to 32 (1-1 to 4-8) and it ends on count 33 (5-1).');
     // The Enter that ends an input method's composition is the method's; the Enter after goes.
     await page.fill('#go-count', '5');
     await page.locator('#go-count').dispatchEvent('keydown', { key: 'Enter', isComposing: true, bubbles: true, cancelable: true });

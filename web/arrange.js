@@ -4,11 +4,14 @@
 // (the file's `stage`, stage-units.js): neighbours a usual distance apart in metres or feet, closer
 // when the stage is too small for that, never closer than the spacing limit (the piece's
 // `limits.spacing`): an arrangement that does not fit then is refused, saying so.
+import { rules } from './rules.js';
 import { engineNeutral, withDefaults } from './state.js';
 
 export const ARRANGEMENTS = ['line', 'circle', 'block'];
 
 const METRES_PER_FOOT = 0.3048;
+// The stage the core's default radius is set for: 50 file units a metre (src/core/stage.h).
+const DEFAULT_UNITS_PER_METRE = 50;
 // The usual distance between neighbours of a new arrangement: 1.2 m (an arm's length between two
 // dancers), on a football field two marching steps of 22.5 inches; never under 1.5 spacing limits.
 const USUAL_METRES = 1.2;
@@ -75,16 +78,18 @@ const rounded = (x) => Number(x.toPrecision(3));
 const inUnit = (stage, fileUnits) => `${rounded(fileUnits / stage.scale)} ${stage.unit}`;
 
 // The arrangement on the stage, neighbours as far apart as the usual spacing or as the stage
-// allows (each dancer taking half a spacing of room beyond the outer places), about `center` moved
-// as little as it takes to be on the stage. Returns {places, spacing} (spacing in file units), or
+// allows (the outer dancers a quarter of a spacing inside its edges), about `center` moved as
+// little as it takes to be on the stage. Returns {places, spacing} (spacing in file units), or
 // {problem} when even the least spacing does not fit.
 export function arrangementOnStage(kind, count, center, stage, spacingLimit) {
   const { usual, least } = spacingsFor(stage, spacingLimit);
   const box = stageBox(stage);
   const room = [box.right - box.left, box.bottom - box.top];
   const unit = bounds(arrangement(kind, count, [0, 0], 1));
-  // The room an arrangement of spacing 1 takes: its extent and one spacing.
-  const footprint = [unit.right - unit.left + 1, unit.bottom - unit.top + 1];
+  // The room an arrangement of spacing 1 takes: its extent and half a spacing. (A whole spacing, a
+  // half at each edge, would put 16 in a line on a 12 m stage exactly 0.75 m apart: as close as the
+  // limit, and a rounding error from being warned of.)
+  const footprint = [unit.right - unit.left + 0.5, unit.bottom - unit.top + 0.5];
   const fits = Math.min(...footprint.map((size, axis) => room[axis] / size));
   const spacing = Math.min(usual, fits);
   if (spacing < least * (1 - 1e-12)) {
@@ -92,8 +97,8 @@ export function arrangementOnStage(kind, count, center, stage, spacingLimit) {
     const needed = footprint[axis] * least;
     return { problem: `a ${kind} of ${count} dancers at least ${inUnit(stage, least)} apart (the spacing limit) takes ${inUnit(stage, needed)} ${axis === 0 ? 'across' : 'from front to back'}, and the stage is ${inUnit(stage, room[axis])} ${axis === 0 ? 'wide' : 'deep'}` };
   }
-  const half = footprint.map((size) => ((size - 1) * spacing) / 2);
-  const margin = spacing / 2;
+  const half = footprint.map((size) => ((size - 0.5) * spacing) / 2);
+  const margin = spacing / 4;
   const clamp = (value, axis) => {
     const low = [box.left, box.top][axis] + margin + half[axis];
     const high = [box.right, box.bottom][axis] - margin - half[axis];
@@ -165,8 +170,11 @@ export function newPiece({ count, start, end, title = '', stage, timing, limits 
   if (from.problem) return from;
   const to = arrangementOnStage(end, count, center, stage, spacingLimit);
   if (to.problem) return to;
+  // The solver's neighbourhood as large in metres as its default on the stage it was set for (150
+  // file units at 50 to the metre: 3 m), not in file units (150 units of a football field are 60 ft).
+  const radius = (rules().defaults.radius / DEFAULT_UNITS_PER_METRE) * unitsPerMetre(stage);
   return {
-    choreography: withDefaults({ title, start: from.places, end: to.places, links: [], stage, ...(timing ? { timing } : {}), limits }),
+    choreography: withDefaults({ title, start: from.places, end: to.places, links: [], settings: { radius }, stage, ...(timing ? { timing } : {}), limits }),
     spacing: Math.min(from.spacing, to.spacing),
   };
 }

@@ -80,15 +80,15 @@ export function centreLine(stage) {
 // The piece put on a preset's stage: every place (start, end, key formations, pins) scaled about
 // the places' centre and moved to the stage's centre, keeping its shape. Its size in metres is
 // kept where it fits (the solver's radius scaled with it, so that the same piece moves the same
-// way); a piece too large for the stage is scaled down until its places, with half the spacing limit
-// of room beyond the outer ones, fit. Returns {choreography, scaled}: scaled the factor of its size in
+// way); a piece too large for the stage is scaled down until its places, with a quarter of the
+// spacing limit of room beyond the outer ones, fit. Returns {choreography, scaled}: scaled the factor of its size in
 // metres (1 when kept).
 export function fittedToStage(choreography, from, preset, spacingLimit) {
   const box = placesBox(choreography);
   const metres = (stage) => stage.scale / (stage.unit === 'ft' ? 0.3048 : 1); // file units a metre
   const kept = metres(preset.stage) / metres(from);
   const room = [preset.stage.width * preset.stage.scale, preset.stage.depth * preset.stage.scale];
-  const margin = spacingLimit * metres(preset.stage);
+  const margin = (spacingLimit / 2) * metres(preset.stage);
   const extent = [box.right - box.left, box.bottom - box.top];
   const fits = Math.min(...extent.map((size, axis) => (size > 0 ? Math.max(room[axis] - margin, 0) / size : Infinity)));
   const factor = Math.min(kept, fits);

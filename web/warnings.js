@@ -15,7 +15,7 @@ import { rules } from './rules.js';
 import { SambaError } from './samba.js';
 import { stageBox } from './stage-units.js';
 import { areaWords, edgeWords } from './stage-words.js';
-import { timeLabel } from './timing.js';
+import { secondsPerCount, timeLabel, timingOf } from './timing.js';
 
 const MARK_COLOR = '#d0021b';
 // A crowd packed tighter than the limit has a warning for most of its pairs: the list and the
@@ -77,7 +77,7 @@ export const warningDancers = (warning) => warning.dancers ?? [warning.dancer];
 // core: the page's own module (samba.js's Solver), for limits typed in; reader: the worker that
 // checks (validator-client.js).
 export function attachWarnings(elements, editor, stage, core, reader, floor) {
-  const { warningList, warningSummary, spacingLimit, speedLimit, keyframes: track } = elements;
+  const { warningList, warningSummary, spacingLimit, speedLimit, speedSteps, keyframes: track } = elements;
   let checked = { result: null, choreography: null };
   let report = null; // the core's checks of the result drawn, its lists cut to MOST_LISTED each
   let totals = null; // {spacing, speed, offStage}: how many warnings of each the checks found
@@ -96,10 +96,13 @@ export function attachWarnings(elements, editor, stage, core, reader, floor) {
   }
   const words = (warning) => describeWarning(editor.choreography, warning, floor(), warningPlace(warning));
 
+  // The limits as typed in; on a stage in feet the speed limit also as marchers count it.
   function showLimits() {
     const limits = limitsOf(editor.choreography);
     if (document.activeElement !== spacingLimit) spacingLimit.value = String(limits.spacing);
     if (document.activeElement !== speedLimit) speedLimit.value = String(limits.speed);
+    const toFive = floor()?.unit === 'ft' ? stepsToFive(limits.speed * secondsPerCount(timingOf(editor.choreography))) : null;
+    speedSteps.textContent = toFive ? `(${limits.speed} m/s is ${toFive} at this tempo)` : '';
   }
 
   function renderList() {

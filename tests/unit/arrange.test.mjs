@@ -41,18 +41,19 @@ test('an arrangement is made in the stage’s units: 1.2 m apart, closer where t
   const eight = arrangementOnStage('line', 8, [590, 390], DANCE, 0.75);
   assert.ok(gapsOf(eight.places).every((gap) => close(gap, 60)));
   assert.ok(eight.places.every((place) => inside(DANCE, place)));
-  // 16 in a line: 18 m at 1.2 m; the 12 m stage holds them at 12 / 16 = 0.75 m, exactly the limit.
+  // 16 in a line: 18 m at 1.2 m; the 12 m stage holds them 12 / 15.5 m apart (the outer two a
+  // quarter spacing inside the edges), over the 0.75 m limit.
   const sixteen = arrangementOnStage('line', 16, [300, 200], DANCE, 0.75);
-  assert.ok(gapsOf(sixteen.places).every((gap) => close(gap, 37.5)), `${gapsOf(sixteen.places)}`);
+  assert.ok(gapsOf(sixteen.places).every((gap) => close(gap, 600 / 15.5)), `${gapsOf(sixteen.places)}`);
   assert.ok(sixteen.places.every((place) => inside(DANCE, place)));
-  // 17 would be closer than the limit: refused, saying why.
+  // 17 would be closer than the limit (12 / 16.5 m): refused, saying why.
   const seventeen = arrangementOnStage('line', 17, [300, 200], DANCE, 0.75);
   assert.equal(seventeen.places, undefined);
-  assert.equal(seventeen.problem, 'a line of 17 dancers at least 0.75 m apart (the spacing limit) takes 12.8 m across, and the stage is 12 m wide');
-  // A spacing limit of 0.5 m lets 24 fit; a block of 48 fits at 8 / 7 m.
-  assert.ok(gapsOf(arrangementOnStage('line', 24, [300, 200], DANCE, 0.5).places).every((gap) => close(gap, 25)));
+  assert.equal(seventeen.problem, 'a line of 17 dancers at least 0.75 m apart (the spacing limit) takes 12.4 m across, and the stage is 12 m wide');
+  // A spacing limit of 0.5 m lets 24 fit (12 / 23.5 m apart); a block of 48 (7 rows) fits at the usual 1.2 m (6.5 spacings in 8 m).
+  assert.ok(gapsOf(arrangementOnStage('line', 24, [300, 200], DANCE, 0.5).places).every((gap) => close(gap, 600 / 23.5)));
   const block = arrangementOnStage('block', 48, [300, 200], DANCE, 0.75);
-  assert.ok(close(block.spacing, 400 / 7) && block.places.every((place) => inside(DANCE, place)));
+  assert.ok(close(block.spacing, 60) && block.places.every((place) => inside(DANCE, place)));
   // On a football field, marchers two steps (3.75 ft) apart.
   const marchers = arrangementOnStage('block', 48, [450, 200], FIELD, 0.75);
   assert.ok(close(marchers.spacing, 3.75 * 2.5), `${marchers.spacing}`);

@@ -98,7 +98,7 @@ function drawMark(pen, kind, [x, y], r, color, label, k, name = kind) {
   }
   if (!label) return;
   const size = Math.min(LABEL_SIZE * k, (2 * r - 4 * k) / (0.7 * Math.max(label.length, 1)));
-  pen.text(x, kind === 'key' ? y + k : y, label, { size, weight: 'bold', fill: kind === 'start' ? INK : textColorOn(color), anchor: 'middle', baseline: 'middle' }, `label ${kind}-label`);
+  pen.text(x, kind === 'key' ? y + k : y, label, { size, weight: 'bold', fill: kind === 'start' ? INK : textColorOn(color), anchor: 'middle', baseline: 'middle' }, name === kind ? `label ${kind}-label` : `${name}-label`);
 }
 
 // Draws the picture through `pen` (pen.js) with the layout of pictureLayout.

@@ -34,6 +34,7 @@ export function attachLibraryDialog(elements, library, pieces, retitleOpen) {
       const renamed = title.value.trim();
       if (!library.rename(entry.id, renamed)) return;
       if (entry.id === pieces.id) retitleOpen(renamed);
+      render();
     });
     title.addEventListener('keydown', (event) => {
       if (event.key === 'Enter') {

@@ -128,7 +128,9 @@ export class SolverClient {
   }
 }
 
-// Only what the solver reads: names, colours and links stay on the page.
-function solverInput({ start, end, pins, formations, settings }) {
-  return { start, end, pins, formations, settings };
+// Only what the solver reads: names, colours and links stay on the page; of the dancers, only which
+// keep to straight lines, when any does.
+function solverInput({ start, end, dancers, pins, formations, settings }) {
+  const straight = dancers?.some((dancer) => dancer.straight);
+  return { start, end, ...(straight ? { dancers: dancers.map((dancer) => (dancer.straight ? { straight: true } : {})) } : {}), pins, formations, settings };
 }

@@ -99,7 +99,8 @@ export function attachRoster(elements, editor, drawn) {
       mark.style.background = fill;
       mark.style.color = textColorOn(fill);
     }
-    setAttribute(mark, 'aria-label', `Select ${shown}`);
+    // The name read out starts with what the button shows (its initials or number).
+    setAttribute(mark, 'aria-label', `${dancerLabel(choreography, i)}: select ${shown}`);
     setProperty(mark, 'title', `Select ${shown} (shift-click: add to the selection)`);
     if (document.activeElement !== name) setProperty(name, 'value', choreography.dancers[i].name);
     setProperty(name, 'placeholder', `Dancer ${i + 1}`);

@@ -11,6 +11,7 @@ required=(
   clang:clang++ libclang-rt-14-dev
   libeigen3-dev doctest-dev nlohmann-json3-dev
   emscripten:emcc nodejs:node npm:npm chromium:chromium firefox-esr:firefox-esr
+  webkit2gtk-driver:WebKitWebDriver xvfb:xvfb-run
 )
 
 missing=()

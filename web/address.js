@@ -11,6 +11,7 @@
 // link and 40 to 170 ms for its own 25.6 KB one, against 1 to 2 ms in the 20-dancer example
 // (Chromium, seven calls each, on a busy 2-core machine): a pause after each edit of a drag. Every
 // example but the drone show has a link under 600 characters.
+import { whenIdle } from './page-writes.js';
 import { encodeFragment } from './share.js';
 
 const IDLE_WAIT_MS = 300;
@@ -62,7 +63,7 @@ export function attachAddress(editor, { openFragment, describe, drawn, written }
     const choreography = editor.choreography;
     writes = writes
       .then(drawn)
-      .then(() => new Promise((resolve) => requestIdleCallback(resolve, { timeout: IDLE_WAIT_MS })))
+      .then(() => whenIdle(IDLE_WAIT_MS))
       .then(async () => {
         const fragment = await encodeFragment(choreography);
         written(choreography, fragment);

@@ -7,7 +7,7 @@
 import { formationName } from './editor.js';
 import { MAX_NAME_LENGTH, dancerColor, dancerLabel, dancerName } from './dancers.js';
 import { composing } from './keyboard.js';
-import { setAttribute, setProperty, setText } from './page-writes.js';
+import { setAttribute, setProperty, setText, whenIdle } from './page-writes.js';
 import { textColorOn } from './render.js';
 import { formationsInOrder, placesOf } from './state.js';
 
@@ -246,7 +246,7 @@ export function attachRoster(elements, editor, drawn) {
   // machine). A later edit starts the table over.
   const PLACE_ROWS = 50;
   const PLACES_MS = 8;
-  const idle = () => new Promise((resolve) => requestIdleCallback(resolve, { timeout: 500 }));
+  const idle = () => whenIdle(500);
   let placesPending = false;
   let placesRun = 0;
   const schedulePlaces = () => {

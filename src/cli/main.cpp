@@ -60,8 +60,10 @@ Usage:
                                    {"limits", "units", "spacing": [pairs closer than limits.spacing metres,
                                    each at its closest: dancers, distance, t, seconds, count],
                                    "speed": [dancers faster than limits.speed m/s, at their fastest:
-                                   dancer, speed, perCount, t, seconds, count], "fastest"}; exit
-                                   status 1 when a limit is broken
+                                   dancer, speed, perCount, t, seconds, count], "fastest",
+                                   "offStage": [dancers that leave the stage, at their farthest:
+                                   dancer, distance, t, seconds, count, at, edge]}; exit status 1
+                                   when a limit is broken or a dancer leaves the stage
   samba-choreo bench               time the solver: one JSON line per case (line-circle and random,
                                    10, 30, 100, 300 dancers, 30 frames, 400 x 400 stage, radius 150)
   samba-choreo bench digest        one hash of every bench case's result bits (tests/data holds the
@@ -154,7 +156,7 @@ int runCheck(const std::string& file) {
     return fail(kFailure, "internal error: the solver produced a non-finite value");
   const samba::DanceChecks checks = samba::checkDance(parsed.value, result.frames, result.times);
   if (int written = writeOutput(samba::writeChecks(parsed.value, checks)); written != 0) return written;
-  return checks.spacing.empty() && checks.speed.empty() ? 0 : kFailure;
+  return checks.spacing.empty() && checks.speed.empty() && checks.offStage.empty() ? 0 : kFailure;
 }
 
 int runCost(const std::string& file) {

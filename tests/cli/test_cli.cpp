@@ -549,7 +549,7 @@ TEST_CASE("assign refuses bad input with one line naming the field") {
   checkRefused(runTool("assign " + quotedForShell(shortEnd.string())), "end has 1 points, start has 2");
 }
 
-TEST_CASE("check: the spacing and speed warnings as JSON, exit 1 when a limit is broken") {
+TEST_CASE("check: the spacing, speed and stage warnings as JSON, exit 1 when a limit is broken or a dancer leaves the stage") {
   // Two dancers cross in straight lines 0.4 m apart at t = 0.5 (2 s, count 5 of 8 at 120 bpm), each
   // walking 4 m in 4 s; a third stands still far away.
   const std::string crossing = R"({"start": [[0, 0], [200, 20], [500, 300]],
@@ -587,6 +587,18 @@ TEST_CASE("check: the spacing and speed warnings as JSON, exit 1 when a limit is
   REQUIRE(out["speed"].size() == 1);
   CHECK(out["speed"][0]["dancer"] == 0);
   CHECK(out["speed"][0]["speed"].get<double>() == doctest::Approx(2).epsilon(1e-9));
+
+  // Walking 2 m past the right edge of a 12 x 8 m stage (50 units a metre): off the stage, exit 1.
+  run = runTool("check", writeFile("off.json", R"({"start": [[300, 200]], "end": [[700, 200]],
+    "settings": {"motion": "linear"}, "stage": {"width": 12, "depth": 8}})").string());
+  CHECK(run.exitCode == 1);
+  out = json::parse(run.out);
+  REQUIRE(out["offStage"].size() == 1);
+  CHECK(out["offStage"][0]["dancer"] == 0);
+  CHECK(out["offStage"][0]["distance"].get<double>() == doctest::Approx(2).epsilon(1e-12));
+  CHECK(out["offStage"][0]["edge"] == "right");
+  CHECK(out["offStage"][0]["at"] == json::parse("[700, 200]"));
+  CHECK(out["offStage"][0]["count"].get<double>() == doctest::Approx(9).epsilon(1e-12));
 
   checkRefused(runTool("check " + quotedForShell(writeFile("bad.json", R"({"start": [[0, 0]], "end": [[1, 0]],
     "stage": {"unit": "yd"}})").string())), "bad.json: stage.unit: unknown unit \"yd\" (m or ft)");

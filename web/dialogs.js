@@ -25,7 +25,8 @@ function onSubmitBy(dialog, value, act) {
 // `reader`, as Assign end places does). `created(piece, description)` receives the new
 // choreography. Enter in a field creates (the form's first button, the one an implicit submission
 // would press, is Cancel). Returns {settled}: resolves once the last piece asked for is made.
-export function attachNewDialog(elements, editor, floor, reader, created) {
+// titleProblem(title): what the core says of a title, "" when it takes it.
+export function attachNewDialog(elements, editor, floor, reader, titleProblem, created) {
   const { newDialog: dialog, newTitle: title, newCount: count, newStart: start, newEnd: end, new: open, newCreate: create, newFit: fit } = elements;
   for (const select of [start, end]) for (const kind of ARRANGEMENTS) select.add(new Option(kind, kind));
   start.value = 'line';
@@ -37,8 +38,11 @@ export function attachNewDialog(elements, editor, floor, reader, created) {
   function asked() {
     const dancers = Math.round(Number(count.value));
     if (!(dancers >= 1 && dancers <= rules().limits.maxDancers)) return { dancers, problem: `give 1 to ${rules().limits.maxDancers.toLocaleString('en')} dancers` };
+    const titled = title.value.trim();
+    const problem = titleProblem(titled);
+    if (problem) return { dancers, problem, about: 'title' };
     const { choreography } = editor;
-    const made = newPiece({ count: dancers, start: start.value, end: end.value, title: title.value.trim(), stage: floor(), timing: choreography.timing, limits: editor.limits });
+    const made = newPiece({ count: dancers, start: start.value, end: end.value, title: titled, stage: floor(), timing: choreography.timing, limits: editor.limits });
     return { dancers, ...made };
   }
 
@@ -46,11 +50,14 @@ export function attachNewDialog(elements, editor, floor, reader, created) {
     const stage = floor();
     const made = asked();
     fit.textContent = made.problem
-      ? `This does not fit: ${made.problem}.`
+      ? made.about === 'title'
+        ? `That title cannot be used: it ${made.problem}.`
+        : `This does not fit: ${made.problem}.`
       : `On ${presetLabel(stage)}: neighbours ${Number((made.spacing / stage.scale).toPrecision(3))} ${stage.unit} apart.`;
     return made;
   }
-  for (const field of [count, start, end]) field.addEventListener('input', describeFit);
+  title.maxLength = rules().limits.maxTitleCharacters;
+  for (const field of [title, count, start, end]) field.addEventListener('input', describeFit);
 
   open.addEventListener('click', () => {
     dialog.returnValue = '';
@@ -71,7 +78,7 @@ export function attachNewDialog(elements, editor, floor, reader, created) {
     if (made.problem) {
       // The dialog stays open, saying why.
       event.preventDefault();
-      count.focus();
+      (made.about === 'title' ? title : count).focus();
       return;
     }
     const description = `${made.dancers} ${made.dancers === 1 ? 'dancer' : 'dancers'} from a ${start.value} to a ${end.value} on ${presetLabel(floor())}, ${Number((made.spacing / floor().scale).toPrecision(3))} ${floor().unit} apart`;

@@ -16,8 +16,12 @@ export function baseNameFor(title) {
 
 export const fileNameFor = (title) => baseNameFor(title) + FILE_SUFFIX;
 
-// The title a piece opened from a file without one takes: the file's name without its suffix.
-export const titleFromFileName = (name) => name.replace(/(\.samba)?\.json$/iu, '');
+// The title a piece opened from a file without one takes: the file's name without its suffix, its
+// control characters (a name may hold them) made spaces, at most `most` characters.
+export const titleFromFileName = (name, most) =>
+  Array.from(name.replace(/(\.samba)?\.json$/iu, '').replace(/[\u0000-\u001f\u007f-\u009f]/gu, ' '))
+    .slice(0, most)
+    .join('');
 
 export function saveFile(choreography, filename) {
   downloadBlob(new Blob([JSON.stringify(choreography, null, 2) + '\n'], { type: 'application/json' }), filename);

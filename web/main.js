@@ -100,7 +100,7 @@ async function start() {
     redo: () => editor.redo(),
   });
   attachLibraryDialog(elements, library, pieces, (title) => editor.retitle(title, (text) => titleProblem(core, text)));
-  const making = attachNewDialog(elements, editor, () => floor.current(), reader, (choreography, description) => pieces.openNew(choreography, description));
+  const making = attachNewDialog(elements, editor, () => floor.current(), reader, (text) => titleProblem(core, text), (choreography, description) => pieces.openNew(choreography, description));
 
   // ---- the stage, the timeline, the roster and the keys ----
   attachStageInput(stage, editor);
@@ -168,6 +168,7 @@ async function start() {
     stats: () => ({
       editToDrawMilliseconds: timings.samples.at(-1)?.fromEvent ?? null,
       editToDrawSamples: timings.samples.map(({ fromEvent }) => fromEvent),
+      editsDrawn: timings.firstDrawings,
       handledToDrawSamples: timings.samples.map(({ fromHandling }) => fromHandling),
       editToFullDrawSamples: timings.fullSamples.map(({ fromEvent }) => fromEvent),
       handledToFullDrawSamples: timings.fullSamples.map(({ fromHandling }) => fromHandling),

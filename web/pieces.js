@@ -124,7 +124,7 @@ export class Pieces {
         this.editor.say(`${file.name} was not opened: your piece is unchanged.`);
         return;
       }
-      this.open(next.title ? next : { ...next, title: titleFromFileName(file.name).slice(0, rules().limits.maxTitleCharacters) }, `Opened ${file.name}.`);
+      this.open(next.title ? next : { ...next, title: titleFromFileName(file.name, rules().limits.maxTitleCharacters) }, `Opened ${file.name}.`);
     } catch (error) {
       this.editor.warn(`This file cannot be opened: ${inWords(describe(error))}. Your piece is unchanged.`);
     }

@@ -202,7 +202,9 @@ export function attachStageUnits(elements, editor, stage, validator) {
       throw error;
     }
   }
-  const current = () => editor.choreography.stage ?? fitted;
+  // A piece without a stage of its own shows the one fitted when it was opened, or, come back to by
+  // Undo after one with a stage, the one fitted to it then.
+  const current = () => editor.choreography.stage ?? (fitted ??= fittedStage());
 
   // The menu names the stage in use: a preset, or this piece's own.
   const own = new Option('', '');

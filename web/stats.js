@@ -11,6 +11,7 @@ export class EditTimings {
     this.input = null; // {eventTime, handledTime} of the input event being handled, if any
     this.samples = []; // first drawings: [{fromHandling, fromEvent}]
     this.fullSamples = []; // drawings of the steadied choreography: [{fromHandling, fromEvent}]
+    this.firstDrawings = 0; // how many first drawings there have been (the samples keep the last few)
     // An event's handlers all run in its task: the next task no longer handles it.
     for (const type of ['pointerdown', 'pointermove', 'pointerup', 'keydown', 'click', 'input', 'change', 'dblclick']) {
       window.addEventListener(
@@ -34,6 +35,7 @@ export class EditTimings {
   // An answer to the edit with this timing has been drawn: its first, its full one, or both.
   drawn(timing, { first, full }, now = performance.now()) {
     const sample = { fromHandling: now - timing.handledTime, fromEvent: now - timing.eventTime };
+    if (first) ++this.firstDrawings;
     for (const [kept, list] of [[first, this.samples], [full, this.fullSamples]]) {
       if (!kept) continue;
       list.push(sample);

@@ -295,8 +295,8 @@ test('old links and files without formations (or pins) open unchanged', async ()
     settings: { motion: 'samba', frames: 30, radius: 150, spread: 8, schedule: 'halving', step: 0.5, maxPasses: 1000, tolerance: 1e-6 },
   };
   const minimal = { start: old.start, end: old.end };
-  // Settings the file format gained later (the solver) take their defaults.
-  const opensAs = { ...old, settings: { ...old.settings, solver: 'steady' } };
+  // Fields the file format gained later (the solver, the title) take their defaults.
+  const opensAs = { ...old, title: '', settings: { ...old.settings, solver: 'steady' } };
   for (const text of [JSON.stringify(old), JSON.stringify(minimal)]) {
     await withApp({ fragment: fragmentOf(text) }, async ({ page }) => {
       const opened = await state(page);
@@ -316,7 +316,8 @@ test('old links and files without formations (or pins) open unchanged', async ()
     await page.setInputFiles('#open-file', { name: 'old.json', mimeType: 'application/json', buffer: Buffer.from(JSON.stringify(old)) });
     await page.waitForFunction(() => /Opened old\.json/.test(document.getElementById('status').textContent));
     await settle(page);
-    assert.deepEqual(await state(page), opensAs);
+    // A file without a title takes its name's.
+    assert.deepEqual(await state(page), { ...opensAs, title: 'old' });
   });
 });
 

@@ -128,7 +128,7 @@ test('a file whose name and dancers carry markup opens as text', async () => {
     const fileName = '<img src=z onerror="window.ranScript=6">.json';
     await openFile(page, hostilePiece, fileName);
     assert.ok((await statusText(page)).includes(`Opened ${fileName}.`));
-    assert.equal(await page.locator('#piece').textContent(), fileName);
+    assert.equal(await page.inputValue('#title'), '<img src=z onerror="window.ranScript=6">', 'the title, from the file name, as text');
     assert.deepEqual((await state(page)).dancers.map(({ name }) => name), HOSTILE_NAMES);
     assert.deepEqual(await elementCounts(page), before);
     assert.equal(await page.evaluate(() => window.ranScript), undefined);

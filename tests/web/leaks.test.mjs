@@ -69,10 +69,10 @@ test(`${EDITS.toLocaleString('en')} edits leak no WebAssembly memory, no module 
     assert.equal(await piece(), before, 'and back');
     await edits(WARM_UP - 100);
     const warm = await measure(page, cdp);
-    const solvesBefore = await page.evaluate(() => window.sambaApp.stats().editToDrawSamples.length);
+    const solvesBefore = await page.evaluate(() => window.sambaApp.stats().editsDrawn);
     await edits(EDITS - WARM_UP);
     const end = await measure(page, cdp);
-    const solves = (await page.evaluate(() => window.sambaApp.stats().editToDrawSamples.length)) - solvesBefore;
+    const solves = (await page.evaluate(() => window.sambaApp.stats().editsDrawn)) - solvesBefore;
     console.log(`after ${WARM_UP} edits: ${JSON.stringify(warm)}; after ${EDITS}: ${JSON.stringify(end)}; paths drawn in between: ${solves}`);
     assert.equal(await piece(), before);
     assert.ok(solves > 100, 'the solver computed edits all along');

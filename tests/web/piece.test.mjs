@@ -86,7 +86,7 @@ test('on a phone: every toolbar button and the title in view, the stage as wide 
       const box = (id) => document.getElementById(id).getBoundingClientRect();
       return {
         scrollWidth: document.documentElement.scrollWidth,
-        tools: [...document.querySelectorAll('.toolbar button, .toolbar select, .toolbar input')].map((element) => ({ id: element.id, ...element.getBoundingClientRect().toJSON() })),
+        tools: [...document.querySelectorAll('.toolbar button, .toolbar select, .toolbar input:not([hidden])')].map((element) => ({ id: element.id, ...element.getBoundingClientRect().toJSON() })),
         stage: box('stage'),
         timelineBottom: box('timeline').bottom,
         rosterTop: box('roster').top,

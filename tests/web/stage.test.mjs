@@ -43,10 +43,11 @@ test('start, end and key formation marks differ in shape as well as fill, and ca
     // The same dancer in each formation, edited in turn (its marks drawn strong): the corner of a
     // mark's box lies inside a square (end) but outside a circle (start) and a triangle (key). The
     // corners looked at are away from the dancer's path (it runs up and to the right) and links:
-    // 0.8 r across and down lies inside the square (r - 1 across) but 1.13 r from the centre,
-    // outside the circle (r - 0.5 with its stroke).
+    // c = r - 2.5 across and down (r the mark's radius, 10 to 12 px here) lies inside the square
+    // (r - 1 across, its outline the last pixel) but 1.41 c from the centre, outside the circle
+    // (r - 0.5 with its stroke).
     const r = await page.evaluate(async () => (await import('./hit-test.js')).markRadius(window.sambaApp.view().scale));
-    const corner = Math.round(0.8 * r);
+    const corner = Math.floor(r - 2.5);
     await page.click('#go-end');
     await settle(page);
     const [ex, ey] = await toScreen(page, piece.end[0]);

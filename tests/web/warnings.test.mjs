@@ -49,8 +49,9 @@ test('a pair too close and a dancer too fast are listed, marked and shown when c
     await openFile(page, CROSSING, 'crossing.json');
     const items = page.locator('#warning-list .warning');
     await page.waitForFunction(() => document.querySelectorAll('#warning-list .warning').length === 2);
-    assert.equal(await items.nth(0).textContent(), 'Ana and Bo: 0.40 m apart at 1-5 · 2.0 s');
-    assert.match(await items.nth(1).textContent(), /^Cy: 4\.00 m\/s \(2\.00 m a count\) at \d-\d · \d\.\d s$/);
+    // Where they pass: 2 m from the left edge as the audience sees it, at the back: upstage right.
+    assert.equal(await items.nth(0).textContent(), 'Ana and Bo: 0.40 m apart at 1-5 · 2.0 s, upstage right');
+    assert.match(await items.nth(1).textContent(), /^Cy: 4\.00 m\/s \(2\.00 m a count\) at \d-\d · \d\.\d s, (upstage|stage|downstage) left$/);
     assert.equal(await page.textContent('#warning-summary'), '1 too close, 1 too fast.');
     // One tick per warning on the timeline, at its time.
     const track = await page.locator('#keyframes').boundingBox();
@@ -114,7 +115,7 @@ test('the limits are typed in; a bad one is refused with the core’s message an
     await page.keyboard.press('Enter');
     await settle(page);
     await page.waitForFunction(() => document.querySelectorAll('#warning-list .warning').length === 0);
-    assert.match(await page.textContent('#warning-summary'), /^No pair closer than 0\.3 m, nobody faster than 4\.5 m\/s \(fastest: 4\.00 m\/s\)\.$/);
+    assert.match(await page.textContent('#warning-summary'), /^No pair closer than 0\.3 m, nobody faster than 4\.5 m\/s, everyone on the stage \(fastest: 4\.00 m\/s\)\.$/);
     const before = await state(page);
     await page.fill('#spacing-limit', '0');
     await page.keyboard.press('Enter');

@@ -156,3 +156,35 @@ test('in Firefox a broken link is told and the piece kept, and a failing worker 
     await context.close();
   }
 });
+
+// A new user's work in Firefox: a title typed in, an edit, a damaged link pasted, a reload: the
+// piece (and its title) comes back from the pieces kept in the browser.
+test('in Firefox a titled piece survives a damaged link and a reload', async () => {
+  const context = await firefox.createBrowserContext();
+  try {
+    const page = await context.newPage();
+    await page.goto(session.url);
+    await page.waitForFunction(() => window.sambaApp !== undefined);
+    await settled(page);
+    await page.click('#title', { count: 3 });
+    await page.keyboard.type('Winter show');
+    await page.keyboard.press('Enter');
+    await page.focus('#stage');
+    await page.keyboard.press('n');
+    await page.keyboard.press('ArrowDown');
+    await settled(page);
+    const piece = await page.evaluate(() => JSON.stringify(window.sambaApp.state()));
+    assert.equal(JSON.parse(piece).title, 'Winter show');
+    await page.evaluate(() => {
+      location.hash = '#c=this-link-is-damaged';
+    });
+    await page.waitForFunction(() => document.getElementById('status').textContent.startsWith('This link cannot be opened'));
+    await page.reload();
+    await page.waitForFunction(() => window.sambaApp !== undefined);
+    await settled(page);
+    assert.equal(await page.evaluate(() => JSON.stringify(window.sambaApp.state())), piece);
+    assert.equal(await page.$eval('#title', (input) => input.value), 'Winter show');
+  } finally {
+    await context.close();
+  }
+});

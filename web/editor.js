@@ -16,6 +16,7 @@
 import { arrangeSelection, freeSpot, spacingsFor } from './arrange.js';
 import { dancerName, dancersPhrase, nameProblem } from './dancers.js';
 import { rules } from './rules.js';
+import { limitsOf } from './warnings.js';
 import {
   FORMATION_TIME_STEP,
   History,
@@ -95,7 +96,7 @@ export class Editor {
 
   // The spacing and speed limits of the piece (the core's defaults where it has none).
   get limits() {
-    return { ...rules().defaultLimits, ...this.choreography.limits };
+    return limitsOf(this.choreography);
   }
 
   listen(listener) {

@@ -11,6 +11,7 @@
 // link and 40 to 170 ms for its own 25.6 KB one, against 1 to 2 ms in the 20-dancer example
 // (Chromium, seven calls each, on a busy 2-core machine): a pause after each edit of a drag. Every
 // example but the drone show has a link under 600 characters.
+import { whenIdle } from './page-writes.js';
 import { encodeFragment } from './share.js';
 
 const IDLE_WAIT_MS = 300;
@@ -49,8 +50,9 @@ function show(fragment) {
   if (fragment !== location.hash) window.history.replaceState(null, '', fragment);
 }
 
-// drawn(): resolves once the edit's paths are computed and drawn.
-export function attachAddress(editor, { openFragment, describe, drawn }) {
+// drawn(): resolves once the edit's paths are computed and drawn; written(choreography, link): told
+// each link written, for the piece it holds (the library keeps it, pieces.js).
+export function attachAddress(editor, { openFragment, describe, drawn, written }) {
   let writes = Promise.resolve();
 
   // Writes are chained, so an older, slower encoding never overwrites a newer one. They wait until
@@ -61,9 +63,10 @@ export function attachAddress(editor, { openFragment, describe, drawn }) {
     const choreography = editor.choreography;
     writes = writes
       .then(drawn)
-      .then(() => new Promise((resolve) => requestIdleCallback(resolve, { timeout: IDLE_WAIT_MS })))
+      .then(() => whenIdle(IDLE_WAIT_MS))
       .then(async () => {
         const fragment = await encodeFragment(choreography);
+        written(choreography, fragment);
         if (fragment.length > LONG_LINK_CHARS && keep(fragment)) {
           show(IN_THIS_TAB);
         } else {

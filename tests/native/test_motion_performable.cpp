@@ -4,6 +4,7 @@
 // mirrored groups that converge. The families are src/samples' (samba-choreo bench lines), at fixed
 // sizes and at random ones; the measures are src/samples/measures.h's.
 #include "formations.h"
+#include "run_size.h"
 #include "samba.h"
 #include "samples/measures.h"
 #include "samples/samples.h"
@@ -66,12 +67,16 @@ Invariance invariance(const Choreography& c, double angle, double scale, const P
   return result;
 }
 
-// The families of bench lines at their fixed sizes, and those of a few random seeds.
+// The families of bench lines at their fixed sizes, and those of a few random seeds (every fourth in
+// a reduced run).
 std::vector<NamedChoreography> lines() {
   std::vector<NamedChoreography> all = lineFamilies();
   for (std::uint64_t seed : {11u, 12u})
     for (NamedChoreography& family : lineVariants(seed)) all.push_back(std::move(family));
-  return all;
+  std::vector<NamedChoreography> kept;
+  for (size_t index = 0; index < all.size(); ++index)
+    if (runs(index, 4)) kept.push_back(std::move(all[index]));
+  return kept;
 }
 
 }  // namespace

@@ -4,9 +4,11 @@
 // the pins exact in the result, no sample beyond the box of the held places grown by a quarter of its
 // size, the steadiness error finite. A failure names its seed.
 //
-// SAMBA_PROPERTY_DANCES sets how many (default 100, seeds 1..N; build-scripts/test.sh --property
-// runs 100,000) and SAMBA_PROPERTY_FIRST the first seed; the run ends with one line of figures.
+// SAMBA_PROPERTY_DANCES sets how many (default 100, or 20 in a reduced run, run_size.h; seeds 1..N;
+// build-scripts/test.sh --full runs 100,000) and SAMBA_PROPERTY_FIRST the first seed; the run ends
+// with one line of figures.
 #include "formations.h"
+#include "run_size.h"
 #include "samba.h"
 #include "samples/samples.h"
 #include "validation.h"
@@ -54,7 +56,7 @@ std::string heldPlacesMissed(const Choreography& c, const Result& r) {
 }  // namespace
 
 TEST_CASE("property: random and degenerate dances give finite results that keep their held places and the stage") {
-  const long dances = environmentNumber("SAMBA_PROPERTY_DANCES", 100);
+  const long dances = environmentNumber("SAMBA_PROPERTY_DANCES", sized(100, 20));
   const long first = environmentNumber("SAMBA_PROPERTY_FIRST", 1);
   long failures = 0, dancers = 0, passes = 0, capped = 0;
   double farthest = 0;

@@ -1,6 +1,7 @@
 // SAMBA (paper, section 5, and docs/solver.md): its closed-form cases, invariance, continuity under
 // drags, the stage, convergence, the paper's own Algorithm 1.
 #include "formations.h"
+#include "run_size.h"
 #include "matrix_oracle.h"
 #include "affine.h"
 #include "anchored.h"
@@ -225,7 +226,10 @@ int jumpsUnderDrags(Choreography c) {
 
 TEST_CASE("dragging one end moves the others continuously") {
   // In at most one of the drags (a switch of the way round).
-  for (const NamedChoreography& family : dragFamilies()) {
+  const std::vector<NamedChoreography> families = dragFamilies();
+  for (size_t index = 0; index < families.size(); ++index) {
+    if (!runs(index, 3)) continue;
+    const NamedChoreography& family = families[index];
     CAPTURE(family.name);
     CHECK(jumpsUnderDrags(family.choreography) <= 1);
   }
@@ -234,7 +238,10 @@ TEST_CASE("dragging one end moves the others continuously") {
 TEST_CASE("dragging, on the stage and converged: the drag families at random sizes and offsets") {
   // Seed 9 of dragVariants: while kappa was only doubled after a stall (no bisection, anchored.cpp),
   // a line of 8 beside its circle there jumped on 4 of the drags, by up to 14 units.
-  for (const NamedChoreography& family : dragVariants(9)) {
+  const std::vector<NamedChoreography> variants = dragVariants(9);
+  for (size_t index = 0; index < variants.size(); ++index) {
+    if (!runs(index, 5)) continue;
+    const NamedChoreography& family = variants[index];
     const Choreography& c = family.choreography;
     const Result r = steady(c);
     Choreography tighter = c;
@@ -248,7 +255,10 @@ TEST_CASE("dragging, on the stage and converged: the drag families at random siz
 }
 
 TEST_CASE("on the stage and converged: the drag families") {
-  for (const NamedChoreography& family : dragFamilies()) {
+  const std::vector<NamedChoreography> families = dragFamilies();
+  for (size_t index = 0; index < families.size(); ++index) {
+    if (!runs(index, 3)) continue;
+    const NamedChoreography& family = families[index];
     const Choreography& c = family.choreography;
     const Result r = steady(c);
     Choreography tighter = c;
@@ -264,7 +274,8 @@ TEST_CASE("on the stage and converged: the drag families") {
 
 TEST_CASE("on the stage and converged: 400 random dances of every kind") {
   int offStage = 0, capped = 0, moved = 0;
-  for (unsigned seed = 1; seed <= 400; ++seed) {
+  const unsigned dances = static_cast<unsigned>(sized(400, 80));
+  for (unsigned seed = 1; seed <= dances; ++seed) {
     const Choreography c = randomDance(seed);
     const Result r = steady(c);
     CAPTURE(seed);
@@ -354,6 +365,7 @@ TEST_CASE("turned crowds converge at the first kappa: far travellers' pull is st
   // restarted with a stronger pull for all (docs/solver.md).
   for (const int dancers : {2000, 3000})
     for (const std::uint64_t seed : {3, 4}) {
+      if (reducedRun() && seed != 3) continue;
       const Choreography c = crowd(dancers, true, seed);
       Frames frames = initialFrames(c, Motion::Samba, Prediction::Continuous);
       int farTravellers = 0;
@@ -381,6 +393,7 @@ TEST_CASE("random crowds converge at the first kappa: the pull is stiffened wher
   // in 55 to 61 passes).
   for (const int dancers : {500, 1000})
     for (const std::uint64_t seed : {3, 4}) {
+      if (reducedRun() && seed != 3) continue;
       const Choreography c = crowd(dancers, false, seed);
       Frames frames = initialFrames(c, Motion::Samba, Prediction::Continuous);
       const AnchoredSolve solve =

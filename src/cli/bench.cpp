@@ -11,6 +11,7 @@
 #include "core/containment.h"
 #include "core/parallel.h"
 #include "core/samba.h"
+#include "core/stage.h"
 #include "core/validation.h"
 
 #include <nlohmann/json.hpp>
@@ -379,6 +380,78 @@ int runRandomBench(int count) {
   return writeOutput(line.dump());
 }
 
+// settings.apart (separation.h) on `count` random dances of every kind (samples.h, randomDance), the
+// drag families and the crowd cases of 1000 and 10,000 dancers: how many dances keep every pair at
+// least 0.9 of its target without and with it (measures.h, keptApart), the worst share kept, the
+// solve time of all the random dances without and with it, the drag families with more than one
+// jump with it, and each crowd's solve (every core) without and with it, medians of three.
+int runApartBench(int count) {
+  using Clock = std::chrono::steady_clock;
+  auto solveMs = [](const samba::Choreography& c, samba::Result& result) {
+    const Clock::time_point begin = Clock::now();
+    result = samba::steady(c);
+    return std::chrono::duration<double, std::milli>(Clock::now() - begin).count();
+  };
+  auto straightFrames = [](samba::Choreography c) {
+    c.settings.motion = samba::Motion::Linear;
+    c.settings.apart = false;
+    return samba::steady(c).frames;
+  };
+  auto limitOf = [](const samba::Choreography& c) { return c.limits.spacing / samba::metresPerFileUnit(c.stage); };
+  int keptFree = 0, keptApart = 0;
+  double worstFree = std::numeric_limits<double>::infinity(), worstApart = worstFree, freeMs = 0, apartMs = 0;
+  for (int seed = 1; seed <= count; ++seed) {
+    samba::Choreography c = samba::randomDance(seed);
+    const std::vector<samba::Formation> straight = straightFrames(c);
+    samba::Result r;
+    c.settings.apart = false;
+    freeMs += solveMs(c, r);
+    const double free = samba::keptApart(r.frames, straight, limitOf(c));
+    c.settings.apart = true;
+    apartMs += solveMs(c, r);
+    const double apart = samba::keptApart(r.frames, straight, limitOf(c));
+    keptFree += free >= 0.9;
+    keptApart += apart >= 0.9;
+    worstFree = std::min(worstFree, free);
+    worstApart = std::min(worstApart, apart);
+  }
+  int families = 0, jumpy = 0;
+  for (samba::NamedChoreography& family : samba::dragFamilies()) {
+    family.choreography.settings.apart = true;
+    ++families;
+    jumpy += measureDrags(family.choreography).jumps > 1;
+  }
+  nlohmann::ordered_json line = {{"dances", count},
+                                 {"keptWithout", keptFree},
+                                 {"keptWith", keptApart},
+                                 {"worstWithout", rounded(worstFree, 1e3)},
+                                 {"worstWith", rounded(worstApart, 1e3)},
+                                 {"solveMsWithout", rounded(freeMs, 10)},
+                                 {"solveMsWith", rounded(apartMs, 10)},
+                                 {"dragFamilies", families},
+                                 {"moreThanOneJumpWith", jumpy}};
+  int written = writeOutput(line.dump());
+  for (const samba::BenchCase& crowdCase : samba::crowdCases()) {
+    samba::Choreography c = crowdCase.choreography;
+    if (written != 0) return written;
+    if (crowdCase.name != "crowd-random" || (c.start.size() != 1000 && c.start.size() != 10000)) continue;
+    double milliseconds[2][3];
+    samba::Result r;
+    for (int run = 0; run < 3; ++run)
+      for (int apart = 0; apart < 2; ++apart) {
+        c.settings.apart = apart == 1;
+        milliseconds[apart][run] = solveMs(c, r);
+      }
+    for (auto& runs : milliseconds) std::sort(runs, runs + 3);
+    written = writeOutput(nlohmann::ordered_json{{"case", crowdCase.name},
+                                                 {"dancers", c.start.size()},
+                                                 {"solveMsWithout", rounded(milliseconds[0][1], 10)},
+                                                 {"solveMsWith", rounded(milliseconds[1][1], 10)}}
+                              .dump());
+  }
+  return written;
+}
+
 // The least distance between two dancers over the frames of a result.
 double closestApproach(const samba::Result& result) {
   double closest = std::numeric_limits<double>::infinity();
@@ -611,8 +684,13 @@ int runBenchCommand(const std::vector<std::string>& args) {
     if (!count) return fail(kBadInput, "bench random takes a count of 1..10000000");
     return runRandomBench(*count);
   }
+  if ((args.size() == 1 || args.size() == 2) && args[0] == "apart") {
+    const std::optional<int> count = args.size() == 2 ? countArgument(args[1], 1, 10000000) : 600;
+    if (!count) return fail(kBadInput, "bench apart takes a count of 1..10000000");
+    return runApartBench(*count);
+  }
   if (!args.empty())
-    return fail(kBadInput, "bench takes no arguments but assign, checks, formations, digest, drags [SEEDS], lines [SEEDS], threads, random [COUNT], crowds [THREADS], passes or crowd KIND DANCERS SEED [THREADS | --write]");
+    return fail(kBadInput, "bench takes no arguments but apart [COUNT], assign, checks, formations, digest, drags [SEEDS], lines [SEEDS], threads, random [COUNT], crowds [THREADS], passes or crowd KIND DANCERS SEED [THREADS | --write]");
   return runBench();
 }
 

@@ -82,6 +82,9 @@ Usage:
                                    thread and on two by turns, median of 21 runs each
   samba-choreo bench random [N]    N random dances of every kind (default 600): pass caps, samples
                                    off the stage, convergence, non-finite numbers
+  samba-choreo bench apart [N]     settings.apart on N random dances (default 600), the drag
+                                   families and crowds of 1000 and 10000: pairs kept apart, drag
+                                   jumps and solve time without and with it
   samba-choreo bench checks        the spacing and speed checks' time on the crowd cases (250 to
                                    10000 dancers) moved in straight lines, median of five runs
   samba-choreo bench crowds [T]    the crowd cases (250 to 10000 dancers at a constant density), on

@@ -44,6 +44,8 @@ struct Settings {
   int frames = 30;            // f, the number of intermediate frames, 1..2000
   double radius = 150;        // r of the kernel (eq. 3), > 0
   Solver solver = Solver::Steady;
+  bool apart = false;         // steady: keep every pair as far apart as straight lines would, up to
+                              // the spacing limit (separation.h)
   int spread = 8;             // the paper's solver: starting spread d of Algorithm 1, >= 1
   Schedule schedule = Schedule::Halving;  // the paper's solver: how the spread goes down
   double step = 0.5;          // the paper's solver: fraction of the way towards the prediction, (0, 1]

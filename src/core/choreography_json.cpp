@@ -300,13 +300,14 @@ Solver readSolver(const json& j, const std::string& path) {
 
 Settings readSettings(const json& j) {
   const std::string path = "settings";
-  requireObject(j, path, {"motion", "frames", "radius", "solver", "spread", "schedule", "step",
+  requireObject(j, path, {"motion", "frames", "radius", "solver", "apart", "spread", "schedule", "step",
                           "maxPasses", "tolerance"});
   Settings s;
   if (j.contains("motion")) s.motion = readMotion(j["motion"], path + ".motion");
   if (j.contains("frames")) s.frames = readInteger(j["frames"], path + ".frames");
   if (j.contains("radius")) s.radius = readNumber(j["radius"], path + ".radius");
   if (j.contains("solver")) s.solver = readSolver(j["solver"], path + ".solver");
+  if (j.contains("apart")) s.apart = readBoolean(j["apart"], path + ".apart");
   if (j.contains("spread")) s.spread = readInteger(j["spread"], path + ".spread");
   if (j.contains("schedule")) s.schedule = readSchedule(j["schedule"], path + ".schedule");
   if (j.contains("step")) s.step = readNumber(j["step"], path + ".step");
@@ -536,6 +537,7 @@ ordered_json choreographyJson(const Choreography& c) {
                    {"frames", s.frames},
                    {"radius", s.radius},
                    {"solver", s.solver == Solver::Paper ? "paper" : "steady"},
+                   {"apart", s.apart},
                    {"spread", s.spread},
                    {"schedule", s.schedule == Schedule::Fixed ? "fixed" : "halving"},
                    {"step", s.step},

@@ -4,6 +4,7 @@
 #include "anchored.h"
 #include "containment.h"
 #include "frames.h"
+#include "separation.h"
 #include "steadiness.h"
 
 #include <algorithm>
@@ -42,6 +43,10 @@ Result steady(const Choreography& choreography, int threads, const PassObserver&
         result.history = std::move(solve.history);
         result.threads = solve.threads;
         contain(heldBox(choreography), frames.positions);
+        if (s.apart) {
+          const Frames straight = initialFrames(choreography, Motion::Linear);
+          keepApart(choreography, straight.positions, frames.times, frames.positions);
+        }
       }
     }
   }

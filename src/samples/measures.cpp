@@ -1,6 +1,13 @@
+// measures.cpp: see measures.h.
 #include "measures.h"
 
+#include "core/approaches.h"
+
 #include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <utility>
 
 namespace samba {
 
@@ -32,6 +39,25 @@ double largestShift(const std::vector<Formation>& a, const std::vector<Formation
   double worst = 0;
   for (size_t k = 0; k < a.size() && k < b.size(); ++k)
     for (size_t i = 0; i < a[k].size() && i < b[k].size(); ++i) worst = std::max(worst, (a[k][i] - b[k][i]).norm());
+  return worst;
+}
+
+double keptApart(const std::vector<Formation>& frames, const std::vector<Formation>& straight, double limit) {
+  std::map<std::pair<int, int>, double> straightClosest, closest;
+  auto record = [](std::map<std::pair<int, int>, double>& into) {
+    return [&into](int, int a, int b, double squared, double) {
+      auto [entry, added] = into.try_emplace({a, b}, squared);
+      if (!added) entry->second = std::min(entry->second, squared);
+    };
+  };
+  forEachCloseApproach(straight, limit, record(straightClosest));
+  forEachCloseApproach(frames, limit, record(closest));
+  double worst = std::numeric_limits<double>::infinity();
+  for (const auto& [pair, squared] : closest) {
+    const auto found = straightClosest.find(pair);
+    const double target = found == straightClosest.end() ? limit : std::min(limit, std::sqrt(found->second));
+    if (target > 0) worst = std::min(worst, std::sqrt(squared) / target);
+  }
   return worst;
 }
 

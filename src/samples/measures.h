@@ -24,4 +24,10 @@ double fastestSpeed(const std::vector<Formation>& frames, const std::vector<doub
 // The largest distance between the same sample of two results of the same shape.
 double largestShift(const std::vector<Formation>& a, const std::vector<Formation>& b);
 
+// How well `frames` keep every pair of dancers apart: the least, over the pairs, of their closest
+// approach in `frames` over min(limit, their closest approach in `straight`, the same dance on
+// straight lines at constant speed), pairs whose target is 0 left out; infinity when none is
+// within the limit (settings.apart, separation.h, promises at least 0.9).
+double keptApart(const std::vector<Formation>& frames, const std::vector<Formation>& straight, double limit);
+
 }  // namespace samba

@@ -154,9 +154,11 @@ TEST_CASE("bad usage exits 2 with one line") {
   checkRefused(runTool("bench lines 3 4"), "bench takes no arguments but");
   checkRefused(runTool("bench random 0"), "bench random takes a count of 1..10000000");
   checkRefused(runTool("bench random 1e3"), "bench random takes a count of 1..10000000");
+  checkRefused(runTool("bench apart 0"), "bench apart takes a count of 1..10000000");
+  checkRefused(runTool("bench apart 2 3"), "bench takes no arguments but");
   checkRefused(runTool("bench crowds two"), "bench crowds takes a count of threads of 0..1024 (0: every core)");
   checkRefused(runTool("bench crowds -1"), "bench crowds takes a count of threads of 0..1024 (0: every core)");
-  checkRefused(runTool("bench passes 8"), "bench takes no arguments but assign, checks, formations, digest, drags [SEEDS], lines [SEEDS], threads, random [COUNT], crowds [THREADS], passes or crowd");
+  checkRefused(runTool("bench passes 8"), "bench takes no arguments but apart [COUNT], assign, checks, formations, digest, drags [SEEDS], lines [SEEDS], threads, random [COUNT], crowds [THREADS], passes or crowd");
   const std::string crowdUsage = "bench crowd takes turn or random, a count of dancers of 1..10000, a seed of "
                                  "0..18446744073709551615 and optionally a count of threads of 0..1024 or --write";
   checkRefused(runTool("bench crowd"), "bench takes no arguments");

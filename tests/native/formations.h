@@ -4,6 +4,7 @@
 
 #include "choreography.h"
 #include "containment.h"
+#include "samba.h"
 #include "samples/samples.h"
 
 #include <Eigen/Core>
@@ -37,6 +38,9 @@ inline bool danceable(const Eigen::Matrix2d& L) {
   const Eigen::JacobiSVD<Eigen::Matrix2d> svd(L);
   return svd.singularValues()[1] >= 0.03 * svd.singularValues()[0];
 }
+
+// The size of the circle about the centroid of the start and end points that holds them all.
+inline double size(const Choreography& c) { return stageSize(c.start, c.end); }
 
 inline Point rotated(const Point& p, double angle) {
   return {std::cos(angle) * p.x() - std::sin(angle) * p.y(),

@@ -252,8 +252,8 @@ TEST_CASE("the writer fills default dancers and writes every field") {
   CHECK(j["links"] == nlohmann::json::parse("[[0,1],[1,2]]"));
   CHECK(j["pins"] == nlohmann::json::array());
   CHECK(j["formations"] == nlohmann::json::array());
-  CHECK(j["settings"] == nlohmann::json::parse(R"({"motion":"samba","frames":30,"radius":150,"solver":"steady","spread":8,
-      "schedule":"halving","step":0.5,"maxPasses":1000,"tolerance":1e-6})"));
+  CHECK(j["settings"] == nlohmann::json::parse(R"({"motion":"samba","frames":30,"radius":150,"solver":"steady","apart":false,
+      "spread":8,"schedule":"halving","step":0.5,"maxPasses":1000,"tolerance":1e-6})"));
   ParsedChoreography back = parseChoreography(j.dump());
   REQUIRE(back.error == "");
   CHECK(back.value.dancers.size() == 3);

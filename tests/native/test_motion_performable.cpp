@@ -23,8 +23,6 @@ using namespace samba::testing;
 
 namespace {
 
-double size(const Choreography& c) { return stageSize(c.start, c.end); }
-
 Choreography straight(Choreography c) {
   c.settings.motion = Motion::Linear;
   return c;
@@ -39,6 +37,7 @@ Choreography moved(Choreography c, double angle, double scale, const Point& shif
   for (KeyFormation& formation : c.formations)
     for (Point& p : formation.at) move(p);
   c.settings.radius *= scale;
+  c.stage.scale *= scale;
   return c;
 }
 

@@ -29,9 +29,6 @@ Result solve(Choreography c, Motion motion = Motion::Samba) {
   return steady(c);
 }
 
-// The size of the circle about the centroid of the start and end points that holds them all.
-double size(const Choreography& c) { return stageSize(c.start, c.end); }
-
 }  // namespace
 
 TEST_CASE("two dancers: SAMBA gives SPIRAL") {
@@ -190,6 +187,7 @@ TEST_CASE("a rotated, translated and scaled input gives the same transform of th
     for (Point& p : moved.start) p = transform(p);
     for (Point& p : moved.end) p = transform(p);
     moved.settings.radius = original.settings.radius * scale;
+    moved.stage.scale *= scale;
     const Result a = steady(original), b = steady(moved);
     CAPTURE(original.start.size());
     // The stage's box is square to the floor, not to the dance: samples it bends are left out.

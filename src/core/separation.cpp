@@ -1,0 +1,111 @@
+// separation.cpp: see separation.h.
+#include "separation.h"
+
+#include "approaches.h"
+#include "stage.h"
+
+#include <algorithm>
+#include <cmath>
+#include <unordered_map>
+
+namespace samba {
+namespace {
+
+// A pair closer than (1 - kSeparationSlack) of its target is pushed towards the straight lines: each
+// round raises both dancers' beta by up to kSeparationGain times the pair's shortfall
+// (1 - distance / target), growing smoothly from nothing at that edge to all of it from
+// (1 - kSeparationShort) of the target down, so that beta grows continuously as a drag brings the
+// pair closer. The rounds go on while they raise some beta at all (a round that raises by e moves a
+// sample by at most e of its way to its straight line, so where the rounds stop moves the paths
+// continuously), at most kSeparationRounds unless a pair is still closer than
+// (1 - kSeparationShort) of its target. Slacks of 0.02 and 0.05 raised beta on three times as many
+// samples of the drag families, and with them three families jumped on more than one of 19
+// half-unit drags; gains of 1 and 3, four and six.
+constexpr double kSeparationSlack = 0.06;
+constexpr double kSeparationShort = 0.09;
+constexpr double kSeparationGain = 0.5;
+// How far in the dance's time either side of the pair's closest approach beta is raised, falling off
+// smoothly: the blend's own speed is beta' |L - S|, which a short window makes a rush (at 0.25, the
+// drag families jumped more).
+constexpr double kSeparationWindow = 0.4;
+// After this many rounds a dancer still closer than (1 - kSeparationShort) of a target goes straight
+// for the whole dance; on its straight line it keeps every target with any dancer also on its own.
+constexpr int kSeparationRounds = 30;
+
+double smoothStep(double x) { return x <= 0 ? 0 : x >= 1 ? 1 : x * x * (3 - 2 * x); }
+
+}  // namespace
+
+double spacingLimit(const Choreography& c) { return c.limits.spacing / metresPerFileUnit(c.stage); }
+
+Separation keepApart(const Choreography& c, const std::vector<Formation>& straight, const std::vector<double>& times,
+                     std::vector<Formation>& frames) {
+  Separation result;
+  const int n = static_cast<int>(c.start.size());
+  const int last = static_cast<int>(frames.size()) - 1;
+  const double limit = spacingLimit(c);
+  if (n < 2 || last < 1 || !(limit > 0)) return result;
+  std::unordered_map<long long, double> straightNearest;
+  forEachCloseApproach(straight, limit, [&](int, int a, int b, double squared, double) {
+    auto [entry, added] = straightNearest.try_emplace(static_cast<long long>(a) * n + b, squared);
+    if (!added) entry->second = std::min(entry->second, squared);
+  });
+  auto target = [&](int a, int b) {
+    const auto found = straightNearest.find(static_cast<long long>(a) * n + b);
+    return found == straightNearest.end() ? limit : std::min(limit, std::sqrt(found->second));
+  };
+  const std::vector<Formation> steadied = frames;
+  const size_t samples = (last + 1) * static_cast<size_t>(n);
+  std::vector<double> beta(samples, 0.0), raised(samples, 0.0);
+  std::vector<char> allStraight(n, 0), closeDancers(n, 0), changed(samples, 1);
+  while (true) {
+    bool tooClose = false;
+    double largestRaise = 0;
+    std::fill(closeDancers.begin(), closeDancers.end(), 0);
+    raised = beta;
+    // A pair none of whose samples moved in the last round is as far apart as then, where no round
+    // raised its beta: only pairs with a moved sample can raise one now.
+    forEachCloseApproach(frames, limit, [&](int k, int a, int b, double squared, double along) {
+      const double wanted = target(a, b);
+      if (!(wanted > 0)) return;
+      const double shortfall = 1 - std::sqrt(squared) / wanted;
+      if (!(shortfall > kSeparationSlack)) return;
+      if (shortfall > kSeparationShort) {
+        tooClose = true;
+        closeDancers[a] = closeDancers[b] = 1;
+      }
+      const double raise =
+          kSeparationGain * shortfall * smoothStep((shortfall - kSeparationSlack) / (kSeparationShort - kSeparationSlack));
+      const double t = times[k] + along * (times[k + 1] - times[k]);
+      for (const int i : {a, b})
+        for (int f = 0; f <= last; ++f) {
+          const double gap = std::fabs(times[f] - t);
+          if (!(gap < kSeparationWindow)) continue;
+          const size_t j = static_cast<size_t>(f) * n + i;
+          raised[j] = std::max(raised[j], std::min(1.0, beta[j] + raise * smoothStep(1 - gap / kSeparationWindow)));
+          largestRaise = std::max(largestRaise, raised[j] - beta[j]);
+        }
+    }, &changed);
+    if (!(largestRaise > 0) || (!tooClose && result.rounds >= kSeparationRounds)) break;
+    ++result.rounds;
+    beta.swap(raised);
+    if (result.rounds > kSeparationRounds)
+      for (int i = 0; i < n; ++i)
+        if (closeDancers[i] && !allStraight[i]) {
+          allStraight[i] = 1;
+          for (int k = 0; k <= last; ++k) beta[static_cast<size_t>(k) * n + i] = 1;
+        }
+    for (int k = 0; k <= last; ++k)
+      for (int i = 0; i < n; ++i) {
+        const size_t j = static_cast<size_t>(k) * n + i;
+        const double b = beta[j];
+        const Point moved = b == 0 ? steadied[k][i] : b == 1 ? straight[k][i] : steadied[k][i] + b * (straight[k][i] - steadied[k][i]);
+        changed[j] = moved != frames[k][i];
+        frames[k][i] = moved;
+      }
+  }
+  for (const double b : beta) result.moved += b > 0;
+  return result;
+}
+
+}  // namespace samba

@@ -5,6 +5,12 @@
 // the same bits. Where fdlibm rounds twice at the end (exp's last sum, atan2 in the left half plane,
 // sinh and cosh) the sum is kept as a double-double and rounded once. pow is not fdlibm's: it uses a
 // double-double log and exp's kernel.
+//
+// fdlibm's notice, which its terms require to be kept (LICENSE has e_exp.c's too):
+//   Copyright (C) 1993 by Sun Microsystems, Inc. All rights reserved.
+//   Developed at SunPro, a Sun Microsystems, Inc. business.
+//   Permission to use, copy, modify, and distribute this software is freely granted, provided that
+//   this notice is preserved.
 #include "elementary.h"
 
 #include <cmath>

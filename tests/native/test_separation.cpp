@@ -89,11 +89,14 @@ bool heldExactly(const Choreography& c, const Result& r) {
 
 TEST_CASE("apart: random dances, blocks and circles to lines, turns, mirrors, pins and key formations") {
   std::vector<NamedChoreography> dances;
-  const int randomCount = sized(3200, 400);
-  for (int seed = 1; seed <= randomCount; ++seed)
+  // About 450 of each of randomDance's seven kinds (in a reduced run 80 in all, and every fifth
+  // structured case).
+  for (int seed = 1; seed <= sized(3200, 80); ++seed)
     dances.push_back({"random " + std::to_string(seed), randomDance(static_cast<std::uint64_t>(seed))});
-  for (NamedChoreography& family : lineFamilies()) dances.push_back(std::move(family));
-  for (BenchCase& dance : formationDances()) dances.push_back({dance.name, std::move(dance.choreography)});
+  std::vector<NamedChoreography> structured = lineFamilies();
+  for (BenchCase& dance : formationDances()) structured.push_back({dance.name, std::move(dance.choreography)});
+  for (size_t index = 0; index < structured.size(); ++index)
+    if (runs(index, 5)) dances.push_back(std::move(structured[index]));
   int moved = 0;
   for (size_t index = 0; index < dances.size(); ++index) {
     const Choreography c = apart(dances[index].choreography);
@@ -113,7 +116,7 @@ TEST_CASE("apart: random dances, blocks and circles to lines, turns, mirrors, pi
 
 TEST_CASE("apart at limits of 1, 2 and 3 metres") {
   for (const double spacing : {1.0, 2.0, 3.0})
-    for (int seed = 1; seed <= sized(400, 60); ++seed) {
+    for (int seed = 1; seed <= sized(400, 16); ++seed) {
       const Choreography c = apart(randomDance(static_cast<std::uint64_t>(seed) + 5000), spacing);
       CAPTURE(spacing);
       CAPTURE(seed);

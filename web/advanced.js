@@ -72,9 +72,9 @@ function readInteger(input, low, high) {
 
 // Also the whole-piece choice above the stage between the steadied paths and straight lines at
 // constant speed (motion linear), to compare the two: back to steadied is the motion the piece had
-// before (SAMBA's where it had none other).
+// before (SAMBA's where it had none other). And Keep apart there (settings.apart, separation.h).
 export function attachAdvanced(elements, editor) {
-  const { motion, motionNote, radius, radiusLabel, frames, solver, solverNote, spread, schedule, convergence, stats, advanced, pathsSteadied, pathsStraight } = elements;
+  const { motion, motionNote, radius, radiusLabel, frames, solver, solverNote, spread, schedule, convergence, stats, advanced, pathsSteadied, pathsStraight, keepApart } = elements;
   let steadiedMotion = rules().defaults.motion;
   const { motions, solvers, schedules, limits } = rules();
   for (const { name } of motions) motion.add(new Option(MOTION_LABELS[name] ?? name, name));
@@ -113,6 +113,9 @@ export function attachAdvanced(elements, editor) {
     if (settings.motion !== 'linear') steadiedMotion = settings.motion;
     pathsStraight.checked = settings.motion === 'linear';
     pathsSteadied.checked = !pathsStraight.checked;
+    keepApart.checked = settings.apart;
+    // Straight lines keep their own spacing: there is nothing to keep apart.
+    keepApart.disabled = pathsStraight.checked;
   }
   editor.listen(({ choreography }) => {
     if (choreography) render();
@@ -127,6 +130,12 @@ export function attachAdvanced(elements, editor) {
   pathsSteadied.addEventListener('change', () => {
     editor.changeSettings({ motion: motionProblem(steadiedMotion, editor.dancerCount) ? rules().defaults.motion : steadiedMotion });
     editor.say('The steadied paths again.');
+  });
+  keepApart.addEventListener('change', () => {
+    editor.changeSettings({ apart: keepApart.checked });
+    editor.say(keepApart.checked
+      ? 'Every pair kept at least as far apart as straight lines would keep them, up to the spacing limit.'
+      : 'The steadied paths as they are, pairs that come close included.');
   });
   solver.addEventListener('change', () => editor.changeSettings({ solver: solver.value }));
   schedule.addEventListener('change', () => editor.changeSettings({ schedule: schedule.value }));

@@ -2,7 +2,7 @@
 // already in use, names over other dancers' marks, the page at phone width, messages in the
 // file's words, the focus of the roster and of the page's first Tabs, the smaller ones (the count
 // box's range, Undo's words), and the formation tools they looked for: Mirror, Straight path and
-// the whole piece in straight lines.
+// the whole piece in straight lines, and Keep apart.
 import assert from 'node:assert/strict';
 import { after, before, test } from 'node:test';
 
@@ -191,6 +191,59 @@ test('Mirror flips the selection, or the whole formation, across the centre line
     await page.click('#mirror');
     await settle(page);
     assert.deepEqual((await state(page)).end, SIX.end.map(([x, y]) => [800 - x, y]));
+  }));
+
+// The closest approach of dancers a and b moving straight between frames.
+function closestApproach(frames, a, b) {
+  let closest = Infinity;
+  for (let k = 0; k + 1 < frames.length; ++k) {
+    const from = [frames[k][b][0] - frames[k][a][0], frames[k][b][1] - frames[k][a][1]];
+    const to = [frames[k + 1][b][0] - frames[k + 1][a][0], frames[k + 1][b][1] - frames[k + 1][a][1]];
+    const step = [to[0] - from[0], to[1] - from[1]];
+    const length = step[0] * step[0] + step[1] * step[1];
+    const s = length > 0 ? Math.min(1, Math.max(0, -(from[0] * step[0] + from[1] * step[1]) / length)) : 0;
+    closest = Math.min(closest, Math.hypot(from[0] + s * step[0], from[1] + s * step[1]));
+  }
+  return closest;
+}
+
+test('Keep apart keeps every pair as far apart as straight lines would, up to the spacing limit', () =>
+  withApp({}, async ({ page }) => {
+    // A line of 12 through the middle of the circle they end on: the steadied paths bring pairs
+    // together where straight lines keep them apart.
+    const piece = {
+      start: Array.from({ length: 12 }, (_, i) => [50 + 300 * i / 11, 200]),
+      end: Array.from({ length: 12 }, (_, i) => [200 + 150 * Math.cos(2 * Math.PI * i / 12), 200 + 150 * Math.sin(2 * Math.PI * i / 12)]),
+      stage: { width: 16, depth: 10, unit: 'm', audience: 'bottom', scale: 50, corner: [0, 0] },
+      limits: { spacing: 0.75, speed: 3 },
+    };
+    await openFile(page, piece, 'through.json');
+    const limit = 0.75 * 50;
+    const straight = [piece.start, piece.end];
+    const worstKept = (frames) => {
+      let worst = Infinity;
+      for (let a = 0; a < 12; ++a)
+        for (let b = a + 1; b < 12; ++b) {
+          const target = Math.min(limit, closestApproach(straight, a, b));
+          if (target > 0) worst = Math.min(worst, closestApproach(frames, a, b) / target);
+        }
+      return worst;
+    };
+    assert.ok(worstKept((await page.evaluate(() => window.sambaApp.result())).frames) < 0.5, 'steadied, some pair comes close');
+    await page.getByLabel('Keep apart').check();
+    await settle(page);
+    assert.equal((await state(page)).settings.apart, true);
+    assert.match(await statusText(page), /^Every pair kept at least as far apart/);
+    assert.ok(worstKept((await page.evaluate(() => window.sambaApp.result())).frames) >= 0.9, 'kept apart');
+    // Straight lines have nothing to keep apart; Undo takes Keep apart back.
+    await page.check('#paths-straight');
+    await settle(page);
+    assert.equal(await page.isDisabled('#keep-apart'), true);
+    await page.click('#undo');
+    await page.click('#undo');
+    await settle(page);
+    assert.equal((await state(page)).settings.apart, false);
+    assert.equal(await page.isChecked('#keep-apart'), false);
   }));
 
 test('Straight path keeps a dancer on straight lines while the others are steadied; Straight lines does it for everyone, to compare', () =>

@@ -64,6 +64,8 @@ const agreementCases = {
     end: ring(12, 400, 220, 160, Math.PI),
   },
   'random group, lisama': { start: randomPoints(20, 7), end: randomPoints(20, 11), settings: { motion: 'lisama' } },
+  // settings.apart moves pairs that come closer than straight lines would towards them (separation.h).
+  'random group kept apart, samba': { start: randomPoints(30, 31), end: randomPoints(30, 37), settings: { apart: true } },
   'random group, samba fixed spread, pinned': {
     start: randomPoints(15, 3),
     end: randomPoints(15, 5),
@@ -96,6 +98,12 @@ describe('native and WebAssembly agree bit for bit', () => {
       assert.deepEqual(bits(wasm.frames.flat(2)), bits(native.frames.flat(2)));
     });
   }
+});
+
+test('the random group kept apart is moved from its steadied paths, pairs that came close apart', () => {
+  const kept = agreementCases['random group kept apart, samba'];
+  const free = solver.solve({ ...kept, settings: { apart: false } }).frames;
+  assert.notDeepEqual(solver.solve(kept).frames, free);
 });
 
 describe('results', () => {

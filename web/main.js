@@ -173,6 +173,7 @@ async function start() {
       editToFullDrawSamples: timings.fullSamples.map(({ fromEvent }) => fromEvent),
       handledToFullDrawSamples: timings.fullSamples.map(({ fromHandling }) => fromHandling),
       drawSamples: [...stage.drawMilliseconds],
+      drawings: structuredClone(stage.drawings),
       solveMilliseconds: stage.result?.milliseconds ?? null,
       passes: stage.result?.passes ?? null,
     }),

@@ -19,6 +19,9 @@ export class Stage {
     this.beforeDraw = []; // fn(now): runs first in each drawing (playback advances the time there)
     this.afterDraw = []; // fn(now): runs after each drawing
     this.drawMilliseconds = []; // how long each of the last drawings took, for measurements
+    // The last drawings, for measurements: [{at (performance.now() at its end), dancers, paths:
+    // 'steadied', 'first' (SAMBA's first pass) or null (none drawn)}].
+    this.drawings = [];
     this.floorBox = null; // () => the real stage as a box in file units (stage-units.js), or null
     this.snapPlace = null; // place => the grid point a dragged place lands on (stage-units.js), or null
     // Whether the view shows the whole piece as Fit left it: a canvas that changes size (a window
@@ -80,8 +83,12 @@ export class Stage {
       hovered: this.hovered,
       box: this.box,
     });
-    this.drawMilliseconds.push(performance.now() - began);
+    const ended = performance.now();
+    this.drawMilliseconds.push(ended - began);
     if (this.drawMilliseconds.length > 500) this.drawMilliseconds.shift();
+    const paths = this.usableResult ? (this.usableResult.full ? 'steadied' : 'first') : null;
+    this.drawings.push({ at: ended, dancers: editor.dancerCount, paths });
+    if (this.drawings.length > 500) this.drawings.shift();
     this.afterDraw.forEach((hook) => hook(now));
   }
 

@@ -1,5 +1,5 @@
-// crowds.mjs: what the crowd test and the crowd benchmark share: a 5000-dancer piece, opened as a
-// person opens a file, and the measurements of playback and of a drag in the 1000-drone example.
+// crowds.mjs: what the crowd tests share: a 5000-dancer piece, opened as a person opens a file, and
+// the playback of a piece and a drag in the 1000-drone example.
 import { loadExample, settle, state, toScreen } from './harness.mjs';
 
 // 5000 dancers in a 100 x 50 block over the stage that shrinks and turns; SAMBA's first pass only

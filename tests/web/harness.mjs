@@ -9,10 +9,11 @@ import { startServer } from '../../build-scripts/serve.mjs';
 
 const CHROMIUM_ARGS = ['--no-sandbox', '--disable-gpu', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run'];
 
-// isolated: whether the server makes the page cross-origin isolated (serve.mjs), as it does unless told.
-export async function launch({ isolated = true } = {}) {
+// isolated: whether the server makes the page cross-origin isolated (serve.mjs), as it does unless
+// told; args: more of Chromium's command-line flags.
+export async function launch({ isolated = true, args = [] } = {}) {
   const { server, url } = await startServer({ port: 0, isolated });
-  const browser = await chromium.launch({ executablePath: process.env.CHROMIUM ?? '/usr/bin/chromium', args: CHROMIUM_ARGS });
+  const browser = await chromium.launch({ executablePath: process.env.CHROMIUM ?? '/usr/bin/chromium', args: [...CHROMIUM_ARGS, ...args] });
   return {
     url,
     browser,

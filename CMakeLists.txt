@@ -79,6 +79,7 @@ else()
   add_executable(samba_tests ${SAMBA_TEST_SOURCES} tests/native/matrix_oracle.cpp)
   target_link_libraries(samba_tests PRIVATE samba_core samba_samples samba_doctest_main)
   target_compile_options(samba_tests PRIVATE ${SAMBA_TEST_OPTIONS})
+  target_compile_definitions(samba_tests PRIVATE SAMBA_FUZZ_SEEDS="${CMAKE_CURRENT_SOURCE_DIR}/tests/fuzz/seeds")
   # The solver's property tests (random dances by the hundred) as a test of their own, so that CTest
   # runs them beside the rest, on the other core.
   set(SAMBA_PROPERTY_TESTS "property*,on the stage and converged: 400*")

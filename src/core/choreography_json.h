@@ -31,6 +31,11 @@
 // Every message is valid UTF-8 with no control character (printable.h): bytes of the input that are
 // not UTF-8, quoted by the parser, come out as \xNN.
 //
+// A text of kStreamedInputBytes or more is read by parseChoreographyStreamed, without a JSON tree
+// of the whole input (the places go straight from the parser's events into formations; a piece of
+// 10,000 dancers is read several times faster), a smaller one by parseChoreographyTree; the two
+// give the same value and the same message for every input.
+//
 // The limits that bound memory are checked while the text is parsed, so an input beyond them is
 // refused before it is held: more than 10,000 dancers (`start: at most 10000 dancers`), points in
 // `end` or a key formation, or `dancers` entries, 100,000 links, 10,000 pins or 100 key formations; an
@@ -85,7 +90,14 @@ struct ParsedFrames {
   std::string error;  // "" on success
 };
 
+// About 600 dancers' start and end.
+constexpr std::size_t kStreamedInputBytes = std::size_t{64} << 10;
+
 ParsedChoreography parseChoreography(const std::string& text);
+
+// The two readers parseChoreography chooses between, by the size of the text.
+ParsedChoreography parseChoreographyTree(const std::string& text);
+ParsedChoreography parseChoreographyStreamed(const std::string& text);
 
 ParsedFrames parseFrames(const std::string& text);
 

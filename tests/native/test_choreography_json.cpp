@@ -2,34 +2,28 @@
 // round trips, and a one-line message naming the JSON path for every kind of bad input.
 #include "core/choreography_json.h"
 
+#include "same_choreography.h"
 #include "utf8_oracle.h"
 
 #include <doctest/doctest.h>
 #include <nlohmann/json.hpp>
 
 #include <cmath>
-#include <cstdint>
-#include <cstring>
 #include <random>
 #include <string>
 
 using namespace samba;
+using namespace samba::testing;
 
 namespace {
 
-std::uint64_t bitsOf(double x) {
-  std::uint64_t bits;
-  std::memcpy(&bits, &x, sizeof bits);
-  return bits;
+// The message of parseChoreography, which both readers give (test_choreography_stream.cpp).
+std::string errorOf(const std::string& text) {
+  const std::string message = parseChoreography(text).error;
+  CHECK(parseChoreographyTree(text).error == message);
+  CHECK(parseChoreographyStreamed(text).error == message);
+  return message;
 }
-
-void checkSameBits(const Formation& a, const Formation& b) {
-  REQUIRE(a.size() == b.size());
-  for (size_t i = 0; i < a.size(); ++i)
-    for (int j = 0; j < 2; ++j) CHECK(bitsOf(a[i][j]) == bitsOf(b[i][j]));
-}
-
-std::string errorOf(const std::string& text) { return parseChoreography(text).error; }
 
 // A valid file with n dancers on a line, as text, with `extra` spliced in as further top-level fields.
 std::string lineFile(int n, const std::string& extra = "") {
@@ -64,48 +58,6 @@ Choreography everyField() {
   c.timing = {97.3, 24, -1.0 / 7, "Song \xc3\xa9 \"one\".ogg"};
   c.limits = {0.1 + 0.2, 2.0 / 3};
   return c;
-}
-
-void checkSameChoreography(const Choreography& a, const Choreography& b) {
-  checkSameBits(a.start, b.start);
-  checkSameBits(a.end, b.end);
-  REQUIRE(a.dancers.size() == b.dancers.size());
-  for (size_t i = 0; i < a.dancers.size(); ++i) {
-    CHECK(a.dancers[i].name == b.dancers[i].name);
-    CHECK(a.dancers[i].color == b.dancers[i].color);
-  }
-  CHECK(a.links == b.links);
-  REQUIRE(a.pins.size() == b.pins.size());
-  for (size_t k = 0; k < a.pins.size(); ++k) {
-    CHECK(a.pins[k].dancer == b.pins[k].dancer);
-    CHECK(bitsOf(a.pins[k].t) == bitsOf(b.pins[k].t));
-    checkSameBits({a.pins[k].at}, {b.pins[k].at});
-  }
-  REQUIRE(a.formations.size() == b.formations.size());
-  for (size_t k = 0; k < a.formations.size(); ++k) {
-    CHECK(bitsOf(a.formations[k].t) == bitsOf(b.formations[k].t));
-    checkSameBits(a.formations[k].at, b.formations[k].at);
-  }
-  CHECK(a.settings.motion == b.settings.motion);
-  CHECK(a.settings.frames == b.settings.frames);
-  CHECK(bitsOf(a.settings.radius) == bitsOf(b.settings.radius));
-  CHECK(a.settings.spread == b.settings.spread);
-  CHECK(a.settings.schedule == b.settings.schedule);
-  CHECK(bitsOf(a.settings.step) == bitsOf(b.settings.step));
-  CHECK(a.settings.maxPasses == b.settings.maxPasses);
-  CHECK(bitsOf(a.settings.tolerance) == bitsOf(b.settings.tolerance));
-  CHECK(bitsOf(a.stage.width) == bitsOf(b.stage.width));
-  CHECK(bitsOf(a.stage.depth) == bitsOf(b.stage.depth));
-  CHECK(a.stage.unit == b.stage.unit);
-  CHECK(a.stage.audience == b.stage.audience);
-  CHECK(bitsOf(a.stage.scale) == bitsOf(b.stage.scale));
-  checkSameBits({a.stage.corner}, {b.stage.corner});
-  CHECK(bitsOf(a.timing.tempo) == bitsOf(b.timing.tempo));
-  CHECK(a.timing.counts == b.timing.counts);
-  CHECK(bitsOf(a.timing.offset) == bitsOf(b.timing.offset));
-  CHECK(a.timing.audio == b.timing.audio);
-  CHECK(bitsOf(a.limits.spacing) == bitsOf(b.limits.spacing));
-  CHECK(bitsOf(a.limits.speed) == bitsOf(b.limits.speed));
 }
 
 }  // namespace

@@ -49,42 +49,115 @@ export function attachRoster(elements, editor, drawn) {
     return row;
   }
 
-  // The rows in blocks of ROWS_PER_BLOCK (plain elements of no role between the list and its
-  // items, so that assistive technology reads one list of dancers and each row as one of its items),
-  // each block skipped by the browser while out of view (content-visibility: auto, style.css). Each
-  // row its own such element cost the browser 9 to 13 ms of visibility checks and 6 to 9 ms of
-  // painting in every frame of playback at 5000 dancers (a trace of the page), against under a
-  // millisecond for 50 blocks.
-  const ROWS_PER_BLOCK = 100;
-  const ROW_HEIGHT = 30; // CSS pixels: a block's height until it has been drawn once
-  const rowElements = [];
+  // The rows: one for each dancer of a piece of up to WINDOWED_FROM dancers; past that only those in
+  // view exist (and OVERSCAN more each way, and the row with the focus and its neighbours, so that
+  // Tab and Shift+Tab go on from row to row and the field typed in stays), each at its place in the
+  // list by the space above it. Building and laying out the rows of 10,000 dancers held the page
+  // for seconds, and every change of the address looked over all their fields (address.js). A row
+  // tells a screen reader its dancer's place in the list (aria-posinset, aria-setsize); the table of
+  // places below lists every dancer.
+  const WINDOWED_FROM = 100;
+  const OVERSCAN = 10;
+  let rowHeight = 30; // CSS pixels, until a row has been measured
+  let rowMeasured = false;
+  const rows = new Map(); // dancer index: the row shown for it
+  const spare = []; // rows out of the list, to reuse
+  // The space of the rows after the last one shown (padding would count in the list's height).
+  const tail = document.createElement('div');
+  tail.setAttribute('role', 'none');
+  tail.setAttribute('aria-hidden', 'true');
+  list.append(tail);
+  let pinned = null; // a dancer whose row must exist (its field is about to get the focus)
 
-  function appendRow() {
-    let block = list.lastElementChild;
-    if (!block || block.children.length === ROWS_PER_BLOCK) {
-      block = document.createElement('div');
-      block.className = 'roster-block';
-      list.append(block);
+  const indexOf = (element) => {
+    const row = element.closest('.dancer');
+    return row ? row.dancerIndex : -1;
+  };
+
+  // The dancers whose rows are shown, in order.
+  function wanted(n) {
+    if (n <= WINDOWED_FROM) return Array.from({ length: n }, (_, i) => i);
+    const shown = new Set();
+    const first = Math.max(0, Math.floor(list.scrollTop / rowHeight) - OVERSCAN);
+    const last = Math.min(n - 1, Math.ceil((list.scrollTop + list.clientHeight) / rowHeight) + OVERSCAN);
+    for (let i = first; i <= last; ++i) shown.add(i);
+    const focused = list.contains(document.activeElement) ? indexOf(document.activeElement) : -1;
+    const kept = focused >= 0 ? [focused - 1, focused, focused + 1] : [];
+    if (pinned !== null) kept.push(pinned);
+    for (const i of kept) if (i >= 0 && i < n) shown.add(i);
+    return [...shown].sort((a, b) => a - b);
+  }
+
+  // Shows the rows wanted: rows no longer wanted leave the list, the others stay where they are (a
+  // row moved in the page would lose the focus), new ones go in before the next one wanted.
+  function layRows() {
+    const choreography = editor.choreography;
+    const n = choreography.start.length;
+    const want = wanted(n);
+    const kept = new Set(want);
+    for (const [i, row] of rows) {
+      if (kept.has(i)) continue;
+      row.remove();
+      rows.delete(i);
+      spare.push(row);
     }
-    const row = block.appendChild(makeRow());
-    block.style.containIntrinsicSize = `auto ${block.children.length * ROW_HEIGHT}px`;
-    rowElements.push(row);
-    return row;
+    const selected = new Set(shownSelection ?? []);
+    let next = tail;
+    for (let k = want.length - 1; k >= 0; --k) {
+      const i = want[k];
+      let row = rows.get(i);
+      if (!row) {
+        row = spare.pop() ?? makeRow();
+        row.dancerIndex = i;
+        row.entry = null;
+        rows.set(i, row);
+        list.insertBefore(row, next);
+        renderSelected(row, selected.has(i));
+      }
+      next = row;
+      setProperty(row.style, 'marginTop', `${(i - (k > 0 ? want[k - 1] : -1) - 1) * rowHeight}px`);
+      if (row.entry !== choreography.dancers[i] || row.single !== (n === 1)) renderRow(row, i);
+    }
+    setProperty(tail.style, 'height', `${(n - 1 - (want.at(-1) ?? -1)) * rowHeight}px`);
+    if (!rowMeasured && want.length > 0) {
+      const height = rows.get(want[0]).getBoundingClientRect().height;
+      if (height > 0) {
+        rowMeasured = true;
+        if (height !== rowHeight) {
+          rowHeight = height;
+          layRows();
+        }
+      }
+    }
   }
 
-  function removeLastRow() {
-    const row = rowElements.pop();
-    const block = row.parentElement;
-    row.remove();
-    if (block.children.length === 0) block.remove();
+  let layoutRequested = false;
+  const requestLayout = () => {
+    if (layoutRequested) return;
+    layoutRequested = true;
+    requestAnimationFrame(() => {
+      layoutRequested = false;
+      layRows();
+    });
+  };
+  list.addEventListener('scroll', requestLayout, { passive: true });
+  new ResizeObserver(requestLayout).observe(list);
+
+  // Scrolls dancer i's row into view, and shows it.
+  function showRow(i) {
+    if (editor.dancerCount > WINDOWED_FROM) {
+      const top = i * rowHeight;
+      if (top < list.scrollTop || top + rowHeight > list.scrollTop + list.clientHeight) list.scrollTop = top - (list.clientHeight - rowHeight) / 2;
+    }
+    pinned = i;
+    layRows();
+    pinned = null;
+    return rows.get(i);
   }
 
-  const indexOf = (element) => rowElements.indexOf(element.closest('.dancer'));
-
-  // The dancer entry each row shows: a row whose entry is the same object (edits share what they
-  // do not change) is up to date, unless a piece of one dancer became one of two or back (the
-  // remove buttons).
-  let shownEntries = [];
+  // The dancer entry a row shows: a row whose entry is the same object (edits share what they do
+  // not change) is up to date, unless a piece of one dancer became one of two or back (the remove
+  // buttons).
   let shownSelection = null;
 
   function renderRow(row, i) {
@@ -99,6 +172,8 @@ export function attachRoster(elements, editor, drawn) {
       mark.style.background = fill;
       mark.style.color = textColorOn(fill);
     }
+    setAttribute(row, 'aria-posinset', String(i + 1));
+    setAttribute(row, 'aria-setsize', String(n));
     // The name read out starts with what the button shows (its initials or number).
     setAttribute(mark, 'aria-label', `${dancerLabel(choreography, i)}: select ${shown}`);
     setProperty(mark, 'title', `Select ${shown} (shift-click: add to the selection)`);
@@ -110,63 +185,23 @@ export function attachRoster(elements, editor, drawn) {
     setAttribute(remove, 'aria-label', `Remove ${shown} from the piece`);
     setProperty(remove, 'title', `Remove ${shown} from the piece`);
     setProperty(remove, 'disabled', n === 1);
-    shownEntries[i] = choreography.dancers[i];
-  }
-
-  // At most ROWS_PER_TASK rows are built or rewritten in one task, the rest in the tasks after:
-  // building the thousand rows of the drone show at once held the page for 270 ms.
-  const ROWS_PER_TASK = 100;
-  let rest = null;
-
-  function renderSomeRows(budget) {
-    const choreography = editor.choreography;
-    const n = choreography.start.length;
-    while (rowElements.length > n) removeLastRow();
-    shownEntries.length = Math.min(shownEntries.length, n);
-    const selected = new Set(shownSelection ?? []);
-    let written = 0;
-    for (let i = 0; i < n && written < budget; ++i) {
-      let row = rowElements[i];
-      if (!row) {
-        row = appendRow();
-        renderSelected(row, selected.has(i));
-      }
-      if (shownEntries[i] === choreography.dancers[i]) continue;
-      renderRow(row, i);
-      ++written;
-    }
-    return rowElements.length === n && choreography.dancers.every((entry, i) => shownEntries[i] === entry);
+    row.entry = choreography.dancers[i];
+    row.single = n === 1;
   }
 
   function renderRows() {
-    const n = editor.choreography.start.length;
-    if ((shownEntries.length === 1) !== (n === 1)) shownEntries = [];
-    setText(heading, `Dancers (${n})`);
+    setText(heading, `Dancers (${editor.dancerCount})`);
     renderSections();
-    clearTimeout(rest);
-    continueRows();
-  }
-
-  function continueRows() {
-    rest = null;
-    if (!renderSomeRows(ROWS_PER_TASK)) rest = setTimeout(continueRows);
-  }
-
-  // Every row built now (the focus is about to go to one).
-  function finishRows() {
-    if (rest === null) return;
-    clearTimeout(rest);
-    rest = null;
-    renderSomeRows(Infinity);
+    layRows();
   }
 
   // The selection the rows show: playback and other changes that keep the selection (the editor
-  // replaces the array when it changes) leave thousands of rows untouched.
+  // replaces the array when it changes) leave the rows untouched.
   function renderSelection() {
     if (editor.selection === shownSelection) return;
     shownSelection = editor.selection;
     const selected = new Set(editor.selection);
-    rowElements.forEach((row, i) => renderSelected(row, selected.has(i)));
+    rows.forEach((row, i) => renderSelected(row, selected.has(i)));
   }
 
   function renderSelected(row, selected) {
@@ -214,6 +249,7 @@ export function attachRoster(elements, editor, drawn) {
   // The table of places: a row per dancer, a column per formation; only cells that change are
   // written. renderPlaces(first, count) writes the header and rows first to first + count - 1 and
   // drops the rows past the last dancer.
+  const placeRows = [];
   function renderPlaces(first = 0, count = Infinity) {
     const choreography = editor.choreography;
     const order = formationsInOrder(choreography);
@@ -226,11 +262,13 @@ export function attachRoster(elements, editor, drawn) {
     });
     const body = places.tBodies[0];
     const n = choreography.start.length;
-    while (body.rows.length > n) body.lastElementChild.remove();
+    while (placeRows.length > n) placeRows.pop().remove();
     const columns = order.map((formation) => placesOf(choreography, formation));
     const end = Math.min(n, first + count);
     for (let i = first; i < end; ++i) {
-      const row = body.rows[i] ?? body.insertRow();
+      // The rows kept in a list of their own: body.rows[i] after a row is added searches the rows
+      // from the first (10,000 rows took a second).
+      const row = (placeRows[i] ??= body.insertRow());
       if (row.cells.length === 0) row.appendChild(Object.assign(document.createElement('th'), { scope: 'row' }));
       while (row.cells.length > columns.length + 1) row.lastElementChild.remove();
       while (row.cells.length < columns.length + 1) row.insertCell();
@@ -281,7 +319,7 @@ export function attachRoster(elements, editor, drawn) {
   shownDancers = editor.choreography.dancers;
   renderRows();
   renderSelection();
-  renderPlaces();
+  schedulePlaces();
 
   // The name typed in row i, saved when it differs; a refused name is taken back.
   function saveName(input) {
@@ -296,15 +334,16 @@ export function attachRoster(elements, editor, drawn) {
     if (event.target.classList.contains('name')) saveName(event.target);
     if (event.target.classList.contains('color')) editor.recolor([indexOf(event.target)], event.target.value);
   });
+  // The row with the focus and its neighbours are kept shown (wanted), so that Tab goes on from them.
+  list.addEventListener('focusin', layRows);
   list.addEventListener('keydown', (event) => {
     // Enter and Escape while an input method composes (a name typed in kana, say) are the method's.
     if (!event.target.classList.contains('name') || composing(event)) return;
     if (event.key === 'Enter') {
       event.preventDefault();
       saveName(event.target);
-      finishRows();
-      const next = rowElements[indexOf(event.target) + 1]?.querySelector('.name');
-      if (next) next.focus();
+      const i = indexOf(event.target);
+      if (i + 1 < editor.dancerCount) showRow(i + 1).querySelector('.name').focus();
       else event.target.select();
     } else if (event.key === 'Escape') {
       event.target.value = editor.choreography.dancers[indexOf(event.target)].name;
@@ -322,16 +361,15 @@ export function attachRoster(elements, editor, drawn) {
       editor.deleteDancer(i);
       // The row is gone: the focus goes to the remove button of the dancer that took its place, else
       // of the one before it (a button, so that Ctrl+Z there undoes the removal).
-      (rowElements[i] ?? rowElements[i - 1])?.querySelector('.remove').focus();
+      (rows.get(i) ?? rows.get(i - 1))?.querySelector('.remove').focus();
     }
   });
 
   return {
     // Puts the focus in dancer i's name field, to type its name.
     focusName(i) {
-      finishRows();
-      const input = rowElements[i]?.querySelector('.name');
-      if (!input) return;
+      if (i < 0 || i >= editor.dancerCount) return;
+      const input = showRow(i).querySelector('.name');
       input.focus();
       input.select();
     },

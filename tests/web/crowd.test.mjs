@@ -33,27 +33,29 @@ test('a drone of the 1000-drone example follows a drag', { timeout: 300000 }, ()
     assert.ok(Math.hypot(moved[0] - target[0], moved[1] - target[1]) * scale < 3, `dragged to ${moved}, let go at ${target}`);
   }));
 
-// The roster of 1000 drones is built a hundred rows a task (roster.js), so that opening the piece
-// does not hold the page: every row comes, and the last drone, clicked on the stage, is selected in
-// its row and named from the keyboard, and the table of places follows.
-test('the roster of the 1000 drones comes whole and follows the stage', { timeout: 300000 }, () =>
+// The roster of the 1000 drones has rows only for those in view (roster.js), so that opening the
+// piece does not hold the page: the last drone, clicked on the stage, is selected; Enter on the stage
+// takes the roster to its row to name it from the keyboard, and the table of places follows.
+test('the roster of the 1000 drones shows the rows in view and follows the stage', { timeout: 300000 }, () =>
   runApp(session, {}, async ({ page }) => {
     await loadExample(page, 'drone-show');
+    assert.equal(await page.textContent('#roster-heading'), 'Dancers (1000)');
     const rows = page.locator('#roster-list .dancer');
-    await page.waitForFunction(() => document.querySelectorAll('#roster-list .dancer').length === 1000);
-    // The rows come in blocks of a hundred (roster.js): the last row is the last of them all.
-    await page.waitForFunction(() => [...document.querySelectorAll('#roster-list .dancer')].at(-1).querySelector('.name').placeholder === 'Dancer 1000');
+    const shown = await rows.count();
+    assert.ok(shown > 0 && shown < 100, `${shown} rows`);
     const piece = await state(page);
     const [x, y] = await toScreen(page, piece.start[999]);
     await page.mouse.click(x, y);
-    await page.waitForFunction(() => [...document.querySelectorAll('#roster-list .dancer')].at(-1).querySelector('.mark').getAttribute('aria-pressed') === 'true');
-    assert.equal(await rows.locator('.mark[aria-pressed="true"]').count(), 1);
+    assert.deepEqual((await selection(page)).dancers, [999]);
     await page.keyboard.press('Enter');
+    assert.equal(await page.evaluate(() => document.activeElement.getAttribute('aria-label')), 'Name of dancer 1000');
+    assert.equal(await page.evaluate(() => document.activeElement.closest('.dancer').querySelector('.mark').getAttribute('aria-pressed')), 'true');
     await page.keyboard.type('Last drone');
     await page.keyboard.press('Enter');
     await settle(page);
     assert.equal((await state(page)).dancers[999].name, 'Last drone');
-    // The table of places for screen readers comes whole too, a few hundred rows at a time.
+    assert.ok((await rows.count()) < 100, 'still only the rows in view');
+    // The table of places for screen readers lists every drone, built a few rows at a time.
     await page.waitForFunction(() => document.querySelector('#places tbody tr:last-child th')?.textContent === 'Last drone');
     assert.equal(await page.locator('#places tbody tr').count(), 1000);
   }));

@@ -170,24 +170,56 @@ test('Add dancer puts each new dancer where nobody stands, in every formation; Ã
     assert.match(await statusText(page), /Removed Dancer 2 from the piece/);
   }));
 
-// Past a hundred dancers the rows come in blocks (roster.js): a row removed from the first block, or
-// a dancer added, still leaves one row per dancer, in the dancers' order.
-test('a piece of more than a hundred dancers keeps one row per dancer, in order, as dancers go and come', { timeout: 120000 }, () =>
+// Past a hundred dancers only the rows in view exist (roster.js), each telling its dancer's place
+// in the list: scrolling shows the others; Enter in a name goes on to dancers whose rows were not
+// there, and Tab on from the last row shown; a row removed or a dancer added keeps the rows in the
+// dancers' order.
+test('a piece of more than a hundred dancers shows the rows in view, and the keyboard goes through them all', { timeout: 120000 }, () =>
   withApp({}, async ({ page }) => {
-    const grid = (dx) => Array.from({ length: 101 }, (_, i) => [40 + dx + 60 * (i % 11), 40 + 45 * Math.floor(i / 11)]);
-    const dancers = Array.from({ length: 101 }, (_, i) => ({ name: i === 100 ? 'Last' : '' }));
-    await openFile(page, { start: grid(0), end: grid(20), dancers, settings: { motion: 'linear' } }, 'hundred-and-one.json');
-    const rowNames = () => page.evaluate(() => [...document.querySelectorAll('#roster-list .dancer .name')].map((field) => field.value || field.placeholder));
-    await page.waitForFunction(() => document.querySelectorAll('#roster-list .dancer').length === 101);
-    await page.locator('#roster-list .remove').nth(99).click();
+    const n = 150;
+    const grid = (dx) => Array.from({ length: n }, (_, i) => [40 + dx + 60 * (i % 15), 40 + 45 * Math.floor(i / 15)]);
+    const dancers = Array.from({ length: n }, (_, i) => ({ name: i === n - 1 ? 'Last' : '' }));
+    await openFile(page, { start: grid(0), end: grid(20), dancers, settings: { motion: 'linear' } }, 'many.json');
+    const shownRows = () =>
+      page.evaluate(() => [...document.querySelectorAll('#roster-list .dancer')].map((row) => ({ at: Number(row.getAttribute('aria-posinset')), of: Number(row.getAttribute('aria-setsize')), name: row.querySelector('.name').value || row.querySelector('.name').placeholder })));
+    const first = await shownRows();
+    assert.ok(first.length >= 5 && first.length < 60, `${first.length} rows exist`);
+    assert.deepEqual(first.map(({ at }) => at), first.map((_, k) => k + 1), 'the first rows, in order');
+    assert.ok(first.every(({ of }) => of === n));
+    assert.equal(await page.textContent('#roster-heading'), `Dancers (${n})`);
+
+    // Scrolled to the end: the last rows, the last one named.
+    await page.locator('#roster-list').evaluate((list) => list.scrollTo(0, list.scrollHeight));
+    await page.waitForFunction((count) => [...document.querySelectorAll('#roster-list .dancer')].at(-1)?.getAttribute('aria-posinset') === String(count), n);
+    const end = await shownRows();
+    assert.deepEqual(end.at(-1), { at: n, of: n, name: 'Last' });
+    assert.deepEqual(end.map(({ at }) => at), end.map((_, k) => n - end.length + 1 + k));
+    await page.getByRole('button', { name: 'Remove Last from the piece' }).focus();
+    const beforeLast = await page.getByRole('button', { name: `Remove Dancer ${n - 1} from the piece` });
+    await beforeLast.click();
     await settle(page);
-    await page.waitForFunction(() => document.querySelectorAll('#roster-list .dancer').length === 100);
-    assert.deepEqual(await rowNames(), [...Array.from({ length: 99 }, (_, i) => `Dancer ${i + 1}`), 'Last']);
+    assert.equal((await state(page)).start.length, n - 1);
     assert.equal(await page.evaluate(() => document.activeElement.getAttribute('aria-label')), 'Remove Last from the piece', 'the focus is on the row that took its place');
     await page.getByRole('button', { name: 'Add dancer' }).click();
     await settle(page);
-    await page.waitForFunction(() => document.querySelectorAll('#roster-list .dancer').length === 101);
-    assert.deepEqual((await rowNames()).slice(98), ['Dancer 99', 'Last', 'Dancer 101']);
+    await page.locator('#roster-list').evaluate((list) => list.scrollTo(0, list.scrollHeight));
+    await page.waitForFunction((count) => [...document.querySelectorAll('#roster-list .dancer')].at(-1)?.getAttribute('aria-posinset') === String(count), n);
+    assert.deepEqual((await shownRows()).slice(-2).map(({ name }) => name), ['Last', `Dancer ${n}`]);
+
+    // Back at the top, Enter in dancer 1's name goes on dancer by dancer, past the rows there were.
+    await page.locator('#roster-list').evaluate((list) => list.scrollTo(0, 0));
+    await nameField(page, 0).click();
+    for (let k = 0; k < 70; ++k) await page.keyboard.press('Enter');
+    await page.keyboard.type('Seventy-one');
+    await page.keyboard.press('Enter');
+    await settle(page);
+    assert.equal((await state(page)).dancers[70].name, 'Seventy-one');
+    // Tab from the last control of the last row there is goes on to the next dancer's row.
+    const lastShown = (await shownRows()).at(-1);
+    await page.locator('#roster-list .dancer').last().locator('.remove').focus();
+    await page.keyboard.press('Tab');
+    assert.equal(await page.evaluate(() => document.activeElement.closest('.dancer')?.getAttribute('aria-posinset')), String(lastShown.at + 1));
+    assert.equal(await page.evaluate(() => document.activeElement.getAttribute('aria-label')), `Select Dancer ${lastShown.at + 1}`);
   }));
 
 test('sections: a colour of their own for the selected dancers, selected together from the roster', () =>

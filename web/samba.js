@@ -4,6 +4,7 @@
 //
 //   const solver = await createSolver();
 //   const { choreography } = solver.validate(text);   // throws SambaError with the core's message
+//   solver.validateText(text)                          // the same, the choreography as JSON text
 //   const result = solver.solve(choreography);         // {frames: [[[x, y], ...], ...], times?, passes, error, history}
 //   solver.solveFlat(choreography, onPass)             // typed arrays; onPass(pass, error) after each pass
 //   solver.threads                                     // threads a large solve shares (createSolver's threads)
@@ -91,12 +92,18 @@ class Solver {
   // and what solving it takes (src/core/solve_cost.h: frames, bytes, pairsBeforePasses,
   // pairsPerPass, passCap).
   validate(text) {
+    const { json, cost } = this.validateText(text);
+    return { choreography: JSON.parse(json), cost };
+  }
+
+  // validate's answer with the choreography as the core's normalized JSON text: {json, cost}.
+  validateText(text) {
     if (typeof text !== 'string') throw new SambaError('a choreography must be given as JSON text');
     if (new TextEncoder().encode(text).length > MAX_TEXT_BYTES)
       throw new SambaError(`the choreography is larger than ${MAX_TEXT_BYTES / 1024 / 1024} MiB`);
     const answer = this.module._validate(text);
     if (answer.message) throw new SambaError(answer.message);
-    return { choreography: JSON.parse(answer.json), cost: answer.cost };
+    return { json: answer.json, cost: answer.cost };
   }
 
   // The size of the module's WebAssembly memory in bytes (it grows, never shrinks). The module with

@@ -4,9 +4,10 @@
 // first pass only (at 100 dancers about half the time of the whole computation, which takes 17
 // passes there), so the paths follow an edit at once; the whole computation follows, once the first
 // answer of a finished edit is drawn (so that the two do not share the processor while the edit's
-// first drawing is made) and for a gesture once it pauses, and its answer replaces the first's. An
-// answer is drawn only when it is of the newest change drawn so far, or the full answer of the
-// change drawn.
+// first drawing is made) and for a gesture once it pauses, and its answer replaces the first's. A
+// piece just opened gets the whole computation alone: none of its paths are drawn yet, and a first
+// pass beside it would take a core from it. An answer is drawn only when it is of the newest change
+// drawn so far, or the full answer of the change drawn.
 //
 // A computation running longer than PROGRESS_AFTER_MS shows its progress (SAMBA's passes and
 // error) with a Cancel button, until both workers are idle. A failed, stopped or cancelled
@@ -50,8 +51,8 @@ export class Solving {
     const onProgress = (progress) => this.progressed(progress);
     this.first = new SolverClient((answer) => this.answered(answer, false), { onProgress });
     this.full = new SolverClient((answer) => this.answered(answer, true), { onProgress, threads: true });
-    editor.listen(({ choreography, gesture, committed }) => {
-      if (choreography && editor.choreography !== this.requested) this.request({ gesture });
+    editor.listen(({ choreography, gesture, committed, opened }) => {
+      if (choreography && editor.choreography !== this.requested) this.request({ gesture, opened });
       // A gesture's end commits the piece it last showed: compute it to the end now.
       else if (committed && this.pauseTimer !== null) this.requestFull();
     });
@@ -64,11 +65,11 @@ export class Solving {
     });
   }
 
-  request({ gesture = false } = {}) {
+  request({ gesture = false, opened = false } = {}) {
     const choreography = this.editor.choreography;
     this.requested = choreography;
     this.context = { change: ++this.change, timing: this.timings.now() };
-    if (this.fullMilliseconds <= FAST_MS) {
+    if (opened || this.fullMilliseconds <= FAST_MS) {
       this.requestFull();
       return;
     }

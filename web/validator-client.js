@@ -38,7 +38,11 @@ export class ValidatorClient {
 
   validate(text) {
     if (typeof text !== 'string') return Promise.reject(new SambaError('a choreography must be given as JSON text'));
-    return this.ask({ validate: text });
+    return this.ask({ validate: text }).then(({ json, missing, cost }) => {
+      const choreography = JSON.parse(json);
+      for (const field of missing) delete choreography[field];
+      return { choreography, cost };
+    });
   }
 
   // The spacing and speed checks of a result ({frames, times} as solveFlat gives them) of a valid

@@ -145,13 +145,15 @@ export function attachWarnings(elements, editor, stage, core, reader, floor) {
   // Checks the result drawn when it or the piece changed since the last check, in the reader's
   // worker (a crowd's checks take seconds): one check at a time, then the newest one asked for.
   // Not during a gesture (a drag): its checks would be stale before they came, and would take a
-  // processor core from the drawing and the solver all along; the piece it ends on is checked.
+  // processor core from the drawing and the solver all along; the piece it ends on is checked. Only
+  // steadied paths are checked, not SAMBA's first pass drawn before them: a crowd's checks would
+  // take a core from the steadied paths being computed.
   let checking = false;
   let answered = Promise.resolve(); // settles once the newest result drawn is checked and listed
   function check() {
     const result = stage.usableResult;
     const { choreography } = editor;
-    if (editor.history.previewing) return;
+    if (editor.history.previewing || (result && !result.full)) return;
     if (result === checked.result && choreography === checked.choreography) return;
     checked = { result, choreography };
     chosen = null;

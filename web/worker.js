@@ -9,10 +9,12 @@
 // the module's memory after the solve; liveHandles: the JS values the module holds (Embind's
 // handles), which must not grow from solve to solve (tests/web/leaks.test.mjs).
 //
-// Also receives {id, validate: text} (the text of a link or a file): answers {id, ok: true,
-// choreography, cost} (samba.js's validate, without the stage, timing and limits the text did not
-// give) or {id, ok: false, message}; reading 10,000 dancers takes seconds, which the page's own
-// thread must not spend. And {id, check: {choreography, frames, times, most}}: answers {id, ok:
+// Also receives {id, validate: text} (the text of a link or a file): answers {id, ok: true, json,
+// missing, cost} (samba.js's validateText: the choreography as the core's normalized text, the
+// fields of stage, timing and limits the text did not give, what solving it takes) or {id, ok:
+// false, message}; reading 10,000 dancers takes most of a second, which the page's own thread must
+// not spend. The page parses the text itself: a choreography sent as an object took the page's
+// thread longer to receive. And {id, check: {choreography, frames, times, most}}: answers {id, ok:
 // true, checks, totals} (see check below) or {id, ok: false, message}; checking a crowd takes as
 // long. And {id, assign: {choreography, kept}}: answers {id, ok: true, choreography, travelBefore,
 // travelAfter} (samba.js's assign) or {id, ok: false, message}.
@@ -80,12 +82,12 @@ async function solve(id, choreography) {
 async function validate(id, text) {
   try {
     const solver = await solverReady;
-    const { choreography, cost } = solver.validate(text);
+    const { json, cost } = solver.validateText(text);
     // The core's reader fills in a stage, timing and limits for a file without them; a piece opens
     // without what its file did not have, as it was written (the core fills them in again each time).
     const given = JSON.parse(text);
-    for (const field of ['stage', 'timing', 'limits']) if (!(field in given)) delete choreography[field];
-    self.postMessage({ id, ok: true, choreography, cost });
+    const missing = ['stage', 'timing', 'limits'].filter((field) => !(field in given));
+    self.postMessage({ id, ok: true, json, missing, cost });
   } catch (error) {
     self.postMessage({ id, ok: false, message: error instanceof SambaError ? error.message : `the reader failed: ${error?.message ?? error}` });
   }

@@ -5,8 +5,10 @@
 //   steadiedMs   from the file chosen to the first drawing of its steadied paths
 //   nativeMs     the native tool's solve of the same crowd on two threads (`bench crowd random N 1 2`)
 //   openLongestMs  the page's longest task from the file chosen until the page is settled and idle
-//   playDrawingsPerSecond, playLongestMs  playback from the keyboard (Space), two seconds counted
-//                from its fourth drawing, and the longest task meanwhile
+//   playDrawingsPerSecond, playLongestMs  playback from the keyboard (Space): the drawings a second
+//                that show the dancers at a new time, over two seconds from the fourth, and the
+//                longest task meanwhile; playPaintedShare: the share of them whose dancers were
+//                painted in the background (crowd-painter.js)
 //   dragLongestMs  a dancer of the end formation dragged with the mouse (20 moves), from the press
 //                to the drawn steadied result
 //   heapMB       the page's JavaScript memory after opening, its workers included
@@ -83,35 +85,26 @@ async function openCrowd(page, n, text) {
   }, n);
 }
 
-// Plays the piece from its start (Space on the stage) and counts the drawings in which the time
-// shown moved, from the fourth for two seconds.
+// Plays the piece from its start (Space on the stage) and counts, over two seconds from its fourth
+// drawing, the drawings that showed the dancers at a new time (a crowd's figure painted in the
+// background is of the time it was painted for, which a drawing may repeat).
 async function play(page) {
   await page.locator('#stage').focus();
   const began = await now(page);
   await page.keyboard.press('Space');
-  const counted = await page.evaluate(
-    () =>
-      new Promise((resolve) => {
-        let last = window.sambaApp.selection().time;
-        let [drawings, warmup, from] = [0, 3, null];
-        const step = (t) => {
-          const { time, playing } = window.sambaApp.selection();
-          if (time !== last) {
-            if (warmup > 0) --warmup;
-            else if (from === null) from = t;
-            else ++drawings;
-          }
-          last = time;
-          if (!playing || (from !== null && t - from >= 2000)) resolve({ drawings, seconds: from === null ? 0 : (t - from) / 1000 });
-          else requestAnimationFrame(step);
-        };
-        requestAnimationFrame(step);
-      }),
-  );
+  await page.waitForFunction(() => !window.sambaApp.selection().playing || window.sambaApp.stats().drawings.filter(({ figure }) => figure).length > 3);
+  const from = await now(page);
+  await page.waitForTimeout(2000);
+  const counted = await page.evaluate((since) => {
+    const drawings = window.sambaApp.stats().drawings.filter(({ at, figure }) => at >= since && figure);
+    const moved = drawings.filter(({ figure }, k) => k > 0 && figure.time !== drawings[k - 1].figure.time);
+    const seconds = drawings.length > 1 ? (drawings.at(-1).at - drawings[0].at) / 1000 : 0;
+    return { moved: moved.length, seconds, painted: drawings.filter(({ figure }) => figure.painted).length, drawings: drawings.length };
+  }, from);
   const longest = await longestSince(page, began);
   await page.keyboard.press('Space');
   await settle(page);
-  return { perSecond: counted.seconds > 0 ? counted.drawings / counted.seconds : null, longest };
+  return { perSecond: counted.seconds > 0 ? counted.moved / counted.seconds : null, painted: counted.drawings > 0 ? counted.painted / counted.drawings : null, longest };
 }
 
 // Drags the end place of the dancer farthest left outward in 20 mouse moves, 30 ms apart.
@@ -167,6 +160,7 @@ try {
           nativeMs: round(native.msThreads2),
           openLongestMs: round(openLongest),
           playDrawingsPerSecond: round(played.perSecond, 1),
+          playPaintedShare: round(played.painted, 2),
           playLongestMs: round(played.longest),
           dragLongestMs: round(dragged.longest),
           heapMB: heapBytes === null ? null : round(heapBytes / 2 ** 20, 1),

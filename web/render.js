@@ -6,7 +6,9 @@
 // The formation being edited is drawn strong, with its links and the dancers' names beside the
 // marks (names that would cover a mark or a name already drawn are left out); the other formations
 // faint.
-import { CROWD_DANCERS, positionsAt, sampleTrajectories } from './curves.js';
+import { channels, colorPixel, crowdColors, crowdLinks, writeCrowdFigure } from './crowd-figure.js';
+import { PAINTED_DANCERS } from './crowd-painter.js';
+import { CROWD_DANCERS, positionsAt, positionsOf, sampleTrajectories } from './curves.js';
 import { dancerColor, dancerLabel } from './dancers.js';
 import { PIN_RADIUS, markRadius } from './hit-test.js';
 import { LabelPlacer } from './labels.js';
@@ -16,9 +18,9 @@ import { STAGE, formationsInOrder, placesOf } from './state.js';
 const DOTS_PER_TRAJECTORY = 5; // evenly spaced times, as the paper's figure 4 shows
 const DOT_SPACING = 9; // CSS pixels: time dots closer than this on average would merge, fewer are drawn
 // Above CROWD_DANCERS (curves.js) the piece is a crowd: its marks are unlabelled squares and its paths
-// one-pixel lines, written straight into pixels (pixels.js; a canvas path per mark or of all the
-// paths costs more than a frame at thousands), the ends and key formations' marks larger than the
-// start's; names are still drawn beside them; no links are drawn at the time dots.
+// and links one-pixel lines, written straight into pixels (pixels.js; a canvas path per mark or of
+// all the paths costs more than a frame at thousands), the ends and key formations' marks larger
+// than the start's; names are still drawn beside them; no links are drawn at the time dots.
 const FAINT = 0.5; // the opacity of formations other than the one being edited
 const NAME_FONT = '12px system-ui, sans-serif';
 const NAME_HEIGHT = 14;
@@ -52,9 +54,6 @@ function shortName(name) {
   return characters.length > NAME_MAX_CHARACTERS ? characters.slice(0, NAME_MAX_CHARACTERS - 1).join('') + '…' : name;
 }
 
-// The red, green and blue (0..255) of a #rgb, #rgba, #rrggbb or #rrggbbaa colour.
-const channels = (hex) => (hex.length <= 5 ? [...hex.slice(1, 4)].map((d) => parseInt(d + d, 16)) : [1, 3, 5].map((k) => parseInt(hex.slice(k, k + 2), 16)));
-
 // A dancer's colour 85% of the way from the stage's: how its path is drawn; as CSS and as a pixel.
 const pathColors = new Map();
 function pathColor(color, { pixel = false } = {}) {
@@ -66,12 +65,18 @@ function pathColor(color, { pixel = false } = {}) {
   return pathColors.get(color)[pixel ? 'pixel' : 'css'];
 }
 
-const markPixels = new Map();
-function markPixel(color) {
-  if (!markPixels.has(color)) markPixels.set(color, rgba(...channels(color)));
-  return markPixels.get(color);
-}
 const DOT_PIXEL = rgba(0x33, 0x33, 0x33);
+const FIGURE_LINKS = '#6f6f6f'; // the links of the dancers at the time shown
+
+// Half the side of a crowd's square mark of `kind` in device pixels, r half the mark radius.
+const crowdMarkHalf = (kind, r, ratio) => Math.max(1, Math.round((kind === 'start' ? r / 2 : r) * ratio));
+
+// The dancers with a name, made once per list of dancers.
+const namedIndices = new WeakMap();
+function namedDancers(choreography) {
+  if (!namedIndices.has(choreography.dancers)) namedIndices.set(choreography.dancers, choreography.dancers.flatMap(({ name }, i) => (name ? [i] : [])));
+  return namedIndices.get(choreography.dancers);
+}
 
 export class StageView {
   constructor(canvas, view) {
@@ -91,6 +96,8 @@ export class StageView {
     this.pixels = new PixelLayer(document.createElement('canvas')); // a crowd's marks and paths
     this.nameWidths = new Map();
     this.figure = []; // the dancers' canvas points at the time shown, rewritten by each drawing
+    this.figureShown = null; // the last drawing's dancers between formations: {time, painted}, or null
+    this.painter = null; // what paints a large crowd's figure in the background (crowd-painter.js), if any
     this.drawnNames = []; // [{dancer, text, rect}] of the last drawing, for tests and measurements
     // What is drawn under everything (stage-units.js sets both): paintFloor(context, view) draws it,
     // `floor` is what it shows (a new value redraws it). Without, the plain stage rectangle.
@@ -154,12 +161,21 @@ export class StageView {
       if (p.dancer < n) this.drawPin(choreography, p, k === pin);
     });
     let named = []; // every dancer's canvas point, where its name goes
+    this.figureShown = null;
     if (formation !== null) {
       named = this.drawFormation(choreography, formation, { strong: true, selected });
     } else if (usable) {
-      named = this.pointsAt(result, time, this.figure);
-      this.drawLinks(choreography, (i) => named[i], '#6f6f6f', 2);
-      this.drawMarks(choreography, 'figure', named, selected);
+      // A large crowd's figure painted in the background (crowd-painter.js) is of the time it was
+      // painted for, a drawing behind at most: its names and rings are drawn at that time too.
+      const painted = n >= PAINTED_DANCERS ? this.paintedFigure(choreography, result, time) : null;
+      if (painted) {
+        named = this.pointsAt(result, painted.time, this.figure, [...namedDancers(choreography), ...selected]);
+        this.drawPainted(painted, named, selected);
+      } else {
+        named = this.pointsAt(result, time, this.figure);
+        this.drawMarks(choreography, 'figure', named, selected, FIGURE_LINKS);
+      }
+      this.figureShown = { time: painted?.time ?? time, painted: painted !== null };
     }
     this.drawNames(choreography, named);
     if (box) {
@@ -199,19 +215,22 @@ export class StageView {
   }
 
   // Every dancer's canvas point at `time`: [[x, y], ...], written into the points of `into` (the
-  // drawings of playback reuse one list: thousands of points a drawing made no garbage).
-  pointsAt(result, time, into = []) {
+  // drawings of playback reuse one list: thousands of points a drawing made no garbage); or only
+  // those of the dancers listed in `only`, the others left as they were.
+  pointsAt(result, time, into = [], only = null) {
     const { n } = result;
     if (this.positions?.length !== 2 * n) this.positions = new Float64Array(2 * n);
-    const flat = positionsAt(result.frames, n, time, result.times, this.positions);
+    const flat = only ? positionsOf(result.frames, n, time, result.times, only, this.positions) : positionsAt(result.frames, n, time, result.times, this.positions);
     const { scale } = this.view;
     const [ox, oy] = this.view.offset;
     into.length = n;
-    for (let i = 0; i < n; ++i) {
+    const place = (i) => {
       const point = (into[i] ??= [0, 0]);
       point[0] = ox + flat[2 * i] * scale;
       point[1] = oy + flat[2 * i + 1] * scale;
-    }
+    };
+    if (only) only.forEach(place);
+    else for (let i = 0; i < n; ++i) place(i);
     return into;
   }
 
@@ -297,9 +316,9 @@ export class StageView {
     this.drawPixels();
   }
 
-  // The pixel layer put and drawn over what the context holds.
-  drawPixels() {
-    const written = this.pixels.put();
+  // The pixel layer put (unless the rectangle `written` is put already) and drawn over what the
+  // context holds.
+  drawPixels(written = this.pixels.put()) {
     if (!written) return;
     const { x, y, width, height } = written;
     const g = this.context;
@@ -316,27 +335,44 @@ export class StageView {
     const places = placesOf(choreography, formation).map((place) => this.view.toCanvas(place));
     const kind = formation === 'start' || formation === 'end' ? formation : 'key';
     g.globalAlpha = strong ? 1 : FAINT;
-    if (strong) this.drawLinks(choreography, (i) => places[i], '#555', 2);
-    this.drawMarks(choreography, kind, places, strong ? selected : new Set());
+    this.drawMarks(choreography, kind, places, strong ? selected : new Set(), strong ? '#555' : null);
     g.globalAlpha = 1;
     return places;
   }
 
-  // Every dancer's mark of `kind` at its canvas point: each with its label, or for a crowd in one
-  // path per colour without labels (the selected ones ringed).
-  drawMarks(choreography, kind, points, selected) {
+  // Every dancer's mark of `kind` at its canvas point, over the links between them in linkColor
+  // (none when null): each with its label, or for a crowd as squares without labels over one-pixel
+  // links, written into pixels (the selected ones ringed). Links two pixels wide between thousands of
+  // dancers took a software renderer up to a second a drawing.
+  drawMarks(choreography, kind, points, selected, linkColor = null) {
     if (points.length <= CROWD_DANCERS) {
+      if (linkColor) this.drawLinks(choreography, (i) => points[i], linkColor, 2);
       points.forEach((point, i) => this.drawMark(choreography, kind, point, i, selected.has(i)));
       return;
     }
-    const g = this.context;
     const r = markRadius(this.view.scale) / 2;
     const { ratio, pixels } = this;
-    const half = Math.max(1, Math.round((kind === 'start' ? r / 2 : r) * ratio));
+    if (this.devicePoints?.length !== 2 * points.length) this.devicePoints = new Float64Array(2 * points.length);
+    points.forEach(([x, y], i) => {
+      this.devicePoints[2 * i] = x * ratio;
+      this.devicePoints[2 * i + 1] = y * ratio;
+    });
     pixels.clear();
-    points.forEach(([x, y], i) => pixels.square(x * ratio, y * ratio, half, markPixel(dancerColor(choreography, i))));
+    writeCrowdFigure(pixels, {
+      points: this.devicePoints,
+      colors: crowdColors(choreography),
+      links: crowdLinks(choreography),
+      linkColor: linkColor === null ? null : colorPixel(linkColor),
+      half: crowdMarkHalf(kind, r, ratio),
+    });
     this.drawPixels();
+    this.drawRings(points, selected, r);
+  }
+
+  // Rings about a crowd's selected marks (r: half the mark radius).
+  drawRings(points, selected, r) {
     if (selected.size === 0) return;
+    const g = this.context;
     g.strokeStyle = INK;
     g.lineWidth = 2;
     g.beginPath();
@@ -346,6 +382,34 @@ export class StageView {
       g.arc(x, y, r + 3, 0, 2 * Math.PI);
     }
     g.stroke();
+  }
+
+  // The figure of a large crowd at `time` from the painter, or null when it has none that fits (it
+  // is then drawn here).
+  paintedFigure(choreography, result, time) {
+    if (!this.painter) return null;
+    const { scale, offset } = this.view;
+    const { ratio } = this;
+    return this.painter.figure({
+      result,
+      choreography,
+      time,
+      scale,
+      offset: [...offset],
+      width: this.canvas.width,
+      height: this.canvas.height,
+      ratio,
+      half: crowdMarkHalf('figure', markRadius(scale) / 2, ratio),
+      linkColor: colorPixel(FIGURE_LINKS),
+    });
+  }
+
+  // A picture of the painter drawn over what the canvas holds, as the page's own pixels are, and the
+  // rings.
+  drawPainted({ image, rect }, points, selected) {
+    this.pixels.putImage(image, rect);
+    this.drawPixels(rect);
+    this.drawRings(points, selected, markRadius(this.view.scale) / 2);
   }
 
   // A mark of `kind` ('start', 'end', 'key' or 'figure') at a canvas point, with the dancer's label.

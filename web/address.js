@@ -12,7 +12,38 @@
 // (Chromium, seven calls each, on a busy 2-core machine): a pause after each edit of a drag. Every
 // example but the drone show has a link under 600 characters.
 import { whenIdle } from './page-writes.js';
-import { encodeFragment } from './share.js';
+import { SambaError } from './samba.js';
+
+// The fragments of pieces made in a worker of their own (link-worker.js).
+class LinkEncoder {
+  constructor() {
+    this.worker = new Worker(new URL('./link-worker.js', import.meta.url), { type: 'module' });
+    this.pending = new Map(); // id: {resolve, reject}
+    this.nextId = 1;
+    this.worker.onmessage = ({ data: { id, fragment, message } }) => {
+      const request = this.pending.get(id);
+      this.pending.delete(id);
+      if (message === undefined) request.resolve(fragment);
+      else request.reject(new SambaError(`the link could not be compressed (${message})`));
+    };
+    this.worker.onerror = (event) => {
+      event.preventDefault?.();
+      const failed = [...this.pending.values()];
+      this.pending.clear();
+      failed.forEach(({ reject }) => reject(new SambaError(`the link's worker stopped with an error (${event.message || 'no message'})`)));
+    };
+  }
+
+  // The fragment of the choreography's link (share.js encodeFragment's).
+  encode(choreography) {
+    const id = this.nextId++;
+    const text = JSON.stringify(choreography);
+    return new Promise((resolve, reject) => {
+      this.pending.set(id, { resolve, reject });
+      this.worker.postMessage({ id, text });
+    });
+  }
+}
 
 const IDLE_WAIT_MS = 300;
 export const LONG_LINK_CHARS = 4096;
@@ -54,6 +85,7 @@ function show(fragment) {
 // each link written, for the piece it holds (the library keeps it, pieces.js).
 export function attachAddress(editor, { openFragment, describe, drawn, written }) {
   let writes = Promise.resolve();
+  const links = new LinkEncoder();
 
   // Writes are chained, so an older, slower encoding never overwrites a newer one. They wait until
   // the edit is drawn and the page is idle (at most IDLE_WAIT_MS more): replacing the address of a
@@ -65,7 +97,7 @@ export function attachAddress(editor, { openFragment, describe, drawn, written }
       .then(drawn)
       .then(() => whenIdle(IDLE_WAIT_MS))
       .then(async () => {
-        const fragment = await encodeFragment(choreography);
+        const fragment = await links.encode(choreography);
         written(choreography, fragment);
         if (fragment.length > LONG_LINK_CHARS && keep(fragment)) {
           show(IN_THIS_TAB);
@@ -92,7 +124,7 @@ export function attachAddress(editor, { openFragment, describe, drawn, written }
     share() {
       const choreography = editor.choreography;
       const link = writes.then(async () => {
-        show(await encodeFragment(choreography));
+        show(await links.encode(choreography));
         forget();
         return location.href;
       });

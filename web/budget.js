@@ -19,13 +19,16 @@ const POINT_BYTES = 16;
 const mebibytes = (bytes) => `${Math.ceil(bytes / (1024 * 1024)).toLocaleString('en')} MiB`;
 
 // cost: {frames, bytes, pairsBeforePasses, pairsPerPass, passCap}; n: the piece's dancers. Returns
-// {verdict: 'fits' | 'confirm' | 'refuse', bytes, seconds, reason}.
+// {verdict: 'fits' | 'confirm' | 'refuse', bytes, seconds, reason}; reason is written only for a
+// piece refused or to confirm: the first number written in the user's way takes the page's thread
+// tens of milliseconds (the browser loads its rules of numbers), which opening a piece that fits
+// need not spend.
 export function judgeCost(cost, n) {
   // The module hands the frames over as one flat copy, and the worker's answer is one more.
   const bytes = cost.bytes + 2 * cost.frames * n * POINT_BYTES;
   const seconds = (cost.pairsBeforePasses + Math.min(cost.passCap, TYPICAL_PASSES) * cost.pairsPerPass) * SECONDS_PER_PAIR;
-  const needs = `solving it takes about ${mebibytes(bytes)} of memory and ${seconds < 1 ? 'under a second' : `${Math.round(seconds).toLocaleString('en')} s`}`;
-  if (bytes > MAX_MODULE_BYTES) return { verdict: 'refuse', bytes, seconds, reason: `${needs}, more memory than the solver can have (${mebibytes(MAX_MODULE_BYTES)})` };
-  if (bytes > MEMORY_BUDGET_BYTES || seconds > TIME_BUDGET_SECONDS) return { verdict: 'confirm', bytes, seconds, reason: needs };
-  return { verdict: 'fits', bytes, seconds, reason: needs };
+  const needs = () => `solving it takes about ${mebibytes(bytes)} of memory and ${seconds < 1 ? 'under a second' : `${Math.round(seconds).toLocaleString('en')} s`}`;
+  if (bytes > MAX_MODULE_BYTES) return { verdict: 'refuse', bytes, seconds, reason: `${needs()}, more memory than the solver can have (${mebibytes(MAX_MODULE_BYTES)})` };
+  if (bytes > MEMORY_BUDGET_BYTES || seconds > TIME_BUDGET_SECONDS) return { verdict: 'confirm', bytes, seconds, reason: needs() };
+  return { verdict: 'fits', bytes, seconds, reason: '' };
 }

@@ -28,8 +28,13 @@ function fromBase64Url(text) {
   return Uint8Array.from(binary, (character) => character.charCodeAt(0));
 }
 
-export async function encodeFragment(choreography) {
-  const bytes = new TextEncoder().encode(JSON.stringify(choreography));
+export function encodeFragment(choreography) {
+  return encodeText(JSON.stringify(choreography));
+}
+
+// The fragment of a choreography's JSON text (encodeFragment's, from the text).
+export async function encodeText(text) {
+  const bytes = new TextEncoder().encode(text);
   const stream = new Blob([bytes]).stream().pipeThrough(new CompressionStream('deflate-raw'));
   const compressed = new Uint8Array(await new Response(stream).arrayBuffer());
   return PREFIX + toBase64Url(compressed);

@@ -96,14 +96,6 @@ Choreography readChoreography(const json& j, const std::vector<std::string>& fie
   return c;
 }
 
-ordered_json pointJson(const Point& p) { return ordered_json::array({p.x(), p.y()}); }
-
-ordered_json formationJson(const Formation& formation) {
-  ordered_json points = ordered_json::array();
-  for (const Point& p : formation) points.push_back(pointJson(p));
-  return points;
-}
-
 const char* motionName(Motion motion) {
   switch (motion) {
     case Motion::Linear: return "linear";
@@ -136,60 +128,115 @@ const char* audienceName(Audience audience) {
   return "bottom";
 }
 
-ordered_json choreographyJson(const Choreography& c) {
-  ordered_json j;
-  j["format"] = "samba";
-  j["version"] = 1;
-  j["title"] = c.title;
-  j["start"] = formationJson(c.start);
-  j["end"] = formationJson(c.end);
-  ordered_json dancers = ordered_json::array();
-  for (size_t i = 0; i < c.start.size(); ++i) {
-    const Dancer dancer = i < c.dancers.size() ? c.dancers[i] : Dancer{};
-    ordered_json entry = {{"name", dancer.name}, {"color", dancer.color}};
-    if (dancer.straight) entry["straight"] = true;
-    dancers.push_back(entry);
-  }
-  j["dancers"] = dancers;
-  ordered_json links = ordered_json::array();
-  for (const auto& link : c.links) links.push_back({link[0], link[1]});
-  j["links"] = links;
-  ordered_json pins = ordered_json::array();
-  for (const Pin& pin : c.pins)
-    pins.push_back({{"dancer", pin.dancer}, {"t", pin.t}, {"at", pointJson(pin.at)}});
-  j["pins"] = pins;
-  ordered_json formations = ordered_json::array();
-  for (const KeyFormation& formation : c.formations)
-    formations.push_back({{"t", formation.t}, {"at", formationJson(formation.at)}});
-  j["formations"] = formations;
-  const Settings& s = c.settings;
-  j["settings"] = {{"motion", motionName(s.motion)},
-                   {"frames", s.frames},
-                   {"radius", s.radius},
-                   {"solver", s.solver == Solver::Paper ? "paper" : "steady"},
-                   {"spread", s.spread},
-                   {"schedule", s.schedule == Schedule::Fixed ? "fixed" : "halving"},
-                   {"step", s.step},
-                   {"maxPasses", s.maxPasses},
-                   {"tolerance", s.tolerance}};
-  const Stage& stage = c.stage;
-  j["stage"] = {{"width", stage.width},
-                {"depth", stage.depth},
-                {"unit", stage.unit == Unit::Foot ? "ft" : "m"},
-                {"audience", audienceName(stage.audience)},
-                {"scale", stage.scale},
-                {"corner", pointJson(stage.corner)},
-                {"hashes", hashesName(stage.hashes)}};
-  const Timing& timing = c.timing;
-  j["timing"] = {{"tempo", timing.tempo}, {"counts", timing.counts}, {"offset", timing.offset},
-                 {"audio", timing.audio}};
-  j["limits"] = {{"spacing", c.limits.spacing}, {"speed", c.limits.speed}};
-  return j;
-}
+ordered_json pointJson(const Point& p) { return ordered_json::array({p.x(), p.y()}); }
 
-// Names and colours are user text; invalid UTF-8 in them is replaced rather than thrown on.
+// Compact text; invalid UTF-8 would be replaced rather than thrown on.
 std::string dump(const ordered_json& j) {
   return j.dump(-1, ' ', false, ordered_json::error_handler_t::replace);
+}
+
+// JSON text written straight into a string, as dump writes it (compact, invalid UTF-8 in names
+// replaced), with one serializer for the whole text: building a JSON value of every point and
+// dumping it took most of writing 10,000 dancers (nlohmann's serializer, its own class, is what
+// dump uses; each dump makes one, with a buffer of its own).
+class JsonText {
+ public:
+  explicit JsonText(std::string& out)
+      : out_(out), serializer_(nlohmann::detail::output_adapter<char>(out), ' ', ordered_json::error_handler_t::replace) {}
+
+  void raw(const char* text) { out_ += text; }
+  void value(const ordered_json& j) { serializer_.dump(j, false, false, 0); }
+
+  void point(const Point& p) {
+    raw("[");
+    value(p.x());
+    raw(",");
+    value(p.y());
+    raw("]");
+  }
+
+  void formation(const Formation& formation) {
+    raw("[");
+    for (size_t i = 0; i < formation.size(); ++i) {
+      if (i > 0) raw(",");
+      point(formation[i]);
+    }
+    raw("]");
+  }
+
+ private:
+  std::string& out_;
+  nlohmann::detail::serializer<ordered_json> serializer_;
+};
+
+// A choreography's fields as writeChoreography writes them, without the closing brace.
+void writeFields(JsonText& out, const Choreography& c) {
+  out.raw("{\"format\":\"samba\",\"version\":1,\"title\":");
+  out.value(c.title);
+  out.raw(",\"start\":");
+  out.formation(c.start);
+  out.raw(",\"end\":");
+  out.formation(c.end);
+  out.raw(",\"dancers\":[");
+  for (size_t i = 0; i < c.start.size(); ++i) {
+    const Dancer dancer = i < c.dancers.size() ? c.dancers[i] : Dancer{};
+    out.raw(i > 0 ? ",{\"name\":" : "{\"name\":");
+    out.value(dancer.name);
+    out.raw(",\"color\":");
+    out.value(dancer.color);
+    out.raw(dancer.straight ? ",\"straight\":true}" : "}");
+  }
+  out.raw("],\"links\":[");
+  for (size_t k = 0; k < c.links.size(); ++k) {
+    out.raw(k > 0 ? ",[" : "[");
+    out.value(c.links[k][0]);
+    out.raw(",");
+    out.value(c.links[k][1]);
+    out.raw("]");
+  }
+  out.raw("],\"pins\":[");
+  for (size_t k = 0; k < c.pins.size(); ++k) {
+    out.raw(k > 0 ? ",{\"dancer\":" : "{\"dancer\":");
+    out.value(c.pins[k].dancer);
+    out.raw(",\"t\":");
+    out.value(c.pins[k].t);
+    out.raw(",\"at\":");
+    out.point(c.pins[k].at);
+    out.raw("}");
+  }
+  out.raw("],\"formations\":[");
+  for (size_t k = 0; k < c.formations.size(); ++k) {
+    out.raw(k > 0 ? ",{\"t\":" : "{\"t\":");
+    out.value(c.formations[k].t);
+    out.raw(",\"at\":");
+    out.formation(c.formations[k].at);
+    out.raw("}");
+  }
+  const Settings& s = c.settings;
+  out.raw("],\"settings\":");
+  out.value({{"motion", motionName(s.motion)},
+             {"frames", s.frames},
+             {"radius", s.radius},
+             {"solver", s.solver == Solver::Paper ? "paper" : "steady"},
+             {"spread", s.spread},
+             {"schedule", s.schedule == Schedule::Fixed ? "fixed" : "halving"},
+             {"step", s.step},
+             {"maxPasses", s.maxPasses},
+             {"tolerance", s.tolerance}});
+  const Stage& stage = c.stage;
+  out.raw(",\"stage\":");
+  out.value({{"width", stage.width},
+             {"depth", stage.depth},
+             {"unit", stage.unit == Unit::Foot ? "ft" : "m"},
+             {"audience", audienceName(stage.audience)},
+             {"scale", stage.scale},
+             {"corner", pointJson(stage.corner)},
+             {"hashes", hashesName(stage.hashes)}});
+  const Timing& timing = c.timing;
+  out.raw(",\"timing\":");
+  out.value({{"tempo", timing.tempo}, {"counts", timing.counts}, {"offset", timing.offset}, {"audio", timing.audio}});
+  out.raw(",\"limits\":");
+  out.value({{"spacing", c.limits.spacing}, {"speed", c.limits.speed}});
 }
 
 ordered_json speedJson(const Timing& timing, const SpeedWarning& w) {
@@ -249,19 +296,32 @@ ParsedFrames parseFrames(const std::string& text) {
 }
 
 std::string writeChoreography(const Choreography& choreography) {
-  return dump(choreographyJson(choreography));
+  std::string text;
+  JsonText out(text);
+  writeFields(out, choreography);
+  out.raw("}");
+  return text;
 }
 
 std::string writeResult(const Choreography& choreography, const Result& result) {
-  ordered_json j = choreographyJson(choreography);
-  ordered_json frames = ordered_json::array();
-  for (const Formation& frame : result.frames) frames.push_back(formationJson(frame));
-  j["frames"] = frames;
-  j["times"] = result.times;
-  j["passes"] = result.passes;
-  j["error"] = result.error;
-  j["history"] = result.history;
-  return dump(j);
+  std::string text;
+  JsonText out(text);
+  writeFields(out, choreography);
+  out.raw(",\"frames\":[");
+  for (size_t k = 0; k < result.frames.size(); ++k) {
+    if (k > 0) out.raw(",");
+    out.formation(result.frames[k]);
+  }
+  out.raw("],\"times\":");
+  out.value(result.times);
+  out.raw(",\"passes\":");
+  out.value(result.passes);
+  out.raw(",\"error\":");
+  out.value(result.error);
+  out.raw(",\"history\":");
+  out.value(result.history);
+  out.raw("}");
+  return text;
 }
 
 std::string writeChecks(const Choreography& c, const DanceChecks& checks) {

@@ -3,6 +3,7 @@
 // dancers (`samba-choreo bench crowd random N 1 --write`, opened with the Open button's file input):
 //   placesMs     from the file chosen (its change event) to the first drawing of the crowd's places
 //   steadiedMs   from the file chosen to the first drawing of its steadied paths
+//   solveMs      the solve in the page's solver worker (the core's reading of the text included)
 //   nativeMs     the native tool's solve of the same crowd on two threads (`bench crowd random N 1 2`)
 //   openLongestMs  the page's longest task from the file chosen until the page is settled and idle
 //   playDrawingsPerSecond, playLongestMs  playback from the keyboard (Space): the drawings a second
@@ -81,7 +82,8 @@ async function openCrowd(page, n, text) {
     const drawings = window.sambaApp.stats().drawings.filter(({ at, dancers: count }) => at >= chosen && count === dancers);
     const places = drawings[0]?.at ?? null;
     const steadied = drawings.find(({ paths }) => paths === 'steadied')?.at ?? null;
-    return { chosen, placesMs: places === null ? null : places - chosen, steadiedMs: steadied === null ? null : steadied - chosen };
+    const { solveMilliseconds } = window.sambaApp.stats();
+    return { chosen, placesMs: places === null ? null : places - chosen, steadiedMs: steadied === null ? null : steadied - chosen, solveMs: solveMilliseconds };
   }, n);
 }
 
@@ -157,6 +159,7 @@ try {
           run,
           placesMs: round(opened.placesMs),
           steadiedMs: round(opened.steadiedMs),
+          solveMs: round(opened.solveMs),
           nativeMs: round(native.msThreads2),
           openLongestMs: round(openLongest),
           playDrawingsPerSecond: round(played.perSecond, 1),
@@ -180,7 +183,7 @@ try {
   await session.close();
 }
 console.log(`\nMedians of ${RUNS} runs:\n`);
-console.log('| dancers | places ms | steadied ms | native solve ms | longest task opening ms | playback drawings/s | longest task playing ms | longest task dragging ms | page memory MB | solver memory MB |');
-console.log('| ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |');
+console.log('| dancers | places ms | steadied ms | solve in the page ms | native solve ms | longest task opening ms | playback drawings/s | longest task playing ms | longest task dragging ms | page memory MB | solver memory MB |');
+console.log('| ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |');
 for (const r of rows)
-  console.log(`| ${r.dancers} | ${r.placesMs} | ${r.steadiedMs} | ${r.nativeMs} | ${r.openLongestMs} | ${r.playDrawingsPerSecond} | ${r.playLongestMs} | ${r.dragLongestMs} | ${r.heapMB} | ${r.solverMB} |`);
+  console.log(`| ${r.dancers} | ${r.placesMs} | ${r.steadiedMs} | ${r.solveMs} | ${r.nativeMs} | ${r.openLongestMs} | ${r.playDrawingsPerSecond} | ${r.playLongestMs} | ${r.dragLongestMs} | ${r.heapMB} | ${r.solverMB} |`);

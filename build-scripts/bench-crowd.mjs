@@ -2,7 +2,8 @@
 // cross-origin isolated page (build-scripts/serve.mjs). For random crowds of 1,000, 5,000 and 10,000
 // dancers (`samba-choreo bench crowd random N 1 --write`, opened with the Open button's file input):
 //   placesMs     from the file chosen (its change event) to the first drawing of the crowd's places
-//   steadiedMs   from the file chosen to the first drawing of its steadied paths
+//   steadiedMs   from the file chosen to the first drawing of its steadied paths; progressMs: to
+//                the progress line and its Cancel button shown meanwhile (null: never shown)
 //   solveMs      the solve in the page's solver worker (the core's reading of the text included)
 //   nativeMs     the native tool's solve of the same crowd on two threads (`bench crowd random N 1 2`)
 //   openLongestMs  the page's longest task from the file chosen until the page is settled and idle
@@ -18,6 +19,8 @@
 // a Markdown table of the medians. Long tasks: PerformanceObserver 'longtask' (over 50 ms).
 //
 //   node build-scripts/bench-crowd.mjs [SIZES...]     (default 1000 5000 10000; RUNS=5 for five runs)
+//   PAINTER=off node build-scripts/bench-crowd.mjs     the page draws every crowd's dancers itself
+//                                                      (the painter's worker made to fail at once)
 // Needs the native build (build/native/samba-choreo) and build-scripts/build-wasm.sh first.
 import { execFileSync } from 'node:child_process';
 import { fileURLToPath } from 'node:url';
@@ -29,6 +32,7 @@ const tool = `${root}build/native/samba-choreo`;
 const sizes = process.argv.length > 2 ? process.argv.slice(2).map(Number) : [1000, 5000, 10000];
 const RUNS = Number(process.env.RUNS ?? 3);
 const SEED = 1;
+const PAINTER = process.env.PAINTER !== 'off';
 // The browser's own flag: measureUserAgentSpecificMemory answers at once instead of at the next
 // collection of the garbage (up to 20 s later).
 const MEMORY_FLAG = '--enable-blink-features=ForceEagerMeasureMemory';
@@ -72,7 +76,12 @@ const quiet = (page, quietMs = 1000, mostMs = 20000) =>
 async function openCrowd(page, n, text) {
   await page.evaluate(() => {
     window.benchChosenAt = null;
+    window.benchProgressAt = null;
     document.getElementById('open-file').addEventListener('change', () => (window.benchChosenAt = performance.now()), { capture: true, once: true });
+    const progress = document.getElementById('progress');
+    new MutationObserver(() => {
+      if (!progress.hidden && window.benchChosenAt !== null) window.benchProgressAt ??= performance.now();
+    }).observe(progress, { attributes: true, attributeFilter: ['hidden'] });
   });
   await page.setInputFiles('#open-file', { name: `random-${n}.json`, mimeType: 'application/json', buffer: Buffer.from(text) });
   await page.waitForFunction((name) => document.getElementById('status').textContent.includes(name), `random-${n}.json`, { timeout: 300000 });
@@ -83,7 +92,8 @@ async function openCrowd(page, n, text) {
     const places = drawings[0]?.at ?? null;
     const steadied = drawings.find(({ paths }) => paths === 'steadied')?.at ?? null;
     const { solveMilliseconds } = window.sambaApp.stats();
-    return { chosen, placesMs: places === null ? null : places - chosen, steadiedMs: steadied === null ? null : steadied - chosen, solveMs: solveMilliseconds };
+    const progress = window.benchProgressAt;
+    return { chosen, placesMs: places === null ? null : places - chosen, steadiedMs: steadied === null ? null : steadied - chosen, progressMs: progress === null ? null : progress - chosen, solveMs: solveMilliseconds };
   }, n);
 }
 
@@ -147,6 +157,7 @@ try {
     for (let run = 1; run <= RUNS; ++run) {
       const { page, context } = await openApp(session);
       try {
+        if (!PAINTER) await page.evaluate(() => window.sambaApp.forceCrowdPainterFault());
         await recordLongTasks(page);
         const opened = await openCrowd(page, n, text);
         await quiet(page);
@@ -159,6 +170,7 @@ try {
           run,
           placesMs: round(opened.placesMs),
           steadiedMs: round(opened.steadiedMs),
+          progressMs: round(opened.progressMs),
           solveMs: round(opened.solveMs),
           nativeMs: round(native.msThreads2),
           openLongestMs: round(openLongest),

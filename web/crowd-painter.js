@@ -117,7 +117,7 @@ export class CrowdPainter {
 
   // For the tests: the worker fails as a real one can.
   forceFault() {
-    this.worker?.postMessage({ fault: 'throw' });
+    if (this.start()) this.worker.postMessage({ fault: 'throw' });
   }
 }
 

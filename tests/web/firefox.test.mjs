@@ -1,12 +1,14 @@
 // A second engine: Debian's Firefox ESR, driven by puppeteer-core over WebDriver BiDi, opens the
 // page, computes the default example and an edit made with the keyboard (arrow keys, so that both
 // engines make the very same piece whatever their layout), and its frames match Chromium's bit for
-// bit; a link written in one engine opens the same piece in the other.
+// bit; a link written in one engine opens the same piece in the other; a large crowd's dancers are
+// painted in the background there too.
 import assert from 'node:assert/strict';
 import { after, before, test } from 'node:test';
 
 import puppeteer from 'puppeteer-core';
 
+import { encodeFragment } from '../../web/share.js';
 import { launch } from './harness.mjs';
 
 let session;
@@ -184,6 +186,64 @@ test('in Firefox a titled piece survives a damaged link and a reload', async () 
     await settled(page);
     assert.equal(await page.evaluate(() => JSON.stringify(window.sambaApp.state())), piece);
     assert.equal(await page.$eval('#title', (input) => input.value), 'Winter show');
+  } finally {
+    await context.close();
+  }
+});
+
+// A crowd of 2500 dancers (over crowd-painter.js's PAINTED_DANCERS), opened from a link: Firefox
+// paints its dancers between formations in the worker, with the picture its page draws itself once
+// the worker fails, and shows only the roster's rows in view.
+test('in Firefox a large crowd is painted in the background as the page draws it, and the roster shows the rows in view', { timeout: 120000 }, async () => {
+  const start = [];
+  const end = [];
+  for (let i = 0; i < 2500; ++i) {
+    const [x, y] = [50 * (i % 50), 50 * Math.floor(i / 50)];
+    start.push([x, y]);
+    end.push([300 + 0.9 * x + 0.2 * y, 100 - 0.2 * x + 0.9 * y]);
+  }
+  const fragment = await encodeFragment({ start, end, settings: { motion: 'linear' } });
+  const context = await firefox.createBrowserContext();
+  try {
+    const page = await context.newPage();
+    await page.setViewport({ width: 1200, height: 800 });
+    const problems = [];
+    page.on('pageerror', (error) => problems.push(String(error)));
+    await page.goto(session.url + fragment);
+    await page.waitForFunction(() => window.sambaApp !== undefined);
+    await settled(page);
+    const rows = await page.evaluate(() => [...document.querySelectorAll('#roster-list .dancer')].map((row) => row.getAttribute('aria-setsize')));
+    assert.ok(rows.length > 0 && rows.length < 100, `${rows.length} rows`);
+    assert.ok(rows.every((size) => size === '2500'));
+    await page.focus('#stage');
+    await page.keyboard.press(' ');
+    await new Promise((resolve) => setTimeout(resolve, 600));
+    await page.keyboard.press(' ');
+    await settled(page);
+    const figure = () => page.evaluate(() => window.sambaApp.stats().drawings.at(-1).figure);
+    const painted = await figure();
+    assert.equal(painted.painted, true);
+    assert.ok(painted.time > 0 && painted.time < 1, `paused at ${painted.time}`);
+    const keep = () =>
+      page.evaluate(() => {
+        const canvas = document.getElementById('stage');
+        window.kept = canvas.getContext('2d').getImageData(0, 0, canvas.width, canvas.height).data;
+      });
+    await keep();
+    await page.evaluate(() => window.sambaApp.forceCrowdPainterFault());
+    await page.waitForFunction(() => document.getElementById('status').textContent.includes("drawn on the page's own thread"));
+    await page.keyboard.press('0');
+    await settled(page);
+    assert.deepEqual(await figure(), { time: painted.time, painted: false });
+    const differing = await page.evaluate(() => {
+      const canvas = document.getElementById('stage');
+      const data = canvas.getContext('2d').getImageData(0, 0, canvas.width, canvas.height).data;
+      let count = 0;
+      for (let k = 0; k < data.length; k += 4) if ([0, 1, 2, 3].some((j) => Math.abs(data[k + j] - window.kept[k + j]) > 2)) ++count;
+      return count / (data.length / 4);
+    });
+    assert.ok(differing <= 0.001, `${differing} of the pixels differ`);
+    assert.deepEqual(problems, []);
   } finally {
     await context.close();
   }

@@ -208,6 +208,7 @@ test('a piece of more than a hundred dancers shows the rows in view, and the key
 
     // Back at the top, Enter in dancer 1's name goes on dancer by dancer, past the rows there were.
     await page.locator('#roster-list').evaluate((list) => list.scrollTo(0, 0));
+    await page.waitForFunction(() => document.querySelector('#roster-list .dancer')?.getAttribute('aria-posinset') === '1');
     await nameField(page, 0).click();
     for (let k = 0; k < 70; ++k) await page.keyboard.press('Enter');
     await page.keyboard.type('Seventy-one');

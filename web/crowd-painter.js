@@ -5,19 +5,20 @@
 // writes them with the same code as the page (crowd-figure.js), so the picture is the same.
 //
 // figure(scene) gives the latest picture painted for the scene's result, dancers, links and view
-// ({image (an ImageData), rect, time}), asking the worker for the scene's time when the picture is of another
-// (one drawing behind while playing: the stage shows the whole figure at the picture's time); or
-// null when none fits yet (a new result, a new view), and the page draws that figure itself.
-// onPainted() is called when a picture comes, onFailed(message) once when the worker cannot be
-// used (no workers in this browser, or the worker failed): the page then draws every figure itself.
+// ({image (an ImageData), rect, time}), asking the worker for the scene's time when the picture is
+// of another (one drawing behind while playing: the stage shows the whole figure at the picture's
+// time); or null when none fits yet (a new result, a new view), and the page draws that figure
+// itself. onPainted() is called when a picture comes, onFailed(message) once when the worker cannot
+// be used (no workers in this browser, or the worker failed): the page then draws every figure
+// itself.
 import { crowdColors, crowdLinks } from './crowd-figure.js';
 
-// A crowd of this many dancers or more has its figure painted in the worker: at 1,000 dancers
-// drawing it takes the page's thread about a millisecond, and a picture a drawing behind gains
-// nothing.
+// A crowd of this many dancers or more has its figure painted in the worker: the page draws a
+// thousand dancers' figure itself at the display's rate (docs/benchmarks.md), where a picture a
+// drawing behind would gain nothing.
 export const PAINTED_DANCERS = 2000;
 
-export const canPaintInBackground = () => typeof Worker === 'function' && typeof ImageData === 'function';
+const canPaintInBackground = () => typeof Worker === 'function' && typeof ImageData === 'function';
 
 const VIEW_FIELDS = ['scale', 'width', 'height', 'ratio', 'half', 'linkColor'];
 

@@ -155,11 +155,11 @@ export function attachRoster(elements, editor, drawn) {
     return rows.get(i);
   }
 
-  // The dancer entry a row shows: a row whose entry is the same object (edits share what they do
-  // not change) is up to date, unless a piece of one dancer became one of two or back (the remove
-  // buttons).
-  let shownSelection = null;
+  let shownSelection = null; // the selection the rows show
 
+  // Row i written for its dancer. A row whose entry (row.entry) is the dancer's (edits share what
+  // they do not change) is up to date, unless a piece of one dancer became one of two or back (the
+  // remove buttons).
   function renderRow(row, i) {
     const choreography = editor.choreography;
     const n = choreography.start.length;

@@ -9,8 +9,7 @@
 //   openLongestMs  the page's longest task from the file chosen until the page is settled and idle
 //   playDrawingsPerSecond, playLongestMs  playback from the keyboard (Space): the drawings a second
 //                that show the dancers at a new time, over two seconds from the fourth, and the
-//                longest task meanwhile; playPaintedShare: the share of them whose dancers were
-//                painted in the background (crowd-painter.js)
+//                longest task meanwhile
 //   dragLongestMs  a dancer of the end formation dragged with the mouse (20 moves), from the press
 //                to the drawn steadied result
 //   heapMB       the page's JavaScript memory after opening, its workers included
@@ -19,8 +18,6 @@
 // a Markdown table of the medians. Long tasks: PerformanceObserver 'longtask' (over 50 ms).
 //
 //   node build-scripts/bench-crowd.mjs [SIZES...]     (default 1000 5000 10000; RUNS=5 for five runs)
-//   PAINTER=off node build-scripts/bench-crowd.mjs     the page draws every crowd's dancers itself
-//                                                      (the painter's worker made to fail at once)
 // Needs the native build (build/native/samba-choreo) and build-scripts/build-wasm.sh first.
 import { execFileSync } from 'node:child_process';
 import { fileURLToPath } from 'node:url';
@@ -32,7 +29,6 @@ const tool = `${root}build/native/samba-choreo`;
 const sizes = process.argv.length > 2 ? process.argv.slice(2).map(Number) : [1000, 5000, 10000];
 const RUNS = Number(process.env.RUNS ?? 3);
 const SEED = 1;
-const PAINTER = process.env.PAINTER !== 'off';
 // The browser's own flag: measureUserAgentSpecificMemory answers at once instead of at the next
 // collection of the garbage (up to 20 s later).
 const MEMORY_FLAG = '--enable-blink-features=ForceEagerMeasureMemory';
@@ -97,26 +93,24 @@ async function openCrowd(page, n, text) {
   }, n);
 }
 
-// Plays the piece from its start (Space on the stage) and counts, over two seconds from its fourth
-// drawing, the drawings that showed the dancers at a new time (a crowd's figure painted in the
-// background is of the time it was painted for, which a drawing may repeat).
+// Plays the piece from its start (Space on the stage) and counts the drawings that showed a new
+// time over two seconds from its fourth drawing.
 async function play(page) {
   await page.locator('#stage').focus();
   const began = await now(page);
   await page.keyboard.press('Space');
-  await page.waitForFunction(() => !window.sambaApp.selection().playing || window.sambaApp.stats().drawings.filter(({ figure }) => figure).length > 3);
+  await page.waitForFunction((since) => !window.sambaApp.selection().playing || window.sambaApp.stats().drawings.filter(({ at }) => at >= since).length > 3, began);
   const from = await now(page);
   await page.waitForTimeout(2000);
   const counted = await page.evaluate((since) => {
-    const drawings = window.sambaApp.stats().drawings.filter(({ at, figure }) => at >= since && figure);
-    const moved = drawings.filter(({ figure }, k) => k > 0 && figure.time !== drawings[k - 1].figure.time);
-    const seconds = drawings.length > 1 ? (drawings.at(-1).at - drawings[0].at) / 1000 : 0;
-    return { moved: moved.length, seconds, painted: drawings.filter(({ figure }) => figure.painted).length, drawings: drawings.length };
+    const drawings = window.sambaApp.stats().drawings.filter(({ at }) => at >= since);
+    const moved = drawings.filter(({ time }, k) => k > 0 && time !== drawings[k - 1].time);
+    return { moved: moved.length, seconds: drawings.length > 1 ? (drawings.at(-1).at - drawings[0].at) / 1000 : 0 };
   }, from);
   const longest = await longestSince(page, began);
   await page.keyboard.press('Space');
   await settle(page);
-  return { perSecond: counted.seconds > 0 ? counted.moved / counted.seconds : null, painted: counted.drawings > 0 ? counted.painted / counted.drawings : null, longest };
+  return { perSecond: counted.seconds > 0 ? counted.moved / counted.seconds : null, longest };
 }
 
 // Drags the end place of the dancer farthest left outward in 20 mouse moves, 30 ms apart.
@@ -157,7 +151,6 @@ try {
     for (let run = 1; run <= RUNS; ++run) {
       const { page, context } = await openApp(session);
       try {
-        if (!PAINTER) await page.evaluate(() => window.sambaApp.forceCrowdPainterFault());
         await recordLongTasks(page);
         const opened = await openCrowd(page, n, text);
         await quiet(page);
@@ -175,7 +168,6 @@ try {
           nativeMs: round(native.msThreads2),
           openLongestMs: round(openLongest),
           playDrawingsPerSecond: round(played.perSecond, 1),
-          playPaintedShare: round(played.painted, 2),
           playLongestMs: round(played.longest),
           dragLongestMs: round(dragged.longest),
           heapMB: heapBytes === null ? null : round(heapBytes / 2 ** 20, 1),

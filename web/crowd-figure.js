@@ -1,7 +1,6 @@
 // crowd-figure.js: a crowd's dancers as render.js draws them, written into pixels (pixels.js): the
-// links between them one pixel wide, then a square mark in each dancer's colour. The same code runs
-// on the page's thread (render.js) and in the crowd's drawing worker (crowd-worker.js), so both
-// draw the same picture. No DOM.
+// links between them one pixel wide, then a square mark in each dancer's colour, from typed lists
+// of places, colours and links made once per piece. No DOM.
 import { dancerColor } from './dancers.js';
 import { rgba } from './pixels.js';
 

@@ -81,14 +81,6 @@ export function positionsAt(frames, n, t, times = null, out = new Float64Array(2
   return out;
 }
 
-// The positions of the dancers listed (indices) at time t, as positionsAt gives them, into out (a
-// Float64Array of n pairs; the other dancers' pairs are left as they are).
-export function positionsOf(frames, n, t, times, dancers, out) {
-  const [k, s] = segmentOf(frames.length / (2 * n) - 1, t, times);
-  for (const i of dancers) positionInSegment(frames, n, i, k, s, out, 2 * i);
-  return out;
-}
-
 // The segment k (between frames k and k + 1) holding time t, and the fraction s of it at t.
 function segmentOf(last, t, times) {
   const clamped = Math.min(Math.max(t, 0), 1);

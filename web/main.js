@@ -190,8 +190,6 @@ async function start() {
       solving.full.budgetMs = milliseconds;
     },
     solverRestarts: () => solving.first.restarts + solving.full.restarts,
-    // The worker that paints a large crowd's figure fails (crowd-painter.js).
-    forceCrowdPainterFault: () => stage.renderer.painter.forceFault(),
   });
   await solving.settled();
 }

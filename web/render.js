@@ -7,8 +7,7 @@
 // marks (names that would cover a mark or a name already drawn are left out); the other formations
 // faint.
 import { channels, colorPixel, crowdColors, crowdLinks, writeCrowdFigure } from './crowd-figure.js';
-import { PAINTED_DANCERS } from './crowd-painter.js';
-import { CROWD_DANCERS, positionsAt, positionsOf, sampleTrajectories } from './curves.js';
+import { CROWD_DANCERS, positionsAt, sampleTrajectories } from './curves.js';
 import { dancerColor, dancerLabel } from './dancers.js';
 import { PIN_RADIUS, markRadius } from './hit-test.js';
 import { LabelPlacer } from './labels.js';
@@ -71,13 +70,6 @@ const FIGURE_LINKS = '#6f6f6f'; // the links of the dancers at the time shown
 // Half the side of a crowd's square mark of `kind` in device pixels, r half the mark radius.
 const crowdMarkHalf = (kind, r, ratio) => Math.max(1, Math.round((kind === 'start' ? r / 2 : r) * ratio));
 
-// The dancers with a name, made once per list of dancers.
-const namedIndices = new WeakMap();
-function namedDancers(choreography) {
-  if (!namedIndices.has(choreography.dancers)) namedIndices.set(choreography.dancers, choreography.dancers.flatMap(({ name }, i) => (name ? [i] : [])));
-  return namedIndices.get(choreography.dancers);
-}
-
 export class StageView {
   constructor(canvas, view) {
     this.canvas = canvas;
@@ -96,8 +88,6 @@ export class StageView {
     this.pixels = new PixelLayer(document.createElement('canvas')); // a crowd's marks and paths
     this.nameWidths = new Map();
     this.figure = []; // the dancers' canvas points at the time shown, rewritten by each drawing
-    this.figureShown = null; // the last drawing's dancers between formations: {time, painted}, or null
-    this.painter = null; // what paints a large crowd's figure in the background (crowd-painter.js), if any
     this.drawnNames = []; // [{dancer, text, rect}] of the last drawing, for tests and measurements
     // What is drawn under everything (stage-units.js sets both): paintFloor(context, view) draws it,
     // `floor` is what it shows (a new value redraws it). Without, the plain stage rectangle.
@@ -161,21 +151,11 @@ export class StageView {
       if (p.dancer < n) this.drawPin(choreography, p, k === pin);
     });
     let named = []; // every dancer's canvas point, where its name goes
-    this.figureShown = null;
     if (formation !== null) {
       named = this.drawFormation(choreography, formation, { strong: true, selected });
     } else if (usable) {
-      // A large crowd's figure painted in the background (crowd-painter.js) is of the time it was
-      // painted for, a drawing behind at most: its names and rings are drawn at that time too.
-      const painted = n >= PAINTED_DANCERS ? this.paintedFigure(choreography, result, time) : null;
-      if (painted) {
-        named = this.pointsAt(result, painted.time, this.figure, [...namedDancers(choreography), ...selected]);
-        this.drawPainted(painted, named, selected);
-      } else {
-        named = this.pointsAt(result, time, this.figure);
-        this.drawMarks(choreography, 'figure', named, selected, FIGURE_LINKS);
-      }
-      this.figureShown = { time: painted?.time ?? time, painted: painted !== null };
+      named = this.pointsAt(result, time, this.figure);
+      this.drawMarks(choreography, 'figure', named, selected, FIGURE_LINKS);
     }
     this.drawNames(choreography, named);
     if (box) {
@@ -215,22 +195,19 @@ export class StageView {
   }
 
   // Every dancer's canvas point at `time`: [[x, y], ...], written into the points of `into` (the
-  // drawings of playback reuse one list: thousands of points a drawing made no garbage); or only
-  // those of the dancers listed in `only`, the others left as they were.
-  pointsAt(result, time, into = [], only = null) {
+  // drawings of playback reuse one list: thousands of points a drawing made no garbage).
+  pointsAt(result, time, into = []) {
     const { n } = result;
     if (this.positions?.length !== 2 * n) this.positions = new Float64Array(2 * n);
-    const flat = only ? positionsOf(result.frames, n, time, result.times, only, this.positions) : positionsAt(result.frames, n, time, result.times, this.positions);
+    const flat = positionsAt(result.frames, n, time, result.times, this.positions);
     const { scale } = this.view;
     const [ox, oy] = this.view.offset;
     into.length = n;
-    const place = (i) => {
+    for (let i = 0; i < n; ++i) {
       const point = (into[i] ??= [0, 0]);
       point[0] = ox + flat[2 * i] * scale;
       point[1] = oy + flat[2 * i + 1] * scale;
-    };
-    if (only) only.forEach(place);
-    else for (let i = 0; i < n; ++i) place(i);
+    }
     return into;
   }
 
@@ -316,9 +293,9 @@ export class StageView {
     this.drawPixels();
   }
 
-  // The pixel layer put (unless the rectangle `written` is put already) and drawn over what the
-  // context holds.
-  drawPixels(written = this.pixels.put()) {
+  // The pixel layer put and drawn over what the context holds.
+  drawPixels() {
+    const written = this.pixels.put();
     if (!written) return;
     const { x, y, width, height } = written;
     const g = this.context;
@@ -366,11 +343,6 @@ export class StageView {
       half: crowdMarkHalf(kind, r, ratio),
     });
     this.drawPixels();
-    this.drawRings(points, selected, r);
-  }
-
-  // Rings about a crowd's selected marks (r: half the mark radius).
-  drawRings(points, selected, r) {
     if (selected.size === 0) return;
     const g = this.context;
     g.strokeStyle = INK;
@@ -382,34 +354,6 @@ export class StageView {
       g.arc(x, y, r + 3, 0, 2 * Math.PI);
     }
     g.stroke();
-  }
-
-  // The figure of a large crowd at `time` from the painter, or null when it has none that fits (it
-  // is then drawn here).
-  paintedFigure(choreography, result, time) {
-    if (!this.painter) return null;
-    const { scale, offset } = this.view;
-    const { ratio } = this;
-    return this.painter.figure({
-      result,
-      choreography,
-      time,
-      scale,
-      offset: [...offset],
-      width: this.canvas.width,
-      height: this.canvas.height,
-      ratio,
-      half: crowdMarkHalf('figure', markRadius(scale) / 2, ratio),
-      linkColor: colorPixel(FIGURE_LINKS),
-    });
-  }
-
-  // A picture of the painter drawn over what the canvas holds, as the page's own pixels are, and the
-  // rings.
-  drawPainted({ image, rect }, points, selected) {
-    this.pixels.putImage(image, rect);
-    this.drawPixels(rect);
-    this.drawRings(points, selected, markRadius(this.view.scale) / 2);
   }
 
   // A mark of `kind` ('start', 'end', 'key' or 'figure') at a canvas point, with the dancer's label.

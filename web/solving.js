@@ -169,7 +169,7 @@ export class Solving {
   get idle() {
     const clientIdle = (client) => client.inFlight === null && client.waiting === null;
     const fullToCome = this.pauseTimer !== null || this.awaitingFirst !== null || this.fullAfterDraw;
-    return clientIdle(this.first) && clientIdle(this.full) && !fullToCome && !this.stage.drawPending;
+    return clientIdle(this.first) && clientIdle(this.full) && !fullToCome && !this.stage.drawRequested;
   }
 
   resolveIfIdle() {

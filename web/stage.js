@@ -1,6 +1,5 @@
 // stage.js: the stage canvas: its view (zoom and pan, fit to the piece), the drawn result, and
 // drawing at most once per animation frame. Input on it is in stage-input.js.
-import { CrowdPainter } from './crowd-painter.js';
 import { positionAt } from './curves.js';
 import { StageView } from './render.js';
 import { STAGE } from './state.js';
@@ -12,7 +11,6 @@ export class Stage {
     this.editor = editor;
     this.view = new ViewTransform();
     this.renderer = new StageView(canvas, this.view);
-    this.renderer.painter = new CrowdPainter({ onPainted: () => this.requestDraw(), onFailed: (message) => editor.say(message) });
     this.result = null; // the drawn answer of the solver: {id, n, frames, times?, passes, ...}
     this.hovered = null;
     this.box = null;
@@ -22,8 +20,7 @@ export class Stage {
     this.afterDraw = []; // fn(now): runs after each drawing
     this.drawMilliseconds = []; // how long each of the last drawings took, for measurements
     // The last drawings, for measurements: [{at (performance.now() at its end), dancers, paths:
-    // 'steadied', 'first' (SAMBA's first pass) or null (none drawn), figure: the dancers drawn
-    // between formations, {time, painted (in the background)}, or null}].
+    // 'steadied', 'first' (SAMBA's first pass) or null (none drawn), time (the time shown)}].
     this.drawings = [];
     this.floorBox = null; // () => the real stage as a box in file units (stage-units.js), or null
     this.snapPlace = null; // place => the grid point a dragged place lands on (stage-units.js), or null
@@ -61,11 +58,6 @@ export class Stage {
     return this.result && this.result.n === this.editor.dancerCount ? this.result : null;
   }
 
-  // A drawing is asked for, or a picture of the crowd's painter is still to come.
-  get drawPending() {
-    return this.drawRequested || this.renderer.painter.waiting;
-  }
-
   requestDraw() {
     if (this.drawRequested) return;
     this.drawRequested = true;
@@ -95,7 +87,7 @@ export class Stage {
     this.drawMilliseconds.push(ended - began);
     if (this.drawMilliseconds.length > 500) this.drawMilliseconds.shift();
     const paths = this.usableResult ? (this.usableResult.full ? 'steadied' : 'first') : null;
-    this.drawings.push({ at: ended, dancers: editor.dancerCount, paths, figure: this.renderer.figureShown });
+    this.drawings.push({ at: ended, dancers: editor.dancerCount, paths, time: editor.time });
     if (this.drawings.length > 500) this.drawings.shift();
     this.afterDraw.forEach((hook) => hook(now));
   }

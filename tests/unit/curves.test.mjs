@@ -3,7 +3,7 @@
 import assert from 'node:assert/strict';
 import { test } from 'node:test';
 
-import { catmullRom, frameTimes, positionAt, positionsAt, positionsOf, sampleTimes, sampleTrajectories } from '../../web/curves.js';
+import { catmullRom, frameTimes, positionAt, positionsAt, sampleTimes, sampleTrajectories } from '../../web/curves.js';
 import { random } from './core.mjs';
 
 // n dancers' frames flattened as the solver gives them: frame k holds n (x, y) pairs.
@@ -39,24 +39,6 @@ test('all the dancers at a time are each dancer at that time', () => {
       for (let i = 0; i < 5; ++i) assert.deepEqual([all[2 * i], all[2 * i + 1]], positionAt(flat, 5, i, t, times), `t = ${t}, dancer ${i}`);
     }
     frameTimes(7, times).forEach((t, k) => assert.deepEqual([...positionsAt(flat, 5, t, times)], frames[k].flat(), `frame ${k}`));
-  }
-});
-
-// Some dancers (the named and selected ones of a crowd painted in the background) are those dancers
-// of every dancer at once; the others' places are left as they were.
-test('the dancers listed at a time are those of all the dancers at that time', () => {
-  const next = random(13);
-  const frames = Array.from({ length: 6 }, () => Array.from({ length: 7 }, () => [next() * 800, next() * 500]));
-  const flat = flatten(frames);
-  for (const times of [null, Float64Array.from([0, 0.1, 0.3, 0.35, 0.8, 1])]) {
-    for (const t of [0, 0.2, 0.33, 0.9, 1]) {
-      const some = positionsOf(flat, 7, t, times, [1, 4, 6], new Float64Array(14).fill(-1));
-      const all = positionsAt(flat, 7, t, times);
-      for (let i = 0; i < 7; ++i) {
-        const expected = [1, 4, 6].includes(i) ? [all[2 * i], all[2 * i + 1]] : [-1, -1];
-        assert.deepEqual([some[2 * i], some[2 * i + 1]], expected, `t = ${t}, dancer ${i}`);
-      }
-    }
   }
 });
 

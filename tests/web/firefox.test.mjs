@@ -1,8 +1,8 @@
 // A second engine: Debian's Firefox ESR, driven by puppeteer-core over WebDriver BiDi, opens the
 // page, computes the default example and an edit made with the keyboard (arrow keys, so that both
 // engines make the very same piece whatever their layout), and its frames match Chromium's bit for
-// bit; a link written in one engine opens the same piece in the other; a large crowd's dancers are
-// painted in the background there too.
+// bit; a link written in one engine opens the same piece in the other; a large crowd plays there
+// too.
 import assert from 'node:assert/strict';
 import { after, before, test } from 'node:test';
 
@@ -191,10 +191,9 @@ test('in Firefox a titled piece survives a damaged link and a reload', async () 
   }
 });
 
-// A crowd of 2500 dancers (over crowd-painter.js's PAINTED_DANCERS), opened from a link: Firefox
-// paints its dancers between formations in the worker, with the picture its page draws itself once
-// the worker fails, and shows only the roster's rows in view.
-test('in Firefox a large crowd is painted in the background as the page draws it, and the roster shows the rows in view', { timeout: 120000 }, async () => {
+// A crowd of 2500 dancers, opened from a link: Firefox shows only the roster's rows in view, each
+// telling its place in the list, and plays the crowd, its dancers drawn in pixels, with no error.
+test('in Firefox a large crowd shows the roster rows in view and plays', { timeout: 120000 }, async () => {
   const start = [];
   const end = [];
   for (let i = 0; i < 2500; ++i) {
@@ -212,37 +211,27 @@ test('in Firefox a large crowd is painted in the background as the page draws it
     await page.goto(session.url + fragment);
     await page.waitForFunction(() => window.sambaApp !== undefined);
     await settled(page);
-    const rows = await page.evaluate(() => [...document.querySelectorAll('#roster-list .dancer')].map((row) => row.getAttribute('aria-setsize')));
+    const rows = await page.evaluate(() => [...document.querySelectorAll('#roster-list .dancer')].map((row) => [row.getAttribute('aria-posinset'), row.getAttribute('aria-setsize')]));
     assert.ok(rows.length > 0 && rows.length < 100, `${rows.length} rows`);
-    assert.ok(rows.every((size) => size === '2500'));
+    assert.deepEqual(rows, rows.map((_, k) => [String(k + 1), '2500']));
     await page.focus('#stage');
     await page.keyboard.press(' ');
     await new Promise((resolve) => setTimeout(resolve, 600));
     await page.keyboard.press(' ');
     await settled(page);
-    const figure = () => page.evaluate(() => window.sambaApp.stats().drawings.at(-1).figure);
-    const painted = await figure();
-    assert.equal(painted.painted, true);
-    assert.ok(painted.time > 0 && painted.time < 1, `paused at ${painted.time}`);
-    const keep = () =>
-      page.evaluate(() => {
-        const canvas = document.getElementById('stage');
-        window.kept = canvas.getContext('2d').getImageData(0, 0, canvas.width, canvas.height).data;
-      });
-    await keep();
-    await page.evaluate(() => window.sambaApp.forceCrowdPainterFault());
-    await page.waitForFunction(() => document.getElementById('status').textContent.includes("drawn on the page's own thread"));
-    await page.keyboard.press('0');
-    await settled(page);
-    assert.deepEqual(await figure(), { time: painted.time, painted: false });
-    const differing = await page.evaluate(() => {
+    const { time, drawn } = await page.evaluate(() => ({ time: window.sambaApp.selection().time, drawn: window.sambaApp.stats().drawings.filter(({ time: t }) => t > 0).length }));
+    assert.ok(time > 0 && time < 1, `paused at ${time}`);
+    assert.ok(drawn >= 3, `${drawn} drawings in motion`);
+    // The dancers between formations are drawn: squares of their colours at their places.
+    const place = await page.evaluate(() => window.sambaApp.positionAt(0, window.sambaApp.selection().time));
+    const [x, y] = await page.evaluate((p) => window.sambaApp.toScreen(p), place);
+    const colour = await page.evaluate(([px, py]) => {
       const canvas = document.getElementById('stage');
-      const data = canvas.getContext('2d').getImageData(0, 0, canvas.width, canvas.height).data;
-      let count = 0;
-      for (let k = 0; k < data.length; k += 4) if ([0, 1, 2, 3].some((j) => Math.abs(data[k + j] - window.kept[k + j]) > 2)) ++count;
-      return count / (data.length / 4);
-    });
-    assert.ok(differing <= 0.001, `${differing} of the pixels differ`);
+      const box = canvas.getBoundingClientRect();
+      const ratio = canvas.width / box.width;
+      return [...canvas.getContext('2d').getImageData(Math.round((px - box.left) * ratio), Math.round((py - box.top) * ratio), 1, 1).data].slice(0, 3);
+    }, [x, y]);
+    assert.deepEqual(colour, [0x22, 0x00, 0xee], 'dancer 1 in its colour');
     assert.deepEqual(problems, []);
   } finally {
     await context.close();

@@ -220,7 +220,7 @@ test('a piece of more than a hundred dancers shows the rows in view, and the key
     await page.locator('#roster-list .dancer').last().locator('.remove').focus();
     await page.keyboard.press('Tab');
     assert.equal(await page.evaluate(() => document.activeElement.closest('.dancer')?.getAttribute('aria-posinset')), String(lastShown.at + 1));
-    assert.equal(await page.evaluate(() => document.activeElement.getAttribute('aria-label')), `Select Dancer ${lastShown.at + 1}`);
+    assert.equal(await page.evaluate(() => document.activeElement.getAttribute('aria-label')), `${lastShown.at + 1}: select Dancer ${lastShown.at + 1}`);
   }));
 
 test('sections: a colour of their own for the selected dancers, selected together from the roster', () =>

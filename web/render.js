@@ -70,6 +70,13 @@ const FIGURE_LINKS = '#6f6f6f'; // the links of the dancers at the time shown
 // Half the side of a crowd's square mark of `kind` in device pixels, r half the mark radius.
 const crowdMarkHalf = (kind, r, ratio) => Math.max(1, Math.round((kind === 'start' ? r / 2 : r) * ratio));
 
+// The dancers with a name, made once per list of dancers.
+const namedIndices = new WeakMap();
+function namedDancers(choreography) {
+  if (!namedIndices.has(choreography.dancers)) namedIndices.set(choreography.dancers, choreography.dancers.flatMap(({ name }, i) => (name ? [i] : [])));
+  return namedIndices.get(choreography.dancers);
+}
+
 export class StageView {
   constructor(canvas, view) {
     this.canvas = canvas;
@@ -411,19 +418,22 @@ export class StageView {
 
   // Names beside their marks (places[i]: dancer i's canvas point), where they cover neither a mark
   // of the formation shown nor a name drawn before (labels.js); left out where there is no room.
+  // A piece without names takes no mark into the placer: the marks of 10,000 unnamed dancers took
+  // it 7 ms a drawing (Node, a busy machine), in every drawing of playback.
   drawNames(choreography, places) {
+    const named = namedDancers(choreography).filter((i) => i < places.length);
+    const drawn = [];
+    this.drawnNames = drawn;
+    if (named.length === 0) return;
     const g = this.context;
     g.font = NAME_FONT;
     g.textBaseline = 'middle';
-    const drawn = [];
     const placer = new LabelPlacer();
     const r = markRadius(this.view.scale);
     for (const point of places) placer.takeMark(point, r);
     const gap = r + 4;
-    for (let i = 0; i < places.length; ++i) {
-      const name = choreography.dancers[i]?.name;
-      if (!name) continue;
-      const text = shortName(name);
+    for (const i of named) {
+      const text = shortName(choreography.dancers[i].name);
       if (!this.nameWidths.has(text)) this.nameWidths.set(text, g.measureText(text).width);
       const rect = placer.place(places[i], this.nameWidths.get(text), NAME_HEIGHT, gap);
       if (!rect) continue;
@@ -434,7 +444,6 @@ export class StageView {
       drawn.push({ dancer: i, text, rect });
     }
     g.textBaseline = 'alphabetic';
-    this.drawnNames = drawn;
   }
 
   // The kernel radius r around the hovered place: the neighbours that influence this dancer.

@@ -6,6 +6,7 @@
 // The formation being edited is drawn strong, with its links and the dancers' names beside the
 // marks (names that would cover a mark or a name already drawn are left out); the other formations
 // faint.
+import { channels, colorPixel, crowdColors, crowdLinks, writeCrowdFigure } from './crowd-figure.js';
 import { CROWD_DANCERS, positionsAt, sampleTrajectories } from './curves.js';
 import { dancerColor, dancerLabel } from './dancers.js';
 import { PIN_RADIUS, markRadius } from './hit-test.js';
@@ -16,9 +17,9 @@ import { STAGE, formationsInOrder, placesOf } from './state.js';
 const DOTS_PER_TRAJECTORY = 5; // evenly spaced times, as the paper's figure 4 shows
 const DOT_SPACING = 9; // CSS pixels: time dots closer than this on average would merge, fewer are drawn
 // Above CROWD_DANCERS (curves.js) the piece is a crowd: its marks are unlabelled squares and its paths
-// one-pixel lines, written straight into pixels (pixels.js; a canvas path per mark or of all the
-// paths costs more than a frame at thousands), the ends and key formations' marks larger than the
-// start's; names are still drawn beside them; no links are drawn at the time dots.
+// and links one-pixel lines, written straight into pixels (pixels.js; a canvas path per mark or of
+// all the paths costs more than a frame at thousands), the ends and key formations' marks larger
+// than the start's; names are still drawn beside them; no links are drawn at the time dots.
 const FAINT = 0.5; // the opacity of formations other than the one being edited
 const NAME_FONT = '12px system-ui, sans-serif';
 const NAME_HEIGHT = 14;
@@ -52,9 +53,6 @@ function shortName(name) {
   return characters.length > NAME_MAX_CHARACTERS ? characters.slice(0, NAME_MAX_CHARACTERS - 1).join('') + '…' : name;
 }
 
-// The red, green and blue (0..255) of a #rgb, #rgba, #rrggbb or #rrggbbaa colour.
-const channels = (hex) => (hex.length <= 5 ? [...hex.slice(1, 4)].map((d) => parseInt(d + d, 16)) : [1, 3, 5].map((k) => parseInt(hex.slice(k, k + 2), 16)));
-
 // A dancer's colour 85% of the way from the stage's: how its path is drawn; as CSS and as a pixel.
 const pathColors = new Map();
 function pathColor(color, { pixel = false } = {}) {
@@ -66,12 +64,18 @@ function pathColor(color, { pixel = false } = {}) {
   return pathColors.get(color)[pixel ? 'pixel' : 'css'];
 }
 
-const markPixels = new Map();
-function markPixel(color) {
-  if (!markPixels.has(color)) markPixels.set(color, rgba(...channels(color)));
-  return markPixels.get(color);
-}
 const DOT_PIXEL = rgba(0x33, 0x33, 0x33);
+const FIGURE_LINKS = '#6f6f6f'; // the links of the dancers at the time shown
+
+// Half the side of a crowd's square mark of `kind` in device pixels, r half the mark radius.
+const crowdMarkHalf = (kind, r, ratio) => Math.max(1, Math.round((kind === 'start' ? r / 2 : r) * ratio));
+
+// The dancers with a name, made once per list of dancers.
+const namedIndices = new WeakMap();
+function namedDancers(choreography) {
+  if (!namedIndices.has(choreography.dancers)) namedIndices.set(choreography.dancers, choreography.dancers.flatMap(({ name }, i) => (name ? [i] : [])));
+  return namedIndices.get(choreography.dancers);
+}
 
 export class StageView {
   constructor(canvas, view) {
@@ -158,8 +162,7 @@ export class StageView {
       named = this.drawFormation(choreography, formation, { strong: true, selected });
     } else if (usable) {
       named = this.pointsAt(result, time, this.figure);
-      this.drawLinks(choreography, (i) => named[i], '#6f6f6f', 2);
-      this.drawMarks(choreography, 'figure', named, selected);
+      this.drawMarks(choreography, 'figure', named, selected, FIGURE_LINKS);
     }
     this.drawNames(choreography, named);
     if (box) {
@@ -316,27 +319,39 @@ export class StageView {
     const places = placesOf(choreography, formation).map((place) => this.view.toCanvas(place));
     const kind = formation === 'start' || formation === 'end' ? formation : 'key';
     g.globalAlpha = strong ? 1 : FAINT;
-    if (strong) this.drawLinks(choreography, (i) => places[i], '#555', 2);
-    this.drawMarks(choreography, kind, places, strong ? selected : new Set());
+    this.drawMarks(choreography, kind, places, strong ? selected : new Set(), strong ? '#555' : null);
     g.globalAlpha = 1;
     return places;
   }
 
-  // Every dancer's mark of `kind` at its canvas point: each with its label, or for a crowd in one
-  // path per colour without labels (the selected ones ringed).
-  drawMarks(choreography, kind, points, selected) {
+  // Every dancer's mark of `kind` at its canvas point, over the links between them in linkColor
+  // (none when null): each with its label, or for a crowd as squares without labels over one-pixel
+  // links, written into pixels (the selected ones ringed). Links two pixels wide between thousands of
+  // dancers took a software renderer up to a second a drawing.
+  drawMarks(choreography, kind, points, selected, linkColor = null) {
     if (points.length <= CROWD_DANCERS) {
+      if (linkColor) this.drawLinks(choreography, (i) => points[i], linkColor, 2);
       points.forEach((point, i) => this.drawMark(choreography, kind, point, i, selected.has(i)));
       return;
     }
-    const g = this.context;
     const r = markRadius(this.view.scale) / 2;
     const { ratio, pixels } = this;
-    const half = Math.max(1, Math.round((kind === 'start' ? r / 2 : r) * ratio));
+    if (this.devicePoints?.length !== 2 * points.length) this.devicePoints = new Float64Array(2 * points.length);
+    points.forEach(([x, y], i) => {
+      this.devicePoints[2 * i] = x * ratio;
+      this.devicePoints[2 * i + 1] = y * ratio;
+    });
     pixels.clear();
-    points.forEach(([x, y], i) => pixels.square(x * ratio, y * ratio, half, markPixel(dancerColor(choreography, i))));
+    writeCrowdFigure(pixels, {
+      points: this.devicePoints,
+      colors: crowdColors(choreography),
+      links: crowdLinks(choreography),
+      linkColor: linkColor === null ? null : colorPixel(linkColor),
+      half: crowdMarkHalf(kind, r, ratio),
+    });
     this.drawPixels();
     if (selected.size === 0) return;
+    const g = this.context;
     g.strokeStyle = INK;
     g.lineWidth = 2;
     g.beginPath();
@@ -403,19 +418,22 @@ export class StageView {
 
   // Names beside their marks (places[i]: dancer i's canvas point), where they cover neither a mark
   // of the formation shown nor a name drawn before (labels.js); left out where there is no room.
+  // A piece without names takes no mark into the placer: the marks of 10,000 unnamed dancers took
+  // it 7 ms a drawing (Node, a busy machine), in every drawing of playback.
   drawNames(choreography, places) {
+    const named = namedDancers(choreography).filter((i) => i < places.length);
+    const drawn = [];
+    this.drawnNames = drawn;
+    if (named.length === 0) return;
     const g = this.context;
     g.font = NAME_FONT;
     g.textBaseline = 'middle';
-    const drawn = [];
     const placer = new LabelPlacer();
     const r = markRadius(this.view.scale);
     for (const point of places) placer.takeMark(point, r);
     const gap = r + 4;
-    for (let i = 0; i < places.length; ++i) {
-      const name = choreography.dancers[i]?.name;
-      if (!name) continue;
-      const text = shortName(name);
+    for (const i of named) {
+      const text = shortName(choreography.dancers[i].name);
       if (!this.nameWidths.has(text)) this.nameWidths.set(text, g.measureText(text).width);
       const rect = placer.place(places[i], this.nameWidths.get(text), NAME_HEIGHT, gap);
       if (!rect) continue;
@@ -426,7 +444,6 @@ export class StageView {
       drawn.push({ dancer: i, text, rect });
     }
     g.textBaseline = 'alphabetic';
-    this.drawnNames = drawn;
   }
 
   // The kernel radius r around the hovered place: the neighbours that influence this dancer.

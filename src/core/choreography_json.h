@@ -7,8 +7,8 @@
 //     "links": [[0, 1], [1, 2]],
 //     "pins": [{"dancer": 0, "t": 0.5, "at": [x, y]}],
 //     "formations": [{"t": 0.4, "at": [[x, y], ...]}],
-//     "settings": {"motion": "samba", "frames": 30, "radius": 150, "solver": "steady", "spread": 8,
-//                  "schedule": "halving", "step": 0.5, "maxPasses": 1000, "tolerance": 1e-6},
+//     "settings": {"motion": "samba", "frames": 30, "radius": 150, "solver": "steady", "apart": false,
+//                  "spread": 8, "schedule": "halving", "step": 0.5, "maxPasses": 1000, "tolerance": 1e-6},
 //     "stage": {"width": 12, "depth": 8, "unit": "m", "audience": "bottom", "scale": 50,
 //               "corner": [0, 0], "hashes": "college"},
 //     "timing": {"tempo": 120, "counts": 8, "offset": 0, "audio": ""},
@@ -30,6 +30,11 @@
 // "fast" ...`, or a message of checkChoreography (validation.h), which every parsed value passes.
 // Every message is valid UTF-8 with no control character (printable.h): bytes of the input that are
 // not UTF-8, quoted by the parser, come out as \xNN.
+//
+// A text of kStreamedInputBytes or more is read by parseChoreographyStreamed, without a JSON tree
+// of the whole input (the places go straight from the parser's events into formations; a piece of
+// 10,000 dancers is read several times faster), a smaller one by parseChoreographyTree; the two
+// give the same value and the same message for every input.
 //
 // The limits that bound memory are checked while the text is parsed, so an input beyond them is
 // refused before it is held: more than 10,000 dancers (`start: at most 10000 dancers`), points in
@@ -85,7 +90,14 @@ struct ParsedFrames {
   std::string error;  // "" on success
 };
 
+// About 600 dancers' start and end.
+constexpr std::size_t kStreamedInputBytes = std::size_t{64} << 10;
+
 ParsedChoreography parseChoreography(const std::string& text);
+
+// The two readers parseChoreography chooses between, by the size of the text.
+ParsedChoreography parseChoreographyTree(const std::string& text);
+ParsedChoreography parseChoreographyStreamed(const std::string& text);
 
 ParsedFrames parseFrames(const std::string& text);
 

@@ -1,12 +1,14 @@
 // A second engine: Debian's Firefox ESR, driven by puppeteer-core over WebDriver BiDi, opens the
 // page, computes the default example and an edit made with the keyboard (arrow keys, so that both
 // engines make the very same piece whatever their layout), and its frames match Chromium's bit for
-// bit; a link written in one engine opens the same piece in the other.
+// bit; a link written in one engine opens the same piece in the other; a large crowd plays there
+// too.
 import assert from 'node:assert/strict';
 import { after, before, test } from 'node:test';
 
 import puppeteer from 'puppeteer-core';
 
+import { encodeFragment } from '../../web/share.js';
 import { launch } from './harness.mjs';
 
 let session;
@@ -184,6 +186,53 @@ test('in Firefox a titled piece survives a damaged link and a reload', async () 
     await settled(page);
     assert.equal(await page.evaluate(() => JSON.stringify(window.sambaApp.state())), piece);
     assert.equal(await page.$eval('#title', (input) => input.value), 'Winter show');
+  } finally {
+    await context.close();
+  }
+});
+
+// A crowd of 2500 dancers, opened from a link: Firefox shows only the roster's rows in view, each
+// telling its place in the list, and plays the crowd, its dancers drawn in pixels, with no error.
+test('in Firefox a large crowd shows the roster rows in view and plays', { timeout: 120000 }, async () => {
+  const start = [];
+  const end = [];
+  for (let i = 0; i < 2500; ++i) {
+    const [x, y] = [50 * (i % 50), 50 * Math.floor(i / 50)];
+    start.push([x, y]);
+    end.push([300 + 0.9 * x + 0.2 * y, 100 - 0.2 * x + 0.9 * y]);
+  }
+  const fragment = await encodeFragment({ start, end, settings: { motion: 'linear' } });
+  const context = await firefox.createBrowserContext();
+  try {
+    const page = await context.newPage();
+    await page.setViewport({ width: 1200, height: 800 });
+    const problems = [];
+    page.on('pageerror', (error) => problems.push(String(error)));
+    await page.goto(session.url + fragment);
+    await page.waitForFunction(() => window.sambaApp !== undefined);
+    await settled(page);
+    const rows = await page.evaluate(() => [...document.querySelectorAll('#roster-list .dancer')].map((row) => [row.getAttribute('aria-posinset'), row.getAttribute('aria-setsize')]));
+    assert.ok(rows.length > 0 && rows.length < 100, `${rows.length} rows`);
+    assert.deepEqual(rows, rows.map((_, k) => [String(k + 1), '2500']));
+    await page.focus('#stage');
+    await page.keyboard.press(' ');
+    await new Promise((resolve) => setTimeout(resolve, 600));
+    await page.keyboard.press(' ');
+    await settled(page);
+    const { time, drawn } = await page.evaluate(() => ({ time: window.sambaApp.selection().time, drawn: window.sambaApp.stats().drawings.filter(({ time: t }) => t > 0).length }));
+    assert.ok(time > 0 && time < 1, `paused at ${time}`);
+    assert.ok(drawn >= 3, `${drawn} drawings in motion`);
+    // The dancers between formations are drawn: squares of their colours at their places.
+    const place = await page.evaluate(() => window.sambaApp.positionAt(0, window.sambaApp.selection().time));
+    const [x, y] = await page.evaluate((p) => window.sambaApp.toScreen(p), place);
+    const colour = await page.evaluate(([px, py]) => {
+      const canvas = document.getElementById('stage');
+      const box = canvas.getBoundingClientRect();
+      const ratio = canvas.width / box.width;
+      return [...canvas.getContext('2d').getImageData(Math.round((px - box.left) * ratio), Math.round((py - box.top) * ratio), 1, 1).data].slice(0, 3);
+    }, [x, y]);
+    assert.deepEqual(colour, [0x22, 0x00, 0xee], 'dancer 1 in its colour');
+    assert.deepEqual(problems, []);
   } finally {
     await context.close();
   }

@@ -8,7 +8,7 @@
 //    limits: {maxDancers, maxCoordinate, maxFrames, maxFormations, maxPins, maxLinks, maxSpread,
 //             maxPasses, minRadius, maxRadius, maxInputBytes, minTempo, maxTempo, maxCounts,
 //             minStageSize, maxStageSize, maxOffset, maxSpacing, maxSpeed, maxTitleCharacters},
-//    defaultTiming: {tempo, counts, offset, audio}, defaultLimits: {spacing, speed}}
+//    defaultTiming: {tempo, counts, offset, audio}, defaultLimits: {spacing, speed, acceleration}}
 
 let installed = null;
 

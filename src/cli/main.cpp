@@ -61,6 +61,10 @@ Usage:
                                    each at its closest: dancers, distance, t, seconds, count],
                                    "speed": [dancers faster than limits.speed m/s, at their fastest:
                                    dancer, speed, perCount, t, seconds, count], "fastest",
+                                   "acceleration": [dancers accelerating more than
+                                   limits.acceleration m/s^2, at their largest: dancer,
+                                   acceleration, t, seconds, count (the frames of its two steps)],
+                                   "largestAcceleration",
                                    "offStage": [dancers that leave the stage, at their farthest:
                                    dancer, distance, t, seconds, count, at, edge]}; exit status 1
                                    when a limit is broken or a dancer leaves the stage
@@ -118,7 +122,7 @@ Choreography file (JSON; only start and end are required):
     "stage": {"width": 12, "depth": 8, "unit": "m", "audience": "bottom",
               "scale": 50, "corner": [0, 0]},                default: the stage that fits
     "timing": {"tempo": 120, "counts": 8, "offset": 0, "audio": ""},
-    "limits": {"spacing": 0.75, "speed": 3} }               metres, metres per second
+    "limits": {"spacing": 0.75, "speed": 3, "acceleration": 4} }   m, m/s, m/s^2
   stage: file units are scale per metre (m) or foot (ft) from the corner (least x and y);
   audience: bottom, top, left, right or none; width, depth 0.5..100000; time t is count
   1 + t * counts at tempo 20..400 counts a minute, counts 1..100000;
@@ -159,7 +163,8 @@ int runCheck(const std::string& file) {
     return fail(kFailure, "internal error: the solver produced a non-finite value");
   const samba::DanceChecks checks = samba::checkDance(parsed.value, result.frames, result.times);
   if (int written = writeOutput(samba::writeChecks(parsed.value, checks)); written != 0) return written;
-  return checks.spacing.empty() && checks.speed.empty() && checks.offStage.empty() ? 0 : kFailure;
+  const bool kept = checks.spacing.empty() && checks.speed.empty() && checks.acceleration.empty();
+  return kept && checks.offStage.empty() ? 0 : kFailure;
 }
 
 int runCost(const std::string& file) {

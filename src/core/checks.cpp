@@ -59,6 +59,19 @@ DanceChecks checkDance(const Choreography& c, const std::vector<Formation>& fram
       if (speed > fastest[i].speed) fastest[i] = {i, speed, speed * secondsPerCount, t0, t1};
     }
   }
+  // Each dancer's largest change of velocity at a frame, over the mean of its two steps' durations.
+  std::vector<AccelerationWarning> largest(n);
+  for (int i = 0; i < n; ++i) largest[i].dancer = i;
+  for (size_t k = 1; k + 1 < frames.size(); ++k) {
+    const double before = (times[k] - times[k - 1]) * seconds;
+    const double after = (times[k + 1] - times[k]) * seconds;
+    const double meanDuration = (before + after) / 2;
+    for (int i = 0; i < n; ++i) {
+      const Point change = (frames[k + 1][i] - frames[k][i]) / after - (frames[k][i] - frames[k - 1][i]) / before;
+      const double acceleration = change.norm() * metres / meanDuration;
+      if (acceleration > largest[i].acceleration) largest[i] = {i, acceleration, times[k - 1], times[k], times[k + 1]};
+    }
+  }
   // The closest approach of each pair under the limit, keyed by a * n + b.
   std::unordered_map<long long, SpacingWarning> closest;
   forEachCloseApproach(frames, c.limits.spacing / metres, [&](int k, int a, int b, double squared, double along) {
@@ -75,6 +88,10 @@ DanceChecks checkDance(const Choreography& c, const std::vector<Formation>& fram
   for (const SpeedWarning& dancer : fastest) {
     if (dancer.speed > c.limits.speed) checks.speed.push_back(dancer);
     if (dancer.speed > checks.fastest.speed) checks.fastest = dancer;
+  }
+  for (const AccelerationWarning& dancer : largest) {
+    if (dancer.acceleration > c.limits.acceleration) checks.acceleration.push_back(dancer);
+    if (dancer.acceleration > checks.largestAcceleration.acceleration) checks.largestAcceleration = dancer;
   }
   checks.offStage = offStage(c.stage, frames, times);
   return checks;

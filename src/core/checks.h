@@ -1,4 +1,5 @@
-// checks.h: the spacing and speed checks of a computed choreography, over the whole dance.
+// checks.h: the spacing, speed and acceleration checks of a computed choreography, over the whole
+// dance.
 //
 // checkDance(c, frames, times) measures the motion a result gives (frames: m >= 2 formations of n
 // points, file units; times: each frame's time in [0, 1], increasing, as a Result holds them),
@@ -12,6 +13,19 @@
 //            second, at its fastest: {dancer, speed in m/s, metres per count, t0 and t1: the times of
 //            the two frames}, sorted by dancer;
 //   fastest: the fastest dancer of all, as a speed warning (dancer 0 at speed 0 when nobody moves);
+//   acceleration: every dancer whose largest acceleration is over c.limits.acceleration metres per
+//            second squared, at its largest: {dancer, acceleration in m/s^2, t0, t and t1: the
+//            times of the frames of its two steps}, sorted by dancer. A dancer's acceleration at
+//            frame k (0 < k < m - 1) is the change of its velocity from the step before the frame
+//            to the step after it, over the mean of the two steps' durations:
+//              |(p[k+1] - p[k]) / d2 - (p[k] - p[k-1]) / d1| / ((d1 + d2) / 2),
+//            d1 and d2 the steps' durations in seconds: exact for motion at a constant
+//            acceleration (a parabola in time, whatever the two durations), and within a part
+//            (w d)^2 / 12 of r w^2 on a circle of radius r at angular speed w, frames d apart. Where
+//            a path turns at a frame (straight lines at a key formation), it is the turn's change
+//            of velocity spread over a step, as fast as the frames say;
+//   largestAcceleration: the dancer of the largest acceleration of all, as an acceleration warning
+//            (dancer 0 at 0 when nobody's velocity changes, as with fewer than three frames);
 //   offStage: every dancer that leaves c.stage's rectangle by more than a micrometre, once each at
 //            its farthest from it: {dancer, distance in metres, t, the place (file units), the edge
 //            it is past as drawn (the one it is farthest past, where it is beyond a corner)}, sorted
@@ -43,6 +57,12 @@ struct SpeedWarning {
   double t0 = 0, t1 = 0;     // between the frames at these times
 };
 
+struct AccelerationWarning {
+  int dancer = 0;
+  double acceleration = 0;      // metres per second squared
+  double t0 = 0, t = 0, t1 = 0;  // the steps from the frame at t0 to the one at t and on to t1
+};
+
 enum class Edge { Left, Right, Top, Bottom };
 
 struct OffStageWarning {
@@ -57,6 +77,8 @@ struct DanceChecks {
   std::vector<SpacingWarning> spacing;
   std::vector<SpeedWarning> speed;
   SpeedWarning fastest;
+  std::vector<AccelerationWarning> acceleration;
+  AccelerationWarning largestAcceleration;
   std::vector<OffStageWarning> offStage;
 };
 

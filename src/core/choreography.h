@@ -14,7 +14,8 @@
 // edge. `audience` names the edge the audience faces as drawn (y down), or none (drones, in the
 // round). `hashes` says where a football field's hash marks are (drawn only on a field). Timing places the dance in counts and seconds: time t in [0, 1] is count 1 + t * counts,
 // a count lasts 60 / tempo seconds, and count 1 falls `offset` seconds into the audio file named
-// `audio` (kept by name only). Limits are what the spacing and speed checks warn against (checks.h).
+// `audio` (kept by name only). Limits are what the spacing, speed and acceleration checks warn against
+// (checks.h).
 //
 // A result holds f + 2 frames of n points: frame 0 is `start` and frame f + 1 is `end`, exactly; frame
 // k is at time times[k], k / (f + 1) unless a pin or key formation between frames moved a frame to
@@ -80,6 +81,7 @@ struct Timing {
 struct Limits {
   double spacing = 0.75;  // metres: closer than this is a warning, (0, 1000]
   double speed = 3;       // metres per second: faster than this is a warning, (0, 100000]
+  double acceleration = 4;  // metres per second squared: more than this is a warning, (0, 100000]
 };
 
 struct Dancer {

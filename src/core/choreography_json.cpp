@@ -368,10 +368,11 @@ Timing readTiming(const json& j) {
 
 Limits readLimits(const json& j) {
   const std::string path = "limits";
-  requireObject(j, path, {"spacing", "speed"});
+  requireObject(j, path, {"spacing", "speed", "acceleration"});
   Limits l;
   if (j.contains("spacing")) l.spacing = readNumber(j["spacing"], path + ".spacing");
   if (j.contains("speed")) l.speed = readNumber(j["speed"], path + ".speed");
+  if (j.contains("acceleration")) l.acceleration = readNumber(j["acceleration"], path + ".acceleration");
   return l;
 }
 
@@ -506,6 +507,10 @@ const char* audienceName(Audience audience) {
   return "bottom";
 }
 
+ordered_json limitsJson(const Limits& limits) {
+  return {{"spacing", limits.spacing}, {"speed", limits.speed}, {"acceleration", limits.acceleration}};
+}
+
 ordered_json choreographyJson(const Choreography& c) {
   ordered_json j;
   j["format"] = "samba";
@@ -554,7 +559,7 @@ ordered_json choreographyJson(const Choreography& c) {
   const Timing& timing = c.timing;
   j["timing"] = {{"tempo", timing.tempo}, {"counts", timing.counts}, {"offset", timing.offset},
                  {"audio", timing.audio}};
-  j["limits"] = {{"spacing", c.limits.spacing}, {"speed", c.limits.speed}};
+  j["limits"] = limitsJson(c.limits);
   return j;
 }
 
@@ -571,6 +576,15 @@ ordered_json speedJson(const Timing& timing, const SpeedWarning& w) {
           {"t", {w.t0, w.t1}},
           {"seconds", {w.t0 * seconds, w.t1 * seconds}},
           {"count", {1 + w.t0 * timing.counts, 1 + w.t1 * timing.counts}}};
+}
+
+ordered_json accelerationJson(const Timing& timing, const AccelerationWarning& w) {
+  const double seconds = secondsPerTime(timing);
+  return {{"dancer", w.dancer},
+          {"acceleration", w.acceleration},
+          {"t", {w.t0, w.t, w.t1}},
+          {"seconds", {w.t0 * seconds, w.t * seconds, w.t1 * seconds}},
+          {"count", {1 + w.t0 * timing.counts, 1 + w.t * timing.counts, 1 + w.t1 * timing.counts}}};
 }
 
 }  // namespace
@@ -634,7 +648,7 @@ std::string writeResult(const Choreography& choreography, const Result& result) 
 std::string writeChecks(const Choreography& c, const DanceChecks& checks) {
   const double seconds = secondsPerTime(c.timing);
   ordered_json j;
-  j["limits"] = {{"spacing", c.limits.spacing}, {"speed", c.limits.speed}};
+  j["limits"] = limitsJson(c.limits);
   j["units"] = {{"metresPerFileUnit", metresPerFileUnit(c.stage)}, {"secondsPerTime", seconds}};
   ordered_json spacing = ordered_json::array();
   for (const SpacingWarning& w : checks.spacing)
@@ -648,6 +662,10 @@ std::string writeChecks(const Choreography& c, const DanceChecks& checks) {
   for (const SpeedWarning& w : checks.speed) speed.push_back(speedJson(c.timing, w));
   j["speed"] = speed;
   j["fastest"] = speedJson(c.timing, checks.fastest);
+  ordered_json acceleration = ordered_json::array();
+  for (const AccelerationWarning& w : checks.acceleration) acceleration.push_back(accelerationJson(c.timing, w));
+  j["acceleration"] = acceleration;
+  j["largestAcceleration"] = accelerationJson(c.timing, checks.largestAcceleration);
   ordered_json offStage = ordered_json::array();
   static const char* const kEdges[] = {"left", "right", "top", "bottom"};
   for (const OffStageWarning& w : checks.offStage)

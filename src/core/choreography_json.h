@@ -12,7 +12,7 @@
 //     "stage": {"width": 12, "depth": 8, "unit": "m", "audience": "bottom", "scale": 50,
 //               "corner": [0, 0], "hashes": "college"},
 //     "timing": {"tempo": 120, "counts": 8, "offset": 0, "audio": ""},
-//     "limits": {"spacing": 0.75, "speed": 3} }
+//     "limits": {"spacing": 0.75, "speed": 3, "acceleration": 4} }
 // Only `start` and `end` are required. Defaults: no title, no dancer names or colours and no dancer
 // kept straight (`dancers` stays empty),
 // links a chain in dancer order (0-1, 1-2, ...; written out explicitly into `value.links`), no pins,
@@ -50,14 +50,17 @@
 // `history`. Numbers are written as the shortest text that reads back to the same double, so
 // write-then-parse gives the same bits. The writers do not check their input: a non-finite number would be written as null, and is a bug of the caller.
 //
-// writeChecks(c, checks) writes the spacing and speed checks of c's result (checks.h), with each
-// time also in seconds and counts of c.timing (count 1 + t * counts):
-//   {"limits": {"spacing": 0.75, "speed": 3},
+// writeChecks(c, checks) writes the spacing, speed and acceleration checks of c's result
+// (checks.h), with each time also in seconds and counts of c.timing (count 1 + t * counts):
+//   {"limits": {"spacing": 0.75, "speed": 3, "acceleration": 4},
 //    "units": {"metresPerFileUnit": 0.02, "secondsPerTime": 4}  (stage.h),
 //    "spacing": [{"dancers": [a, b], "distance": m, "t": t, "seconds": s, "count": k}, ...],
 //    "speed": [{"dancer": i, "speed": m/s, "perCount": m, "t": [t0, t1], "seconds": [s0, s1],
 //               "count": [k0, k1]}, ...],
 //    "fastest": one speed entry (the fastest dancer of all),
+//    "acceleration": [{"dancer": i, "acceleration": m/s^2, "t": [t0, t, t1], "seconds": [s0, s, s1],
+//                      "count": [k0, k, k1]}, ...]  (the frame t between the steps from t0 and to t1),
+//    "largestAcceleration": one acceleration entry (the largest of all),
 //    "offStage": [{"dancer": i, "distance": m, "t": t, "seconds": s, "count": k, "at": [x, y],
 //                  "edge": "left" | "right" | "top" | "bottom"}, ...]}
 #pragma once

@@ -231,6 +231,9 @@ std::string checkLimits(const Limits& l) {
   std::string problem = checkPositive(l.spacing, kMaxSpacingMetres, "limits.spacing", "(0, 1000] metres");
   if (problem.empty())
     problem = checkPositive(l.speed, kMaxSpeedMetresPerSecond, "limits.speed", "(0, 100000] metres per second");
+  if (problem.empty())
+    problem = checkPositive(l.acceleration, kMaxAccelerationMetresPerSecondSquared, "limits.acceleration",
+                            "(0, 100000] metres per second squared");
   return problem;
 }
 

@@ -17,7 +17,7 @@
 //   tolerance finite and >= 0; DYNAMIC and SPIRAL need exactly 2 dancers, SAM exactly 3; stage width
 //   and depth 0.5..100000, scale 1e-6..1e6, corner |x| <= 2e7; tempo 20..400 bpm, counts 1..100000,
 //   offset |s| <= 86400, audio name at most 255 bytes; limits: spacing in (0, 1000] m, speed in
-//   (0, 100000] m/s.
+//   (0, 100000] m/s, acceleration in (0, 100000] m/s^2.
 //
 // checkFrames(frames, radius) checks the input of a steadiness measurement (steadiness.h) the same
 // way: 2..12,102 frames (as many as a result can have: f + 2, and one more for each pin or key
@@ -54,6 +54,7 @@ constexpr int kMaxTitleCharacters = 200;
 constexpr double kMaxOffsetSeconds = 86400;
 constexpr double kMaxSpacingMetres = 1000;
 constexpr double kMaxSpeedMetresPerSecond = 100000;
+constexpr double kMaxAccelerationMetresPerSecondSquared = 100000;
 constexpr int kMaxResultFrames = kMaxIntermediateFrames + 2 + kMaxPins + kMaxFormations;
 
 std::string checkChoreography(const Choreography& choreography);

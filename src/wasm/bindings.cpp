@@ -160,7 +160,7 @@ val assign(const val& text, const val& kept) {
   }
 }
 
-// The spacing and speed checks (checks.h) of a result the page already holds: the choreography's
+// The spacing, speed and acceleration checks (checks.h) of a result the page already holds: the choreography's
 // JSON text, its frames flat as _solve gives them and each frame's time. Returns {message, json}:
 // json the text `samba-choreo check` prints for the same choreography (writeChecks).
 val check(const val& text, const val& flatFrames, const val& frameTimes) {
@@ -287,6 +287,7 @@ val rules() {
   limits.set("maxOffset", samba::kMaxOffsetSeconds);
   limits.set("maxSpacing", samba::kMaxSpacingMetres);
   limits.set("maxSpeed", samba::kMaxSpeedMetresPerSecond);
+  limits.set("maxAcceleration", samba::kMaxAccelerationMetresPerSecondSquared);
   limits.set("maxTitleCharacters", samba::kMaxTitleCharacters);
   val out = val::object();
   out.set("defaults", writtenSettings(samba::Settings{}));

@@ -561,7 +561,7 @@ TEST_CASE("check: the spacing, speed and stage warnings as JSON, exit 1 when a l
   CHECK(run.exitCode == 1);
   CHECK(run.err == "");
   json out = json::parse(run.out);
-  CHECK(out["limits"] == json::parse(R"({"spacing": 0.75, "speed": 3})"));
+  CHECK(out["limits"] == json::parse(R"({"spacing": 0.75, "speed": 3, "acceleration": 4})"));
   CHECK(out["units"]["metresPerFileUnit"].get<double>() == doctest::Approx(0.02).epsilon(1e-15));
   CHECK(out["units"]["secondsPerTime"].get<double>() == doctest::Approx(4).epsilon(1e-15));
   REQUIRE(out["spacing"].size() == 1);
@@ -589,6 +589,30 @@ TEST_CASE("check: the spacing, speed and stage warnings as JSON, exit 1 when a l
   REQUIRE(out["speed"].size() == 1);
   CHECK(out["speed"][0]["dancer"] == 0);
   CHECK(out["speed"][0]["speed"].get<double>() == doctest::Approx(2).epsilon(1e-9));
+
+  // Turning at a key formation: 1 m/s to the right, then 1 m/s down, frames 0.5 s apart: a change
+  // of sqrt(2) m/s over 0.5 s at the key formation (2 s, count 5), over a 2.5 m/s^2 limit, exit 1;
+  // under a 3 m/s^2 one, exit 0.
+  const auto withLimit = [](const std::string& limit) {
+    return R"({"start": [[0, 0]], "end": [[100, 100]], "formations": [{"t": 0.5, "at": [[100, 0]]}],
+      "settings": {"motion": "linear", "frames": 7}, "stage": {"width": 12, "depth": 8},
+      "limits": {"acceleration": )" + limit + "}}";
+  };
+  run = runTool("check", writeFile("turn.json", withLimit("2.5")).string());
+  CHECK(run.exitCode == 1);
+  out = json::parse(run.out);
+  REQUIRE(out["acceleration"].size() == 1);
+  CHECK(out["acceleration"][0]["dancer"] == 0);
+  CHECK(out["acceleration"][0]["acceleration"].get<double>() == doctest::Approx(2 * std::sqrt(2.0)).epsilon(1e-12));
+  CHECK(out["acceleration"][0]["t"] == json::parse("[0.375, 0.5, 0.625]"));
+  CHECK(out["acceleration"][0]["seconds"] == json::parse("[1.5, 2, 2.5]"));
+  CHECK(out["acceleration"][0]["count"] == json::parse("[4, 5, 6]"));
+  CHECK(out["largestAcceleration"] == out["acceleration"][0]);
+  run = runTool("check", writeFile("turn.json", withLimit("3")).string());
+  CHECK(run.exitCode == 0);
+  CHECK(json::parse(run.out)["acceleration"].empty());
+  checkRefused(runTool("check", writeFile("turn.json", withLimit("0")).string()),
+               "standard input: limits.acceleration: must be in (0, 100000] metres per second squared");
 
   // Walking 2 m past the right edge of a 12 x 8 m stage (50 units a metre): off the stage, exit 1.
   run = runTool("check", writeFile("off.json", R"({"start": [[300, 200]], "end": [[700, 200]],

@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 
 using namespace samba;
 
@@ -158,4 +159,89 @@ TEST_CASE("every pair under the limit is found, at its closest, as dense samplin
     CHECK(checks.spacing.size() <= sampled.size() + sampled.size() / 10 + 2);
     CHECK(!checks.spacing.empty());
   }
+}
+
+namespace {
+
+// m frames at the given times of one dancer at place(seconds) (file units), another standing far away.
+std::vector<Formation> framesOf(const std::vector<double>& times, double secondsPerTime,
+                                const std::function<Point(double)>& place) {
+  std::vector<Formation> frames;
+  for (double t : times) frames.push_back({place(t * secondsPerTime), Point(5000, 5000)});
+  return frames;
+}
+
+Choreography standingPair() {
+  Choreography c;
+  c.start = {Point(0, 0), Point(5000, 5000)};
+  c.end = c.start;
+  return c;  // 50 file units to the metre, 8 counts at 120 bpm: 4 s
+}
+
+}  // namespace
+
+TEST_CASE("acceleration on a circle: r w^2 as the frames get closer, exactly 4 r sin^2(w d / 2) / d^2") {
+  // Round a circle of 3 m (150 units) once in the 4 s: w = pi / 2 per second, r w^2 = 7.40 m/s^2.
+  const Choreography c = standingPair();
+  const double r = 3, w = M_PI / 2;
+  for (int steps : {8, 31, 200}) {
+    std::vector<double> times;
+    for (int k = 0; k <= steps; ++k) times.push_back(static_cast<double>(k) / steps);
+    const auto frames = framesOf(times, 4, [&](double s) -> Point { return Point(std::cos(w * s), std::sin(w * s)) * r * 50; });
+    const DanceChecks checks = checkDance(c, frames, times);
+    const double d = 4.0 / steps;
+    CAPTURE(steps);
+    // Every frame turns the velocity by w d; its chord is 2 r sin(w d / 2), so the change of
+    // velocity is 4 r sin^2(w d / 2) / d over a mean duration of d.
+    CHECK(checks.largestAcceleration.dancer == 0);
+    CHECK(checks.largestAcceleration.acceleration ==
+          doctest::Approx(4 * r * std::pow(std::sin(w * d / 2), 2) / (d * d)).epsilon(1e-12));
+    // Below r w^2 by about r w^2 (w d)^2 / 12.
+    const double shortBy = r * w * w - checks.largestAcceleration.acceleration;
+    CHECK(shortBy > 0);
+    CHECK(shortBy <= r * w * w * std::pow(w * d, 2) / 12 * 1.01);
+    CHECK(shortBy >= r * w * w * std::pow(w * d, 2) / 12 * 0.9);
+    REQUIRE(checks.acceleration.size() == 1);  // over the 4 m/s^2 default, the other dancer still
+    CHECK(checks.acceleration[0].dancer == 0);
+    CHECK(checks.acceleration[0].t0 < checks.acceleration[0].t);
+    CHECK(checks.acceleration[0].t < checks.acceleration[0].t1);
+  }
+}
+
+TEST_CASE("acceleration at a constant rate is exact, however uneven the frames") {
+  // x = a s^2 / 2 from rest at a = 2.5 m/s^2, y = 3 s: frames at uneven times.
+  Choreography c = standingPair();
+  const std::vector<double> times = {0, 0.05, 0.3, 0.31, 0.6, 0.9, 1};
+  const auto frames = framesOf(times, 4, [](double s) -> Point { return Point(2.5 * s * s / 2, 3 * s) * 50; });
+  DanceChecks checks = checkDance(c, frames, times);
+  CHECK(checks.largestAcceleration.acceleration == doctest::Approx(2.5).epsilon(1e-12));
+  CHECK(checks.acceleration.empty());  // under 4 m/s^2
+  // Over a limit of 2.4 m/s^2; not over one of 2.5 m/s^2 (a hair above it: the estimate rounds).
+  c.limits.acceleration = 2.4;
+  checks = checkDance(c, frames, times);
+  REQUIRE(checks.acceleration.size() == 1);
+  CHECK(checks.acceleration[0].acceleration == doctest::Approx(2.5).epsilon(1e-12));
+  c.limits.acceleration = 2.5 * (1 + 1e-9);
+  CHECK(checkDance(c, frames, times).acceleration.empty());
+
+  // Twice the tempo: the same paths in half the time, four times the acceleration.
+  c.limits.acceleration = 4;
+  c.timing.tempo = 240;
+  checks = checkDance(c, frames, times);
+  CHECK(checks.largestAcceleration.acceleration == doctest::Approx(10).epsilon(1e-12));
+  REQUIRE(checks.acceleration.size() == 1);
+
+  // Straight lines at constant speed: no acceleration but where the path turns, at the key
+  // formation: 1 m/s to the right then 1 m/s down, a change of sqrt(2) m/s over 0.5 s.
+  c = standingPair();
+  c.settings.motion = Motion::Linear;
+  c.end = {Point(100, 100), Point(5000, 5000)};
+  c.formations.push_back({0.5, {Point(100, 0), Point(5000, 5000)}});
+  c.settings.frames = 7;  // frames 0.5 s apart, the key formation on the fourth
+  checks = checksOf(c);
+  CHECK(checks.largestAcceleration.acceleration == doctest::Approx(std::sqrt(2.0) / 0.5).epsilon(1e-12));
+  CHECK(checks.largestAcceleration.t == 0.5);
+  c.formations.clear();
+  c.end = {Point(100, 0), Point(5000, 5000)};
+  CHECK(checksOf(c).largestAcceleration.acceleration < 1e-12);
 }

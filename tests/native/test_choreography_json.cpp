@@ -62,7 +62,7 @@ Choreography everyField() {
   c.settings.tolerance = 1e-9;
   c.stage = {12.5, 8.0 / 3, Unit::Foot, Audience::Left, 0.1 + 0.7, Point(-0.1, 2.0 / 3)};
   c.timing = {97.3, 24, -1.0 / 7, "Song \xc3\xa9 \"one\".ogg"};
-  c.limits = {0.1 + 0.2, 2.0 / 3};
+  c.limits = {0.1 + 0.2, 2.0 / 3, 1.0 / 3};
   return c;
 }
 
@@ -106,6 +106,7 @@ void checkSameChoreography(const Choreography& a, const Choreography& b) {
   CHECK(a.timing.audio == b.timing.audio);
   CHECK(bitsOf(a.limits.spacing) == bitsOf(b.limits.spacing));
   CHECK(bitsOf(a.limits.speed) == bitsOf(b.limits.speed));
+  CHECK(bitsOf(a.limits.acceleration) == bitsOf(b.limits.acceleration));
 }
 
 }  // namespace
@@ -511,7 +512,7 @@ TEST_CASE("parseFrames: the input of a steadiness measurement") {
 TEST_CASE("stage, timing and limits: read, defaults, written, and refused out of range") {
   ParsedChoreography parsed = parseChoreography(lineFile(2, R"(,"stage":{"width":12,"depth":8,"unit":"ft",
       "audience":"none","scale":10,"corner":[-60,-40]},"timing":{"tempo":96,"counts":32,"offset":1.25,
-      "audio":"song.ogg"},"limits":{"spacing":1.5,"speed":2})"));
+      "audio":"song.ogg"},"limits":{"spacing":1.5,"speed":2,"acceleration":6})"));
   REQUIRE(parsed.error == "");
   const Choreography& c = parsed.value;
   CHECK(c.stage.width == 12);
@@ -526,15 +527,16 @@ TEST_CASE("stage, timing and limits: read, defaults, written, and refused out of
   CHECK(c.timing.audio == "song.ogg");
   CHECK(c.limits.spacing == 1.5);
   CHECK(c.limits.speed == 2);
+  CHECK(c.limits.acceleration == 6);
   nlohmann::json j = nlohmann::json::parse(writeChoreography(c));
   CHECK(j["stage"] == nlohmann::json::parse(
                           R"({"width":12,"depth":8,"unit":"ft","audience":"none","scale":10,"corner":[-60,-40],
                               "hashes":"college"})"));
   CHECK(j["timing"] == nlohmann::json::parse(R"({"tempo":96,"counts":32,"offset":1.25,"audio":"song.ogg"})"));
-  CHECK(j["limits"] == nlohmann::json::parse(R"({"spacing":1.5,"speed":2})"));
+  CHECK(j["limits"] == nlohmann::json::parse(R"({"spacing":1.5,"speed":2,"acceleration":6})"));
 
   // A partial stage takes the defaults for the rest; timing and limits default to 8 counts at
-  // 120 bpm (the 4 s the app always played) and 0.75 m, 3 m/s.
+  // 120 bpm (the 4 s the app always played) and 0.75 m, 3 m/s, 4 m/s^2.
   const Choreography partial = parseChoreography(lineFile(2, R"(,"stage":{"width":12,"depth":8})")).value;
   CHECK(partial.stage.unit == Unit::Metre);
   CHECK(partial.stage.audience == Audience::Bottom);
@@ -546,6 +548,7 @@ TEST_CASE("stage, timing and limits: read, defaults, written, and refused out of
   CHECK(partial.timing.audio == "");
   CHECK(partial.limits.spacing == 0.75);
   CHECK(partial.limits.speed == 3);
+  CHECK(partial.limits.acceleration == 4);
 
   CHECK(errorOf(lineFile(2, R"(,"stage":{"width":0})")) == "stage.width: must be in [0.5, 100000]");
   CHECK(errorOf(lineFile(2, R"(,"stage":{"depth":1e6})")) == "stage.depth: must be in [0.5, 100000]");
@@ -569,6 +572,16 @@ TEST_CASE("stage, timing and limits: read, defaults, written, and refused out of
   CHECK(errorOf(lineFile(2, R"(,"limits":{"spacing":0})")) == "limits.spacing: must be in (0, 1000] metres");
   CHECK(errorOf(lineFile(2, R"(,"limits":{"speed":-3})")) == "limits.speed: must be in (0, 100000] metres per second");
   CHECK(errorOf(lineFile(2, R"(,"limits":{"speed":1e999})")) == "limits.speed: not a finite number");
+  // Acceleration in (0, 100000] m/s^2: 0, below it, NaN (as the page sends a blank) and beyond it refused.
+  const std::string accelerationRange = "limits.acceleration: must be in (0, 100000] metres per second squared";
+  CHECK(errorOf(lineFile(2, R"(,"limits":{"acceleration":0})")) == accelerationRange);
+  CHECK(errorOf(lineFile(2, R"(,"limits":{"acceleration":-4})")) == accelerationRange);
+  CHECK(errorOf(lineFile(2, R"(,"limits":{"acceleration":100000.00000001})")) == accelerationRange);
+  CHECK(errorOf(lineFile(2, R"(,"limits":{"acceleration":1e999})")) == "limits.acceleration: not a finite number");
+  CHECK(errorOf(lineFile(2, R"(,"limits":{"acceleration":"fast"})")) == "limits.acceleration: must be a number");
+  CHECK(errorOf(lineFile(2, R"(,"limits":{"acceleration":100000})")) == "");
+  CHECK(errorOf(lineFile(2, R"(,"limits":{"acceleration":1e-9})")) == "");
+  CHECK(errorOf(lineFile(2, R"(,"limits":{"jerk":1})")) == "limits: unknown field \"jerk\"");
 }
 
 TEST_CASE("a file from before stages opens on the stage that fits it, in whole metres") {

@@ -9,6 +9,7 @@
 
 #include "core/assignment.h"
 #include "core/checks.h"
+#include "core/proof.h"
 #include "core/choreography_json.h"
 #include "core/samba.h"
 #include "core/solve_cost.h"
@@ -56,7 +57,7 @@ Usage:
                                    own places, comma-separated, e.g. --keep 0,4; a dancer with a pin
                                    keeps its places too
   samba-choreo check [FILE]        read a choreography as steady does, solve it and print its
-                                   spacing and speed checks over the whole dance as JSON:
+                                   spacing, speed and acceleration checks over the whole dance as JSON:
                                    {"limits", "units", "spacing": [pairs closer than limits.spacing metres,
                                    each at its closest: dancers, distance, t, seconds, count],
                                    "speed": [dancers faster than limits.speed m/s, at their fastest:
@@ -66,8 +67,13 @@ Usage:
                                    acceleration, t, seconds, count (the frames of its two steps)],
                                    "largestAcceleration",
                                    "offStage": [dancers that leave the stage, at their farthest:
-                                   dancer, distance, t, seconds, count, at, edge]}; exit status 1
-                                   when a limit is broken or a dancer leaves the stage
+                                   dancer, distance, t, seconds, count, at, edge],
+                                   "proof": {limit, kept (every pair at least limits.spacing
+                                   apart all dance long), margin (m), closest, straight (the
+                                   straight lines' closest pair), forbidding: [held places closer
+                                   than the limit: dancers, distance, t, seconds, count, held]}};
+                                   exit status 1 when a limit is broken (the proof not kept
+                                   among them) or a dancer leaves the stage
   samba-choreo bench               time the solver: one JSON line per case (line-circle and random,
                                    10, 30, 100, 300 dancers, 30 frames, 400 x 400 stage, radius 150)
   samba-choreo bench digest        one hash of every bench case's result bits (tests/data holds the
@@ -162,8 +168,9 @@ int runCheck(const std::string& file) {
   if (!allFinite(result))
     return fail(kFailure, "internal error: the solver produced a non-finite value");
   const samba::DanceChecks checks = samba::checkDance(parsed.value, result.frames, result.times);
-  if (int written = writeOutput(samba::writeChecks(parsed.value, checks)); written != 0) return written;
-  const bool kept = checks.spacing.empty() && checks.speed.empty() && checks.acceleration.empty();
+  const samba::SeparationProof proof = samba::proveSeparation(parsed.value, result.frames, result.times);
+  if (int written = writeOutput(samba::writeChecks(parsed.value, checks, proof)); written != 0) return written;
+  const bool kept = proof.kept && checks.spacing.empty() && checks.speed.empty() && checks.acceleration.empty();
   return kept && checks.offStage.empty() ? 0 : kFailure;
 }
 

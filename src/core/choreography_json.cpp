@@ -587,6 +587,37 @@ ordered_json accelerationJson(const Timing& timing, const AccelerationWarning& w
           {"count", {1 + w.t0 * timing.counts, 1 + w.t * timing.counts, 1 + w.t1 * timing.counts}}};
 }
 
+// A closest pair with its time in seconds and counts, or null where there is no pair.
+ordered_json pairJson(const Timing& timing, const ClosestPair& pair) {
+  if (!pair.found) return nullptr;
+  return {{"dancers", {pair.a, pair.b}},
+          {"distance", pair.distance},
+          {"t", pair.t},
+          {"seconds", pair.t * secondsPerTime(timing)},
+          {"count", 1 + pair.t * timing.counts}};
+}
+
+ordered_json proofJson(const Choreography& c, const SeparationProof& proof) {
+  static const char* const kHeld[] = {"start", "formation", "pins", "end"};
+  ordered_json forbidding = ordered_json::array();
+  for (const HeldTooClose& pair : proof.forbidding) {
+    ordered_json entry = {{"dancers", {pair.a, pair.b}},
+                          {"distance", pair.distance},
+                          {"t", pair.t},
+                          {"seconds", pair.t * secondsPerTime(c.timing)},
+                          {"count", 1 + pair.t * c.timing.counts},
+                          {"held", kHeld[static_cast<int>(pair.held)]}};
+    if (pair.held == Held::Formation) entry["formation"] = pair.formation;
+    forbidding.push_back(entry);
+  }
+  return {{"limit", c.limits.spacing},
+          {"kept", proof.kept},
+          {"margin", proof.closest.found ? ordered_json(proof.margin) : ordered_json(nullptr)},
+          {"closest", pairJson(c.timing, proof.closest)},
+          {"straight", pairJson(c.timing, proof.straight)},
+          {"forbidding", forbidding}};
+}
+
 }  // namespace
 
 ParsedChoreography parseChoreography(const std::string& text) {
@@ -645,7 +676,7 @@ std::string writeResult(const Choreography& choreography, const Result& result) 
   return dump(j);
 }
 
-std::string writeChecks(const Choreography& c, const DanceChecks& checks) {
+std::string writeChecks(const Choreography& c, const DanceChecks& checks, const SeparationProof& proof) {
   const double seconds = secondsPerTime(c.timing);
   ordered_json j;
   j["limits"] = limitsJson(c.limits);
@@ -677,6 +708,7 @@ std::string writeChecks(const Choreography& c, const DanceChecks& checks) {
                         {"at", pointJson(w.at)},
                         {"edge", kEdges[static_cast<int>(w.edge)]}});
   j["offStage"] = offStage;
+  j["proof"] = proofJson(c, proof);
   return dump(j);
 }
 

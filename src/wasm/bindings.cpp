@@ -19,6 +19,7 @@
 #include "choreography.h"
 #include "choreography_json.h"
 #include "choreography_text.h"
+#include "proof.h"
 #include "parallel.h"
 #include "samba.h"
 #include "validation.h"
@@ -160,7 +161,8 @@ val assign(const val& text, const val& kept) {
   }
 }
 
-// The spacing, speed and acceleration checks (checks.h) of a result the page already holds: the choreography's
+// The spacing, speed and acceleration checks (checks.h) and the separation proof (proof.h) of a
+// result the page already holds: the choreography's
 // JSON text, its frames flat as _solve gives them and each frame's time. Returns {message, json}:
 // json the text `samba-choreo check` prints for the same choreography (writeChecks).
 val check(const val& text, const val& flatFrames, const val& frameTimes) {
@@ -182,7 +184,8 @@ val check(const val& text, const val& flatFrames, const val& frameTimes) {
       return failure(message);
     val out = val::object();
     out.set("message", std::string());
-    out.set("json", samba::writeChecks(parsed.value, samba::checkDance(parsed.value, frames, times)));
+    const samba::DanceChecks checks = samba::checkDance(parsed.value, frames, times);
+    out.set("json", samba::writeChecks(parsed.value, checks, samba::proveSeparation(parsed.value, frames, times)));
     return out;
   } catch (const std::exception& exception) {
     return failure(std::string("checks failed: ") + exception.what());

@@ -571,13 +571,40 @@ TEST_CASE("check: the spacing, speed and stage warnings as JSON, exit 1 when a l
   CHECK(out["spacing"][0]["count"].get<double>() == doctest::Approx(5).epsilon(1e-12));
   CHECK(out["speed"].empty());
   CHECK(out["fastest"]["speed"].get<double>() == doctest::Approx(1).epsilon(1e-9));
+  // The proof: not kept, 0.35 m short, the same pair; straight lines are the motion itself; their
+  // places are apart, so nothing held forbids it.
+  json proof = out["proof"];
+  CHECK(proof["limit"] == 0.75);
+  CHECK(proof["kept"] == false);
+  CHECK(proof["margin"].get<double>() == doctest::Approx(-0.35).epsilon(1e-12));
+  CHECK(proof["closest"]["dancers"] == json::parse("[0, 1]"));
+  CHECK(proof["closest"]["distance"].get<double>() == doctest::Approx(0.4).epsilon(1e-12));
+  CHECK(proof["closest"]["count"].get<double>() == doctest::Approx(5).epsilon(1e-12));
+  CHECK(proof["straight"]["distance"].get<double>() == doctest::Approx(0.4).epsilon(1e-12));
+  CHECK(proof["forbidding"].empty());
 
-  // Apart by a metre and walking slowly: nothing to warn of, exit 0; from standard input too.
+  // Apart by a metre and walking slowly: nothing to warn of, exit 0; from standard input too. The
+  // proof: kept, by 0.25 m, when they pass at t = 0.5.
   const std::string apart = R"({"start": [[0, 0], [200, 50]], "end": [[200, 0], [0, 50]],
     "settings": {"motion": "linear"}, "limits": {"spacing": 0.75, "speed": 3}})";
   run = runTool("check", writeFile("apart.json", apart).string());
   CHECK(run.exitCode == 0);
-  CHECK(json::parse(run.out)["spacing"].empty());
+  out = json::parse(run.out);
+  CHECK(out["spacing"].empty());
+  CHECK(out["proof"]["kept"] == true);
+  CHECK(out["proof"]["margin"].get<double>() == doctest::Approx(0.25).epsilon(1e-12));
+  CHECK(out["proof"]["closest"]["t"].get<double>() == doctest::Approx(0.5).epsilon(1e-12));
+
+  // Two places of the end 0.5 m apart: no motion keeps them apart, and the proof names them.
+  run = runTool("check", writeFile("held.json", R"({"start": [[0, 0], [200, 0]], "end": [[100, 200], [125, 200]]})").string());
+  CHECK(run.exitCode == 1);
+  proof = json::parse(run.out)["proof"];
+  CHECK(proof["kept"] == false);
+  REQUIRE(proof["forbidding"].size() == 1);
+  CHECK(proof["forbidding"][0]["dancers"] == json::parse("[0, 1]"));
+  CHECK(proof["forbidding"][0]["held"] == "end");
+  CHECK(proof["forbidding"][0]["distance"].get<double>() == doctest::Approx(0.5).epsilon(1e-12));
+  CHECK(proof["forbidding"][0]["count"] == 9);
 
   // A tempo beyond 400 bpm is refused; 4 m in 8 counts at 240 bpm is 2 m/s, over a 1.5 m/s limit.
   checkRefused(runTool("check", writeFile("fast.json", R"({"start": [[0, 0]], "end": [[200, 0]],

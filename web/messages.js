@@ -15,6 +15,7 @@ const CONTROLS = {
   'timing.audio': () => ({ name: 'The music’s name', range: 'at most 255 bytes long' }),
   'limits.spacing': () => ({ name: 'The spacing limit (closer than)', range: `more than 0 and at most ${number(rules().limits.maxSpacing)} m` }),
   'limits.speed': () => ({ name: 'The speed limit (faster than)', range: `more than 0 and at most ${number(rules().limits.maxSpeed)} m/s` }),
+  'limits.acceleration': () => ({ name: 'The acceleration limit (accelerating more than)', range: `more than 0 and at most ${number(rules().limits.maxAcceleration)} m/s²` }),
   'settings.frames': () => ({ name: 'Frames between start and end', range: `1 to ${number(rules().limits.maxFrames)}` }),
   'settings.radius': () => ({ name: 'The neighbourhood radius', range: `${rules().limits.minRadius} to ${number(rules().limits.maxRadius)}` }),
   'settings.spread': () => ({ name: 'Starting spread', range: `1 to ${number(rules().limits.maxSpread)}` }),

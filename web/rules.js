@@ -7,7 +7,7 @@
 //    solvers: [name, ...], schedules: [name, ...],
 //    limits: {maxDancers, maxCoordinate, maxFrames, maxFormations, maxPins, maxLinks, maxSpread,
 //             maxPasses, minRadius, maxRadius, maxInputBytes, minTempo, maxTempo, maxCounts,
-//             minStageSize, maxStageSize, maxOffset, maxSpacing, maxSpeed, maxTitleCharacters},
+//             minStageSize, maxStageSize, maxOffset, maxSpacing, maxSpeed, maxAcceleration, maxTitleCharacters},
 //    defaultTiming: {tempo, counts, offset, audio}, defaultLimits: {spacing, speed, acceleration}}
 
 let installed = null;

@@ -156,9 +156,12 @@ class Solver {
     return out;
   }
 
-  // The spacing and speed checks (src/core/checks.h) of a result of solveFlat for this
-  // choreography: {limits, units, spacing: [{dancers, distance, t, seconds, count}], speed: [{dancer,
-  // speed, perCount, t, seconds, count}], fastest}, as `samba-choreo check` prints them.
+  // The spacing, speed and acceleration checks (src/core/checks.h) and the separation proof
+  // (src/core/proof.h) of a result of solveFlat for this choreography: {limits, units, spacing:
+  // [{dancers, distance, t, seconds, count}], speed: [{dancer, speed, perCount, t, seconds, count}],
+  // fastest, acceleration: [{dancer, acceleration, t, seconds, count}], largestAcceleration,
+  // offStage, proof: {limit, kept, margin, closest, straight, forbidding}}, as `samba-choreo check`
+  // prints them.
   check(choreography, { frames, times }) {
     const count = frames.length / (2 * choreography.start.length);
     const frameTimes = times ?? Float64Array.from({ length: count }, (_, k) => k / (count - 1));

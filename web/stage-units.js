@@ -10,12 +10,16 @@ import { rules } from './rules.js';
 import { SambaError } from './samba.js';
 import { placesBox } from './view.js';
 
+// The limits drone-show tools check a show against: 3 m apart, 10 m/s, 4 m/s². The other presets
+// keep a performer's (the core's defaults, or the piece's own).
+export const DRONE_LIMITS = Object.freeze({ spacing: 3, speed: 10, acceleration: 4 });
+
 export const PRESETS = Object.freeze([
   { id: 'dance', label: 'Dance stage, 12 × 8 m', stage: { width: 12, depth: 8, unit: 'm', audience: 'bottom', scale: 50, hashes: 'college' } },
   { id: 'field', label: 'Football field, college hashes', stage: { width: 360, depth: 160, unit: 'ft', audience: 'bottom', scale: 2.5, hashes: 'college' } },
   { id: 'field-high-school', label: 'Football field, high-school hashes', stage: { width: 360, depth: 160, unit: 'ft', audience: 'bottom', scale: 2.5, hashes: 'high-school' } },
   { id: 'field-pro', label: 'Football field, pro hashes', stage: { width: 360, depth: 160, unit: 'ft', audience: 'bottom', scale: 2.5, hashes: 'pro' } },
-  { id: 'drones', label: 'Free area for drones, 100 × 100 m', stage: { width: 100, depth: 100, unit: 'm', audience: 'none', scale: 8, hashes: 'college' } },
+  { id: 'drones', label: 'Free area for drones, 100 × 100 m', stage: { width: 100, depth: 100, unit: 'm', audience: 'none', scale: 8, hashes: 'college' }, limits: DRONE_LIMITS },
 ]);
 
 const FLOOR = '#fbfaf7';
@@ -75,6 +79,14 @@ export const presetOf = (stage) =>
 export function centreLine(stage) {
   const box = stageBox(stage);
   return { centre: [(box.left + box.right) / 2, (box.top + box.bottom) / 2], axis: stage.audience === 'left' || stage.audience === 'right' ? 1 : 0 };
+}
+
+// The limits a piece takes on a preset: the drones' on the drone area; on a stage or a field the
+// piece's own, or a performer's (the core's defaults) where the piece had the drones'.
+export function limitsOnPreset(limits, preset) {
+  if (preset.limits) return { ...preset.limits };
+  const droneLimits = Object.entries(DRONE_LIMITS).every(([field, value]) => limits[field] === value);
+  return droneLimits ? { ...rules().defaultLimits } : limits;
 }
 
 // The piece put on a preset's stage: every place (start, end, key formations, pins) scaled about
@@ -240,10 +252,14 @@ export function attachStageUnits(elements, editor, stage, validator) {
   stagePreset.addEventListener('change', () => {
     const preset = PRESETS.find((entry) => entry.id === stagePreset.value);
     if (!preset || !current()) return show();
-    const { choreography, scaled } = fittedToStage(editor.choreography, current(), preset, editor.limits.spacing);
-    editor.commit(choreography, `put the piece on the ${preset.label.toLowerCase()}`);
+    const before = editor.limits;
+    const limits = limitsOnPreset(before, preset);
+    const { choreography, scaled } = fittedToStage(editor.choreography, current(), preset, limits.spacing);
+    const changed = Object.keys(limits).some((field) => limits[field] !== before[field]);
+    editor.commit(changed ? { ...choreography, limits } : choreography, `put the piece on the ${preset.label.toLowerCase()}`);
     const size = scaled === 1 ? 'at its size' : `scaled to ${Math.round(scaled * 100)}% of its size to fit`;
-    editor.say(`The piece is on the ${preset.label.toLowerCase()}, ${size} and centred. Undo puts it back.`);
+    const checked = changed ? ` Checked against ${limits.spacing} m apart, ${limits.speed} m/s and ${limits.acceleration} m/s².` : '';
+    editor.say(`The piece is on the ${preset.label.toLowerCase()}, ${size} and centred.${checked} Undo puts it back.`);
     stage.fit();
   });
   // While on, a place dragged on the stage lands on the nearest point of the grid drawn (stage-input.js).

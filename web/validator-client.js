@@ -41,9 +41,10 @@ export class ValidatorClient {
     return this.ask({ validate: text });
   }
 
-  // The spacing and speed checks of a result ({frames, times} as solveFlat gives them) of a valid
-  // choreography: resolves to {checks, totals}, checks as samba.js's check gives them but with
-  // only the first `most` warnings of each kind, totals: {spacing, speed}, how many there are.
+  // The checks and the separation proof of a result ({frames, times} as solveFlat gives them) of a
+  // valid choreography: resolves to {checks, totals}, checks as samba.js's check gives them but
+  // with only the first `most` entries of each list, totals: {spacing, speed, acceleration,
+  // offStage, forbidding}, how many there are.
   check(choreography, { frames, times }, most) {
     return this.ask({ check: { choreography, frames, times, most } });
   }

@@ -1,16 +1,19 @@
-// warnings.js: the spacing, speed and stage warnings of the dance drawn (the core's checks,
-// src/core/checks.h, the same as `samba-choreo check` gives): every dancer that leaves the stage at
-// its farthest from it (marked on the stage too: a red cross and a line to the edge), every pair
-// closer than the spacing limit at its closest, every dancer faster than the speed limit at its
-// fastest, listed with the dancers, the time and where on the stage in a performer's words;
-// clicking one shows that time and selects those dancers, and marks the place on the stage (a red
-// ring of the limit's size, dashed for a speed). Each is marked on the timeline (a red tick). The
-// limits are the piece's (`limits`, metres and metres per second), set here; the core checks a limit
-// typed in. On a stage in feet (a football field) a speed is also given as drill software gives it:
+// warnings.js: the spacing, speed, acceleration and stage warnings of the dance drawn (the core's
+// checks, src/core/checks.h, the same as `samba-choreo check` gives): every dancer that leaves the
+// stage at its farthest from it (marked on the stage too: a red cross and a line to the edge), every
+// pair closer than the spacing limit at its closest, every dancer faster than the speed limit at
+// its fastest and every dancer accelerating more than the acceleration limit at its largest, listed
+// with the dancers, the time and where on the stage in a performer's words; clicking one shows that
+// time and selects those dancers, and marks the place on the stage (a red ring of the limit's size,
+// dashed for a speed or an acceleration). Each is marked on the timeline (a red tick). Above them
+// the proof line (proof.js): whether every pair stays apart, its closest pair a button that shows
+// it as a warning is shown. The limits are the piece's (`limits`, metres, metres per second and
+// metres per second squared), set here; the core checks a limit typed in. On a stage in feet (a football field) a speed is also given as drill software gives it:
 // "N to 5", steps a count to five yards.
 import { positionAt } from './curves.js';
 import { dancerName } from './dancers.js';
 import { controlMessage } from './messages.js';
+import { proofParts, proofText } from './proof.js';
 import { rules } from './rules.js';
 import { SambaError } from './samba.js';
 import { stageBox } from './stage-units.js';
@@ -56,6 +59,8 @@ export function describeWarning(choreography, warning, stage = null, place = nul
     const [a, b] = warning.dancers;
     return `${dancerName(choreography, a)} and ${dancerName(choreography, b)}: ${warning.distance.toFixed(2)} m apart at ${timeLabel(choreography, warning.t)}${whereWords(stage, place)}`;
   }
+  if (warning.acceleration !== undefined)
+    return `${dancerName(choreography, warning.dancer)}: ${warning.acceleration.toFixed(2)} m/s² at ${timeLabel(choreography, warning.t[1])}${whereWords(stage, place)}`;
   const middle = (warning.t[0] + warning.t[1]) / 2;
   const toFive = toFiveOn(choreography, warning.perCount);
   const figures = `${warning.speed.toFixed(2)} m/s (${warning.perCount.toFixed(2)} m a count${toFive ? `, ${toFive}` : ''})`;
@@ -68,23 +73,26 @@ export function fastestWords(choreography, { speed, perCount }) {
   return `${speed.toFixed(2)} m/s${toFive ? `, ${toFive}` : ''}`;
 }
 
-// The time a warning is about: the closest approach, the farthest off the stage, or the middle of
-// the fastest step.
-export const warningTime = (warning) => (Array.isArray(warning.t) ? (warning.t[0] + warning.t[1]) / 2 : warning.t);
+// The time a warning is about: the closest approach, the farthest off the stage, the middle of the
+// fastest step, or the frame between the two steps of the largest acceleration.
+export function warningTime(warning) {
+  if (!Array.isArray(warning.t)) return warning.t;
+  return warning.t.length === 3 ? warning.t[1] : (warning.t[0] + warning.t[1]) / 2;
+}
 
 export const warningDancers = (warning) => warning.dancers ?? [warning.dancer];
 
 // core: the page's own module (samba.js's Solver), for limits typed in; reader: the worker that
 // checks (validator-client.js).
 export function attachWarnings(elements, editor, stage, core, reader, floor) {
-  const { warningList, warningSummary, spacingLimit, speedLimit, speedSteps, keyframes: track } = elements;
+  const { warningList, warningSummary, proof: proofLine, spacingLimit, speedLimit, accelerationLimit, speedSteps, keyframes: track } = elements;
   let checked = { result: null, choreography: null };
   let report = null; // the core's checks of the result drawn, its lists cut to MOST_LISTED each
-  let totals = null; // {spacing, speed, offStage}: how many warnings of each the checks found
+  let totals = null; // {spacing, speed, acceleration, offStage, forbidding}: how many of each the checks found
   let chosen = null; // the warning last clicked (one of report's)
 
   // The warnings listed: the first MOST_LISTED of each kind.
-  const listed = () => (report ? [...report.offStage, ...report.spacing, ...report.speed] : []);
+  const listed = () => (report ? [...report.offStage, ...report.spacing, ...report.speed, ...report.acceleration] : []);
 
   // Where a warning is on the drawn paths: the place off the stage, the pair's middle, the dancer.
   function warningPlace(warning) {
@@ -101,33 +109,67 @@ export function attachWarnings(elements, editor, stage, core, reader, floor) {
     const limits = limitsOf(editor.choreography);
     if (document.activeElement !== spacingLimit) spacingLimit.value = String(limits.spacing);
     if (document.activeElement !== speedLimit) speedLimit.value = String(limits.speed);
+    if (document.activeElement !== accelerationLimit) accelerationLimit.value = String(limits.acceleration);
     const toFive = floor()?.unit === 'ft' ? stepsToFive(limits.speed * secondsPerCount(timingOf(editor.choreography))) : null;
     speedSteps.textContent = toFive ? `(${limits.speed} m/s is ${toFive} at this tempo)` : '';
+  }
+
+  // Shows a pair (a warning, the proof's closest pair or a held pair): its time, its dancers
+  // selected and its mark on the stage.
+  function show(warning) {
+    chosen = warning;
+    editor.setTime(warningTime(warning));
+    editor.select(warningDancers(warning));
+    stage.requestDraw();
+  }
+
+  function renderProof() {
+    if (!report) {
+      proofLine.replaceChildren();
+      proofLine.classList.remove('kept', 'broken');
+      return;
+    }
+    const parts = proofParts(editor.choreography, report.proof, {
+      forbiddingTotal: totals.forbidding,
+      straightDrawn: editor.choreography.settings.motion === 'linear',
+    });
+    proofLine.classList.toggle('kept', report.proof.kept);
+    proofLine.classList.toggle('broken', !report.proof.kept);
+    proofLine.title = proofText(parts);
+    proofLine.replaceChildren(
+      ...parts.map(({ text, pick }) => {
+        if (!pick) return document.createTextNode(text);
+        const button = document.createElement('button');
+        button.type = 'button';
+        button.className = 'proof-pair';
+        button.textContent = text;
+        button.addEventListener('click', () => show(pick));
+        return button;
+      }),
+    );
   }
 
   function renderList() {
     const { choreography } = editor;
     const list = listed();
-    const total = totals ? totals.spacing + totals.speed + totals.offStage : 0;
+    const total = totals ? totals.spacing + totals.speed + totals.acceleration + totals.offStage : 0;
+    const limits = limitsOf(choreography);
+    const hard = totals?.acceleration > 0 ? `, ${totals.acceleration} accelerating too hard` : '';
     warningSummary.textContent = !report
       ? 'Checked once the paths are computed.'
       : total === 0
-        ? `No pair closer than ${limitsOf(choreography).spacing} m, nobody faster than ${limitsOf(choreography).speed} m/s, everyone on the stage (fastest: ${fastestWords(choreography, report.fastest)}).`
-        : `${totals.offStage > 0 ? `${totals.offStage} off the stage, ` : ''}${totals.spacing} too close, ${totals.speed} too fast.`;
+        ? `No pair closer than ${limits.spacing} m, nobody faster than ${limits.speed} m/s or accelerating more than ${limits.acceleration} m/s², everyone on the stage (fastest: ${fastestWords(choreography, report.fastest)}).`
+        : `${totals.offStage > 0 ? `${totals.offStage} off the stage, ` : ''}${totals.spacing} too close, ${totals.speed} too fast${hard}.`;
+    renderProof();
     if (list.length < total) warningSummary.textContent += ` The first ${MOST_LISTED} of each are listed.`;
     warningList.replaceChildren(
       ...list.map((warning) => {
         const item = document.createElement('li');
         const button = document.createElement('button');
         button.type = 'button';
-        button.className = warning.edge ? 'warning off-stage' : warning.dancers ? 'warning spacing' : 'warning speed';
+        button.className = warning.edge ? 'warning off-stage' : warning.dancers ? 'warning spacing' : warning.acceleration !== undefined ? 'warning acceleration' : 'warning speed';
         button.textContent = words(warning);
-        button.addEventListener('click', () => {
-          chosen = warning;
-          editor.setTime(warningTime(warning));
-          editor.select(warningDancers(warning));
-          stage.requestDraw();
-        });
+        button.addEventListener('click', () => show(warning));
         item.append(button);
         return item;
       }),
@@ -253,10 +295,12 @@ export function attachWarnings(elements, editor, stage, core, reader, floor) {
     }
     if (value === limitsOf(editor.choreography)[field]) return;
     editor.commit(next);
-    editor.say(field === 'spacing' ? `Warning of dancers closer than ${value} m.` : `Warning of dancers faster than ${value} m/s.`);
+    const said = { spacing: `closer than ${value} m`, speed: `faster than ${value} m/s`, acceleration: `accelerating more than ${value} m/s²` };
+    editor.say(`Warning of dancers ${said[field]}.`);
   }
   spacingLimit.addEventListener('change', () => setLimit(spacingLimit, 'spacing'));
   speedLimit.addEventListener('change', () => setLimit(speedLimit, 'speed'));
+  accelerationLimit.addEventListener('change', () => setLimit(accelerationLimit, 'acceleration'));
 
   return { report: () => report, settled: () => answered };
 }

@@ -91,17 +91,19 @@ async function validate(id, text) {
   }
 }
 
-// The spacing and speed checks of a result (samba.js's check), their lists cut to their first
-// `most` warnings each: a crowd packed tighter than the limit has a warning for nearly every pair,
-// which the page lists only the first of. totals: how many of each there are.
+// The spacing, speed and acceleration checks and the separation proof of a result (samba.js's
+// check), their lists cut to their first `most` entries each: a crowd packed tighter than the limit
+// has a warning for nearly every pair, which the page lists only the first of. totals: how many of
+// each there are.
 async function check(id, { choreography, frames, times, most }) {
   try {
     const solver = await solverReady;
     const checks = solver.check(choreography, { frames, times });
-    const totals = { spacing: checks.spacing.length, speed: checks.speed.length, offStage: checks.offStage.length };
-    checks.spacing = checks.spacing.slice(0, most);
-    checks.speed = checks.speed.slice(0, most);
-    checks.offStage = checks.offStage.slice(0, most);
+    const lists = ['spacing', 'speed', 'acceleration', 'offStage'];
+    const totals = Object.fromEntries(lists.map((list) => [list, checks[list].length]));
+    totals.forbidding = checks.proof.forbidding.length;
+    for (const list of lists) checks[list] = checks[list].slice(0, most);
+    checks.proof.forbidding = checks.proof.forbidding.slice(0, most);
     self.postMessage({ id, ok: true, checks, totals });
   } catch (error) {
     self.postMessage({ id, ok: false, message: error instanceof SambaError ? error.message : `the checks failed: ${error?.message ?? error}` });

@@ -115,7 +115,7 @@ test('the limits are typed in; a bad one is refused with the core’s message an
     await page.keyboard.press('Enter');
     await settle(page);
     await page.waitForFunction(() => document.querySelectorAll('#warning-list .warning').length === 0);
-    assert.match(await page.textContent('#warning-summary'), /^No pair closer than 0\.3 m, nobody faster than 4\.5 m\/s, everyone on the stage \(fastest: 4\.00 m\/s\)\.$/);
+    assert.match(await page.textContent('#warning-summary'), /^No pair closer than 0\.3 m, nobody faster than 4\.5 m\/s or accelerating more than 4 m\/s², everyone on the stage \(fastest: 4\.00 m\/s\)\.$/);
     const before = await state(page);
     await page.fill('#spacing-limit', '0');
     await page.keyboard.press('Enter');

@@ -69,7 +69,7 @@ test('stage, timing and roster round-trip through a file; a bad tempo keeps the 
       dancers: [{ name: 'Ana', color: '#d33' }, { name: 'Bo', color: '' }, { name: 'Cy', color: '#123456' }],
       stage: { width: 360, depth: 160, unit: 'ft', audience: 'bottom', scale: 2.5, corner: [-300, -100], hashes: 'college' },
       timing: { tempo: 96, counts: 32, offset: 1.25, audio: 'song.ogg' },
-      limits: { spacing: 1, speed: 2.5 },
+      limits: { spacing: 1, speed: 2.5, acceleration: 3 },
     };
     await openFile(page, piece, 'field.json');
     assert.equal(await page.textContent('#stage-size'), '360 × 160 ft, audience at the bottom');

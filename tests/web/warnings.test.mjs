@@ -1,5 +1,5 @@
-// Spacing and speed warnings: a pair that passes closer than the limit and a dancer who runs too
-// fast are listed with names and times, clicking one shows that time with those dancers selected,
+// Spacing, speed and acceleration warnings: a pair that passes closer than the limit, a dancer who
+// runs too fast and one who turns too sharply are listed with names and times, clicking one shows that time with those dancers selected,
 // each is marked on the stage and the timeline, the limits are set by typing, and the app's checks
 // are the ones `samba-choreo check` prints for the same file; at phone width all of it is in reach.
 import assert from 'node:assert/strict';
@@ -93,6 +93,34 @@ test('a drag is checked when it ends, not on the way', () =>
     });
     assert.equal(await page.textContent('#warning-summary'), '1 too close, 0 too fast.');
     assert.equal(await page.locator('#warning-list .warning').count(), 1);
+  }));
+
+// Ana walks right at 1 m/s, turns at the key formation halfway (2 s, count 1-5) and walks down at
+// 1 m/s, frames 0.5 s apart: a change of sqrt(2) m/s over 0.5 s, 2.83 m/s², over a 2.5 m/s² limit.
+test('a dancer accelerating more than the limit is listed and shown when clicked; the tool agrees', () =>
+  runApp(session, {}, async ({ page }) => {
+    const turn = {
+      start: [[100, 100], [500, 300]],
+      end: [[200, 200], [500, 300]],
+      formations: [{ t: 0.5, at: [[200, 100], [500, 300]] }],
+      dancers: [{ name: 'Ana' }, { name: 'Bo' }],
+      settings: { motion: 'linear', frames: 7 },
+      stage: { width: 12, depth: 8 },
+      limits: { acceleration: 2.5 },
+    };
+    await openFile(page, turn, 'turn.json');
+    await page.waitForFunction(() => document.querySelectorAll('#warning-list .warning').length === 1);
+    assert.equal(await page.textContent('#warning-summary'), '0 too close, 0 too fast, 1 accelerating too hard.');
+    const item = page.locator('#warning-list .warning.acceleration');
+    assert.match(await item.textContent(), /^Ana: 2\.83 m\/s² at 1-5 · 2\.0 s, /);
+    await item.click();
+    await settle(page);
+    const shown = await selection(page);
+    assert.deepEqual(shown.dancers, [0]);
+    assert.equal(shown.time, 0.5);
+    const cli = await cliCheck(turn, await mkdtemp(join(tmpdir(), 'samba-warnings-')));
+    assert.equal(cli.status, 1);
+    assert.deepEqual(await page.evaluate(() => window.sambaApp.checks()), cli.out);
   }));
 
 test('the limits are typed in; a bad one is refused with the core’s message and the piece kept', () =>

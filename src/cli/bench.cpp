@@ -10,6 +10,7 @@
 #include "core/choreography_json.h"
 #include "core/containment.h"
 #include "core/parallel.h"
+#include "core/proof.h"
 #include "core/samba.h"
 #include "core/stage.h"
 #include "core/validation.h"
@@ -185,28 +186,39 @@ int runOneCrowdBench(const std::string& kind, int dancers, std::uint64_t seed, i
   return writeCrowdLine({{"case", "crowd-" + kind}, {"seed", seed}}, crowd, threads);
 }
 
-// The spacing and speed checks on the crowd cases moved in straight lines (the motion is not what
-// is timed): the checks' time, median of five runs, and the warnings found, per crowd size.
+// The spacing and speed checks and the separation proof on the crowd cases moved in straight lines
+// (the motion is not what is timed): the checks' time and the proof's (its straight lines solved
+// too), medians of five runs, the warnings found and the closest approach, per crowd size.
 int runChecksBench() {
   for (const samba::BenchCase& crowdCase : samba::crowdCases()) {
     samba::Choreography c = crowdCase.choreography;
     c.settings.motion = samba::Motion::Linear;
     const samba::Result result = samba::steady(c);
-    std::vector<double> times;
+    std::vector<double> times, proofTimes;
     samba::DanceChecks checks;
+    samba::SeparationProof proof;
+    using Clock = std::chrono::steady_clock;
+    const auto since = [](Clock::time_point begin) {
+      return std::chrono::duration<double, std::milli>(Clock::now() - begin).count();
+    };
     for (int run = 0; run < 5; ++run) {
-      using Clock = std::chrono::steady_clock;
-      const Clock::time_point begin = Clock::now();
+      Clock::time_point begin = Clock::now();
       checks = samba::checkDance(c, result.frames, result.times);
-      times.push_back(std::chrono::duration<double, std::milli>(Clock::now() - begin).count());
+      times.push_back(since(begin));
+      begin = Clock::now();
+      proof = samba::proveSeparation(c, result.frames, result.times);
+      proofTimes.push_back(since(begin));
     }
     std::sort(times.begin(), times.end());
+    std::sort(proofTimes.begin(), proofTimes.end());
     nlohmann::ordered_json line = {{"case", crowdCase.name},
                                    {"dancers", c.start.size()},
                                    {"frames", result.frames.size()},
                                    {"ms", rounded(times[2], 100)},
                                    {"tooClose", checks.spacing.size()},
-                                   {"tooFast", checks.speed.size()}};
+                                   {"tooFast", checks.speed.size()},
+                                   {"proofMs", rounded(proofTimes[2], 100)},
+                                   {"closest", rounded(proof.closest.distance, 1e6)}};
     if (int written = writeOutput(line.dump()); written != 0) return written;
   }
   return 0;

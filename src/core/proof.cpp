@@ -2,7 +2,7 @@
 #include "proof.h"
 
 #include "approaches.h"
-#include "samba.h"
+#include "frames.h"
 #include "stage.h"
 
 #include <algorithm>
@@ -90,10 +90,13 @@ std::vector<HeldTooClose> forbiddingPairs(const Choreography& c, double limit) {
 
 ClosestPair closestApproach(const std::vector<Formation>& frames, const std::vector<double>& times, double limit) {
   if (frames[0].size() < 2) return {};
-  ClosestPair pair = closestWithin(frames, times, limit);
-  if (pair.found) return pair;
   // The start formation is part of the dance: its closest pair bounds the dance's closest approach.
+  // The first look goes no farther than the limit (where a crowd bunched up, the pairs within the
+  // start's spacing could be most of them), and no nearer than a sixteenth of that bound (a limit far
+  // under the dancers' spacing would cut every step into a thousand parts).
   const double bound = closestInFormation(frames[0], limit);
+  ClosestPair pair = closestWithin(frames, times, std::max(limit, bound / 16));
+  if (pair.found) return pair;
   return closestWithin(frames, times, bound * (1 + 1e-9) + limit * 1e-9);
 }
 
@@ -111,8 +114,9 @@ SeparationProof proveSeparation(const Choreography& c, const std::vector<Formati
   straight.settings.motion = Motion::Linear;
   straight.dancers.resize(c.start.size());
   for (Dancer& dancer : straight.dancers) dancer.straight = true;
-  const Result lines = steady(straight, 1);
-  proof.straight = inMetres(closestApproach(lines.frames, lines.times, limit));
+  // The frames before any pass (no pass runs for straight dancers): the lines themselves.
+  const Frames lines = initialFrames(straight, Motion::Linear);
+  proof.straight = inMetres(closestApproach(lines.positions, lines.times, limit));
   if (proof.closest.found) {
     proof.kept = proof.closest.distance >= c.limits.spacing;
     proof.margin = proof.closest.distance - c.limits.spacing;

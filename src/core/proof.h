@@ -18,10 +18,10 @@
 //             dancers of the start, of the end or of a key formation, or two pins at one time (a
 //             pin at a key formation's time is that formation's place). No motion keeps those
 //             apart; sorted by time, then (a, b).
-// The search for the closest pair starts at the limit, so where a pair comes closer it costs what
-// the spacing check does; where none does, it looks again within the closest pair of the start
-// formation, a distance the dance reaches, so the cost stays that of a check at the dance's own
-// spacing.
+// The search for the closest pair looks first within the limit (or a sixteenth of the start's
+// closest pair, where that is farther), so where a pair comes closer it costs what the spacing check
+// does; where none does, it looks again within the closest pair of the start formation, a distance
+// the dance reaches, so the cost stays that of a check at the dance's own spacing.
 // Inputs must be valid (validation.h: checkChoreography; frames and times as checkFrames takes
 // them, with c's n dancers); nothing is thrown.
 #pragma once
@@ -61,7 +61,8 @@ SeparationProof proveSeparation(const Choreography& c, const std::vector<Formati
                                 const std::vector<double>& times);
 
 // The closest approach of any pair of the frames (dancers straight between frames), as
-// SeparationProof's closest, in file units; searched first within `limit` (file units, > 0).
+// SeparationProof's closest, in file units; searched first within `limit` (file units, > 0) as
+// above.
 ClosestPair closestApproach(const std::vector<Formation>& frames, const std::vector<double>& times, double limit);
 
 }  // namespace samba

@@ -42,12 +42,15 @@ Choreography crossing(double h) {
 
 // The oracle: every pair's exact closest approach on every interval, in closed form, pair by pair
 // (no grid): relative position r0 + s (r1 - r0), least at s = -r0.(r1 - r0) / |r1 - r0|^2 clamped.
-ClosestPair everyPair(const std::vector<Formation>& frames, const std::vector<double>& times) {
+// Only the pair (onlyA, onlyB) where given.
+ClosestPair everyPair(const std::vector<Formation>& frames, const std::vector<double>& times, int onlyA = -1,
+                      int onlyB = -1) {
   ClosestPair best;
   const int n = static_cast<int>(frames[0].size());
   for (int a = 0; a < n; ++a)
     for (int b = a + 1; b < n; ++b)
       for (size_t k = 0; k + 1 < frames.size(); ++k) {
+        if (onlyA >= 0 && (a != onlyA || b != onlyB)) continue;
         const Point r0 = frames[k][a] - frames[k][b];
         const Point r1 = frames[k + 1][a] - frames[k + 1][b];
         const Point d = r1 - r0;
@@ -115,14 +118,20 @@ TEST_CASE("the proof's closest pair and the straight lines' match every pair's e
     if (c.start.size() > 80) continue;
     CAPTURE(seed);
     const Result result = steady(c);
-    const SeparationProof proof = proveSeparation(c, result.frames, result.times);
     const double metres = metresPerFileUnit(c.stage);
     const ClosestPair oracle = everyPair(result.frames, result.times);
-    REQUIRE(proof.closest.found);
-    CHECK(proof.closest.distance == doctest::Approx(oracle.distance * metres).epsilon(1e-9));
-    if (oracle.distance > 1e-9) {
-      CHECK(proof.closest.a == oracle.a);
-      CHECK(proof.closest.b == oracle.b);
+    // Whatever the limit: one far under every distance, the default, one over most of them.
+    SeparationProof proof;
+    for (double limit : {1e-6, 50.0, 0.75}) {
+      CAPTURE(limit);
+      c.limits.spacing = limit;
+      proof = proveSeparation(c, result.frames, result.times);
+      REQUIRE(proof.closest.found);
+      CHECK(proof.closest.distance == doctest::Approx(oracle.distance * metres).epsilon(1e-9));
+      // The pair named is one at that distance (dancers in a line of equal spacing tie).
+      const ClosestPair named = everyPair(result.frames, result.times, proof.closest.a, proof.closest.b);
+      CHECK(named.distance == doctest::Approx(oracle.distance).epsilon(1e-9));
+      CHECK(proof.closest.t == doctest::Approx(named.t).epsilon(1e-6));
     }
     // Straight lines at constant speed between each dancer's held places: frames at the same times,
     // each dancer's place interpolated between its held places (start, key formations, pins, end).

@@ -95,8 +95,9 @@ Usage:
   samba-choreo bench apart [N]     settings.apart on N random dances (default 600), the drag
                                    families and crowds of 1000 and 10000: pairs kept apart, drag
                                    jumps and solve time without and with it
-  samba-choreo bench checks        the spacing and speed checks' time on the crowd cases (250 to
-                                   10000 dancers) moved in straight lines, median of five runs
+  samba-choreo bench checks        the checks' time and the separation proof's on the crowd cases
+                                   (250 to 10000 dancers) moved in straight lines, medians of five
+                                   runs
   samba-choreo bench crowds [T]    the crowd cases (250 to 10000 dancers at a constant density), on
                                    one thread and on T (default: every core)
   samba-choreo bench passes        the cost of a pass on the crowd cases apart from a solve's setup:

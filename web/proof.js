@@ -11,6 +11,8 @@ import { timeLabel } from './timing.js';
 // Two decimals, or two significant digits below a centimetre (a margin of 3 mm is not 0.00 m).
 const metres = (distance) => `${distance === 0 || Math.abs(distance) >= 0.01 ? distance.toFixed(2) : distance.toPrecision(2)} m`;
 
+const samePair = (p, q) => p.dancers[0] === q.dancers[0] && p.dancers[1] === q.dancers[1];
+
 const pairNames = (choreography, [a, b]) => `${dancerName(choreography, a)} and ${dancerName(choreography, b)}`;
 
 // Where a held pair is held: "at the start", "in key formation 2 (at 3-1 · 4.0 s)", ...
@@ -22,8 +24,9 @@ function heldWords(choreography, held) {
 }
 
 // proof: the checks' `proof`; forbiddingTotal: how many held pairs there are (the list may be cut);
-// straightDrawn: whether the paths drawn are the straight lines themselves.
-export function proofParts(choreography, proof, { forbiddingTotal = proof.forbidding.length, straightDrawn = false } = {}) {
+// straightDrawn: whether the paths drawn are the straight lines themselves; steadied: then the
+// steadied paths' closest pair of the same piece, where known, to show beside them.
+export function proofParts(choreography, proof, { forbiddingTotal = proof.forbidding.length, straightDrawn = false, steadied = null } = {}) {
   const { closest, straight, limit } = proof;
   if (!closest) return [{ text: 'One dancer: no pair to keep apart.' }];
   const pair = (entry, where) => ({
@@ -38,11 +41,11 @@ export function proofParts(choreography, proof, { forbiddingTotal = proof.forbid
     },
     pair(closest, `at ${timeLabel(choreography, closest.t)}`),
   ];
-  if (straightDrawn) parts.push({ text: ' These are the straight lines: choose Steadied to compare.' });
-  else {
-    const samePair = straight.dancers[0] === closest.dancers[0] && straight.dancers[1] === closest.dancers[1];
-    parts.push({ text: ` Straight lines: ${metres(straight.distance)}${samePair ? '' : `, ${pairNames(choreography, straight.dancers)}`}.` });
-  }
+  // The other paths' closest approach, its pair named where it is another.
+  const beside = (other) => `${metres(other.distance)}${samePair(other, closest) ? '' : `, ${pairNames(choreography, other.dancers)}`}`;
+  if (!straightDrawn) parts.push({ text: ` Straight lines: ${beside(straight)}.` });
+  else if (steadied) parts.push({ text: ` These are the straight lines; steadied: ${beside(steadied)}.` });
+  else parts.push({ text: ' These are the straight lines: choose Steadied to compare.' });
   if (proof.forbidding.length > 0) {
     const [first] = proof.forbidding;
     parts.push({ text: ' The places held forbid it: ' });

@@ -82,6 +82,13 @@ export function warningTime(warning) {
 
 export const warningDancers = (warning) => warning.dancers ?? [warning.dancer];
 
+// Whether two pieces differ at most in their motion: the same places, dancers, stage, timing,
+// limits and other settings (the same objects, as a change of motion leaves them).
+function samePiece(a, b) {
+  const fields = ['start', 'end', 'pins', 'formations', 'links', 'dancers', 'stage', 'timing', 'limits'];
+  return fields.every((field) => a[field] === b[field]) && Object.keys({ ...a.settings, ...b.settings }).every((key) => key === 'motion' || a.settings[key] === b.settings[key]);
+}
+
 // core: the page's own module (samba.js's Solver), for limits typed in; reader: the worker that
 // checks (validator-client.js).
 export function attachWarnings(elements, editor, stage, core, reader, floor) {
@@ -90,6 +97,9 @@ export function attachWarnings(elements, editor, stage, core, reader, floor) {
   let report = null; // the core's checks of the result drawn, its lists cut to MOST_LISTED each
   let totals = null; // {spacing, speed, acceleration, offStage, forbidding}: how many of each the checks found
   let chosen = null; // the warning last clicked (one of report's)
+  // The proof of the steadied paths last checked: shown beside the straight lines of the same piece
+  // (Straight lines changes the motion alone).
+  let steadied = null; // {choreography, proof}
 
   // The warnings listed: the first MOST_LISTED of each kind.
   const listed = () => (report ? [...report.offStage, ...report.spacing, ...report.speed, ...report.acceleration] : []);
@@ -132,6 +142,7 @@ export function attachWarnings(elements, editor, stage, core, reader, floor) {
     const parts = proofParts(editor.choreography, report.proof, {
       forbiddingTotal: totals.forbidding,
       straightDrawn: editor.choreography.settings.motion === 'linear',
+      steadied: steadied && samePiece(steadied.choreography, editor.choreography) ? steadied.proof.closest : null,
     });
     proofLine.classList.toggle('kept', report.proof.kept);
     proofLine.classList.toggle('broken', !report.proof.kept);
@@ -214,6 +225,7 @@ export function attachWarnings(elements, editor, stage, core, reader, floor) {
         if (asked !== checked) continue;
         report = answer.checks;
         totals = answer.totals;
+        if (report && asked.choreography.settings.motion !== 'linear') steadied = { choreography: asked.choreography, proof: report.proof };
         renderList();
         stage.requestDraw();
         return;

@@ -47,6 +47,10 @@ test('a margin under a centimetre is not 0.00 m; straight lines of another pair 
   assert.equal(proof.kept, true);
   const text = proofText(proofParts(choreography, proof, { straightDrawn: true }));
   assert.equal(text, 'Apart: every pair at least 0.797 m apart all dance long, by 0.0030 m. Closest: Ana and Bo: 0.80 m apart at 1-5 · 2.0 s These are the straight lines: choose Steadied to compare.');
+  // The steadied paths' closest pair beside the straight lines drawn, named where it is another.
+  const beside = (dancers) => proofText(proofParts(choreography, proof, { straightDrawn: true, steadied: { dancers, distance: 0.9, t: 0.5 } }));
+  assert.match(beside([0, 1]), / These are the straight lines; steadied: 0\.90 m\.$/);
+  assert.match(beside([0, 2]), / These are the straight lines; steadied: 0\.90 m, Ana and Cy\.$/);
   const other = { ...proof, straight: { ...proof.straight, dancers: [1, 2], distance: 0.5 } };
   assert.match(proofText(proofParts(choreography, other)), / Straight lines: 0\.50 m, Bo and Cy\.$/);
 

@@ -67,10 +67,16 @@ test('the proof line names the closest pair, a click shows them, and Steadied sh
     assert.match(await proofLine(page), new RegExp(`^(Not apart|Apart): .*${closest.distance.toFixed(2)} m`));
     assert.equal(steadied.status === 0, steadied.out.proof.kept && steadied.out.spacing.length === 0 && steadied.out.speed.length === 0 && steadied.out.acceleration.length === 0);
 
-    // And back to the straight lines in one click.
+    // And back to the straight lines in one click: the steadied paths' closest approach beside them.
     await page.getByRole('radio', { name: 'Straight lines' }).click();
-    await page.waitForFunction(() => document.querySelector('#proof').textContent.endsWith('These are the straight lines: choose Steadied to compare.'));
+    await page.waitForFunction(() => document.querySelector('#proof').textContent.includes('These are the straight lines; steadied: '));
     assert.equal((await state(page)).settings.motion, 'linear');
+    const names = closest.dancers[0] === 0 && closest.dancers[1] === 1 ? '' : ', [A-Za-z]+ and [A-Za-z]+';
+    assert.match(await proofLine(page), new RegExp(`^Not apart: 0\\.35 m under the 0\\.75 m limit\\. Closest: Ana and Bo: 0\\.40 m apart at 1-5 · 2\\.0 s These are the straight lines; steadied: ${closest.distance.toFixed(2)} m${names}\\.$`));
+    // A piece changed while drawn straight: its steadied paths are not known yet.
+    await page.fill('#spacing-limit', '0.5');
+    await page.keyboard.press('Enter');
+    await page.waitForFunction(() => document.querySelector('#proof').textContent.endsWith('These are the straight lines: choose Steadied to compare.'));
   }));
 
 test('places held closer than the limit are named as what forbids it, and a click shows them', () =>

@@ -15,7 +15,7 @@ const samePair = (p, q) => p.dancers[0] === q.dancers[0] && p.dancers[1] === q.d
 
 const pairNames = (choreography, [a, b]) => `${dancerName(choreography, a)} and ${dancerName(choreography, b)}`;
 
-// Where a held pair is held: "at the start", "in key formation 2 (at 3-1 · 4.0 s)", ...
+// Where a held pair is held: "at the start", "in key formation 2 (3-1 · 4.0 s)", ...
 function heldWords(choreography, held) {
   if (held.held === 'start') return 'at the start';
   if (held.held === 'end') return 'at the end';
@@ -55,6 +55,3 @@ export function proofParts(choreography, proof, { forbiddingTotal = proof.forbid
   }
   return parts;
 }
-
-// The line as plain text (for a title or a message).
-export const proofText = (parts) => parts.map(({ text }) => text).join('');

@@ -6,14 +6,14 @@
 // with the dancers, the time and where on the stage in a performer's words; clicking one shows that
 // time and selects those dancers, and marks the place on the stage (a red ring of the limit's size,
 // dashed for a speed or an acceleration). Each is marked on the timeline (a red tick). Above them
-// the proof line (proof.js): whether every pair stays apart, its closest pair a button that shows
-// it as a warning is shown. The limits are the piece's (`limits`, metres, metres per second and
-// metres per second squared), set here; the core checks a limit typed in. On a stage in feet (a football field) a speed is also given as drill software gives it:
-// "N to 5", steps a count to five yards.
+// the proof line (proof.js): whether every pair stays apart, its pairs buttons that show them as a
+// warning's does. The limits are the piece's (`limits`, metres, metres per second and metres per
+// second squared), set here; the core checks a limit typed in. On a stage in feet (a football
+// field) a speed is also given as drill software gives it: "N to 5", steps a count to five yards.
 import { positionAt } from './curves.js';
 import { dancerName } from './dancers.js';
 import { controlMessage } from './messages.js';
-import { proofParts, proofText } from './proof.js';
+import { proofParts } from './proof.js';
 import { rules } from './rules.js';
 import { SambaError } from './samba.js';
 import { stageBox } from './stage-units.js';
@@ -146,7 +146,6 @@ export function attachWarnings(elements, editor, stage, core, reader, floor) {
     });
     proofLine.classList.toggle('kept', report.proof.kept);
     proofLine.classList.toggle('broken', !report.proof.kept);
-    proofLine.title = proofText(parts);
     proofLine.replaceChildren(
       ...parts.map(({ text, pick }) => {
         if (!pick) return document.createTextNode(text);

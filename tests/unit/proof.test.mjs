@@ -4,10 +4,13 @@
 import assert from 'node:assert/strict';
 import { test } from 'node:test';
 
-import { proofParts, proofText } from '../../web/proof.js';
+import { proofParts } from '../../web/proof.js';
 import { DRONE_LIMITS, limitsOnPreset, PRESETS } from '../../web/stage-units.js';
 import { withDefaults } from '../../web/state.js';
 import { solver } from './core.mjs';
+
+// The line as the page shows it, as text.
+const proofText = (parts) => parts.map(({ text }) => text).join('');
 
 const proofOf = (choreography) => solver.check(choreography, solver.solveFlat(choreography)).proof;
 

@@ -110,12 +110,9 @@ SeparationProof proveSeparation(const Choreography& c, const std::vector<Formati
     return pair;
   };
   proof.closest = inMetres(closestApproach(frames, times, limit));
-  Choreography straight = c;
-  straight.settings.motion = Motion::Linear;
-  straight.dancers.resize(c.start.size());
-  for (Dancer& dancer : straight.dancers) dancer.straight = true;
-  // The frames before any pass (no pass runs for straight dancers): the lines themselves.
-  const Frames lines = initialFrames(straight, Motion::Linear);
+  // The straight lines the solver's separation measures itself against (separation.h), as the page's
+  // Straight lines draws them: motion linear through the same held places, at the same times.
+  const Frames lines = initialFrames(c, Motion::Linear);
   proof.straight = inMetres(closestApproach(lines.positions, lines.times, limit));
   if (proof.closest.found) {
     proof.kept = proof.closest.distance >= c.limits.spacing;

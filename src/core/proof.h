@@ -8,9 +8,10 @@
 //   closest:  the closest approach of any pair over the whole dance: {a < b, distance, t}, the
 //             least distance first, then the earliest time, then the least (a, b); none (found
 //             false) with fewer than two dancers;
-//   straight: the same for straight lines at constant speed between each dancer's held places
-//             (c solved with motion linear and every dancer straight: the paths the solver's
-//             separation measures itself against);
+//   straight: the same for straight lines at constant speed between the held formations (c's
+//             frames with motion linear, frames.h: a pinned dancer's path bent through its pins, as
+//             motion linear draws it; the paths the solver's separation, separation.h, measures
+//             itself against);
 //   kept:     closest.distance >= c.limits.spacing (true with fewer than two dancers);
 //   margin:   closest.distance - c.limits.spacing, negative when a pair comes closer (0 with fewer
 //             than two dancers);

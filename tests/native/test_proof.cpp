@@ -133,16 +133,21 @@ TEST_CASE("the proof's closest pair and the straight lines' match every pair's e
       CHECK(named.distance == doctest::Approx(oracle.distance).epsilon(1e-9));
       CHECK(proof.closest.t == doctest::Approx(named.t).epsilon(1e-6));
     }
-    // Straight lines at constant speed between each dancer's held places: frames at the same times,
-    // each dancer's place interpolated between its held places (start, key formations, pins, end).
+    // Straight lines at constant speed between the held formations: frames at the same times, each
+    // dancer's place interpolated between its held places (start, key formations, end). A pinned
+    // dancer's path is bent through its pins as motion linear bends it: the oracle then measures
+    // motion linear's frames.
     std::vector<Formation> lines;
-    for (double t : result.times) {
+    if (!c.pins.empty()) {
+      Choreography linear = c;
+      linear.settings.motion = Motion::Linear;
+      lines = steady(linear).frames;
+    }
+    for (double t : c.pins.empty() ? result.times : std::vector<double>{}) {
       Formation at(c.start.size());
       for (size_t i = 0; i < c.start.size(); ++i) {
         std::vector<std::pair<double, Point>> knots = {{0, c.start[i]}};
         for (const KeyFormation& f : c.formations) knots.push_back({f.t, f.at[i]});
-        for (const Pin& pin : c.pins)
-          if (pin.dancer == static_cast<int>(i)) knots.push_back({pin.t, pin.at});
         knots.push_back({1, c.end[i]});
         std::sort(knots.begin(), knots.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
         size_t j = 0;

@@ -11,6 +11,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
+#include <vector>
 
 using namespace samba;
 
@@ -111,12 +113,16 @@ TEST_CASE("the closest pair is found far beyond the limit, and not at the start"
 }
 
 TEST_CASE("the proof's closest pair and the straight lines' match every pair's exact approach") {
-  // Steadied dances: the closest approach of the result and of straight lines through the held
-  // places (start, key formations, end), both against the pair-by-pair oracle.
-  for (std::uint64_t seed = 1; seed <= 12; ++seed) {
-    Choreography c = randomDance(seed);
+  // Steadied dances, random ones (pins among them) and ones through key formations: the closest
+  // approach of the result and of straight lines through the held places (start, key formations,
+  // end), both against the pair-by-pair oracle.
+  std::vector<NamedChoreography> dances;
+  for (std::uint64_t seed = 1; seed <= 12; ++seed) dances.push_back({"random " + std::to_string(seed), randomDance(seed)});
+  for (const BenchCase& keyed : formationDances()) dances.push_back({keyed.name, keyed.choreography});
+  for (const auto& [name, dance] : dances) {
+    Choreography c = dance;
     if (c.start.size() > 80) continue;
-    CAPTURE(seed);
+    CAPTURE(name);
     const Result result = steady(c);
     const double metres = metresPerFileUnit(c.stage);
     const ClosestPair oracle = everyPair(result.frames, result.times);

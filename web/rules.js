@@ -7,8 +7,8 @@
 //    solvers: [name, ...], schedules: [name, ...],
 //    limits: {maxDancers, maxCoordinate, maxFrames, maxFormations, maxPins, maxLinks, maxSpread,
 //             maxPasses, minRadius, maxRadius, maxInputBytes, minTempo, maxTempo, maxCounts,
-//             minStageSize, maxStageSize, maxOffset, maxSpacing, maxSpeed, maxTitleCharacters},
-//    defaultTiming: {tempo, counts, offset, audio}, defaultLimits: {spacing, speed}}
+//             minStageSize, maxStageSize, maxOffset, maxSpacing, maxSpeed, maxAcceleration, maxTitleCharacters},
+//    defaultTiming: {tempo, counts, offset, audio}, defaultLimits: {spacing, speed, acceleration}}
 
 let installed = null;
 

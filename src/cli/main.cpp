@@ -9,6 +9,7 @@
 
 #include "core/assignment.h"
 #include "core/checks.h"
+#include "core/proof.h"
 #include "core/choreography_json.h"
 #include "core/samba.h"
 #include "core/solve_cost.h"
@@ -56,14 +57,23 @@ Usage:
                                    own places, comma-separated, e.g. --keep 0,4; a dancer with a pin
                                    keeps its places too
   samba-choreo check [FILE]        read a choreography as steady does, solve it and print its
-                                   spacing and speed checks over the whole dance as JSON:
+                                   spacing, speed and acceleration checks over the whole dance as JSON:
                                    {"limits", "units", "spacing": [pairs closer than limits.spacing metres,
                                    each at its closest: dancers, distance, t, seconds, count],
                                    "speed": [dancers faster than limits.speed m/s, at their fastest:
                                    dancer, speed, perCount, t, seconds, count], "fastest",
+                                   "acceleration": [dancers accelerating more than
+                                   limits.acceleration m/s^2, at their largest: dancer,
+                                   acceleration, t, seconds, count (the frames of its two steps)],
+                                   "largestAcceleration",
                                    "offStage": [dancers that leave the stage, at their farthest:
-                                   dancer, distance, t, seconds, count, at, edge]}; exit status 1
-                                   when a limit is broken or a dancer leaves the stage
+                                   dancer, distance, t, seconds, count, at, edge],
+                                   "proof": {limit, kept (every pair at least limits.spacing
+                                   apart all dance long), margin (m), closest, straight (the
+                                   straight lines' closest pair), forbidding: [held places closer
+                                   than the limit: dancers, distance, t, seconds, count, held]}};
+                                   exit status 1 when a limit is broken (the proof not kept
+                                   among them) or a dancer leaves the stage
   samba-choreo bench               time the solver: one JSON line per case (line-circle and random,
                                    10, 30, 100, 300 dancers, 30 frames, 400 x 400 stage, radius 150)
   samba-choreo bench digest        one hash of every bench case's result bits (tests/data holds the
@@ -85,8 +95,9 @@ Usage:
   samba-choreo bench apart [N]     settings.apart on N random dances (default 600), the drag
                                    families and crowds of 1000 and 10000: pairs kept apart, drag
                                    jumps and solve time without and with it
-  samba-choreo bench checks        the spacing and speed checks' time on the crowd cases (250 to
-                                   10000 dancers) moved in straight lines, median of five runs
+  samba-choreo bench checks        the checks' time and the separation proof's on the crowd cases
+                                   (250 to 10000 dancers) moved in straight lines, medians of five
+                                   runs
   samba-choreo bench crowds [T]    the crowd cases (250 to 10000 dancers at a constant density), on
                                    one thread and on T (default: every core)
   samba-choreo bench passes        the cost of a pass on the crowd cases apart from a solve's setup:
@@ -118,7 +129,7 @@ Choreography file (JSON; only start and end are required):
     "stage": {"width": 12, "depth": 8, "unit": "m", "audience": "bottom",
               "scale": 50, "corner": [0, 0]},                default: the stage that fits
     "timing": {"tempo": 120, "counts": 8, "offset": 0, "audio": ""},
-    "limits": {"spacing": 0.75, "speed": 3} }               metres, metres per second
+    "limits": {"spacing": 0.75, "speed": 3, "acceleration": 4} }   m, m/s, m/s^2
   stage: file units are scale per metre (m) or foot (ft) from the corner (least x and y);
   audience: bottom, top, left, right or none; width, depth 0.5..100000; time t is count
   1 + t * counts at tempo 20..400 counts a minute, counts 1..100000;
@@ -158,8 +169,10 @@ int runCheck(const std::string& file) {
   if (!allFinite(result))
     return fail(kFailure, "internal error: the solver produced a non-finite value");
   const samba::DanceChecks checks = samba::checkDance(parsed.value, result.frames, result.times);
-  if (int written = writeOutput(samba::writeChecks(parsed.value, checks)); written != 0) return written;
-  return checks.spacing.empty() && checks.speed.empty() && checks.offStage.empty() ? 0 : kFailure;
+  const samba::SeparationProof proof = samba::proveSeparation(parsed.value, result.frames, result.times);
+  if (int written = writeOutput(samba::writeChecks(parsed.value, checks, proof)); written != 0) return written;
+  const bool kept = proof.kept && checks.spacing.empty() && checks.speed.empty() && checks.acceleration.empty();
+  return kept && checks.offStage.empty() ? 0 : kFailure;
 }
 
 int runCost(const std::string& file) {

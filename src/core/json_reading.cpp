@@ -303,10 +303,11 @@ Timing readTiming(const json& j) {
 
 Limits readLimits(const json& j) {
   const std::string path = "limits";
-  requireObject(j, path, {"spacing", "speed"});
+  requireObject(j, path, {"spacing", "speed", "acceleration"});
   Limits l;
   if (j.contains("spacing")) l.spacing = readNumber(j["spacing"], path + ".spacing");
   if (j.contains("speed")) l.speed = readNumber(j["speed"], path + ".speed");
+  if (j.contains("acceleration")) l.acceleration = readNumber(j["acceleration"], path + ".acceleration");
   return l;
 }
 

@@ -561,7 +561,7 @@ TEST_CASE("check: the spacing, speed and stage warnings as JSON, exit 1 when a l
   CHECK(run.exitCode == 1);
   CHECK(run.err == "");
   json out = json::parse(run.out);
-  CHECK(out["limits"] == json::parse(R"({"spacing": 0.75, "speed": 3})"));
+  CHECK(out["limits"] == json::parse(R"({"spacing": 0.75, "speed": 3, "acceleration": 4})"));
   CHECK(out["units"]["metresPerFileUnit"].get<double>() == doctest::Approx(0.02).epsilon(1e-15));
   CHECK(out["units"]["secondsPerTime"].get<double>() == doctest::Approx(4).epsilon(1e-15));
   REQUIRE(out["spacing"].size() == 1);
@@ -571,13 +571,40 @@ TEST_CASE("check: the spacing, speed and stage warnings as JSON, exit 1 when a l
   CHECK(out["spacing"][0]["count"].get<double>() == doctest::Approx(5).epsilon(1e-12));
   CHECK(out["speed"].empty());
   CHECK(out["fastest"]["speed"].get<double>() == doctest::Approx(1).epsilon(1e-9));
+  // The proof: not kept, 0.35 m short, the same pair; straight lines are the motion itself; their
+  // places are apart, so nothing held forbids it.
+  json proof = out["proof"];
+  CHECK(proof["limit"] == 0.75);
+  CHECK(proof["kept"] == false);
+  CHECK(proof["margin"].get<double>() == doctest::Approx(-0.35).epsilon(1e-12));
+  CHECK(proof["closest"]["dancers"] == json::parse("[0, 1]"));
+  CHECK(proof["closest"]["distance"].get<double>() == doctest::Approx(0.4).epsilon(1e-12));
+  CHECK(proof["closest"]["count"].get<double>() == doctest::Approx(5).epsilon(1e-12));
+  CHECK(proof["straight"]["distance"].get<double>() == doctest::Approx(0.4).epsilon(1e-12));
+  CHECK(proof["forbidding"].empty());
 
-  // Apart by a metre and walking slowly: nothing to warn of, exit 0; from standard input too.
+  // Apart by a metre and walking slowly: nothing to warn of, exit 0; from standard input too. The
+  // proof: kept, by 0.25 m, when they pass at t = 0.5.
   const std::string apart = R"({"start": [[0, 0], [200, 50]], "end": [[200, 0], [0, 50]],
     "settings": {"motion": "linear"}, "limits": {"spacing": 0.75, "speed": 3}})";
   run = runTool("check", writeFile("apart.json", apart).string());
   CHECK(run.exitCode == 0);
-  CHECK(json::parse(run.out)["spacing"].empty());
+  out = json::parse(run.out);
+  CHECK(out["spacing"].empty());
+  CHECK(out["proof"]["kept"] == true);
+  CHECK(out["proof"]["margin"].get<double>() == doctest::Approx(0.25).epsilon(1e-12));
+  CHECK(out["proof"]["closest"]["t"].get<double>() == doctest::Approx(0.5).epsilon(1e-12));
+
+  // Two places of the end 0.5 m apart: no motion keeps them apart, and the proof names them.
+  run = runTool("check", writeFile("held.json", R"({"start": [[0, 0], [200, 0]], "end": [[100, 200], [125, 200]]})").string());
+  CHECK(run.exitCode == 1);
+  proof = json::parse(run.out)["proof"];
+  CHECK(proof["kept"] == false);
+  REQUIRE(proof["forbidding"].size() == 1);
+  CHECK(proof["forbidding"][0]["dancers"] == json::parse("[0, 1]"));
+  CHECK(proof["forbidding"][0]["held"] == "end");
+  CHECK(proof["forbidding"][0]["distance"].get<double>() == doctest::Approx(0.5).epsilon(1e-12));
+  CHECK(proof["forbidding"][0]["count"] == 9);
 
   // A tempo beyond 400 bpm is refused; 4 m in 8 counts at 240 bpm is 2 m/s, over a 1.5 m/s limit.
   checkRefused(runTool("check", writeFile("fast.json", R"({"start": [[0, 0]], "end": [[200, 0]],
@@ -589,6 +616,30 @@ TEST_CASE("check: the spacing, speed and stage warnings as JSON, exit 1 when a l
   REQUIRE(out["speed"].size() == 1);
   CHECK(out["speed"][0]["dancer"] == 0);
   CHECK(out["speed"][0]["speed"].get<double>() == doctest::Approx(2).epsilon(1e-9));
+
+  // Turning at a key formation: 1 m/s to the right, then 1 m/s down, frames 0.5 s apart: a change
+  // of sqrt(2) m/s over 0.5 s at the key formation (2 s, count 5), over a 2.5 m/s^2 limit, exit 1;
+  // under a 3 m/s^2 one, exit 0.
+  const auto withLimit = [](const std::string& limit) {
+    return R"({"start": [[0, 0]], "end": [[100, 100]], "formations": [{"t": 0.5, "at": [[100, 0]]}],
+      "settings": {"motion": "linear", "frames": 7}, "stage": {"width": 12, "depth": 8},
+      "limits": {"acceleration": )" + limit + "}}";
+  };
+  run = runTool("check", writeFile("turn.json", withLimit("2.5")).string());
+  CHECK(run.exitCode == 1);
+  out = json::parse(run.out);
+  REQUIRE(out["acceleration"].size() == 1);
+  CHECK(out["acceleration"][0]["dancer"] == 0);
+  CHECK(out["acceleration"][0]["acceleration"].get<double>() == doctest::Approx(2 * std::sqrt(2.0)).epsilon(1e-12));
+  CHECK(out["acceleration"][0]["t"] == json::parse("[0.375, 0.5, 0.625]"));
+  CHECK(out["acceleration"][0]["seconds"] == json::parse("[1.5, 2, 2.5]"));
+  CHECK(out["acceleration"][0]["count"] == json::parse("[4, 5, 6]"));
+  CHECK(out["largestAcceleration"] == out["acceleration"][0]);
+  run = runTool("check", writeFile("turn.json", withLimit("3")).string());
+  CHECK(run.exitCode == 0);
+  CHECK(json::parse(run.out)["acceleration"].empty());
+  checkRefused(runTool("check", writeFile("turn.json", withLimit("0")).string()),
+               "standard input: limits.acceleration: must be in (0, 100000] metres per second squared");
 
   // Walking 2 m past the right edge of a 12 x 8 m stage (50 units a metre): off the stage, exit 1.
   run = runTool("check", writeFile("off.json", R"({"start": [[300, 200]], "end": [[700, 200]],

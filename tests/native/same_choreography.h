@@ -66,6 +66,7 @@ inline void checkSameChoreography(const Choreography& a, const Choreography& b) 
   CHECK(a.timing.audio == b.timing.audio);
   CHECK(bitsOf(a.limits.spacing) == bitsOf(b.limits.spacing));
   CHECK(bitsOf(a.limits.speed) == bitsOf(b.limits.speed));
+  CHECK(bitsOf(a.limits.acceleration) == bitsOf(b.limits.acceleration));
 }
 
 }  // namespace samba::testing

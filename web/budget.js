@@ -12,7 +12,7 @@ export const TIME_BUDGET_SECONDS = 5;
 // (solve_cost.h), WebAssembly about 1.4 times that: 30 ns is the slow end.
 const SECONDS_PER_PAIR = 30e-9;
 // SAMBA's passes are capped by the piece (up to 100,000) but stop far sooner: 20 passes is the slow
-// end of the bench and random cases (docs/benchmarks.md).
+// end of the bench and random cases (docs/history.md).
 const TYPICAL_PASSES = 20;
 const POINT_BYTES = 16;
 

@@ -28,7 +28,7 @@ const PROGRESS_MS = 100;
 
 // Every request but a solve, and this worker's first solve, go to the module without threads: it
 // is ready soonest, so that the page's first drawing never waits for a pool of threads to start
-// (docs/benchmarks.md, "On the cores of a cross-origin isolated page"). The worker named
+// (docs/history.md, "On the cores of a cross-origin isolated page"). The worker named
 // THREADED_WORKER_NAME starts the module with threads, where the page allows it, once its first
 // answer is sent, and solves with it from then on: the same bits, a large piece on every core.
 const solverReady = createSolver();

@@ -131,7 +131,7 @@ int writeCrowdLine(nlohmann::ordered_json line, const samba::Choreography& crowd
   return writeOutput(line.dump());
 }
 
-// The crowd cases (samples.h) to convergence, a line each (docs/benchmarks.md fits the log-log slope
+// The crowd cases (samples.h) to convergence, a line each (docs/history.md fits the log-log slope
 // of the time per pass against the dancers).
 int runCrowdBench(int threads) {
   for (const samba::BenchCase& crowdCase : samba::crowdCases()) {

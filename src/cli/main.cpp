@@ -47,7 +47,7 @@ Usage:
   samba-choreo cost [FILE]         read a choreography as steady does and print what solving it
                                    takes, before solving it: {"frames", "bytes" (the solver's peak
                                    memory), "pairsBeforePasses", "pairsPerPass", "passCap"} (dancer
-                                   pairs weighed; 8 to 22 ns each, docs/benchmarks.md)
+                                   pairs weighed; 8 to 22 ns each, docs/history.md)
   samba-choreo assign [--keep LIST] [FILE]
                                    read a choreography as steady does and write it back as JSON
                                    with the places of end and of every key formation given to the

@@ -12,7 +12,7 @@
 // This is the paper's behaviour, kept to compare with (its figure 6): it is not what SAMBA Studio
 // returns by default (anchored.h), as it depends on where the threshold happens to stop it, swings
 // lines beside circles between loops on small edits and diverges on some formations
-// (docs/benchmarks.md).
+// (docs/history.md).
 #pragma once
 
 #include "frames.h"

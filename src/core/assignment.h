@@ -29,7 +29,7 @@
 //
 // The costs of a transition are held whole (m^2 doubles for m dancers that move) and the time grows as
 // m^3, so at most kMaxAssignedDancers dancers may move: 3000 take 72 MB and seconds
-// (docs/benchmarks.md); more are refused before anything is allocated.
+// (docs/history.md); more are refused before anything is allocated.
 //
 // On bad input `error` names the field and `value` is unspecified: `end has 4 points, start has 5`,
 // `formations[1].at has 3 points, start has 4`, `keep[0]: no dancer 7 (dancers are 0..4)`,

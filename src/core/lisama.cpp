@@ -63,7 +63,7 @@ constexpr double kNormalityMargin = 0.03;
 // fit stops counting), so exact affinities keep their power. A loose fit near a half turn (in the
 // random 2000-dancer crowd of the bench, one explaining 74%) has complex eigenvalues that become real
 // as D crosses 0 by 1e-4 of |N|^2 / 2 from pass to pass; with the exact fits' margin its G moved by
-// 0.14 over that, and the crowd stalled at every kappa up to 25,600 (docs/benchmarks.md).
+// 0.14 over that, and the crowd stalled at every kappa up to 25,600 (docs/history.md).
 constexpr double kLooseNormalityMargin = 1;
 constexpr double kScalarTurn = 1e-6;
 // The affine fit counts as far as it explains its neighbours' motion: not at all below 30%, fully

@@ -31,7 +31,7 @@ namespace samba {
 // A WebAssembly build with threads starts its pool of threads with the module, one fewer than the
 // cores and at most kMostWebThreads - 1 (src/wasm/CMakeLists.txt sets both, PTHREAD_POOL_SIZE): a
 // thread started later would begin only once the solve had returned to the browser's event loop, so
-// a solve uses no more. Measured on two cores only (docs/benchmarks.md).
+// a solve uses no more. Measured on two cores only (docs/history.md).
 constexpr int kMostWebThreads = SAMBA_MOST_WEB_THREADS;
 #endif
 
@@ -48,7 +48,7 @@ inline int threadsToUse(int asked) {
 #endif
 }
 
-// Measured in docs/benchmarks.md ("Threads for small dances").
+// Measured in docs/history.md ("Threads for small dances").
 constexpr double kThreadedSamples = 400;
 
 inline int threadsFor(int asked, double samples) {

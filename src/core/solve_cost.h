@@ -22,7 +22,7 @@
 //                      prediction and the error, twice that. 0 for the other motions.
 //   passCap            further passes at most: settings.maxPasses - 1 for samba, else 0.
 // Time grows with the pairs: 8 to 22 ns a pair natively on the project's busy 2-core machine
-// (docs/benchmarks.md), so an upper bound of the time is (pairsBeforePasses + passCap *
+// (docs/history.md), so an upper bound of the time is (pairsBeforePasses + passCap *
 // pairsPerPass) times that; SAMBA usually stops long before its cap. Numbers are doubles (exact
 // below 2^53, far above any valid input's).
 #pragma once

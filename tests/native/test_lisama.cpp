@@ -59,7 +59,7 @@ TEST_CASE("the prediction is continuous where the fit loses its real steady powe
 }
 
 TEST_CASE("a loose fit near a half turn is not steep where its complex eigenvalues become real") {
-  // The fit that held the random crowd of 2000 (docs/benchmarks.md): two eigenvalues near -0.41,
+  // The fit that held the random crowd of 2000 (docs/history.md): two eigenvalues near -0.41,
   // complex or real by the sign of D = ((L00 - L11) / 2)^2 + L01 L10, which crosses 0 at
   // L10 = -0.006925. Its factor changes by at most a few times the change of L across the switch,
   // loose (74% of its neighbours' motion explained) or exact: it turns by nearly a half turn, where

@@ -3,7 +3,7 @@
 // the 1000-drone example is dragged with the mouse and its place follows; the 1000 drones are
 // assigned their places while the page keeps drawing. How fast (drawings a
 // second, the main thread's long tasks) is measured by build-scripts/bench-crowd.mjs
-// (docs/benchmarks.md), not asserted here: timings on a shared machine are not a test's to judge.
+// (docs/history.md), not asserted here: timings on a shared machine are not a test's to judge.
 import assert from 'node:assert/strict';
 import { after, before, test } from 'node:test';
 

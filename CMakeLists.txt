@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # SAMBA Studio: the C++17 core (static library samba_core), and natively the samba-choreo tool and
 # the test suites; under Emscripten the WebAssembly module of src/wasm instead.
 cmake_minimum_required(VERSION 3.16)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // bench-cost.mjs: what `samba-choreo cost` foretells against what `samba-choreo steady` then takes:
 // the time per dancer pair weighed (from runs whose pair count is exact: lisama, and samba with a
 // fixed spread of 2 and no stop before its pass cap) and the peak memory of the whole tool.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // bench-crowd.mjs: the app with a crowd, in Debian's Chromium (headless, software rendering), on a
 // cross-origin isolated page (build-scripts/serve.mjs). For random crowds of 1,000, 5,000 and 10,000
 // dancers (`samba-choreo bench crowd random N 1 --write`, opened with the Open button's file input):

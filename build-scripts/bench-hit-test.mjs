@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // bench-hit-test.mjs: how long the stage takes to find what a press is on (web/hit-test.js) in a crowd
 // of 10,000 dancers, under Node: random start and end places on the 800 x 500 stage, straight paths
 // of 32 frames, the view fitted to an 1200 x 800 canvas. Times the sampling of the paths (done for

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // bench-threads.mjs: the crowd cases of `samba-choreo bench crowds` (src/samples/samples.h) solved by
 // the app's own worker for whole computations (web/worker.js, named as samba.js's
 // THREADED_WORKER_NAME) in Debian's Chromium, headless: on a cross-origin isolated page, where the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // bench-wasm.mjs: times the WebAssembly solver on the cases of `samba-choreo bench` (the same
 // generator, src/samples/samples.cpp, is built into the module) and compares with the native tool.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // bench-web.mjs: how fast the page answers edits, in Debian's Chromium, by the page's own
 // measurements (window.sambaApp.stats()): for every redrawn choreography, the time from the input
 // event it answers to the end of its drawing, counted from the event's time stamp (input delivery

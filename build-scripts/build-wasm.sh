@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # Builds the WebAssembly modules of the core (src/wasm), without threads and with, into web/wasm/ with
 # Debian's Emscripten.
 set -euo pipefail

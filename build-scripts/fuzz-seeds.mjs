@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // fuzz-seeds.mjs: writes the seed inputs of the fuzz targets that are made from the web examples
 // (web/examples.js), so they follow the examples as they change:
 //   OUT/examples/ID.json  each example as the page holds it and a link carries it (JSON text)

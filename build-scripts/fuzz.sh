@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # Builds the libFuzzer targets of tests/fuzz in the sanitizer build (build/asan: clang,
 # AddressSanitizer, UndefinedBehaviorSanitizer) and runs each for SECONDS seconds (default 60), one
 # after the other:

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # Writes dist/: the page and its WebAssembly module as static files, for any static host. Every path
 # in them is relative, so dist/ may be served from any folder. dist/files.json lists the files, which
 # the service worker stores on the first visit so that the page then works offline.

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # Builds SAMBA Studio and serves it: build-scripts/run.sh [port]   (or PORT=... build-scripts/run.sh)
 set -euo pipefail
 cd "$(dirname "$0")/.."

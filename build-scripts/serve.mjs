@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // serve.mjs: a tiny static file server for web/ (no dependencies; Node's http module).
 //
 //   node build-scripts/serve.mjs [port]      (PORT=... also works; 0 picks a free port)

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # Installs every system package SAMBA Studio needs on Debian 12 (run as root), then the npm packages
 # of the browser tests. Safe to run again; quick when everything is there (nothing is downloaded).
 set -euo pipefail

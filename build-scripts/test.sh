@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # Runs every test of SAMBA Studio on a fresh Debian 12 machine (as root): installs what is missing,
 # then
 #   1. builds the native core, tool and test suites in build/native and runs them with CTest;

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // address.js: the address bar holds the piece (share.js): after every finished edit the current
 // history entry is replaced, never added to, so Back leaves the page instead of undoing behind
 // Undo's back (as Excalidraw and tldraw do). A link pasted into the address bar of the open page is

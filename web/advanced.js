@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // advanced.js: the "Advanced" panel: how the paths are computed (the motion of the paper, the
 // kernel radius, the frames, the solver, and for the paper's Algorithm 1 the spread and its
 // schedule) and the convergence plot of the paper's figure 6. The motions, solvers, schedules and

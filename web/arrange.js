@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // arrange.js: formations made for the choreographer: a line, a circle or a block of dancers, a
 // selection rearranged into one of them, a free place for a new dancer, and a new piece. Pure
 // functions; places are in file units (x right, y down), and arrangements are made on a real stage

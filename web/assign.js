@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // assign.js: the "Assign end places" action: who goes where. The core (src/core/assignment.h, through
 // samba.js) gives the places of the end formation and of every key formation to the dancers so that
 // the total squared travel is the least; the selected dancers (e.g. the soloists, selected before)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // audio.js: the music of a piece, kept on the user's machine (the file keeps only its name and the
 // offset of count 1, timing.audio and timing.offset). A file is read only up to MAX_AUDIO_BYTES and
 // decoded with Web Audio; one that cannot be decoded gives a message and changes nothing. Its

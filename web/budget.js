@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // budget.js: whether a piece from a link or a file can be solved in this page, judged from what the
 // core says solving it takes (the cost of src/core/solve_cost.h, from the validator) before any of
 // it is allocated. A piece that needs more memory than the solver's module can have is refused; one

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // crowd-figure.js: a crowd's dancers as render.js draws them, written into pixels (pixels.js): the
 // links between them one pixel wide, then a square mark in each dancer's colour, from typed lists
 // of places, colours and links made once per piece. No DOM.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // curves.js: positions between frames. A dancer's frames are joined by a centripetal Catmull-Rom
 // spline (alpha = 1/2), which neither overshoots nor forms cusps or loops inside a segment, so the
 // drawn curve and the animated dancer follow the computed samples faithfully.

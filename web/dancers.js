@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // dancers.js: who the dancers are: their names as shown, the initials or numbers drawn inside their
 // marks, their colours, and the rules a name must follow. Pure functions of a choreography.
 

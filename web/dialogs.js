@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // dialogs.js: the page's dialogs (native <dialog>: Escape closes them, the focus returns where it
 // was): a new piece on the stage in use, the question before removing dancers while a key formation is edited, the
 // question before opening a large piece, and the list of keyboard shortcuts.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // editor.js: the piece being edited and everything the user has in hand: the choreography and its
 // undo history, the selected dancers (or pin), the formation being edited, the time shown and the
 // status line. Every user operation is a method here; the page's modules turn clicks, drags and keys

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // examples.js: the paper's configurations (Rossignac, Luffel, Vinacua 2012), in stage units like the
 // paper's pixels on a stage of 800 x 500, radius 150. The paper prints no coordinates, so these are
 // re-creations of what its figures show.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // exports.js: the piece out of the app, from the paths drawn: a CSV of every dancer's place at every
 // count (also in a performer's words: stage left or right, the area of the stage); SVG and PNG
 // pictures of the piece at print quality (picture.js); a printable cue sheet per dancer (where to be

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // files.js: saving the choreography as a JSON file download, opening one with the file picker, and
 // reading untrusted text (a file, a link) into a choreography.
 import { judgeCost } from './budget.js';

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // hit-test.js: what a press on the stage is on. Marks come first: those of the formation being edited,
 // then pins, then the marks of the other formations, and a press near a mark (within twice its reach)
 // takes the mark even when a path runs closer, so grabbing a dancer never pins its path by accident;

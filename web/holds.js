@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // holds.js: a formation held for some counts before the dancers move on, as a key formation with
 // the same places that many counts after it (before it, for the end: the dancers arrive early and
 // stand). The core keeps the dancers still between two formations with the same places: its path

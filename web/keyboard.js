@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // keyboard.js: the page's shortcuts. A key goes to the page only where no control owns it: a text
 // field keeps its typing, Ctrl+Z and the clipboard keys; a button, a select or a link keeps Space
 // and Enter; a select or a slider keeps its arrows. Ctrl+Z and Ctrl+Y undo and redo from anywhere

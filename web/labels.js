@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // labels.js: where text goes beside a mark so that it covers no mark and no other label: the first
 // free place of eight around the mark (right, left, above, below, then the four corners), or none.
 // Rectangles {x, y, width, height} in any one unit (CSS pixels on the stage, picture pixels in an

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // library-dialog.js: "Your pieces…": the pieces kept in this browser (library.js), the most recent
 // first, each with its title (typed in to rename it), how many dancers and when it was last kept,
 // and buttons to open or delete it. A damaged entry is listed as damaged, with a button that

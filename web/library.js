@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // library.js: the last pieces worked on, kept in this browser (local storage), so that a reload, a
 // closed tab or a damaged link never loses work. Each piece is one entry under a key of its own,
 // {format: 'samba-library', title, saved (ms since 1970), dancers, link (share.js's fragment)}: a

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // main.js: wires the page together: the core's rules and validator, the piece first shown, the
 // editor, the solver workers, and each part of the page. Exposes window.sambaApp for tests and
 // measurements.

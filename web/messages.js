@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // messages.js: the core's messages (a JSON path and what is wrong: "timing.tempo: must be in [20,
 // 400] beats per minute") in the words of the page. A value typed into a control is refused with
 // the control's name and range ("Tempo must be 20 to 400 bpm"); a file or a link with what in it is

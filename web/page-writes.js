@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // page-writes.js: writes to the page that leave alone what already shows the value, and a wait for
 // the page to be idle before writes that can wait. The same text written again still replaces the
 // element's text, and the browser lays out and paints that part of the page once more: a panel

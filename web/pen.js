@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // pen.js: the few shapes the stage's floor and the exported pictures are drawn with, onto a canvas
 // (CanvasPen, for the stage and the PNG picture) or into an SVG element (SvgPen, for the SVG
 // picture: plain elements with their style as attributes, which a vector editor opens and edits).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // picture.js: the piece as a picture a person can use, drawn through a pen (pen.js), so that the
 // PNG (a canvas) and the SVG (plain elements) show the same: the piece's title; the stage's floor
 // (grid, centre line, audience side, a field's lines); every path; every mark (start: a hollow

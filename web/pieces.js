@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // pieces.js: which piece is open and opening one: from the address at start (or the link the tab
 // keeps, address.js), a link pasted into the address bar, a file, an example, the New dialog or the
 // library of pieces kept in this browser (library.js), which every piece worked on is kept in; and

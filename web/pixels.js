@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // pixels.js: lines and squares written straight into an image's pixels, for crowds. A canvas path of
 // a thousand dancers' paths (60,000 segments) takes a software renderer a tenth of a second or more
 // to fill in; writing the same one-pixel lines into an ImageData takes a few milliseconds, and the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // playback.js: plays the piece. While the editor is playing, every drawing of the stage first moves
 // the time on by the time passed since the previous drawing; the whole piece lasts duration()
 // milliseconds (its counts at its tempo, timing.js; PLAY_MILLISECONDS unless told) and playback

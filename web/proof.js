@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // proof.js: the proof line of the dance drawn, in words (the core's separation proof,
 // src/core/proof.h, as `samba-choreo check` prints it): whether every pair stays at least the
 // spacing limit apart all dance long and by how much, the closest pair, the straight lines' closest

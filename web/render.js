@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // render.js: drawing the stage on a canvas, sharp at any devicePixelRatio, through the view
 // transform of view.js. Every dancer's marks are told apart by shape and fill as well as colour, and
 // carry its initials or number:

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // roster.js: the dancers beside the stage. One row per dancer: its mark (colour and initials or
 // number: a button that selects it, shift-click adds it to the selection), its name (saved on
 // change: Enter, Tab or a click elsewhere alike; Enter goes on to the next dancer's name, Escape

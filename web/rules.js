@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // rules.js: what the core allows, read from the WebAssembly module (src/wasm/bindings.cpp, `_rules`)
 // so the page restates none of it: the default settings, the motions and how many dancers each
 // moves, the solvers, the schedules and the limits of validation.h. installRules(solver.rules) runs

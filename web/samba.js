@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // samba.js: the pleasant face of the WebAssembly solver (web/wasm/samba-core.js, built from
 // src/wasm/bindings.cpp). Works in a page, in a Web Worker and in Node (there, pass the .wasm file's
 // bytes as wasmBinary: this Emscripten's loader would otherwise try to fetch a file path).

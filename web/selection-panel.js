@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // selection-panel.js: what is selected, in words, and what can be done with it: arrange the
 // selected dancers in a line, a circle or a block (in the formation being edited), make the two of
 // them hold hands or let go, make them a section (a colour of their own), give them a straight path

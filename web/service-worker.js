@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // service-worker.js: the page works offline after its first visit. On install it stores every file
 // of the page listed in files.json (written by build-scripts/package.sh into dist/; absent where the
 // page is served from the source tree, and then nothing is stored ahead). Every request of the page

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // share.js: a choreography as a URL fragment, "#c=" + base64url(deflate-raw(JSON text)), with the
 // browser's own CompressionStream and Uint8Array base64 methods (Chromium 140, Firefox 133, Safari
 // 18.2 on); where those are missing, with btoa and atob, which give the same text and bytes.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // solver-client.js: the page's side of the solver worker. Every edit calls request(); while the
 // worker is busy only the newest request waits (older waiting ones are superseded), so a fast drag
 // never builds a queue. Each answer says whether it belongs to the newest request (`current`); an

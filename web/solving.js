@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // solving.js: every change of the piece computed and drawn. While the whole computation takes no
 // longer than a frame (FAST_MS), each change is computed to the end in one worker, as it comes. A
 // piece that takes longer (a hundred dancers) is answered first by a second worker with SAMBA's

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // stage-input.js: pointer input on the stage, for mouse, pen and touch alike (the canvas has
 // touch-action: none, so a drag is never taken for a scroll).
 //   press a mark: select its dancer (shift: add or remove it) in that mark's formation; drag it:

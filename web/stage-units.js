@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // stage-units.js: the real stage under the piece (the file's `stage`, src/core/choreography.h): its
 // floor drawn under everything (a grid of metres or of 5 feet, the centre line, the audience's side;
 // on a football field the yard lines, their numbers, the hashes and the marchers' steps), the presets a

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // stage-words.js: places in the words performers use. Stage left and right are the performer's, who
 // faces the audience (with the audience at the bottom as drawn, stage left is to the right of the
 // picture); upstage is away from the audience, downstage towards it. The stage is cut in thirds each

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // stage.js: the stage canvas: its view (zoom and pan, fit to the piece), the drawn result, and
 // drawing at most once per animation frame. Input on it is in stage-input.js.
 import { positionAt } from './curves.js';

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // state.js: the choreography being edited (in the file format of the brief), its edits and their
 // undo/redo history. Every edit returns a new choreography that shares what it did not change with
 // the old one; nothing here mutates its input.

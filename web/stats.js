@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // stats.js: how long the page takes to answer an edit: from the input event that made it to the end
 // of the first drawing of its computed paths (solving.js: SAMBA's first pass, or the whole
 // computation when that comes first), and to the drawing of the steadied choreography (the full

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // timeline.js: the time under the stage: a slider for the time shown, the formations in time order
 // (Start, the key formations as keyframes on a track, End), and buttons to step through them, add a
 // key formation at the time shown and delete the one being edited. A keyframe is dragged to retime

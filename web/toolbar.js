@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // toolbar.js: the bar above the stage: the piece's title (saved on Enter or leaving the field,
 // Escape takes the typing back), New (dialogs.js), the pieces kept in this browser
 // (library-dialog.js), the examples, opening, saving and sharing the piece, undo and redo, the

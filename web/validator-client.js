@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // validator-client.js: the core's validator, checks and assignment (samba.js's validate, check and
 // assign) in a worker of its own, so that reading a large link or file, checking a crowd or
 // assigning its places (seconds at thousands of dancers) never blocks the page. validate(text)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // video.js: the playback as a WebM video. The stage's drawings (copied onto a canvas whose
 // captureStream gives the frames) and, when music is loaded, the music as it plays (audio.js) are
 // recorded with MediaRecorder while the piece plays once from the start, in real time at its tempo;

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // view.js: the view of the stage: which part of it the canvas shows and how large. A uniform scale
 // and an offset map stage units (x right, y down) to CSS pixels of the canvas:
 //   canvas = offset + scale * stage.

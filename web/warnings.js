@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // warnings.js: the spacing, speed, acceleration and stage warnings of the dance drawn (the core's
 // checks, src/core/checks.h, the same as `samba-choreo check` gives): every dancer that leaves the
 // stage at its farthest from it (marked on the stage too: a red cross and a line to the edge), every

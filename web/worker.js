@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // worker.js: the solver in a Web Worker, so a long computation never blocks drawing or input.
 // Receives {id, choreography}. While solving, posts {id, progress: {pass, error}} at most every
 // PROGRESS_MS (SAMBA's passes, error after each); answers {id, ok: true, n, frames, times?, passes,

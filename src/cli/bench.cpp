@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // bench.cpp: see bench.h.
 #include "bench.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // bench.h: `samba-choreo bench ...`, the measurements of docs/benchmarks.md: each writes one JSON
 // line per case to standard output (usage in main.cpp's kUsage).
 //

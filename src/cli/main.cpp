@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // main.cpp: samba-choreo, the command-line tool of SAMBA Studio (usage in kUsage below).
 //
 // Exit codes: 0 on success; 2 on bad input or bad usage, with exactly one line on standard error

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // output.cpp: see output.h.
 #include "output.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // output.h: how samba-choreo answers: a refusal or failure as one line on standard error, a result
 // as one line (or document) of JSON on standard output, and the check that a result holds no
 // non-finite number before it is written.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "read_input.h"
 
 #include "core/choreography_json.h"

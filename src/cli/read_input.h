@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // read_input.h: reads the text of an input file, or of standard input, with a bound on its size.
 //
 // readInput(file) reads `file`, or standard input when file is "" or "-", in binary, and stops after

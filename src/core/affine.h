@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // affine.h: planar affinities and their steady power A^t (Rossignac and Vinacua's steady affine
 // motions, [RV11] in the paper, section 2).
 //

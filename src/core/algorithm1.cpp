@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "algorithm1.h"
 
 #include "lisama.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // algorithm1.h: the passes of the paper's Algorithm 1 (section 5), as the paper writes them.
 //
 // Each pass visits the intermediate frames b in order; every dancer's sample of frame b is predicted

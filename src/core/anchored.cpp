@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "anchored.h"
 
 #include "banded.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // anchored.h: SAMBA Studio's steadied choreography, the solution of the anchored steadiness problem
 // (docs/solver.md gives the formulation, why it is well posed and how it reduces to the paper's
 // closed forms).

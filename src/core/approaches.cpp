@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // approaches.cpp: see approaches.h.
 #include "approaches.h"
 

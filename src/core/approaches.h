@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // approaches.h: every pair of dancers that comes within a distance of each other between two
 // frames, with the dancers moving in a straight line at constant speed between frames.
 //

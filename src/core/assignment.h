@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // assignment.h: who goes where. The linear assignment problem, and the reassignment of a
 // choreography's places that minimises the dancers' total squared travel.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "banded.h"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // banded.h: solves a banded system in place by LU with partial pivoting (as LAPACK's gbsv).
 //
 // Input: A (n x n) with kl subdiagonals and ku superdiagonals, row-major in rows of

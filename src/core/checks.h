@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // checks.h: the spacing, speed and acceleration checks of a computed choreography, over the whole
 // dance.
 //

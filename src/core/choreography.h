@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // choreography.h: the plain data of a choreography and of a computed result.
 //
 // A choreography gives n dancers' start and end positions on the stage (stage units, y down as on a

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "choreography_json.h"
 
 #include "json_reading.h"

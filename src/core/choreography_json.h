@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // choreography_json.h: reads and writes the SAMBA file format (JSON text, in memory, no I/O).
 //
 // parseChoreography(text) reads a choreography:

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // choreography_stream.cpp: parseChoreographyStreamed (choreography_json.h), the reader of large
 // choreographies. It follows the parser's events (nlohmann's SAX interface): the places of start,
 // end and the key formations go straight into formations, a JSON value is built only of one element

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "choreography_text.h"
 
 #include "choreography_json.h"

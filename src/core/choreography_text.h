@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // choreography_text.h: the text of a choreography file or shared link, read the way every front end
 // reads it.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "containment.h"
 
 #include <algorithm>

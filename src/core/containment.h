@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // containment.h: keeps a choreography on its stage. The paper's motions can swing far outside the
 // places a choreographer gave: two dancers whose pair turns by nearly a half turn while it grows
 // spiral out by up to half their distance (the exact SPIRAL), and a group whose fits come near a

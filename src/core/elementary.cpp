@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // elementary.cpp: the functions of elementary.h. Algorithms and coefficients are those of fdlibm
 // (Sun Microsystems, 1993) as maintained in FreeBSD msun (e_exp.c, s_expm1.c, e_log.c, s_log1p.c,
 // k_sin.c, k_cos.c, e_rem_pio2.c, s_atan.c, e_atan2.c, e_sinh.c, e_cosh.c); see those files for the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // elementary.h: exp, expm1, log, log1p, sin, cos, atan2, sinh, cosh and pow computed with + - * /,
 // comparisons and bit manipulation only (all IEEE-exact or correctly rounded everywhere), so that the
 // solver's results are bit for bit the same natively (glibc) and in every browser (Emscripten's musl

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // frames.h: the discretised choreography that SAMBA steadies, before and during its passes.
 //
 // positions[k] is the formation (n points) at times[k] (frame 0 at 0, the last at 1, see

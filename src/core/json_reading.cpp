@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "json_reading.h"
 
 #include "choreography_json.h"

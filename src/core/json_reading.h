@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // json_reading.h: what the readers of the file formats (choreography_json.h) share, inside the core.
 //
 // InputError: a problem with the input; its what() is the one-line message a reader returns.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "lisama.h"
 
 #include "affine.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // lisama.h: LISAMA, the Local Instantaneous Steady Affine Motion Approximation (paper, section 4).
 //
 // For dancer i and two frames a and c (formations of n points, same dancer order), fitLocal computes

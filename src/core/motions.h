@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // motions.h: the closed-form motions of the paper's sections 1 and 2.
 //
 // Each takes the start and end formations (n points each) and the frame times (increasing, 0 first

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // neighbours.h: each dancer's neighbours in a formation and their kernel weights (eq. 3 of the
 // paper): w = (1 - (d / r)^2)^3 for the dancers at a distance d < r, none beyond.
 //

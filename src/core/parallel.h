@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // parallel.h: runs a loop's body over its range on several threads, kept for the passes of one solve.
 //
 // WorkerPool pool(t) starts t - 1 threads (none for t <= 1, and none in a WebAssembly build without

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "pins.h"
 
 #include <algorithm>

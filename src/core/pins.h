@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // pins.h: a dancer's path made smooth through its pins (paper, section 6.1).
 //
 // The paper smooths the unconstrained samples by gradient descent. Here a pinned dancer's path

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // printable.h: text from an input (bytes of a file, a file name) made safe to quote in a one-line
 // message: valid UTF-8, no control character, no line break.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // proof.cpp: see proof.h.
 #include "proof.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // proof.h: whether a computed choreography keeps every pair of dancers at least the spacing limit
 // apart over the whole dance, by how much, and what the input itself allows.
 //

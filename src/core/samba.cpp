@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "samba.h"
 
 #include "algorithm1.h"

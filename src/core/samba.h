@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // samba.h: the solver entry point: computes a choreography's frames with its settings.motion.
 //
 // Input: a choreography that passed checkChoreography (validation.h). Output: a Result (choreography.h)

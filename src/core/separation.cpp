@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // separation.cpp: see separation.h.
 #include "separation.h"
 

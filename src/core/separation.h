@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // separation.h: keeps a steadied choreography's dancers at least as far apart as straight lines
 // would keep them (docs/solver.md, "Apart").
 //

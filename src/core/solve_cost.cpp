@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "solve_cost.h"
 
 #include "neighbours.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // solve_cost.h: what solving a choreography will take, known before solving it, so that a caller can
 // refuse or confirm a large dance instead of running out of memory or time.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // stage.h: the real floor under a choreography's numbers (Stage and Timing of choreography.h).
 //
 // fittedStage(c) is the stage a file without `stage` opens on: in metres, 50 file units to the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "steadiness.h"
 
 #include "lisama.h"

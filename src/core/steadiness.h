@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // steadiness.h: the paper's steadiness error of a discretised choreography (section 2).
 //
 // Input: frames, m + 1 >= 2 formations of n points each (frame 0 the start, frame m the end), their

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // timeline.h: when a choreography's frames are, and where its pins and key formations fall.
 //
 // Frames are uniform in time, k / (f + 1) for k = 0..f + 1, except that every pin or key formation

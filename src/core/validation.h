@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // validation.h: checks that a choreography (or a list of frames) is one the solver can take.
 //
 // checkChoreography(c) returns "" when c is valid, else one message that names the field, as a JSON

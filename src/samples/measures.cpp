@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // measures.cpp: see measures.h.
 #include "measures.h"
 

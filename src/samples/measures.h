@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // measures.h: what a performer feels of a computed choreography, measured on its frames (the
 // dancers moving straight between frames): how evenly each dancer paces its path and how much the
 // fastest step exceeds straight lines' at constant speed. `samba-choreo bench lines` and the tests

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // samples.h: sample choreographies, built the same way on every platform: the cases `samba-choreo
 // bench` times (and bench-wasm.mjs, through the WebAssembly module), the families the solver's
 // tests drag and solve, and random dances of every kind a choreographer makes.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # The WebAssembly build of the core: one Embind file over the core, written into web/wasm/ (a build
 # artefact, ignored by git) so the static server hands it to the browser next to the front end. The
 # bench case generator of samba-choreo is built in too, so benchmarks run the very same inputs.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // bindings.cpp: the one Embind file over the SAMBA core, for the browser and Node.
 //
 // A choreography crosses as its JSON text, read by the core's one reader (the same checks and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // test_cli.cpp: runs the built samba-choreo (path SAMBA_CHOREO_PATH, set by CMake) as a user would:
 // exit codes, the one-line messages on standard error, files, standard input, and degenerate but
 // valid choreographies solved to finite frames that start and end exactly where they must.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # The libFuzzer targets (build-scripts/fuzz.sh builds and runs them), in the sanitizer build with clang.
 # They link a copy of the core instrumented for libFuzzer's coverage: the test suites link the plain
 # samba_core, which runs several times faster without that instrumentation.

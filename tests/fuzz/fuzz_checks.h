@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // fuzz_checks.h: what every fuzz target asserts of the core's answers. A failed check aborts, which
 // libFuzzer reports as a crash with the input that caused it.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // fuzz_choreography.cpp: libFuzzer target of the choreography reader and its validation, as
 // samba-choreo steady reads a file. Any bytes: refused with a printable one-line message, or read
 // into a choreography that passes checkChoreography and writes back to text that reads as the same

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // fuzz_frames.cpp: libFuzzer target of the result reader, the input of samba-choreo steadiness
 // ({"frames": [...], "times": [...], "settings": {"radius": r}}, a result file as it is). Any
 // bytes: refused with a printable one-line message, or frames that pass checkFrames and whose

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // fuzz_link.cpp: libFuzzer target of what a shared link (or an opened file) reaches in the core: the
 // text the page decoded from the link, handed to the WebAssembly module's reader, which is
 // readChoreographyText (src/wasm/bindings.cpp, _validate). Any bytes: refused with a printable

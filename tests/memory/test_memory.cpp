@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // test_memory.cpp: how much memory the reader and the solver hold, measured by counting every
 // allocation of this program (operator new, which the standard containers, Eigen's fixed-size
 // vectors and nlohmann's values all go through): estimateSolveCost's figure against steady()'s

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // formations.h: what the solver tests share beyond the sample choreographies (src/samples): a
 // choreography from two formations, and measurements of the resulting paths.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "matrix_oracle.h"
 
 #include <unsupported/Eigen/MatrixFunctions>

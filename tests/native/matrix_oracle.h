@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // matrix_oracle.h: the tests' independent oracle for steady powers, Eigen's unsupported
 // MatrixFunctions (MatrixPower: a Schur decomposition and Pade approximants; the matrix square root,
 // logarithm and exponential), in long double. Compiled once, in matrix_oracle.cpp: its templates took most of the

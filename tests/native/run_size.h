@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // run_size.h: how many cases the slow test cases run. With SAMBA_TEST_SIZE=reduced (the sanitizer
 // run of build-scripts/test.sh, where every case costs ten to forty times its native time) they run
 // about a fifth of their cases, each with the same assertions; unset or "full", every case.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // same_choreography.h: the native tests' check that two choreographies are the same, every number
 // bit for bit.
 #pragma once

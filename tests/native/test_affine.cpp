@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Steady power A^t against Eigen's MatrixPower on the 3x3 homogeneous matrix, and its identities.
 #include "affine.h"
 #include "matrix_oracle.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // test_assignment.cpp: the linear assignment against brute force over every permutation, and the
 // reassignment of a choreography's places: least total travel (against every joint reassignment),
 // kept and pinned dancers in their places, the same places in another order, no crossing paths on a

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The banded LU solve against Eigen's dense LU with partial pivoting.
 #include "banded.h"
 

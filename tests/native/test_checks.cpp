@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // test_checks.cpp: the spacing and speed checks over a whole dance, against closed forms (dancers
 // crossing in straight lines at constant speed) and against dense sampling of every pair.
 #include "core/checks.h"

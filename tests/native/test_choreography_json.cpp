@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // test_choreography_json.cpp: the file format's reader and writers: defaults, every field, exact
 // round trips, and a one-line message naming the JSON path for every kind of bad input.
 #include "core/choreography_json.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // test_choreography_stream.cpp: the streamed reader of large choreographies (parseChoreographyStreamed)
 // against the tree reader (parseChoreographyTree), on many inputs: random choreographies with every
 // kind of wrong value, missing, repeated and unknown field, their bytes cut, dropped and changed,

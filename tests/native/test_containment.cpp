@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // containment.h: samples near the held places' box untouched, every other one brought within a
 // quarter of its diagonal, along the line to its nearest point of the box, continuously; and the
 // solver's result on a pair whose exact SPIRAL swings off the stage.

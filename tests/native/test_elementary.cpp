@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Tests of samba::elementary against the C library (glibc, within about half an ulp) and, for a
 // fractional error, against its long double functions (11 more bits on x86-64).
 #include "elementary.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // test_frames.cpp: a dancer kept straight (Dancer::straight): on straight lines at constant speed
 // between its held places and pins, to the bit, in every motion and solver, with the others still
 // steadied around it.

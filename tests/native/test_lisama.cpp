@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // LISAMA (paper, section 4): the local fit of eq. 7, its regularisation and its prediction.
 #include "lisama.h"
 

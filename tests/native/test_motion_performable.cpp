@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // What a performer can dance (docs/solver.md, "A pace a performer can dance"): formations going to
 // straight lines and back at an even pace, continuous and invariant as a place leaves the line, rigid
 // turns exact up to a half turn either way, pins and key formations that turn with the dance, and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The closed-form motions: LINEAR, DYNAMIC, SPIRAL and SAM (paper, sections 1 and 2).
 #include "formations.h"
 #include "motions.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The grid's neighbours against the brute-force search: the same dancers, weights and order.
 #include "neighbours.h"
 

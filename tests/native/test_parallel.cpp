@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The worker pool of the solver's passes: every index once, for any threads; loops in a row, of
 // changing lengths, loops after the threads sleep, and a caller that waits for them.
 #include "parallel.h"

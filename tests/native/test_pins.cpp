@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // A pinned dancer's path through its pins: the shape-preserving cubic of pins.h.
 #include "motions.h"
 #include "pins.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // test_printable.cpp: printableText keeps well-formed, printable UTF-8 as it is and escapes the rest,
 // so any bytes come out as one line of valid UTF-8 (checked with glibc's decoder).
 #include "core/printable.h"

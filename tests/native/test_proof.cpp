@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // test_proof.cpp: the separation proof of a whole dance, against closed forms (dancers crossing in
 // straight lines at constant speed), against every pair's exact approach computed pair by pair, and
 // the held places that forbid it.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // test_property.cpp: the solver over many random dances (samples.h propertyDance: 1 to 200 dancers,
 // one spot, lines, reversed orders, near-zero motion, coordinates at the limits and tiny, pins and key
 // formations): every dance valid, every result finite, the start, the end, the key formations and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // SAMBA (paper, section 5, and docs/solver.md): its closed-form cases, invariance, continuity under
 // drags, the stage, convergence, the paper's own Algorithm 1.
 #include "formations.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // test_samples.cpp: the sample choreographies (bench cases, drag families, random dances) are the
 // documented shapes, valid, and built from the core's own elementary functions, so every platform
 // builds the same bits.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // test_separation.cpp: settings.apart (separation.h). Every pair of dancers keeps at least 0.9 of
 // min(spacing limit, the closest approach of its straight lines at constant speed), measured here
 // pair by pair and frame interval by frame interval in closed form (not by approaches.h, which the

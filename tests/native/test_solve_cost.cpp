@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // test_solve_cost.cpp: estimateSolveCost, against what steady() does: the frames it returns, and
 // no pass where the motion runs none. Its memory figure is measured in tests/memory.
 #include "formations.h"

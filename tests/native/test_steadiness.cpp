@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The steadiness error (paper, section 2): zero on steady motions, the mean squared deviation from
 // the LISAMA prediction otherwise.
 #include "formations.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Frame times: uniform, with a frame at every pin and key formation time.
 #include "timeline.h"
 

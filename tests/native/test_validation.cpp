@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // test_validation.cpp: checkChoreography and checkFrames accept valid input and name the first
 // problem of invalid input, field by field.
 #include "core/validation.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // arrange.js: lines, circles and blocks with equal spacing, rearranged selections that keep their
 // centre and their order, free places for new dancers, new pieces the core accepts.
 import assert from 'node:assert/strict';

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // colour.mjs: colour science for the palette's test, written from the standards, not from the page:
 // sRGB to linear RGB and CIELAB (D65), the WCAG contrast ratio, the CIEDE2000 colour difference
 // (Sharma, Wu and Dalal 2005) and the simulation of protanopia and deuteranopia of Machado,

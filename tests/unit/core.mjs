@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // core.mjs: the WebAssembly core for the unit tests of the page's pure modules: its validator (an
 // oracle: every piece an edit makes must pass it) and its rules, installed as the page installs them.
 // Needs build-scripts/build-wasm.sh (web/wasm/).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // curves.js: the drawn and animated path through the computed frames passes through every frame at
 // its own time, is exact on straight uniform motion, and samples every frame.
 import assert from 'node:assert/strict';

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // dancers.js: a palette that tells 24 dancers apart with and without red-green colour blindness,
 // labels that can be read on their marks, initials, and the rules for names.
 import assert from 'node:assert/strict';

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // editor.js, the page's logic without a page: selection, the formation being edited, names, moving
 // with the keys, copy and paste between formations, arranging, deleting, key formations and the
 // status line, each checked against the piece it must leave (and the core's validator).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // On a football field: speeds as drill software gives them ("N to 5": steps a count to cover the
 // five yards between yard lines), on cases computed by hand and checked by the core; and the grid a
 // dragged place snaps to (half metres, feet, or the marchers' 8-to-5 steps on a field).

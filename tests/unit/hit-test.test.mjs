@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // hit-test.js: a press near a dancer's mark takes the mark, even where its path runs closer, so
 // grabbing a dancer never pins its path; the formation being edited comes first; paths are taken
 // away from the marks; the grids find what a search over every mark and segment finds.

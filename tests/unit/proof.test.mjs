@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // proof.js's words for the core's separation proof, on results the core computes (the key
 // formations, pins and ends held closer than the limit, a margin under a centimetre, one dancer),
 // and the limits a piece takes on a stage preset.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // solver-client.js with a worker stand-in: one request at a time in the worker, only the newest
 // waiting request sent next, every answer passed on with whether it is the newest and its context;
 // a failed, silent, spent or cancelled worker replaced, its request answered and the next one sent.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The pure edits of state.js: each returns a new piece the core's validator accepts, changes only
 // what it says and leaves its input untouched; History makes one undo step per commit.
 import assert from 'node:assert/strict';

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // timing.js and the pure parts of exports.js: counts in eights, counts typed in, the length of a
 // piece at its tempo, a place across the centre line and from the front for each audience side, and
 // the CSV of places at every count.

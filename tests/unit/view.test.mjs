@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // view.js: stage to canvas and back is the identity, zooming keeps the point under the pointer,
 // fitting shows the whole box centred, the scale stays within its limits.
 import assert from 'node:assert/strict';

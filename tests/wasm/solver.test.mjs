@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The WebAssembly solver through the same wrapper the page uses (web/samba.js): it must compute the
 // very bits of the native samba-choreo, report bad input as a SambaError with the core's message,
 // and never hand out a non-finite coordinate.

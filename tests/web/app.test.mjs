@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The page as a user meets it: the first view, dragging with mouse, pen and touch, playback, adding,
 // deleting and linking dancers, the settings, the convergence plot, the examples, undo and redo, and
 // the canvas at high pixel density and at phone width.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // assign.test.mjs: "Assign end places" on the example "A line to a circle", as a person uses it: the
 // total travel drops, the straight paths from start to end cross far less (15 pairs before; after,
 // only the two pairs near the line's ends that the least squared travel itself crosses), the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Music: a file is loaded with the button, decoded, its waveform drawn under the timeline; playing,
 // the count shown matches the audio clock to 20 ms, with the offset of count 1; the file keeps the
 // music's name and offset, not the music; a file that is not audio gives a message and keeps the piece.

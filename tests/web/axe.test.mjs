@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // axe.test.mjs: an accessibility scan (axe-core) of the page with a piece open and its warnings
 // listed, then with each dialog open: no serious or critical violation. (Finding 11: the roster's
 // list held items that were not list items, and two landmarks were both called "Stage".)

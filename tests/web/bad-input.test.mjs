@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Untrusted input: links and files that are truncated, not valid, too large, carry NaN or huge
 // coordinates or too many dancers show a message in the status line and leave the last good
 // choreography in place, with nothing thrown into the console; names are shown as text only.

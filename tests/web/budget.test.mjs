@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Limits before allocation: a link or file is measured by the core's cost (memory, pairs weighed)
 // before anything of its solve is allocated. The largest dance a link can hold is refused with a
 // message, without blocking the page; one over the page's budget is opened only when the user

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // crowd.test.mjs: the app with a crowd, as a person uses it. A piece of 5000 dancers opens from a
 // file and plays (from the keyboard) with the time moving forward drawing after drawing; a drone of
 // the 1000-drone example is dragged with the mouse and its place follows; the 1000 drones are

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // crowds.mjs: what the crowd tests share: a 5000-dancer piece, opened as a person opens a file, and
 // the playback of a piece and a drag in the 1000-drone example.
 import { loadExample, settle, state, toScreen } from './harness.mjs';

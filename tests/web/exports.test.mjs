@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Exports, each produced by clicking its button and then checked: the CSV holds dancers x counts rows
 // with the places in metres from the centre line and the front; the SVG and the PNG decode and show
 // the paths (elements, pixels); the cue sheets have one page per dancer with the right places.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // findings.test.mjs: what a new user ran into, each as that user meets it: a section's colour
 // already in use, names over other dancers' marks, the page at phone width, messages in the
 // file's words, the focus of the roster and of the page's first Tabs, the smaller ones (the count

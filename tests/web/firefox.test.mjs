@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // A second engine: Debian's Firefox ESR, driven by puppeteer-core over WebDriver BiDi, opens the
 // page, computes the default example and an edit made with the keyboard (arrow keys, so that both
 // engines make the very same piece whatever their layout), and its frames match Chromium's bit for

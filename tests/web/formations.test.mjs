@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Key formations: the timeline under the stage shows them as keyframes; a formation is added at the
 // current time (a copy of the dancers' places there), selected to edit its places on the stage,
 // retimed by dragging its keyframe (strictly in order, inside (0, 1)) and deleted. Playback runs

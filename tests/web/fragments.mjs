@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // fragments.mjs: share-link fragments made in Node the way the page makes them (deflate-raw, then
 // base64url without padding), for the tests to open, and read back.
 import { deflateRawSync, inflateRawSync } from 'node:zlib';

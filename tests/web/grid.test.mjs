@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Snapping to the grid: with "Snap places to the grid" on, a start, end or key-formation place
 // dragged with the mouse lands on the nearest point of the grid drawn (half metres on a 12 x 8 m
 // stage), and the rest of the selection moves as much; off, a place goes where it is dropped.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // harness.mjs: what the browser tests share: the static server on a free port, Debian's Chromium
 // driven by playwright-core, and a page of the app that records every page error, console error and
 // non-finite number handed to the canvas (so a test can assert that none happened).

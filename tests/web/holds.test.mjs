@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Holds in counts: "Hold" keeps the formation edited for the counts typed beside it (a key formation
 // with the same places that many counts later, or earlier for the end), and the dancers stand still
 // through the hold as drawn and played; a hold typed wrong or too long is refused with a message and

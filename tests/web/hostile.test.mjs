@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The page under a hostile link or file: the Content-Security-Policy (no inline script, no eval,
 // nothing from another origin) is sent by the server and carried by the page; names and file names
 // carrying markup and script are shown as text, run nothing and break no policy; share links are

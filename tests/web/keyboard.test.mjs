@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The keyboard and screen readers: Space plays except where a control owns it, the stage takes the
 // focus and its keys (select the next dancer, move it, name it, delete it), undo from a select,
 // previous and next formation, the list of shortcuts, the focus after a delete, words a screen

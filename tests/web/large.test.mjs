@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // A large piece (150 dancers, whose whole computation takes longer than a frame): the paths follow a
 // drag at once with SAMBA's first pass, and the steadied choreography replaces them once the drag
 // stops, the very one the core computes for the piece.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // No leaks: 10,000 edits (arrow keys held on a selected dancer, each press a new piece computed)
 // leave the solver module's WebAssembly memory and the JS values it holds as they were after a
 // thousand, and the page's JS heap (after a garbage collection) grown by less than HEAP_BOUND_BYTES.

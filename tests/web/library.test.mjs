@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // library.test.mjs: a named piece you can keep. Its title is typed in, travels in the file and the
 // link and names every export; a title with control characters is refused and one over 200
 // characters cut, with a message. The last pieces are kept in the browser (Your pieces…: open,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The packaged page (build-scripts/package.sh, dist/) served by a plain static server (Python's
 // http.server: no policy header, its own MIME types) works, then works offline after its first
 // visit: the network cut and the server stopped, it opens, computes, and opens a share link.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // pictures.test.mjs: the PNG and SVG pictures of a 48-marcher piece, decoded: every start, end,
 // key-formation and pin mark, every name, number or initials, the grid and the audience's side,
 // a legend, nothing cut off (a marcher off the field is in the picture), the SVG plain text a

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // What is open and what it is called: the examples menu names no example once something else is
 // open, Save names the file after the piece and says so, messages go once they stop being true,
 // the main screen speaks a choreographer's words, and the page on a phone.

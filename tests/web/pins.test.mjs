@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Pins (the paper's semi-automatic option, section 6.1): dragging a point of a trajectory pins that
 // dancer at that time to the place it is dragged to; a pin is a diamond that can be dragged again,
 // selected and deleted, undone and redone, and it travels in the share link and the file. The

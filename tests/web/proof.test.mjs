@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The proof line: whether every pair stays at least the spacing limit apart all dance long, the
 // closest pair a button that shows them, the straight lines' closest approach beside the steadied
 // paths' (one click on Straight lines / Steadied to compare), the held places that forbid it named,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // A solver worker that fails recovers: an error escaping the worker, a computation that never ends
 // and a module whose memory ran out each end with a message in the status line; the paths drawn
 // stay those of the last piece computed; the worker is replaced and the next edit is computed. A

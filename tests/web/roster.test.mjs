@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The roster, as a new user meets it: naming dancers goes to the dancer whose field is typed in,
 // however the field is left (Enter, Tab, a click on another dancer or on the empty stage); a blank
 // piece from New; dancers added where nobody stands, removed from their row; sections.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Sharing and keeping work: "Copy link" carries the whole choreography bit for bit to another
 // browser, the address follows every edit (reload keeps it, back and forward step through edits),
 // and the JSON file can be saved and opened again.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // stage-fits.test.mjs: a stage that holds the piece. Choosing a stage fits the piece onto it (one
 // undo step); New… and the arrange tools work in the stage's units and decide who goes where; every
 // dancer off the stage is warned of, in the list and on the stage; the stage menu names the stage in

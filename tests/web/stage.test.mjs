@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The stage as a new user meets it: marks told apart by shape and labelled, names shown where the
 // dancers are, a press near a dancer takes the dancer, selection by click, shift-click and box,
 // dragged together, arranged, copied between formations; zoom and pan.

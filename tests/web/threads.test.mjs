@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // threads.test.mjs: the solver's passes share the cores where the page is cross-origin isolated (the
 // server sends the headers, serve.mjs) and run on one thread where it is not (a plain static host),
 // with the same bits. A person opens the 1000-drone example and the Advanced panel, and reads how

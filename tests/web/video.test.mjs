@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The video export: clicking "Video (WebM)" plays the piece once while recording, shows that it
 // records, and saves <piece>.webm; decoded, the video lasts the piece's length (counts * 60 / tempo)
 // and shows the dancers where the playback has them; with music loaded the video carries it. Stopping

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Spacing, speed and acceleration warnings: a pair that passes closer than the limit, a dancer who
 // runs too fast and one who turns too sharply are listed with names and times, clicking one shows that time with those dancers selected,
 // each is marked on the stage and the timeline, the limits are set by typing, and the app's checks

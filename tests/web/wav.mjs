@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // wav.mjs: sound made for the browser tests, so that no audio file is kept in the repository.
 
 // A mono 16-bit PCM WAV of `seconds` of a 440 Hz tone at 22050 Hz, made here.

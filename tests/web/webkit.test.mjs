@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // webkit.test.mjs: the third engine, WebKit (Safari's), through Debian's WebKitWebDriver driving
 // WebKitGTK's MiniBrowser under Xvfb, over W3C WebDriver with plain HTTP requests: the page opens
 // and computes the default example with the very bits Chromium computes; a dancer dragged with the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The choreographer's workspace: a piece made from scratch on a 12 x 8 m stage at 120 bpm with
 // formations at counts 1, 9, 17 and 25 plays in 12 s of real time with the count shown; the stage
 // and timing round-trip through a file; a bad tempo is refused with the core's message.

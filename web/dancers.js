@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // dancers.js: who the dancers are: their names as shown, the initials or numbers drawn inside their
-// marks, their colours, and the rules a name must follow. Pure functions of a choreography.
+// marks, their colours. Pure functions of a choreography (the rule a name follows is the core's,
+// rules.js nameProblem).
 
 // 24 colours, each told from every other by normal vision and by protanopia and deuteranopia
 // (simulated after Machado, Oliveira and Fernandes 2009): the least CIEDE2000 difference of two of
@@ -12,8 +13,6 @@ export const PALETTE = Object.freeze([
   '#ff6600', '#ee0033', '#8877ff', '#cc33bb', '#ff66cc', '#995500', '#0044aa', '#aa7766',
   '#883355', '#117799', '#66aa88', '#667744', '#554433', '#9988aa', '#336666', '#889999',
 ]);
-
-export const MAX_NAME_LENGTH = 100;
 
 export function dancerColor(choreography, i) {
   return choreography.dancers[i]?.color || PALETTE[i % PALETTE.length];
@@ -34,26 +33,6 @@ export function dancerLabel(choreography, i) {
     return first.toLocaleUpperCase() + second;
   }
   return (letters(words[0])[0] + letters(words.at(-1))[0]).toLocaleUpperCase();
-}
-
-// Control characters: C0, DEL and C1 (a name is one line of plain text).
-const CONTROL = /[\u0000-\u001f\u007f-\u009f]/u;
-
-// "" when `name` may be a dancer's name, else what is wrong with it.
-export function nameProblem(name) {
-  if (typeof name !== 'string') return 'a name must be text';
-  if (Array.from(name).length > MAX_NAME_LENGTH) return `a name has at most ${MAX_NAME_LENGTH} characters`;
-  if (CONTROL.test(name)) return 'a name cannot hold control characters (such as tabs or line breaks)';
-  return '';
-}
-
-// The first dancer whose name breaks the rules, as "dancers[i].name: ...", or "".
-export function rosterProblem(choreography) {
-  for (let i = 0; i < choreography.dancers.length; ++i) {
-    const problem = nameProblem(choreography.dancers[i].name);
-    if (problem) return `dancers[${i}].name: ${problem}`;
-  }
-  return '';
 }
 
 // The label of a group of dancers in a sentence: "Ana", "Ana and Ben", "3 dancers".

@@ -15,7 +15,7 @@
 //   choreography  the piece changed (recompute and redraw)      committed  a finished edit (one undo step)
 //   opened        a whole new piece (fit the view to it)          selection, time, playing, status
 import { arrangeSelection, freeSpot, spacingsFor } from './arrange.js';
-import { dancerName, dancersPhrase, nameProblem } from './dancers.js';
+import { dancerName, dancersPhrase } from './dancers.js';
 import { rules } from './rules.js';
 import { limitsOf } from './warnings.js';
 import {
@@ -390,12 +390,13 @@ export class Editor {
     return this.deleteSelection({ confirmed: true });
   }
 
-  // Returns "" when the name was taken, else the problem (the name is then left as it was).
-  rename(dancer, name) {
-    const problem = nameProblem(name);
-    if (problem) {
-      this.warn(`That name cannot be used: ${problem}. ${dancerName(this.choreography, dancer)} keeps the name it had.`);
-      return problem;
+  // Returns "" when the name was taken, else the problem (the name is then left as it was): the
+  // core's rule refuses it when problem(name) gives its message.
+  rename(dancer, name, problem) {
+    const refused = problem(name);
+    if (refused) {
+      this.warn(`That name cannot be used: ${refused}. ${dancerName(this.choreography, dancer)} keeps the name it had.`);
+      return refused;
     }
     const before = dancerName(this.choreography, dancer);
     this.commit(renameDancer(this.choreography, dancer, name), name ? `renamed ${before} “${name}”` : `took the name of ${before} away`);

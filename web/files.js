@@ -2,7 +2,6 @@
 // files.js: saving the choreography as a JSON file download, opening one with the file picker, and
 // reading untrusted text (a file, a link) into a choreography.
 import { judgeCost } from './budget.js';
-import { rosterProblem } from './dancers.js';
 import { MAX_TEXT_BYTES, SambaError } from './samba.js';
 import { withDefaults } from './state.js';
 
@@ -52,14 +51,11 @@ export async function readChosenFile(file) {
   }
 }
 
-// The piece in untrusted text, checked by the core's validator and against the roster's rules
-// (names of at most 100 characters, no control characters), and what solving it takes (budget.js).
+// The piece in untrusted text, checked by the core's validator, and what solving it takes (budget.js).
 // validator: something with validate(text) resolving to samba.js's answer (validator-client.js).
 // Resolves to {choreography, judged}; rejects with a SambaError saying what is wrong.
 export async function readPiece(validator, text) {
   const { choreography: read, cost } = await validator.validate(text);
   const choreography = withDefaults(read);
-  const problem = rosterProblem(choreography);
-  if (problem) throw new SambaError(problem);
   return { choreography, judged: judgeCost(cost, choreography.start.length) };
 }

@@ -17,7 +17,7 @@ import { attachLibraryDialog } from './library-dialog.js';
 import { Pieces, describe, firstPiece } from './pieces.js';
 import { attachPlayback } from './playback.js';
 import { attachRoster } from './roster.js';
-import { installRules } from './rules.js';
+import { installRules, nameProblem, titleProblem } from './rules.js';
 import { createSolver, toResultFormat } from './samba.js';
 import { attachSelectionPanel } from './selection-panel.js';
 import { Solving } from './solving.js';
@@ -28,7 +28,7 @@ import { attachStageUnits, centreLine } from './stage-units.js';
 import { EditTimings } from './stats.js';
 import { attachTimeline } from './timeline.js';
 import { attachTiming } from './timing.js';
-import { attachToolbar, titleProblem } from './toolbar.js';
+import { attachToolbar } from './toolbar.js';
 import { attachVideo } from './video.js';
 import { attachWarnings } from './warnings.js';
 
@@ -113,7 +113,7 @@ async function start() {
   const warnings = attachWarnings(elements, editor, stage, core, reader, () => floor.current());
   attachExports(elements, editor, stage, floor.current);
   attachVideo(elements, editor, stage, audio);
-  const roster = attachRoster(elements, editor, () => solving.settled());
+  const roster = attachRoster(elements, editor, () => solving.settled(), (name) => nameProblem(core, name));
   const deleteSelected = attachDeleteConfirmation(elements, editor);
   attachSelectionPanel(elements, editor, deleteSelected);
   const showKeys = attachKeysDialog(elements, SHORTCUTS);

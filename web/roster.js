@@ -6,10 +6,11 @@
 // selection is only ever what was clicked or chosen), its colour and a button that removes it. Sections: the dancers that share a colour,
 // selected or recoloured together. And the table of every dancer's places, for screen readers.
 import { formationName } from './editor.js';
-import { MAX_NAME_LENGTH, dancerColor, dancerLabel, dancerName } from './dancers.js';
+import { dancerColor, dancerLabel, dancerName } from './dancers.js';
 import { composing } from './keyboard.js';
 import { setAttribute, setProperty, setText, whenIdle } from './page-writes.js';
 import { textColorOn } from './render.js';
+import { rules } from './rules.js';
 import { formationsInOrder, placesOf } from './state.js';
 
 const SIX_DIGIT = /^#[0-9a-f]{6}$/i;
@@ -21,8 +22,9 @@ function sixDigit(color) {
   return color.slice(0, 7).toLowerCase();
 }
 
-// drawn(): resolves once the edit's paths are computed and drawn.
-export function attachRoster(elements, editor, drawn) {
+// drawn(): resolves once the edit's paths are computed and drawn; nameProblem(name): what the core
+// says of a name typed in, "" when it takes it (rules.js).
+export function attachRoster(elements, editor, drawn, nameProblem) {
   const { rosterList: list, rosterHeading: heading, sections, sectionList, places, stage } = elements;
   let shownDancers = null;
 
@@ -36,7 +38,7 @@ export function attachRoster(elements, editor, drawn) {
     const name = document.createElement('input');
     name.type = 'text';
     name.className = 'name';
-    name.maxLength = MAX_NAME_LENGTH;
+    name.maxLength = rules().limits.maxNameCharacters;
     name.autocomplete = 'off';
     name.spellcheck = false;
     const color = document.createElement('input');
@@ -328,7 +330,7 @@ export function attachRoster(elements, editor, drawn) {
     if (i < 0 || i >= editor.dancerCount) return;
     const before = editor.choreography.dancers[i].name;
     if (input.value === before) return;
-    if (editor.rename(i, input.value)) input.value = before;
+    if (editor.rename(i, input.value, nameProblem)) input.value = before;
   }
 
   list.addEventListener('change', (event) => {

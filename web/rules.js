@@ -8,8 +8,12 @@
 //    solvers: [name, ...], schedules: [name, ...],
 //    limits: {maxDancers, maxCoordinate, maxFrames, maxFormations, maxPins, maxLinks, maxSpread,
 //             maxPasses, minRadius, maxRadius, maxInputBytes, minTempo, maxTempo, maxCounts,
-//             minStageSize, maxStageSize, maxOffset, maxSpacing, maxSpeed, maxAcceleration, maxTitleCharacters},
+//             minStageSize, maxStageSize, minStageScale, maxStageScale, maxCorner, maxOffset,
+//             maxAudioNameBytes, maxSpacing, maxSpeed, maxAcceleration, maxTitleCharacters,
+//             maxNameCharacters},
 //    defaultTiming: {tempo, counts, offset, audio}, defaultLimits: {spacing, speed, acceleration}}
+
+import { SambaError } from './samba.js';
 
 let installed = null;
 
@@ -30,3 +34,19 @@ export function motionProblem(motion, n) {
   if (needed === 0 || needed === n) return '';
   return `${motion} moves exactly ${COUNT_WORDS[needed] ?? needed} dancers`;
 }
+
+// What the core says of one field ("" when it takes it), without the field's path: `fields` are
+// checked on a piece of one dancer, so that a crowd is not read again for a title or a name.
+export function fieldProblem(core, fields, path) {
+  try {
+    core.validate(JSON.stringify({ start: [[0, 0]], end: [[0, 0]], ...fields }));
+    return '';
+  } catch (error) {
+    if (!(error instanceof SambaError)) throw error;
+    return error.message.startsWith(`${path}: `) ? error.message.slice(path.length + 2) : error.message;
+  }
+}
+
+// The core's word on a title, and on a dancer's name.
+export const titleProblem = (core, title) => fieldProblem(core, { title }, 'title');
+export const nameProblem = (core, name) => fieldProblem(core, { dancers: [{ name }] }, 'dancers[0].name');

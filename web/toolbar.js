@@ -6,19 +6,7 @@
 import { EXAMPLES } from './examples.js';
 import { composing } from './keyboard.js';
 import { setProperty } from './page-writes.js';
-import { SambaError } from './samba.js';
-
-// What the core says of a title ("" when it takes it): it is checked on a piece of one dancer, so
-// that a crowd is not read again for a title.
-export function titleProblem(core, title) {
-  try {
-    core.validate(JSON.stringify({ title, start: [[0, 0]], end: [[0, 0]] }));
-    return '';
-  } catch (error) {
-    if (!(error instanceof SambaError)) throw error;
-    return error.message.replace(/^title: /u, '');
-  }
-}
+import { titleProblem } from './rules.js';
 
 // actions: {openExample(id), openFile(file), save(), share(), undo(), redo()}; core: the page's
 // own module (samba.js), which judges a title typed in.

@@ -15,6 +15,7 @@
 #include "core/samba.h"
 #include "core/solve_cost.h"
 #include "core/steadiness.h"
+#include "core/validation.h"
 #include "samples/samples.h"
 
 #include <nlohmann/json.hpp>
@@ -22,6 +23,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <exception>
 #include <string>
 #include <vector>
@@ -41,8 +43,8 @@ Usage:
   samba-choreo steady [FILE]       read a choreography from FILE (or standard input when FILE is
                                    absent or -), write the steadied result as JSON to standard output
   samba-choreo steadiness [FILE]   read {"frames": [formation, ...], "times": [t, ...],
-                                   "settings": {"radius": 150}} (2..12102 frames of the same
-                                   1..10000 points; times optional, each frame's, uniform without;
+                                   "settings": {"radius": 150}} (2..{kMaxResultFrames} frames of the same
+                                   1..{kMaxDancers} points; times optional, each frame's, uniform without;
                                    a result file works as it is) and print {"error": E}, the
                                    paper's steadiness error
   samba-choreo cost [FILE]         read a choreography as steady does and print what solving it
@@ -119,7 +121,7 @@ Usage:
 
 Choreography file (JSON; only start and end are required):
   { "format": "samba", "version": 1,
-    "start": [[x, y], ...], "end": [[x, y], ...],          one point per dancer, |x| <= 1e7
+    "start": [[x, y], ...], "end": [[x, y], ...],          one point per dancer
     "dancers": [{"name": "Ana", "color": "#d33"}, ...],    default: no names, no colours
     "links": [[0, 1], [1, 2]],                             default: a chain in dancer order
     "pins": [{"dancer": 0, "t": 0.5, "at": [x, y]}],       a dancer at a place at 0 < t < 1
@@ -132,19 +134,24 @@ Choreography file (JSON; only start and end are required):
     "timing": {"tempo": 120, "counts": 8, "offset": 0, "audio": ""},
     "limits": {"spacing": 0.75, "speed": 3, "acceleration": 4} }   m, m/s, m/s^2
   stage: file units are scale per metre (m) or foot (ft) from the corner (least x and y);
-  audience: bottom, top, left, right or none; width, depth 0.5..100000; time t is count
-  1 + t * counts at tempo 20..400 counts a minute, counts 1..100000;
-  motion: linear, dynamic (2 dancers), spiral (2), sam (3), lisama (first pass only) or samba;
-  solver: steady (the anchored steadiness problem's solution) or paper (Algorithm 1, which
-  spread, schedule (halving or fixed) and step steer); frames 1..2000; radius > 0;
-  spread 1..2000; step in (0, 1]; maxPasses 0..100000; tolerance >= 0; at most 10000 dancers;
-  input at most 64 MiB.
+  audience: bottom, top, left, right or none; time t is count 1 + t * counts at tempo counts a
+  minute; motion: linear, dynamic (2 dancers), spiral (2), sam (3), lisama (first pass only) or
+  samba; solver: steady (the anchored steadiness problem's solution) or paper (Algorithm 1, which
+  spread, schedule (halving or fixed) and step steer).
   The result adds "frames" (frames + 2 formations: the first is start, the last end; a pin or key
   formation between frames moves the nearest frame to its time or adds one), "times" (each frame's
   time), "passes", "error" (the paper's steadiness error of the result) and "history" (the error
   after each pass). The steady solver stops once no sample moves by more than tolerance * size in
   a pass (size: the diameter of the circle about the centroid of the start and end points that
   holds them all); the paper's once the error is at most tolerance * size^2; both at maxPasses.
+
+Limits: a title of at most {kMaxTitleCharacters} characters and a dancer's name of at most {kMaxNameCharacters}, neither with a
+  control character; 1 to {kMaxDancers} dancers; |coordinate| <= {kMaxCoordinate}; at most {kMaxLinks} links, {kMaxPins} pins and
+  {kMaxFormations} key formations; frames 1..{kMaxIntermediateFrames}; radius in [{kMinRadius}, {kMaxRadius}]; spread 1..{kMaxSpread}; step in (0, 1];
+  maxPasses 0..{kMaxPassCap}; tolerance >= 0; stage width and depth {kMinStageSize}..{kMaxStageSize}, scale {kMinStageScale}..{kMaxStageScale},
+  |corner| <= {kMaxCorner}; tempo {kMinTempo}..{kMaxTempo}; counts 1..{kMaxCounts}; |offset| <= {kMaxOffsetSeconds} s; audio name at most {kMaxAudioNameBytes}
+  bytes; spacing limit in (0, {kMaxSpacingMetres}] m; speed limit in (0, {kMaxSpeedMetresPerSecond}] m/s; acceleration limit in
+  (0, {kMaxAcceleration}] m/s^2; input at most {kMaxInputMiB} MiB.
 
 Exit status: 0 on success, 2 on bad input or usage (one line on standard error), 1 on failure.
 )";
@@ -243,16 +250,53 @@ int runAssign(const std::vector<std::string>& args) {
   return writeOutput(samba::writeChoreography(assigned.value));
 }
 
+// kUsage with each {name} replaced by its value: the limits by the constants of validation.h and
+// choreography_json.h, written as the core's messages write them, and the crowd cases' seed by the
+// one the cases are made with, so that the text and the code cannot disagree.
+std::string usage() {
+  const std::pair<const char*, std::string> values[] = {
+      {"{benchSeed}", std::to_string(samba::kBenchSeed)},
+      {"{kMaxResultFrames}", samba::writtenLimit(samba::kMaxResultFrames)},
+      {"{kMaxTitleCharacters}", samba::writtenLimit(samba::kMaxTitleCharacters)},
+      {"{kMaxNameCharacters}", samba::writtenLimit(samba::kMaxNameCharacters)},
+      {"{kMaxDancers}", samba::writtenLimit(samba::kMaxDancers)},
+      {"{kMaxCoordinate}", samba::writtenLimit(samba::kMaxCoordinate)},
+      {"{kMaxLinks}", samba::writtenLimit(samba::kMaxLinks)},
+      {"{kMaxPins}", samba::writtenLimit(samba::kMaxPins)},
+      {"{kMaxFormations}", samba::writtenLimit(samba::kMaxFormations)},
+      {"{kMaxIntermediateFrames}", samba::writtenLimit(samba::kMaxIntermediateFrames)},
+      {"{kMinRadius}", samba::writtenLimit(samba::kMinRadius)},
+      {"{kMaxRadius}", samba::writtenLimit(samba::kMaxRadius)},
+      {"{kMaxSpread}", samba::writtenLimit(samba::kMaxSpread)},
+      {"{kMaxPassCap}", samba::writtenLimit(samba::kMaxPassCap)},
+      {"{kMinStageSize}", samba::writtenLimit(samba::kMinStageSize)},
+      {"{kMaxStageSize}", samba::writtenLimit(samba::kMaxStageSize)},
+      {"{kMinStageScale}", samba::writtenLimit(samba::kMinStageScale)},
+      {"{kMaxStageScale}", samba::writtenLimit(samba::kMaxStageScale)},
+      {"{kMaxCorner}", samba::writtenLimit(samba::kMaxCorner)},
+      {"{kMinTempo}", samba::writtenLimit(samba::kMinTempo)},
+      {"{kMaxTempo}", samba::writtenLimit(samba::kMaxTempo)},
+      {"{kMaxCounts}", samba::writtenLimit(samba::kMaxCounts)},
+      {"{kMaxOffsetSeconds}", samba::writtenLimit(samba::kMaxOffsetSeconds)},
+      {"{kMaxAudioNameBytes}", samba::writtenLimit(samba::kMaxAudioNameBytes)},
+      {"{kMaxSpacingMetres}", samba::writtenLimit(samba::kMaxSpacingMetres)},
+      {"{kMaxSpeedMetresPerSecond}", samba::writtenLimit(samba::kMaxSpeedMetresPerSecond)},
+      {"{kMaxAcceleration}", samba::writtenLimit(samba::kMaxAccelerationMetresPerSecondSquared)},
+      {"{kMaxInputMiB}", samba::writtenLimit(samba::kMaxInputBytes >> 20)},
+  };
+  std::string text = kUsage;
+  for (const auto& [token, value] : values)
+    for (size_t at = text.find(token); at != std::string::npos; at = text.find(token, at + value.size()))
+      text.replace(at, std::strlen(token), value);
+  return text;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   std::vector<std::string> args(argv + 1, argv + argc);
   if (args.empty() || args[0] == "--help" || args[0] == "-h") {
-    // The crowd cases' seed from where the cases are made, so that the two cannot disagree.
-    std::string usage = kUsage;
-    const std::string token = "{benchSeed}";
-    usage.replace(usage.find(token), token.size(), std::to_string(samba::kBenchSeed));
-    std::fputs(usage.c_str(), stdout);
+    std::fputs(usage().c_str(), stdout);
     return 0;
   }
   const std::string& command = args[0];

@@ -29,12 +29,12 @@
 // constant-speed paths it keeps any two dancers apart at every time.
 //
 // The costs of a transition are held whole (m^2 doubles for m dancers that move) and the time grows as
-// m^3, so at most kMaxAssignedDancers dancers may move: 3000 take 72 MB and seconds
+// m^3, so at most kMaxAssignedDancers dancers may move: so many take 72 MB and seconds
 // (docs/history.md); more are refused before anything is allocated.
 //
 // On bad input `error` names the field and `value` is unspecified: `end has 4 points, start has 5`,
 // `formations[1].at has 3 points, start has 4`, `keep[0]: no dancer 7 (dancers are 0..4)`,
-// `start: at most 3000 dancers can be assigned places (4000 would move; keep some)`. No other
+// `start: at most kMaxAssignedDancers dancers can be assigned places (4000 would move; keep some)`. No other
 // check is made (the choreography is assumed to pass checkChoreography, validation.h). No exception is
 // thrown (the WebAssembly build calls it at its boundary).
 //

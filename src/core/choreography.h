@@ -22,6 +22,8 @@
 // k is at time times[k], k / (f + 1) unless a pin or key formation between frames moved a frame to
 // its time or added one there (timeline.h). `history[p]` is the steadiness error (steadiness.h) after
 // pass p + 1, `error` that of the frames returned, `passes` the number of passes run.
+//
+// The bounds in the fields' comments are the constants of validation.h, which checks them.
 #pragma once
 
 #include <Eigen/Core>
@@ -43,15 +45,15 @@ enum class Solver { Steady, Paper };
 
 struct Settings {
   Motion motion = Motion::Samba;
-  int frames = 30;            // f, the number of intermediate frames, 1..2000
-  double radius = 150;        // r of the kernel (eq. 3), > 0
+  int frames = 30;            // f, the number of intermediate frames, 1..kMaxIntermediateFrames
+  double radius = 150;        // r of the kernel (eq. 3), in [kMinRadius, kMaxRadius]
   Solver solver = Solver::Steady;
   bool apart = false;         // steady: keep every pair as far apart as straight lines would, up to
                               // the spacing limit (separation.h)
-  int spread = 8;             // the paper's solver: starting spread d of Algorithm 1, >= 1
+  int spread = 8;             // the paper's solver: starting spread d of Algorithm 1, 1..kMaxSpread
   Schedule schedule = Schedule::Halving;  // the paper's solver: how the spread goes down
   double step = 0.5;          // the paper's solver: fraction of the way towards the prediction, (0, 1]
-  int maxPasses = 1000;       // pass cap, 0..100000 (the first pass counts)
+  int maxPasses = 1000;       // pass cap, 0..kMaxPassCap (the first pass counts)
   double tolerance = 1e-6;    // steady: no sample moves by more than tolerance * size in a pass;
                               // paper: a steadiness error <= tolerance * size^2 (samba.h)
 };
@@ -63,31 +65,32 @@ enum class Audience { Bottom, Top, Left, Right, None };
 enum class Hashes { College, HighSchool, Pro };
 
 struct Stage {
-  double width = 16;           // along x, in `unit`, 0.5..100000
-  double depth = 10;           // along y, in `unit`, 0.5..100000
+  double width = 16;           // along x, in `unit`, kMinStageSize..kMaxStageSize
+  double depth = 10;           // along y, in `unit`, kMinStageSize..kMaxStageSize
   Unit unit = Unit::Metre;
   Audience audience = Audience::Bottom;
-  double scale = 50;           // file units per metre or foot, 1e-6..1e6
+  double scale = 50;           // file units per metre or foot, kMinStageScale..kMaxStageScale
   Point corner = Point::Zero();  // file coordinates of the stage's corner of least x and y
   Hashes hashes = Hashes::College;
 };
 
 struct Timing {
-  double tempo = 120;  // beats (counts) per minute, 20..400
-  int counts = 8;      // counts from the start (count 1) to the end (count 1 + counts), 1..100000
-  double offset = 0;   // seconds into the audio at count 1, |offset| <= 86400
-  std::string audio;   // the audio file's name, "" for none, at most 255 bytes
+  double tempo = 120;  // beats (counts) per minute, kMinTempo..kMaxTempo
+  int counts = 8;      // counts from the start (count 1) to the end (count 1 + counts), 1..kMaxCounts
+  double offset = 0;   // seconds into the audio at count 1, |offset| <= kMaxOffsetSeconds
+  std::string audio;   // the audio file's name, "" for none, at most kMaxAudioNameBytes bytes
 };
 
 struct Limits {
-  double spacing = 0.75;  // metres: closer than this is a warning, (0, 1000]
-  double speed = 3;       // metres per second: faster than this is a warning, (0, 100000]
-  double acceleration = 4;  // metres per second squared: more than this is a warning, (0, 100000]
+  double spacing = 0.75;  // metres: closer than this is a warning, (0, kMaxSpacingMetres]
+  double speed = 3;       // metres per second: faster than this is a warning, (0, kMaxSpeedMetresPerSecond]
+  double acceleration = 4;  // metres per second squared: more than this is a warning,
+                            // (0, kMaxAccelerationMetresPerSecondSquared]
 };
 
 struct Dancer {
-  std::string name;
-  std::string color;
+  std::string name;   // at most kMaxNameCharacters characters of one line ("" for none)
+  std::string color;  // "" (the page picks one) or a CSS hex colour
   bool straight = false;  // straight lines at constant speed between its held places
 };
 
@@ -103,7 +106,7 @@ struct KeyFormation {
 };
 
 struct Choreography {
-  std::string title;  // the piece's name, at most 200 characters of one line ("" for none)
+  std::string title;  // the piece's name, at most kMaxTitleCharacters characters of one line ("" for none)
   Formation start;
   Formation end;
   std::vector<Dancer> dancers;               // empty or n entries

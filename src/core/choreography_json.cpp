@@ -297,6 +297,8 @@ ordered_json proofJson(const Choreography& c, const SeparationProof& proof) {
 
 }  // namespace
 
+std::string inputOverLimit() { return "input is over " + writtenLimit(kMaxInputBytes >> 20) + " MiB"; }
+
 ParsedChoreography parseChoreography(const std::string& text) {
   return text.size() < kStreamedInputBytes ? parseChoreographyTree(text) : parseChoreographyStreamed(text);
 }

@@ -25,7 +25,7 @@
 // numbers (30 or 30.0 or 3e1). The fields a result adds (frames, times, passes, error, history) are ignored,
 // so a result reads back as its choreography; any other unknown field is refused, to catch typos.
 // On success `error` is ""; otherwise `value` is unspecified and `error` is one line naming the JSON
-// path and the problem: `input is over 64 MiB`, `malformed JSON at byte 12: ...` (nlohmann's
+// path and the problem: inputOverLimit() (`input is over` kMaxInputBytes in MiB), `malformed JSON at byte 12: ...` (nlohmann's
 // position and message), `settings.frames: must be an integer`, `start[2]: must be [x, y]`,
 // `format: must be "samba"`, `version: unsupported version 3`, `settings.motion: unknown motion
 // "fast" ...`, or a message of checkChoreography (validation.h), which every parsed value passes.
@@ -38,16 +38,17 @@
 // give the same value and the same message for every input.
 //
 // The limits that bound memory are checked while the text is parsed, so an input beyond them is
-// refused before it is held: more than 10,000 dancers (`start: at most 10000 dancers`), points in
-// `end` or a key formation, or `dancers` entries, 100,000 links, 10,000 pins or 100 key formations; an
-// unknown top-level field at its name; nesting deeper than 16 levels; more than 8,000,000 values.
+// refused before it is held: more than kMaxDancers dancers (`start: at most` so many `dancers`), points
+// in `end` or a key formation, or `dancers` entries, kMaxLinks links, kMaxPins pins or
+// kMaxFormations key formations (validation.h); an unknown top-level field at its name; nesting
+// deeper, or more values, than a legitimate file holds (json_reading.cpp).
 // The fields a result adds are skipped unbuilt.
 //
 // parseFrames(text) reads the input of a steadiness measurement: {"frames": [formation, ...],
 // "times": [t, ...], "settings": {"radius": r}} with times (each frame's, as a result gives them;
 // without, `times` is filled with the uniform k / (m - 1), motions.h), settings and radius optional
 // (radius 150); other fields (skipped unbuilt), and other settings, are ignored so that a result file can be
-// measured as it is. Checked with checkFrames; more than 12,102 frames or 10,000 points in a frame
+// measured as it is. Checked with checkFrames; more than kMaxResultFrames frames or kMaxDancers points in a frame
 // are refused while parsing.
 //
 // writeChoreography(c) writes every field of the format (dancers written as n entries, empty names
@@ -88,6 +89,8 @@
 namespace samba {
 
 constexpr std::size_t kMaxInputBytes = std::size_t{64} << 20;
+// The message of an input longer than kMaxInputBytes.
+std::string inputOverLimit();
 
 struct ParsedChoreography {
   Choreography value;

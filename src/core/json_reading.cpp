@@ -12,9 +12,10 @@
 namespace samba::json_reading {
 namespace {
 
-// Legitimate files nest 6 levels deep; a choreography holds about 3.5 million values at most (100
-// key formations of 10,000 points); a steadiness input holds what 64 MiB of frames can. The caps
-// keep a hostile 64 MiB file from building a far larger tree in memory.
+// Legitimate files nest 6 levels deep; a choreography holds about 3.5 million values at most
+// (kMaxFormations key formations of kMaxDancers points); a steadiness input holds what
+// kMaxInputBytes of frames can. The caps keep a hostile file of kMaxInputBytes from building a far
+// larger tree in memory.
 constexpr int kMaxDepth = 16;
 constexpr long kMaxValues = 8000000;
 
@@ -44,7 +45,7 @@ InputShape choreographyShape() {
 // nlohmann refuses a number too big for a double (1e400) with no path; with the path known it is
 // reported like any other non-finite coordinate, e.g. `start[0][1]: not a finite number`.
 bool PathTracker::onEvent(int depth, json::parse_event_t event, const std::string& key) {
-  if (depth > kMaxDepth) throw InputError("input nests deeper than 16 levels");
+  if (depth > kMaxDepth) throw InputError("input nests deeper than " + std::to_string(kMaxDepth) + " levels");
   if (event == json::parse_event_t::key && depth == 1) {
     skipping_ = !topLevelFieldIsRead(key);
     if (skipping_) return false;
@@ -53,7 +54,7 @@ bool PathTracker::onEvent(int depth, json::parse_event_t event, const std::strin
   if (skipping_ && depth >= 1) return event == json::parse_event_t::value;
   if (event == json::parse_event_t::value || event == json::parse_event_t::object_start ||
       event == json::parse_event_t::array_start) {
-    if (++values_ > kMaxValues) throw InputError("input holds more than 8000000 values");
+    if (++values_ > kMaxValues) throw InputError("input holds more than " + std::to_string(kMaxValues) + " values");
   }
   switch (event) {
     case json::parse_event_t::object_start: levels_.push_back({false, 0, "", 0, nullptr}); break;
@@ -109,12 +110,12 @@ void PathTracker::countElement() {
   if (levels_.empty() || !levels_.back().isArray) return;
   Level& array = levels_.back();
   if (++array.elements > array.most && array.most > 0)
-    throw InputError(pathOf(levels_.size(), false) + ": at most " + std::to_string(array.most) +
+    throw InputError(pathOf(levels_.size(), false) + ": at most " + writtenLimit(static_cast<double>(array.most)) +
                      " " + array.what);
 }
 
 void runParser(const std::string& text, const PathTracker& tracker, const std::function<void()>& parse) {
-  if (text.size() > kMaxInputBytes) throw InputError("input is over 64 MiB");
+  if (text.size() > kMaxInputBytes) throw InputError(inputOverLimit());
   try {
     parse();
   } catch (const json::out_of_range& e) {

@@ -4,10 +4,10 @@
 // InputError: a problem with the input; its what() is the one-line message a reader returns.
 // PathTracker follows the parser's events (those nlohmann's callback parser reports: depth = the
 // containers open, a key's text) to know the JSON path of the value being read, and refuses while
-// parsing, before the input is held: nesting deeper than 16 levels, more than 8,000,000 values, an
-// array of a place listed in the InputShape past its limit, an unknown top-level field (when the
-// shape refuses others); it skips the top-level fields the shape ignores. runParser(text, tracker,
-// parse) runs a parse over text (at most 64 MiB) and turns nlohmann's errors into messages:
+// parsing, before the input is held: nesting deeper, or more values, than a legitimate file holds
+// (json_reading.cpp), an array of a place listed in the InputShape past its limit, an unknown
+// top-level field (when the shape refuses others); it skips the top-level fields the shape ignores. runParser(text, tracker,
+// parse) runs a parse over text (at most kMaxInputBytes) and turns nlohmann's errors into messages:
 // `malformed JSON at byte 12: ...`, `start[0][1]: not a finite number` for a number too large for a
 // double.
 //
@@ -93,7 +93,7 @@ class PathTracker {
 };
 
 // Runs parse() (a parse of text reporting its events to tracker) and turns the parser's errors
-// into InputErrors; text over 64 MiB is refused first.
+// into InputErrors; text over kMaxInputBytes is refused first (inputOverLimit()).
 void runParser(const std::string& text, const PathTracker& tracker, const std::function<void()>& parse);
 
 std::string at(const std::string& path, size_t i);

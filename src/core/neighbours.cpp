@@ -34,7 +34,7 @@ void listNeighbours(const int* order, int count, int i, Weight weightOf, Neighbo
 // after the rounding of (x - origin) / cell.
 constexpr double kCellMargin = 1 + 1e-9;
 // Cell coordinates are clamped to this (2^62) before they become integers: far beyond any offset on
-// a valid stage over the least radius (2e7 / 1e-6 = 2e13), so only a dancer thrown more than 4.6e18
+// a valid stage over the least radius (kMaxCorner / kMinRadius = 2e13, validation.h), so only a dancer thrown more than 4.6e18
 // radii from the first is clamped (with any others as far, into one row or column).
 constexpr double kFarthestCell = 4611686018427387904.0;
 

@@ -5,7 +5,7 @@
 // metre (so the 800 x 500 units the app used to show are 16 x 10 m), audience at the bottom, just
 // big enough to hold every place of c (start, end, key formations, pins) with at least a metre
 // to spare on each side, its corner and size in whole metres, at least 2 x 2 m and at most
-// 100000 m a side. c's coordinates must be finite (validation.h).
+// kMaxStageSize m a side. c's coordinates must be finite (validation.h).
 //
 // metresPerUnit(unit) is 1 for a metre and 0.3048 for a foot; metresPerFileUnit(stage) how many
 // metres one file unit is. secondsPerTime(timing) is how many seconds the time from 0 to 1 lasts:

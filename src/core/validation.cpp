@@ -24,9 +24,13 @@ std::string shortest(double x) {
 
 std::string index(int i) { return "[" + std::to_string(i) + "]"; }
 
+// "low..high" and "[low, high]", as the messages write a range.
+std::string dots(double low, double high) { return writtenLimit(low) + ".." + writtenLimit(high); }
+std::string closed(double low, double high) { return "[" + writtenLimit(low) + ", " + writtenLimit(high) + "]"; }
+
 std::string checkCoordinate(double x, const std::string& path) {
   if (!std::isfinite(x)) return path + ": not a finite number";
-  if (std::fabs(x) > kMaxCoordinate) return path + ": out of range (|x| <= 1e7)";
+  if (std::fabs(x) > kMaxCoordinate) return path + ": out of range (|x| <= " + writtenLimit(kMaxCoordinate) + ")";
   return "";
 }
 
@@ -48,10 +52,7 @@ std::string checkFormation(const Formation& formation, const std::string& path) 
 
 std::string checkRadius(double radius, const std::string& path) {
   if (!std::isfinite(radius)) return path + ": not a finite number";
-  if (radius <= 0) return path + ": must be > 0";
-  // Below this r^2 nears the underflow range and the kernel of eq. 3 could divide 0 by 0; above it
-  // every dancer is a full-weight neighbour of every other, which a smaller radius gives as well.
-  if (radius < kMinRadius || radius > kMaxRadius) return path + ": must be in [1e-6, 1e8]";
+  if (!(radius >= kMinRadius && radius <= kMaxRadius)) return path + ": must be in " + closed(kMinRadius, kMaxRadius);
   return "";
 }
 
@@ -67,21 +68,41 @@ bool isColour(const std::string& colour) {
   return std::all_of(colour.begin() + 1, colour.end(), isHexDigit);
 }
 
+// A title or a dancer's name is one line of text: at most `most` code points (the reader has made
+// sure it is UTF-8) and no C0, DEL or C1 control character.
+std::string checkLine(const std::string& text, int most, const std::string& path) {
+  int characters = 0;
+  for (size_t k = 0; k < text.size(); ++k) {
+    const auto byte = static_cast<unsigned char>(text[k]);
+    if ((byte & 0xC0) != 0x80) ++characters;
+    const bool c1 = byte == 0xC2 && k + 1 < text.size() &&
+                    static_cast<unsigned char>(text[k + 1]) >= 0x80 &&
+                    static_cast<unsigned char>(text[k + 1]) <= 0x9F;
+    if (byte < 0x20 || byte == 0x7F || c1)
+      return path + ": cannot hold control characters (such as tabs or line breaks)";
+  }
+  if (characters > most) return path + ": at most " + writtenLimit(most) + " characters";
+  return "";
+}
+
 std::string checkDancers(const Choreography& c) {
   const std::vector<Dancer>& dancers = c.dancers;
   if (!dancers.empty() && dancers.size() != c.start.size())
     return "dancers has " + std::to_string(dancers.size()) + " entries, start has " +
            std::to_string(c.start.size());
-  for (size_t i = 0; i < dancers.size(); ++i)
+  for (size_t i = 0; i < dancers.size(); ++i) {
+    const std::string path = "dancers" + index(static_cast<int>(i));
+    std::string problem = checkLine(dancers[i].name, kMaxNameCharacters, path + ".name");
+    if (!problem.empty()) return problem;
     if (!isColour(dancers[i].color))
-      return "dancers" + index(static_cast<int>(i)) +
-             ".color: must be empty or #rgb, #rgba, #rrggbb or #rrggbbaa";
+      return path + ".color: must be empty or #rgb, #rgba, #rrggbb or #rrggbbaa";
+  }
   return "";
 }
 
 std::string checkLinks(const Choreography& c) {
   const int n = static_cast<int>(c.start.size());
-  if (c.links.size() > static_cast<size_t>(kMaxLinks)) return "links: at most 100000 links";
+  if (c.links.size() > static_cast<size_t>(kMaxLinks)) return "links: at most " + writtenLimit(kMaxLinks) + " links";
   for (size_t k = 0; k < c.links.size(); ++k) {
     const std::string path = "links" + index(static_cast<int>(k));
     for (int j = 0; j < 2; ++j) {
@@ -96,7 +117,7 @@ std::string checkLinks(const Choreography& c) {
 
 std::string checkPins(const Choreography& c) {
   const int n = static_cast<int>(c.start.size());
-  if (c.pins.size() > static_cast<size_t>(kMaxPins)) return "pins: at most 10000 pins";
+  if (c.pins.size() > static_cast<size_t>(kMaxPins)) return "pins: at most " + writtenLimit(kMaxPins) + " pins";
   for (size_t k = 0; k < c.pins.size(); ++k) {
     const Pin& pin = c.pins[k];
     const std::string path = "pins" + index(static_cast<int>(k));
@@ -128,7 +149,7 @@ std::string checkPins(const Choreography& c) {
 
 std::string checkFormations(const Choreography& c) {
   if (c.formations.size() > static_cast<size_t>(kMaxFormations))
-    return "formations: at most 100 formations";
+    return "formations: at most " + writtenLimit(kMaxFormations) + " formations";
   for (size_t k = 0; k < c.formations.size(); ++k) {
     const KeyFormation& formation = c.formations[k];
     const std::string path = "formations" + index(static_cast<int>(k));
@@ -161,17 +182,17 @@ std::string checkPinsAgainstFormations(const Choreography& c) {
 }
 
 std::string checkSettings(const Settings& s, size_t dancers) {
-  if (s.frames < 1 || s.frames > kMaxIntermediateFrames) return "settings.frames: must be 1..2000";
+  if (s.frames < 1 || s.frames > kMaxIntermediateFrames) return "settings.frames: must be " + dots(1, kMaxIntermediateFrames);
   std::string problem = checkRadius(s.radius, "settings.radius");
   if (!problem.empty()) return problem;
   if (s.solver != Solver::Steady && s.solver != Solver::Paper)
     return "settings.solver: must be steady or paper";
-  if (s.spread < 1 || s.spread > kMaxSpread) return "settings.spread: must be 1..2000";
+  if (s.spread < 1 || s.spread > kMaxSpread) return "settings.spread: must be " + dots(1, kMaxSpread);
   if (s.schedule != Schedule::Halving && s.schedule != Schedule::Fixed)
     return "settings.schedule: must be halving or fixed";
   if (!std::isfinite(s.step)) return "settings.step: not a finite number";
   if (!(s.step > 0 && s.step <= 1)) return "settings.step: must be in (0, 1]";
-  if (s.maxPasses < 0 || s.maxPasses > kMaxPassCap) return "settings.maxPasses: must be 0..100000";
+  if (s.maxPasses < 0 || s.maxPasses > kMaxPassCap) return "settings.maxPasses: must be " + dots(0, kMaxPassCap);
   if (!std::isfinite(s.tolerance)) return "settings.tolerance: not a finite number";
   if (s.tolerance < 0) return "settings.tolerance: must be >= 0";
   switch (s.motion) {
@@ -194,75 +215,70 @@ std::string checkSettings(const Settings& s, size_t dancers) {
   return "";
 }
 
+// x in [low, high]; `units`, when given, follow the range in the message.
 std::string checkInRange(double x, double low, double high, const std::string& path,
-                         const char* range) {
+                         const std::string& units = "") {
   if (!std::isfinite(x)) return path + ": not a finite number";
-  if (!(x >= low && x <= high)) return path + ": must be in " + range;
+  if (!(x >= low && x <= high)) return path + ": must be in " + closed(low, high) + units;
   return "";
 }
 
 std::string checkStage(const Stage& s) {
-  std::string problem = checkInRange(s.width, kMinStageSize, kMaxStageSize, "stage.width", "[0.5, 100000]");
-  if (problem.empty()) problem = checkInRange(s.depth, kMinStageSize, kMaxStageSize, "stage.depth", "[0.5, 100000]");
-  if (problem.empty()) problem = checkInRange(s.scale, 1e-6, 1e6, "stage.scale", "[1e-6, 1e6]");
-  // The corner may lie a little beyond the places (a fitted stage has a margin).
+  std::string problem = checkInRange(s.width, kMinStageSize, kMaxStageSize, "stage.width");
+  if (problem.empty()) problem = checkInRange(s.depth, kMinStageSize, kMaxStageSize, "stage.depth");
+  if (problem.empty()) problem = checkInRange(s.scale, kMinStageScale, kMaxStageScale, "stage.scale");
   for (int j = 0; j < 2 && problem.empty(); ++j)
-    problem = checkInRange(s.corner[j], -2 * kMaxCoordinate, 2 * kMaxCoordinate,
-                           "stage.corner" + index(j), "[-2e7, 2e7]");
+    problem = checkInRange(s.corner[j], -kMaxCorner, kMaxCorner, "stage.corner" + index(j));
   return problem;
 }
 
 std::string checkTiming(const Timing& t) {
-  std::string problem = checkInRange(t.tempo, kMinTempo, kMaxTempo, "timing.tempo", "[20, 400] beats per minute");
-  if (problem.empty() && (t.counts < 1 || t.counts > kMaxCounts)) problem = "timing.counts: must be 1..100000";
+  std::string problem = checkInRange(t.tempo, kMinTempo, kMaxTempo, "timing.tempo", " beats per minute");
+  if (problem.empty() && (t.counts < 1 || t.counts > kMaxCounts)) problem = "timing.counts: must be " + dots(1, kMaxCounts);
   if (problem.empty())
-    problem = checkInRange(t.offset, -kMaxOffsetSeconds, kMaxOffsetSeconds, "timing.offset", "[-86400, 86400] seconds");
-  if (problem.empty() && t.audio.size() > 255) problem = "timing.audio: at most 255 bytes";
+    problem = checkInRange(t.offset, -kMaxOffsetSeconds, kMaxOffsetSeconds, "timing.offset", " seconds");
+  if (problem.empty() && t.audio.size() > static_cast<size_t>(kMaxAudioNameBytes))
+    problem = "timing.audio: at most " + writtenLimit(kMaxAudioNameBytes) + " bytes";
   return problem;
 }
 
 // In (0, high]: a limit of 0 would warn of everything.
-std::string checkPositive(double x, double high, const std::string& path, const char* range) {
+std::string checkPositive(double x, double high, const std::string& path, const std::string& units) {
   if (!std::isfinite(x)) return path + ": not a finite number";
-  if (!(x > 0 && x <= high)) return path + ": must be in " + range;
+  if (!(x > 0 && x <= high)) return path + ": must be in (0, " + writtenLimit(high) + "] " + units;
   return "";
 }
 
 std::string checkLimits(const Limits& l) {
-  std::string problem = checkPositive(l.spacing, kMaxSpacingMetres, "limits.spacing", "(0, 1000] metres");
+  std::string problem = checkPositive(l.spacing, kMaxSpacingMetres, "limits.spacing", "metres");
   if (problem.empty())
-    problem = checkPositive(l.speed, kMaxSpeedMetresPerSecond, "limits.speed", "(0, 100000] metres per second");
+    problem = checkPositive(l.speed, kMaxSpeedMetresPerSecond, "limits.speed", "metres per second");
   if (problem.empty())
     problem = checkPositive(l.acceleration, kMaxAccelerationMetresPerSecondSquared, "limits.acceleration",
-                            "(0, 100000] metres per second squared");
+                            "metres per second squared");
   return problem;
-}
-
-// The title is one line of text, as a dancer's name is in the app: at most kMaxTitleCharacters code
-// points (the reader has made sure it is UTF-8) and no C0, DEL or C1 control character.
-std::string checkTitle(const std::string& title) {
-  int characters = 0;
-  for (size_t k = 0; k < title.size(); ++k) {
-    const auto byte = static_cast<unsigned char>(title[k]);
-    if ((byte & 0xC0) != 0x80) ++characters;
-    const bool c1 = byte == 0xC2 && k + 1 < title.size() &&
-                    static_cast<unsigned char>(title[k + 1]) >= 0x80 &&
-                    static_cast<unsigned char>(title[k + 1]) <= 0x9F;
-    if (byte < 0x20 || byte == 0x7F || c1)
-      return "title: cannot hold control characters (such as tabs or line breaks)";
-  }
-  if (characters > kMaxTitleCharacters) return "title: at most 200 characters";
-  return "";
 }
 
 }  // namespace
 
+std::string writtenLimit(double x) {
+  if (x == std::floor(x) && std::fabs(x) < 1e6) return std::to_string(static_cast<long>(x));
+  std::string text = shortest(x);
+  const size_t e = text.find('e');
+  if (e == std::string::npos) return text;
+  size_t digits = e + 1;
+  if (digits < text.size() && text[digits] == '+') text.erase(digits, 1);
+  if (digits < text.size() && text[digits] == '-') ++digits;
+  while (digits + 1 < text.size() && text[digits] == '0') text.erase(digits, 1);
+  return text;
+}
+
 std::string checkChoreography(const Choreography& c) {
-  std::string titleProblem = checkTitle(c.title);
+  std::string titleProblem = checkLine(c.title, kMaxTitleCharacters, "title");
   if (!titleProblem.empty()) return titleProblem;
   if (c.start.empty()) return "start: needs at least 1 dancer";
   if (c.start.size() > static_cast<size_t>(kMaxDancers))
-    return "start: at most 10000 dancers";
+    return "start: at most " + writtenLimit(kMaxDancers) + " dancers";
   std::string problem = checkFormation(c.start, "start");
   if (problem.empty() && c.end.size() != c.start.size())
     problem = "end has " + std::to_string(c.end.size()) + " points, start has " +
@@ -283,10 +299,10 @@ std::string checkChoreography(const Choreography& c) {
 std::string checkFrames(const std::vector<Formation>& frames, double radius,
                         const std::vector<double>& times) {
   if (frames.size() < 2) return "frames: needs at least 2 frames";
-  if (frames.size() > static_cast<size_t>(kMaxResultFrames)) return "frames: at most 12102 frames";
+  if (frames.size() > static_cast<size_t>(kMaxResultFrames)) return "frames: at most " + writtenLimit(kMaxResultFrames) + " frames";
   const size_t n = frames[0].size();
   if (n == 0) return "frames[0]: needs at least 1 point";
-  if (n > static_cast<size_t>(kMaxDancers)) return "frames[0]: at most 10000 points";
+  if (n > static_cast<size_t>(kMaxDancers)) return "frames[0]: at most " + writtenLimit(kMaxDancers) + " points";
   for (size_t k = 0; k < frames.size(); ++k) {
     const std::string path = "frames" + index(static_cast<int>(k));
     if (frames[k].size() != n)

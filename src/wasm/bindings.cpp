@@ -57,7 +57,7 @@ val float64Array(const std::vector<double>& values) {
 // included) and the core would read other text than the caller's. "" or a message.
 std::string textArgument(const val& text, std::string& bytes) {
   if (!text.isString()) return "a choreography must be given as JSON text";
-  if (text["length"].as<double>() > static_cast<double>(samba::kMaxInputBytes)) return "input is over 64 MiB";
+  if (text["length"].as<double>() > static_cast<double>(samba::kMaxInputBytes)) return samba::inputOverLimit();
   // String.prototype.isWellFormed is in Chromium 111, Firefox 119, Safari 16.4 and Node 20 on;
   // where it is missing the check is left to the reader.
   if (!text["isWellFormed"].isUndefined() && !text.call<bool>("isWellFormed"))
@@ -293,6 +293,11 @@ val rules() {
   limits.set("maxSpeed", samba::kMaxSpeedMetresPerSecond);
   limits.set("maxAcceleration", samba::kMaxAccelerationMetresPerSecondSquared);
   limits.set("maxTitleCharacters", samba::kMaxTitleCharacters);
+  limits.set("maxNameCharacters", samba::kMaxNameCharacters);
+  limits.set("minStageScale", samba::kMinStageScale);
+  limits.set("maxStageScale", samba::kMaxStageScale);
+  limits.set("maxCorner", samba::kMaxCorner);
+  limits.set("maxAudioNameBytes", samba::kMaxAudioNameBytes);
   val out = val::object();
   out.set("defaults", writtenSettings(samba::Settings{}));
   out.set("defaultTiming", written["timing"]);

@@ -247,9 +247,9 @@ TEST_CASE("bad choreographies exit 2 naming the file and the field") {
   checkRefused(steadyText("{\"start\": [[0, 0], [1, 1]], \"end\": [[0, 0]]}"),
                "end has 1 points, start has 2");
   checkRefused(steadyText("{\"start\": [[0, 0]], \"end\": [[0, 0]], \"settings\": {\"radius\": 0}}"),
-               "settings.radius: must be > 0");
+               "settings.radius: must be in [1e-6, 1e8]");
   checkRefused(steadyText("{\"start\": [[0, 0]], \"end\": [[0, 0]], \"settings\": {\"radius\": -2}}"),
-               "settings.radius: must be > 0");
+               "settings.radius: must be in [1e-6, 1e8]");
   checkRefused(steadyText("{\"start\": [[0, 0]], \"end\": [[0, 0]], \"settings\": {\"frames\": 2001}}"),
                "settings.frames: must be 1..2000");
   checkRefused(steadyText("{\"start\": [[0, 0]], \"end\": [[0, 0]], \"settings\": {\"frames\": \"9\"}}"),
@@ -433,7 +433,7 @@ TEST_CASE("steadiness refuses bad frames") {
                "frames[1] has 2 points, frames[0] has 1");
   checkRefused(steadiness("{\"frames\": [[[0, 0]], [[0, 1e400]]]}"), "frames[1][0][1]: not a finite number");
   checkRefused(steadiness("{\"frames\": [[[0, 0]], [[0, 0]]], \"settings\": {\"radius\": 0}}"),
-               "settings.radius: must be > 0");
+               "settings.radius: must be in [1e-6, 1e8]");
   checkRefused(steadiness("{\"frames\": [[[0, 0]], [[0, NaN]]]}"), "malformed JSON at byte ");
   std::string tooMany = "{\"frames\": [[[0, 0]]";
   for (int k = 1; k < 12103; ++k) tooMany += ", [[0, 0]]";

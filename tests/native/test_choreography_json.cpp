@@ -317,8 +317,8 @@ TEST_CASE("non-finite, huge and out-of-range numbers") {
   CHECK(errorOf(R"({"start": [[10000001, 0]], "end": [[0, 0]]})") ==
         "start[0][0]: out of range (|x| <= 1e7)");
   CHECK(errorOf(lineFile(3, R"(,"settings":{"radius":1e400})")) == "settings.radius: not a finite number");
-  CHECK(errorOf(lineFile(3, R"(,"settings":{"radius":0})")) == "settings.radius: must be > 0");
-  CHECK(errorOf(lineFile(3, R"(,"settings":{"radius":-5})")) == "settings.radius: must be > 0");
+  CHECK(errorOf(lineFile(3, R"(,"settings":{"radius":0})")) == "settings.radius: must be in [1e-6, 1e8]");
+  CHECK(errorOf(lineFile(3, R"(,"settings":{"radius":-5})")) == "settings.radius: must be in [1e-6, 1e8]");
   CHECK(errorOf(lineFile(3, R"(,"settings":{"tolerance":1e999})")) ==
         "settings.tolerance: not a finite number");
   CHECK(errorOf(R"({"start": [[0, 0], [1, 1]], "end": [[0, 0]]})") == "end has 1 points, start has 2");
@@ -456,7 +456,7 @@ TEST_CASE("parseFrames: the input of a steadiness measurement") {
         "frames[1][0][1]: not a finite number");
   CHECK(parseFrames(R"({"frames": [[[0, 0]], [[0, "a"]]]})").error == "frames[1][0][1]: must be a number");
   CHECK(parseFrames(R"({"frames": [[[0, 0]], [[0, 1]]], "settings": {"radius": -1}})").error ==
-        "settings.radius: must be > 0");
+        "settings.radius: must be in [1e-6, 1e8]");
   CHECK(parseFrames(R"({"frames": 5})").error == "frames: must be an array of formations");
   CHECK(parseFrames("{\"frames\": NaN}").error.rfind("malformed JSON at byte ", 0) == 0);
 }
@@ -510,6 +510,7 @@ TEST_CASE("stage, timing and limits: read, defaults, written, and refused out of
         "stage.audience: unknown side \"front\" (bottom, top, left, right or none)");
   CHECK(errorOf(lineFile(2, R"(,"stage":{"scale":-1})")) == "stage.scale: must be in [1e-6, 1e6]");
   CHECK(errorOf(lineFile(2, R"(,"stage":{"corner":[0]})")) == "stage.corner: must be [x, y]");
+  CHECK(errorOf(lineFile(2, R"(,"stage":{"corner":[0, -2.5e7]})")) == "stage.corner[1]: must be in [-2e7, 2e7]");
   CHECK(errorOf(lineFile(2, R"(,"stage":{"size":3})")) == "stage: unknown field \"size\"");
   CHECK(errorOf(lineFile(2, R"(,"stage":{"hashes":"nfl"})")) ==
         "stage.hashes: unknown hashes \"nfl\" (college, high-school or pro)");
@@ -534,6 +535,11 @@ TEST_CASE("stage, timing and limits: read, defaults, written, and refused out of
   CHECK(errorOf(lineFile(2, R"(,"limits":{"acceleration":100000})")) == "");
   CHECK(errorOf(lineFile(2, R"(,"limits":{"acceleration":1e-9})")) == "");
   CHECK(errorOf(lineFile(2, R"(,"limits":{"jerk":1})")) == "limits: unknown field \"jerk\"");
+  // A name read from a file is held to the rule of the app's roster.
+  CHECK(errorOf(lineFile(2, ",\"dancers\":[{\"name\":\"Ana\"},{\"name\":\"" + std::string(101, 'b') + "\"}]")) ==
+        "dancers[1].name: at most 100 characters");
+  CHECK(errorOf(lineFile(2, R"(,"dancers":[{"name":"Ana\tBen"},{}])")) ==
+        "dancers[0].name: cannot hold control characters (such as tabs or line breaks)");
 }
 
 TEST_CASE("a file from before stages opens on the stage that fits it, in whole metres") {

@@ -116,6 +116,49 @@ TEST_CASE("dancers and their colours") {
   }
 }
 
+TEST_CASE("a dancer's name is one line of at most 100 characters, checked before its colour") {
+  Choreography c = fiveDancers();
+  c.dancers.resize(5);
+  c.dancers[3].name = "Ana \xE2\x80\x9Cthe first\xE2\x80\x9D";
+  CHECK(checkChoreography(c) == "");
+  // 100 characters of four bytes each (an emoji) are 100 characters, not 400.
+  std::string emoji;
+  for (int k = 0; k < 100; ++k) emoji += "\xF0\x9F\x98\x80";
+  c.dancers[3].name = emoji;
+  CHECK(checkChoreography(c) == "");
+  c.dancers[3].name = emoji + "a";
+  CHECK(checkChoreography(c) == "dancers[3].name: at most 100 characters");
+  c.dancers[3].name = std::string(100, 'a');
+  CHECK(checkChoreography(c) == "");
+  c.dancers[3].name = std::string(101, 'a');
+  c.dancers[3].color = "red";
+  CHECK(checkChoreography(c) == "dancers[3].name: at most 100 characters");
+  c.dancers[3].color = "";
+  for (const std::string& control : {std::string("a\nb"), std::string("tab\t"), std::string("\x7F"),
+                                    std::string("\x1B[31m"), std::string("c1 \xC2\x85 next line"),
+                                    std::string(1, '\0')}) {
+    c.dancers[1].name = control;
+    CHECK(checkChoreography(c) == "dancers[1].name: cannot hold control characters (such as tabs or line breaks)");
+  }
+  c.dancers[1].name = "no\xC2\xA0" "break";
+  CHECK(checkChoreography(c) == "dancers[3].name: at most 100 characters");
+  c.dancers[3].name = "";
+  CHECK(checkChoreography(c) == "");
+}
+
+TEST_CASE("every limit's message quotes it as the limits are written") {
+  CHECK(writtenLimit(100000) == "100000");
+  CHECK(writtenLimit(86400) == "86400");
+  CHECK(writtenLimit(-86400) == "-86400");
+  CHECK(writtenLimit(0.5) == "0.5");
+  CHECK(writtenLimit(1e6) == "1e6");
+  CHECK(writtenLimit(1e7) == "1e7");
+  CHECK(writtenLimit(-2e7) == "-2e7");
+  CHECK(writtenLimit(1e-6) == "1e-6");
+  CHECK(writtenLimit(1.5e-12) == "1.5e-12");
+  CHECK(writtenLimit(1e100) == "1e100");
+}
+
 TEST_CASE("links join two different dancers") {
   Choreography c = fiveDancers();
   c.links[2][1] = 7;
@@ -217,8 +260,8 @@ TEST_CASE("settings ranges") {
   CHECK(problem([](Settings& s) { s.frames = 2001; }) == "settings.frames: must be 1..2000");
   CHECK(problem([](Settings& s) { s.frames = 1; }) == "");
   CHECK(problem([](Settings& s) { s.frames = 2000; }) == "");
-  CHECK(problem([](Settings& s) { s.radius = 0; }) == "settings.radius: must be > 0");
-  CHECK(problem([](Settings& s) { s.radius = -3; }) == "settings.radius: must be > 0");
+  CHECK(problem([](Settings& s) { s.radius = 0; }) == "settings.radius: must be in [1e-6, 1e8]");
+  CHECK(problem([](Settings& s) { s.radius = -3; }) == "settings.radius: must be in [1e-6, 1e8]");
   CHECK(problem([](Settings& s) { s.radius = kNaN; }) == "settings.radius: not a finite number");
   CHECK(problem([](Settings& s) { s.radius = kInfinity; }) ==
         "settings.radius: not a finite number");
@@ -291,7 +334,7 @@ TEST_CASE("frames for a steadiness measurement") {
   changed = frames;
   changed[1][0][1] = 1e308;
   CHECK(checkFrames(changed, 150) == "frames[1][0][1]: out of range (|x| <= 1e7)");
-  CHECK(checkFrames(frames, 0) == "settings.radius: must be > 0");
+  CHECK(checkFrames(frames, 0) == "settings.radius: must be in [1e-6, 1e8]");
 
   const size_t m = frames.size();
   std::vector<double> times(m);

@@ -4,11 +4,12 @@
 import assert from 'node:assert/strict';
 import { test } from 'node:test';
 
-import { MAX_NAME_LENGTH, PALETTE, dancerLabel, nameProblem, rosterProblem, sectionColor } from '../../web/dancers.js';
+import { PALETTE, dancerLabel, sectionColor } from '../../web/dancers.js';
 import { textColorOn } from '../../web/render.js';
+import { nameProblem } from '../../web/rules.js';
 import { withDefaults } from '../../web/state.js';
 import { contrast, deltaE2000, hexToRgb, labOfLinear, simulate } from './colour.mjs';
-import './core.mjs';
+import { solver } from './core.mjs';
 
 test('the CIEDE2000 of the test gives the values published with the formula', () => {
   // Pairs 1, 2, 3, 7, 17, 25 and 34 of Sharma, Wu and Dalal's test data.
@@ -59,14 +60,15 @@ test('marks carry initials, or the dancer’s number when it has no name', () =>
   assert.deepEqual([0, 1, 2, 3, 4].map((i) => dancerLabel(piece, i)), ['AL', 'Be', '3', 'Zo', '李小']);
 });
 
-test('a name has at most 100 characters and no control characters', () => {
-  assert.equal(nameProblem('Ana “the first” ✓'), '');
-  assert.equal(nameProblem('x'.repeat(MAX_NAME_LENGTH)), '');
-  assert.equal(nameProblem('😀'.repeat(MAX_NAME_LENGTH)), '', 'characters, not UTF-16 units');
-  assert.match(nameProblem('x'.repeat(MAX_NAME_LENGTH + 1)), /at most 100 characters/);
-  for (const control of ['\n', '\t', '\u0000', '\u001b', '\u007f', '\u0085']) assert.match(nameProblem(`a${control}b`), /control characters/, JSON.stringify(control));
-  const piece = withDefaults({ start: [[0, 0], [1, 1]], end: [[0, 0], [1, 1]], dancers: [{ name: 'ok' }, { name: 'y'.repeat(2000) }] });
-  assert.match(rosterProblem(piece), /^dancers\[1\]\.name: a name has at most 100 characters$/);
+test('a name typed in is judged by the core: at most 100 characters, none of them a control character', () => {
+  const problem = (name) => nameProblem(solver, name);
+  assert.equal(problem('Ana “the first” ✓'), '');
+  assert.equal(problem('x'.repeat(100)), '');
+  assert.equal(problem('😀'.repeat(100)), '', 'characters, not UTF-16 units');
+  assert.equal(problem('x'.repeat(101)), 'at most 100 characters');
+  for (const control of ['\n', '\t', '\u0000', '\u001b', '\u007f', '\u0085'])
+    assert.equal(problem(`a${control}b`), 'cannot hold control characters (such as tabs or line breaks)', JSON.stringify(control));
+  assert.equal(problem('no\u00a0break'), '', 'a no-break space is no control character');
 });
 
 test('a new section takes a colour no other dancer shows, given or the palette’s own', () => {

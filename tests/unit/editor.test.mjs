@@ -6,8 +6,9 @@ import assert from 'node:assert/strict';
 import { test } from 'node:test';
 
 import { Editor, readPlaces } from '../../web/editor.js';
+import { nameProblem } from '../../web/rules.js';
 import { withDefaults } from '../../web/state.js';
-import { coreProblem } from './core.mjs';
+import { coreProblem, solver } from './core.mjs';
 
 const piece = () =>
   withDefaults({
@@ -15,16 +16,18 @@ const piece = () =>
     end: [[100, 400], [200, 400], [300, 400], [400, 400]],
     links: [],
   });
+// What the page asks of a name typed in: the core's rule.
+const coreName = (name) => nameProblem(solver, name);
 // Every dancer straight from start to end: the places at time t.
 const straight = (editor) => (t) => editor.choreography.start.map(([x, y], i) => [x + (editor.choreography.end[i][0] - x) * t, y + (editor.choreography.end[i][1] - y) * t]);
 
 test('names: a good one is one undo step; one too long or with control characters is refused with a message', () => {
   const editor = new Editor(piece());
-  assert.equal(editor.rename(1, 'Ben'), '');
+  assert.equal(editor.rename(1, 'Ben', coreName), '');
   assert.equal(editor.choreography.dancers[1].name, 'Ben');
   const before = editor.choreography;
-  assert.match(editor.rename(1, 'x'.repeat(101)), /at most 100/);
-  assert.match(editor.rename(1, 'tab\there'), /control characters/);
+  assert.match(editor.rename(1, 'x'.repeat(101), coreName), /at most 100/);
+  assert.match(editor.rename(1, 'tab\there', coreName), /control characters/);
   assert.equal(editor.choreography, before, 'the piece is unchanged');
   assert.equal(editor.status.problem, true);
   assert.match(editor.status.text, /Ben keeps the name/);
@@ -194,7 +197,7 @@ test('messages: news lasts until the next edit, a problem until the next choice,
   assert.match(editor.status.text, /Added Dancer 5/);
   editor.select([0]);
   assert.match(editor.status.text, /Added Dancer 5/, 'still true after a click');
-  editor.rename(0, 'Ana');
+  editor.rename(0, 'Ana', coreName);
   assert.equal(editor.status.text, '', 'gone with the next edit');
   editor.arrange('line');
   assert.equal(editor.status.problem, true);
@@ -233,7 +236,7 @@ test('Undo and Redo say what they undid and redid: the first thing said after ea
   editor.arrange('circle');
   editor.select([1]);
   editor.say('Dancer 2 (2 of 4).');
-  editor.rename(1, 'Bo');
+  editor.rename(1, 'Bo', coreName);
   editor.recolor([0], '#112233');
   editor.undo();
   assert.equal(editor.status.text, 'Undid: recoloured Dancer 1. Redo (Ctrl+Shift+Z) does it again.');

@@ -30,11 +30,11 @@ const badTexts = {
   'over the size limit': { text: `{"start": [[1, 2]], "end": [[3, 4]]}${' '.repeat(MAX_TEXT_BYTES + 10)}`, message: LIMIT },
   'a name of 2000 characters': {
     text: JSON.stringify({ start: [[1, 2], [5, 6]], end: [[3, 4], [7, 8]], dancers: [{ name: 'Ana' }, { name: 'x'.repeat(2000) }] }),
-    message: /dancers\[1\]\.name: a name has at most 100 characters/,
+    message: /dancers\[1\]\.name: at most 100 characters/,
   },
   'a name with a control character': {
     text: JSON.stringify({ start: [[1, 2]], end: [[3, 4]], dancers: [{ name: 'Ana\u001b[31m' }] }),
-    message: /dancers\[0\]\.name: a name cannot hold control characters/,
+    message: /dancers\[0\]\.name: cannot hold control characters/,
   },
   'a roster longer than the dancers': {
     text: JSON.stringify({ start: [[1, 2], [5, 6]], end: [[3, 4], [7, 8]], dancers: [{ name: 'Ana' }, { name: 'Ben' }, { name: 'Cleo' }] }),

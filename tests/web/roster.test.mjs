@@ -89,7 +89,7 @@ test('Escape takes back what was typed; an input method\'s Enter is its own; a n
       input.dispatchEvent(new Event('change', { bubbles: true }));
     });
     await settle(page);
-    assert.match(await statusText(page), /cannot be used: a name cannot hold control characters/);
+    assert.match(await statusText(page), /cannot be used: cannot hold control characters/);
     assert.equal(await nameField(page, 1).inputValue(), '', 'the field shows the name kept');
     assert.deepEqual(await names(page), ['アナ', '']);
     // The field takes at most 100 characters.

@@ -7,6 +7,7 @@
 // drawn is the count heard. A video being recorded (video.js) is given the music as a track.
 import { controlMessage, inWords } from './messages.js';
 import { setProperty, setText } from './page-writes.js';
+import { rules } from './rules.js';
 import { SambaError } from './samba.js';
 import { durationSeconds, timingOf } from './timing.js';
 
@@ -28,6 +29,8 @@ export function peaks(samples, sampleRate, from, to, columns) {
 
 export function attachAudio(elements, editor, stage, validator) {
   const { audioFile, loadAudio, audioName, audioOffset, waveform } = elements;
+  audioOffset.min = String(-rules().limits.maxOffset);
+  audioOffset.max = String(rules().limits.maxOffset);
   let context = null;
   let buffer = null; // the decoded music, or null
   let source = null; // the music playing: {node, contextStart, timeStart}

@@ -53,6 +53,10 @@ export const timeOfCount = (timing, count) => (count - 1) / timing.counts;
 // at the tempo (the duration it gives playback.js). A tempo or length typed in is checked by the core.
 export function attachTiming(elements, editor, validator) {
   const { countLabel: label, tempo, counts, goCount, snapCounts, keyframes: track } = elements;
+  const { minTempo, maxTempo, maxCounts } = rules().limits;
+  tempo.min = String(minTempo);
+  tempo.max = String(maxTempo);
+  counts.max = String(maxCounts);
 
   function render() {
     const { choreography } = editor;

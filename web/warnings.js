@@ -94,6 +94,9 @@ function samePiece(a, b) {
 // checks (validator-client.js).
 export function attachWarnings(elements, editor, stage, core, reader, floor) {
   const { warningList, warningSummary, proof: proofLine, spacingLimit, speedLimit, accelerationLimit, speedSteps, keyframes: track } = elements;
+  spacingLimit.max = String(rules().limits.maxSpacing);
+  speedLimit.max = String(rules().limits.maxSpeed);
+  accelerationLimit.max = String(rules().limits.maxAcceleration);
   let checked = { result: null, choreography: null };
   let report = null; // the core's checks of the result drawn, its lists cut to MOST_LISTED each
   let totals = null; // {spacing, speed, acceleration, offStage, forbidding}: how many of each the checks found

@@ -1,12 +1,17 @@
 // SPDX-License-Identifier: MIT
 // The choreographer's workspace: a piece made from scratch on a 12 x 8 m stage at 120 bpm with
 // formations at counts 1, 9, 17 and 25 plays in 12 s of real time with the count shown; the stage
-// and timing round-trip through a file; a bad tempo is refused with the core's message.
+// and timing round-trip through a file; a bad tempo is refused with the core's message; the number
+// fields stop at the core's bounds.
 import assert from 'node:assert/strict';
+import { readFileSync } from 'node:fs';
 import { readFile } from 'node:fs/promises';
 import { after, before, test } from 'node:test';
 
+import { createSolver } from '../../web/samba.js';
 import { launch, openFile, runApp, selection, settle, state, statusText } from './harness.mjs';
+
+const { limits } = (await createSolver({ wasmBinary: readFileSync(new URL('../../web/wasm/samba-core.wasm', import.meta.url)) })).rules;
 
 let session;
 before(async () => {
@@ -102,4 +107,31 @@ test('a file from before stages opens on the stage that fits it, with the whole 
     const canvas = await page.locator('#stage').boundingBox();
     // The 10 m (500 units) stage fills the canvas's height or width, not a quarter of it.
     assert.ok(500 * view.scale > 0.8 * Math.min(canvas.width, canvas.height), `scale ${view.scale}`);
+  }));
+
+test('the number fields stop where the core does: the arrow keys go no further than its bounds', () =>
+  runApp(session, {}, async ({ page }) => {
+    const bounds = {
+      '#tempo': [String(limits.minTempo), String(limits.maxTempo)],
+      '#counts': ['1', String(limits.maxCounts)],
+      '#audio-offset': [String(-limits.maxOffset), String(limits.maxOffset)],
+      '#frames': ['1', String(limits.maxFrames)],
+      '#spread': ['1', String(limits.maxSpread)],
+      '#new-count': ['1', String(limits.maxDancers)],
+    };
+    for (const [selector, [min, max]] of Object.entries(bounds))
+      assert.deepEqual(await page.$eval(selector, (input) => [input.min, input.max]), [min, max], selector);
+    for (const [selector, most] of [['#spacing-limit', limits.maxSpacing], ['#speed-limit', limits.maxSpeed], ['#acceleration-limit', limits.maxAcceleration]])
+      assert.equal(await page.$eval(selector, (input) => input.max), String(most), selector);
+    assert.equal(await page.locator('#roster-list .name').first().evaluate((input) => input.maxLength), limits.maxNameCharacters);
+
+    // A person at the top of the tempo's range presses the up arrow, at the bottom the down arrow.
+    for (const [typed, key] of [[limits.maxTempo, 'ArrowUp'], [limits.minTempo, 'ArrowDown']]) {
+      await page.fill('#tempo', String(typed));
+      await page.press('#tempo', key);
+      assert.equal(await page.inputValue('#tempo'), String(typed), `${key} at ${typed}`);
+      await page.press('#tempo', 'Tab');
+      await settle(page);
+      assert.equal((await state(page)).timing.tempo, typed, 'the tempo taken');
+    }
   }));

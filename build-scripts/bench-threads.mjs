@@ -16,13 +16,14 @@ import { fileURLToPath } from 'node:url';
 
 import { THREADED_WORKER_NAME, createSolver } from '../web/samba.js';
 import { launch } from '../tests/web/harness.mjs';
+import { loadBenchCases } from './bench-cases.mjs';
 
 const root = fileURLToPath(new URL('../', import.meta.url));
 const mostDancers = Number(process.argv[2] ?? 1000);
 const runs = Number(process.argv[3] ?? 1);
 const reader = await createSolver({ wasmBinary: readFileSync(`${root}web/wasm/samba-core.wasm`) });
-const cases = reader.module
-  ._crowdCases()
+const cases = (await loadBenchCases())
+  .crowdCases()
   .map(({ name, json }) => ({ name, choreography: reader.validate(json).choreography }))
   .filter(({ choreography }) => choreography.start.length <= mostDancers);
 

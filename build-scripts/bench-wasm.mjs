@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // bench-wasm.mjs: times the WebAssembly solver on the cases of `samba-choreo bench` (the same
-// generator, src/samples/samples.cpp, is built into the module) and compares with the native tool.
+// generator, src/samples/samples.cpp, made into the bench module, bench-cases.mjs) and compares with
+// the native tool.
 //
 //   node build-scripts/bench-wasm.mjs [path/to/samba-choreo]   (default build/native/samba-choreo)
 //   node build-scripts/bench-wasm.mjs crowds [path/to/samba-choreo]
@@ -25,6 +26,7 @@ import { existsSync, readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 
 import { createSolver } from '../web/samba.js';
+import { loadBenchCases } from './bench-cases.mjs';
 
 const MIN_RUNS = 5;
 const MIN_MILLISECONDS_PER_CASE = 500;
@@ -35,6 +37,7 @@ const passCost = process.argv[2] === 'passes';
 const files = process.argv[2] === 'files' ? process.argv.slice(3) : null;
 const nativeTool = process.argv[crowds || passCost ? 3 : 2] ?? `${root}build/native/samba-choreo`;
 const solver = await createSolver({ wasmBinary: readFileSync(`${root}web/wasm/samba-core.wasm`) });
+const { benchCases, crowdCases } = await loadBenchCases();
 
 const runNative = (args) => execFileSync(nativeTool, args, { encoding: 'utf8' }).trim().split('\n').map((text) => JSON.parse(text));
 const median = (values) => {
@@ -49,7 +52,7 @@ if (passCost) {
   console.log('| --- | ---: | ---: | ---: | ---: |');
   // The module's first solves run while its hot code is still being compiled (the first case's pass
   // came out negative): a larger crowd solved once, untimed, first.
-  const cases = solver.module._crowdCases();
+  const cases = crowdCases();
   solver.module._solve(cases.find(({ json }) => JSON.parse(json).start.length === 1000).json);
   cases.forEach(({ name, json }, k) => {
     const choreography = JSON.parse(json);
@@ -81,7 +84,7 @@ if (passCost) {
 
 const wasmLines = [];
 const cases = files ? files.map((file) => ({ name: file, json: readFileSync(file, 'utf8') }))
-  : crowds ? solver.module._crowdCases() : solver.module._benchCases();
+  : crowds ? crowdCases() : benchCases();
 for (const { name, json } of cases) {
   const { choreography } = solver.validate(json);
   const milliseconds = [];
@@ -109,7 +112,7 @@ for (const { name, json } of cases) {
 
 const assignedLines = [];
 if (crowds) {
-  for (const { name, json } of solver.module._crowdCases()) {
+  for (const { name, json } of crowdCases()) {
     const { choreography } = solver.validate(json);
     if (name !== 'crowd-random' || choreography.start.length > 2000) continue;
     const assignedJson = JSON.stringify(solver.assign(choreography).choreography);

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: MIT
-# Builds the WebAssembly modules of the core (src/wasm), without threads and with, into web/wasm/ with
-# Debian's Emscripten.
+# Builds the WebAssembly modules of the core (src/wasm), without threads and with, and the bench
+# cases' module (samba-bench.js, for the benchmarks and tests only), into web/wasm/ with Debian's
+# Emscripten.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -31,4 +32,4 @@ emcmake cmake -S . -B build/wasm -DCMAKE_BUILD_TYPE=Release \
   -DEigen3_DIR=/usr/share/eigen3/cmake \
   -Dnlohmann_json_DIR="$PWD/$deps/nlohmann_json" \
   -Ddoctest_DIR=/usr/lib/cmake/doctest
-cmake --build build/wasm --target samba_wasm samba_wasm_threads -j"$(nproc)"
+cmake --build build/wasm --target samba_wasm samba_wasm_threads samba_bench_wasm -j"$(nproc)"

@@ -1,7 +1,8 @@
 # SPDX-License-Identifier: MIT
 # The WebAssembly build of the core: one Embind file over the core, written into web/wasm/ (a build
 # artefact, ignored by git) so the static server hands it to the browser next to the front end. The
-# bench case generator of samba-choreo is built in too, so benchmarks run the very same inputs.
+# bench case generator of samba-choreo is a module of its own (samba-bench.js), which the page does
+# not load and build-scripts/package.sh does not ship, so benchmarks run the very same inputs.
 #
 # -fexceptions: Debian's Emscripten 3.1.6 otherwise turns any C++ throw into a bare number in JS and
 # the bindings could not catch a failure and report its message. -ffp-contract=off: no fused
@@ -16,10 +17,10 @@ set(SAMBA_WASM_LINK_OPTIONS
   -sMODULARIZE=1 -sEXPORT_ES6=1 -sEXPORT_NAME=createSambaModule
   -sALLOW_MEMORY_GROWTH=1 -sENVIRONMENT=web,worker -sDYNAMIC_EXECUTION=0)
 
-# The module web/wasm/<output>.js (and .wasm) over the core library `core`, with `options` added to
-# its compiling and linking.
-function(add_samba_module target output core options link_options)
-  add_executable(${target} bindings.cpp ${CMAKE_CURRENT_SOURCE_DIR}/../samples/samples.cpp)
+# The module web/wasm/<output>.js (and .wasm) of `sources` over the core library `core`, with
+# `options` added to its compiling and linking.
+function(add_samba_module target output sources core options link_options)
+  add_executable(${target} ${sources})
   target_link_libraries(${target} PRIVATE ${core})
   target_compile_options(${target} PRIVATE ${SAMBA_WASM_COMPILE_OPTIONS} ${options})
   target_compile_options(${core} PRIVATE ${SAMBA_WASM_COMPILE_OPTIONS} ${options})
@@ -30,7 +31,9 @@ function(add_samba_module target output core options link_options)
     RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/../../web/wasm)
 endfunction()
 
-add_samba_module(samba_wasm samba-core samba_core "" "")
+add_samba_module(samba_wasm samba-core bindings.cpp samba_core "" "")
+add_samba_module(samba_bench_wasm samba-bench "bench_bindings.cpp;${CMAKE_CURRENT_SOURCE_DIR}/../samples/samples.cpp"
+  samba_core "" "")
 
 # The same module with threads (Emscripten pthreads): samba-core-threads.js and its .wasm and
 # .worker.js. Its memory is a SharedArrayBuffer, which a page may use only when cross-origin isolated
@@ -44,5 +47,5 @@ add_samba_module(samba_wasm samba-core samba_core "" "")
 set(SAMBA_MOST_WEB_THREADS 4)
 add_samba_core(samba_core_threads)
 target_compile_definitions(samba_core_threads PUBLIC SAMBA_MOST_WEB_THREADS=${SAMBA_MOST_WEB_THREADS})
-add_samba_module(samba_wasm_threads samba-core-threads samba_core_threads -pthread
+add_samba_module(samba_wasm_threads samba-core-threads bindings.cpp samba_core_threads -pthread
   "-sMAXIMUM_MEMORY=2GB;-sPTHREAD_POOL_SIZE=Math.min(Math.max(navigator.hardwareConcurrency,1),${SAMBA_MOST_WEB_THREADS})-1;-sPTHREAD_POOL_SIZE_STRICT=2")

@@ -14,7 +14,6 @@
 #include <string>
 #include <vector>
 
-#include "samples/samples.h"
 #include "assignment.h"
 #include "checks.h"
 #include "choreography.h"
@@ -193,23 +192,6 @@ val check(const val& text, const val& flatFrames, const val& frameTimes) {
   }
 }
 
-// Sample cases as [{name, json}] with json a choreography file.
-val casesAsFiles(const std::vector<samba::BenchCase>& cases) {
-  val out = val::array();
-  for (const samba::BenchCase& benchCase : cases) {
-    val entry = val::object();
-    entry.set("name", benchCase.name);
-    entry.set("json", samba::writeChoreography(benchCase.choreography));
-    out.call<void>("push", entry);
-  }
-  return out;
-}
-
-// The cases `samba-choreo bench` times (src/samples/samples.h), built by the same code, so the
-// WebAssembly timings are of bit-identical inputs; and those of `samba-choreo bench crowds`.
-val benchCases() { return casesAsFiles(samba::benchCases()); }
-val crowdCases() { return casesAsFiles(samba::crowdCases()); }
-
 // ---- the core's rules, for the page to restate none of them ----
 
 // A one-dancer choreography with these settings, as the core's writer spells it: the names of the
@@ -321,7 +303,5 @@ EMSCRIPTEN_BINDINGS(samba) {
   emscripten::function("_validate", &validate);
   emscripten::function("_assign", &assign);
   emscripten::function("_check", &check);
-  emscripten::function("_benchCases", &benchCases);
-  emscripten::function("_crowdCases", &crowdCases);
   emscripten::function("_rules", &rules);
 }

@@ -12,6 +12,7 @@ import { join } from 'node:path';
 import { after, before, describe, test } from 'node:test';
 import { fileURLToPath } from 'node:url';
 
+import { loadBenchCases } from '../../build-scripts/bench-cases.mjs';
 import { MAX_TEXT_BYTES, SambaError, createSolver } from '../../web/samba.js';
 
 const root = fileURLToPath(new URL('../../', import.meta.url));
@@ -273,7 +274,7 @@ test('validate returns the normalized choreography with the same number bits', (
   assert.equal(choreography.dancers.length, 4);
 });
 
-test('the bench cases give the stored digest of the native bits (tests/data/solver-digest.json)', () => {
+test('the bench cases give the stored digest of the native bits (tests/data/solver-digest.json)', async () => {
   // FNV-1a over the same bytes, in the same order, as `samba-choreo bench digest`.
   let hash = 0xcbf29ce484222325n;
   const prime = 0x100000001b3n, mask = (1n << 64n) - 1n;
@@ -281,7 +282,7 @@ test('the bench cases give the stored digest of the native bits (tests/data/solv
     for (const byte of bytes) hash = ((hash ^ BigInt(byte)) * prime) & mask;
   };
   const doubles = (values) => new Uint8Array(Float64Array.from(values).buffer);
-  for (const { name, json } of solver.module._benchCases()) {
+  for (const { name, json } of (await loadBenchCases()).benchCases()) {
     const answer = solver.module._solve(json);
     assert.equal(answer.message, '', name);
     mix(doubles(answer.frames));

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 // samba.js: the pleasant face of the WebAssembly solver (web/wasm/samba-core.js, built from
 // src/wasm/bindings.cpp). Works in a page, in a Web Worker and in Node (there, pass the .wasm file's
-// bytes as wasmBinary: this Emscripten's loader would otherwise try to fetch a file path).
+// bytes as wasmBinary: this Emscripten's loader would otherwise try to fetch a file path). Its types
+// and the module's: samba.d.ts.
 //
 //   const solver = await createSolver();
 //   const { choreography } = solver.validate(text);   // throws SambaError with the core's message

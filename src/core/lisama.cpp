@@ -220,12 +220,6 @@ LocalFit fitLocal(const Formation& a, const Formation& b, const Formation& c, in
   return fitLocal(a, c, dancer, weights);
 }
 
-LocalFit fitLocalAveraged(const Formation& a, const Formation& c, int dancer, double radius) {
-  Neighbours weights;
-  findNeighboursAveraged(a, c, dancer, radius, weights);
-  return fitLocal(a, c, dancer, weights);
-}
-
 namespace {
 
 // A turn whose eigenvalues mu +- i omega have omega above this times -mu (or mu >= 0) is more than

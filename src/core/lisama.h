@@ -81,8 +81,6 @@ LocalFit fitLocal(const Formation& a, const Formation& c, int dancer, const Neig
 // Weights from formation b.
 LocalFit fitLocal(const Formation& a, const Formation& b, const Formation& c, int dancer,
                   double radius);
-// Weights averaged over formations a and c.
-LocalFit fitLocalAveraged(const Formation& a, const Formation& c, int dancer, double radius);
 
 // The eigenvalues of a fit between which its prediction goes from an even pace (at `low` and below)
 // to its steady power (from `high` up), for a fit between frames `span` of their transition's time

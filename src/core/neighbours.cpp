@@ -52,14 +52,6 @@ void findNeighbours(const Formation& b, int dancer, double radius, Neighbours& o
                  [&](int k) { return kernelWeight(b[dancer], b[k], r2, inverseR2); }, out);
 }
 
-void findNeighboursAveraged(const Formation& a, const Formation& c, int dancer, double radius,
-                            Neighbours& out) {
-  const double r2 = radius * radius, inverseR2 = 1 / r2;
-  listNeighbours(nullptr, static_cast<int>(a.size()), dancer, [&](int k) {
-    return (kernelWeight(a[dancer], a[k], r2, inverseR2) + kernelWeight(c[dancer], c[k], r2, inverseR2)) / 2;
-  }, out);
-}
-
 void NeighbourGrid::build(const Formation& formation, double radius) {
   formation_ = &formation;
   radiusSquared_ = radius * radius;

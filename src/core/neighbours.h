@@ -68,8 +68,6 @@ inline double kernelWeight(const Point& center, const Point& other, double radiu
 }
 
 void findNeighbours(const Formation& b, int dancer, double radius, Neighbours& out);
-void findNeighboursAveraged(const Formation& a, const Formation& c, int dancer, double radius,
-                            Neighbours& out);
 
 class NeighbourGrid {
  public:

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
-// The grid's neighbours against the brute-force search: the same dancers, weights and order.
+// The grid's neighbours, plain and averaged over two formations (SAMBA's first pass), against the
+// brute-force search: the same dancers, weights and order.
 #include "neighbours.h"
 
 #include <doctest/doctest.h>
@@ -17,6 +18,22 @@ void checkSame(const Neighbours& grid, const Neighbours& brute) {
     CHECK(grid.neighbour[j] == brute.neighbour[j]);
     CHECK(grid.weight[j] == brute.weight[j]);
   }
+}
+
+// SAMBA's first pass's weights by brute force, straight from their definition (neighbours.h): every
+// other dancer in increasing order, at (w_a + w_c) / 2 of eq. 3's kernel in formations a and c, kept
+// where that is above 0.
+void averagedByEveryDancer(const Formation& a, const Formation& c, int dancer, double radius, Neighbours& out) {
+  const double r2 = radius * radius, inverseR2 = 1 / r2;
+  out.neighbour.clear();
+  out.weight.clear();
+  for (int k = 0; k < static_cast<int>(a.size()); ++k) {
+    const double w = (kernelWeight(a[dancer], a[k], r2, inverseR2) + kernelWeight(c[dancer], c[k], r2, inverseR2)) / 2;
+    if (k == dancer || !(w > 0)) continue;
+    out.neighbour.push_back(k);
+    out.weight.push_back(w);
+  }
+  out.count = static_cast<int>(out.neighbour.size());
 }
 
 }  // namespace
@@ -120,7 +137,7 @@ TEST_CASE("the grid and a formation's queries find what the brute-force search f
       formation.find(i, fromGrid);
       checkSame(fromGrid, fromAll);
       grid.findAveraged(other, i, fromGrid);
-      findNeighboursAveraged(a, c, i, radius, fromAll);
+      averagedByEveryDancer(a, c, i, radius, fromAll);
       checkSame(fromGrid, fromAll);
     }
   }

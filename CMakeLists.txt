@@ -83,7 +83,7 @@ else()
   target_compile_definitions(samba_tests PRIVATE SAMBA_FUZZ_SEEDS="${CMAKE_CURRENT_SOURCE_DIR}/tests/fuzz/seeds")
   # The solver's property tests (random dances by the hundred) as a test of their own, so that CTest
   # runs them beside the rest, on the other core.
-  set(SAMBA_PROPERTY_TESTS "property*,on the stage and converged: 400*")
+  set(SAMBA_PROPERTY_TESTS "property*,converged: 400*")
   add_test(NAME samba_tests COMMAND samba_tests "--test-case-exclude=${SAMBA_PROPERTY_TESTS}")
   add_test(NAME samba_property_tests COMMAND samba_tests "--test-case=${SAMBA_PROPERTY_TESTS}")
 

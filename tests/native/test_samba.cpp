@@ -234,7 +234,10 @@ TEST_CASE("dragging one end moves the others continuously") {
   }
 }
 
-TEST_CASE("dragging, on the stage and converged: the drag families at random sizes and offsets") {
+// That the steady solver's frames stay within a quarter of the held box's diagonal is contain()'s
+// guarantee (containment.h), checked with the solver in test_containment.cpp: the cases below test
+// what containment cannot give, that the passes converge and stay put under drags.
+TEST_CASE("dragging and converged: the drag families at random sizes and offsets") {
   // Seed 9 of dragVariants: while kappa was only doubled after a stall (no bisection, anchored.cpp),
   // a line of 8 beside its circle there jumped on 4 of the drags, by up to 14 units.
   const std::vector<NamedChoreography> variants = dragVariants(9);
@@ -247,13 +250,12 @@ TEST_CASE("dragging, on the stage and converged: the drag families at random siz
     tighter.settings.tolerance /= 100;
     CAPTURE(family.name);
     CHECK(jumpsUnderDrags(c) <= 1);
-    CHECK(outsideHeldBox(c, r.frames) <= 0.25);
     CHECK(r.passes < c.settings.maxPasses);
     CHECK(largestDistance(r.frames, steady(tighter).frames) <= 0.01 * heldBox(c).diagonal());
   }
 }
 
-TEST_CASE("on the stage and converged: the drag families") {
+TEST_CASE("converged: the drag families") {
   const std::vector<NamedChoreography> families = dragFamilies();
   for (size_t index = 0; index < families.size(); ++index) {
     if (!runs(index, 3)) continue;
@@ -264,15 +266,14 @@ TEST_CASE("on the stage and converged: the drag families") {
     tighter.settings.tolerance /= 100;
     const Result t = steady(tighter);
     CAPTURE(family.name);
-    CHECK(outsideHeldBox(c, r.frames) <= 0.25);
     CHECK(r.passes < c.settings.maxPasses);
     CHECK(largestDistance(r.frames, t.frames) <= 0.01 * heldBox(c).diagonal());
     CHECK(t.passes >= r.passes);
   }
 }
 
-TEST_CASE("on the stage and converged: 400 random dances of every kind") {
-  int offStage = 0, capped = 0, moved = 0;
+TEST_CASE("converged: 400 random dances of every kind") {
+  int capped = 0, moved = 0;
   const unsigned dances = static_cast<unsigned>(sized(400, 80));
   for (unsigned seed = 1; seed <= dances; ++seed) {
     const Choreography c = randomDance(seed);
@@ -281,7 +282,6 @@ TEST_CASE("on the stage and converged: 400 random dances of every kind") {
     REQUIRE(allFinite(r.frames));
     CHECK(r.frames.front() == c.start);
     CHECK(r.frames.back() == c.end);
-    if (outsideHeldBox(c, r.frames) > 0.25) ++offStage;
     if (r.passes >= c.settings.maxPasses) ++capped;
     if (seed % 4 == 0) {
       Choreography tighter = c;
@@ -289,7 +289,6 @@ TEST_CASE("on the stage and converged: 400 random dances of every kind") {
       if (largestDistance(r.frames, steady(tighter).frames) > 0.01 * heldBox(c).diagonal()) ++moved;
     }
   }
-  CHECK(offStage == 0);
   CHECK(capped == 0);
   CHECK(moved == 0);
 }
@@ -347,9 +346,7 @@ TEST_CASE("the solution satisfies the anchored equations and is steadier than th
   structured.push_back(lineToV);
   for (const Choreography& c : structured) {
     const Result first = solve(c, Motion::Lisama), r = steady(c);
-    CHECK(steadinessError(first.frames, first.times, 150) == first.error);
-    CHECK(r.error == steadinessError(r.frames, r.times, 150));
-    CHECK(r.error <= first.error);
+    CHECK(steadinessError(r.frames, r.times, 150) <= steadinessError(first.frames, first.times, 150));
   }
   for (unsigned seed = 1; seed <= 20; ++seed) {
     const Choreography c = randomPair(10 + (seed * 7) % 41, seed);
@@ -591,6 +588,34 @@ TEST_CASE("degenerate input is solved with finite output and exact ends") {
       CHECK(r.frames.back() == c.end);
     }
   }
+  // Where the frames are known: nobody who does not move moves, whatever the motion.
+  const Choreography& still = cases[2];
+  for (Motion motion : {Motion::Linear, Motion::Lisama, Motion::Samba}) {
+    const Result r = solve(still, motion);
+    REQUIRE(r.frames.size() == static_cast<size_t>(still.settings.frames + 2));
+    for (const Formation& frame : r.frames) CHECK(largestDistance({frame}, {still.start}) < 1e-12 * size(still));
+    // Frames that do not change are as steady as frames can be: the paper's error of them is 0.
+    CHECK(r.error < 1e-24 * size(still) * size(still));
+  }
+  // A line carried across the stage: a translation, which every motion keeps, as steady as still.
+  const Choreography& carried = cases[5];
+  for (Motion motion : {Motion::Linear, Motion::Lisama, Motion::Samba}) {
+    const Result r = solve(carried, motion);
+    CHECK(largestDistance(r.frames, linearMotion(carried.start, carried.end, uniformTimes(carried.settings.frames))) <
+          1e-12 * size(carried));
+    CHECK(r.error < 1e-24 * size(carried) * size(carried));
+  }
+  // Four dancers closing onto one spot: a similarity that shrinks the group to nothing moves each
+  // straight to the spot at constant speed, as LINEAR does; SAMBA may bend the paths, and is then
+  // the steadier by the paper's measure.
+  const Choreography& spot = cases[3];
+  const std::vector<double> times = uniformTimes(spot.settings.frames);
+  const auto straight = linearMotion(spot.start, spot.end, times);
+  for (Motion motion : {Motion::Linear, Motion::Lisama}) {
+    const Result r = solve(spot, motion);
+    CHECK(largestDistance(r.frames, straight) < 1e-12 * size(spot));
+  }
+  CHECK(steadinessError(solve(spot).frames, times, 150) <= steadinessError(straight, times, 150));
 }
 
 TEST_CASE("pins are met exactly, at their own time, and nothing diverges") {
@@ -607,7 +632,9 @@ TEST_CASE("pins are met exactly, at their own time, and nothing diverges") {
     }
     CHECK(r.frames.front() == c.start);
     CHECK(r.frames.back() == c.end);
-    CHECK(outsideHeldBox(c, r.frames) <= 0.25);
+    // The paths keep near the places, where the stage's containment moves nothing (within 0.2 of
+    // the held box's diagonal, containment.h): it cannot hide a path thrown off by a pin.
+    CHECK(outsideHeldBox(c, r.frames) <= 0.2);
   }
 }
 
@@ -639,5 +666,6 @@ TEST_CASE("key formations are met exactly and nothing leaves the stage") {
   CHECK(linear.frames[k] == dance.formations[0].at);
   CHECK(allFinite(samba.frames));
   CHECK(samba.passes < dance.settings.maxPasses);
-  CHECK(outsideHeldBox(dance, samba.frames) <= 0.25);
+  // Nothing leaves the box of the places by as much as the stage's containment would move.
+  CHECK(outsideHeldBox(dance, samba.frames) <= 0.2);
 }

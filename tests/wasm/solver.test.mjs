@@ -139,20 +139,36 @@ describe('results', () => {
     'two dancers swap places, spiral': { start: [[100, 100], [200, 100]], end: [[200, 100], [100, 100]], settings: { motion: 'spiral' } },
     'three collinear dancers, sam': { start: [[0, 0], [1, 0], [2, 0]], end: [[0, 5], [1, 5], [2, 5]], settings: { motion: 'sam' } },
   };
+  // Each is a valid piece (within every limit of the format), so each is solved, not refused.
   for (const [name, choreography] of Object.entries(degenerate)) {
-    test(`no NaN comes out: ${name}`, () => {
-      let result;
-      try {
-        result = solver.solveFlat(choreography);
-      } catch (error) {
-        // Refusing an input is allowed, but only as a SambaError with a message.
-        assert.ok(error instanceof SambaError, `threw ${error}`);
-        assert.ok(error.message.length > 0);
-        return;
-      }
+    test(`solved, and no NaN comes out: ${name}`, () => {
+      const result = solver.solveFlat(choreography);
+      assert.equal(result.frames.length, 2 * choreography.start.length * ((choreography.settings?.frames ?? 30) + 2));
       assert.ok(result.frames.every(Number.isFinite));
       assert.ok(Array.from(result.history).every(Number.isFinite));
       assert.ok(Number.isFinite(result.error));
+    });
+  }
+
+  // The largest distance of any dancer in any frame from where `expected(k, i)` puts it.
+  const largestMiss = (choreography, expected) => {
+    const { frames } = solver.solve(choreography);
+    let worst = 0;
+    frames.forEach((frame, k) => frame.forEach(([x, y], i) => {
+      const [ex, ey] = expected(k / (frames.length - 1), i);
+      worst = Math.max(worst, Math.hypot(x - ex, y - ey));
+    }));
+    return worst;
+  };
+  for (const motion of ['linear', 'lisama', 'samba']) {
+    test(`the frames known exactly, ${motion}: nobody moves stays put; a group on one spot goes straight as one`, () => {
+      const still = { ...degenerate['nobody moves'], settings: { motion } };
+      assert.ok(largestMiss(still, (t, i) => still.start[i]) < 1e-12 * 400);
+      // Four dancers on one spot, all ending on another: they stay together, each on the straight
+      // line between the spots at constant speed (a translation of the one place they share).
+      const spot = { ...degenerate['every dancer on one spot'], settings: { motion } };
+      const [[sx, sy]] = spot.start, [[ex, ey]] = spot.end;
+      assert.ok(largestMiss(spot, (t) => [sx + t * (ex - sx), sy + t * (ey - sy)]) < 1e-12 * 400);
     });
   }
 });

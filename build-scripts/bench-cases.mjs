@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // bench-cases.mjs: the sample cases of `samba-choreo bench` and `samba-choreo bench crowds`
 // (src/samples/samples.h), made by the WebAssembly bench module (web/wasm/samba-bench.js, built by
 // build-wasm.sh from src/wasm/bench_bindings.cpp), which the page does not load. Node only.

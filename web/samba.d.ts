@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // samba.d.ts: the types of samba.js and of the WebAssembly module under it (web/wasm/samba-core.js
 // and samba-core-threads.js, bound by src/wasm/bindings.cpp). A choreography is the file format's
 // JSON (README.md, "File format"); every number is a double. tests/wasm/declaration.test.mjs holds
@@ -54,6 +55,7 @@ export interface Timing {
 export interface Limits {
   spacing: number;
   speed: number;
+  acceleration: number;
 }
 
 /** What solving a choreography takes (src/core/solve_cost.h). */
@@ -86,6 +88,7 @@ export interface RuleLimits {
   maxOffset: number;
   maxSpacing: number;
   maxSpeed: number;
+  maxAcceleration: number;
   maxTitleCharacters: number;
   maxNameCharacters: number;
   minStageScale: number;
@@ -195,14 +198,45 @@ export interface SpeedWarning {
   count: [number, number];
 }
 
-/** The spacing and speed checks (src/core/checks.h), as `samba-choreo check` prints them. */
+/** A dancer accelerating more than the limit: t, seconds and count of its two steps' frames. */
+export interface AccelerationWarning {
+  dancer: number;
+  acceleration: number;
+  t: [number, number, number];
+  seconds: [number, number, number];
+  count: [number, number, number];
+}
+
+/** Two dancers at a time: their distance then. */
+export interface ClosestPair {
+  dancers: [number, number];
+  distance: number;
+  t: number;
+  seconds: number;
+  count: number;
+}
+
+/** The separation proof (src/core/proof.h). */
+export interface SeparationProof {
+  limit: number;
+  kept: boolean;
+  margin: number | null;
+  closest: ClosestPair | null;
+  straight: ClosestPair | null;
+  forbidding: (ClosestPair & { held: 'start' | 'formation' | 'pins' | 'end'; formation?: number })[];
+}
+
+/** The checks (src/core/checks.h) and the separation proof, as `samba-choreo check` prints them. */
 export interface Checks {
   limits: Limits;
   units: { metresPerFileUnit: number; secondsPerTime: number };
-  spacing: { dancers: [number, number]; distance: number; t: number; seconds: number; count: number }[];
+  spacing: ClosestPair[];
   speed: SpeedWarning[];
   fastest: SpeedWarning;
+  acceleration: AccelerationWarning[];
+  largestAcceleration: AccelerationWarning;
   offStage: { dancer: number; distance: number; t: number; seconds: number; count: number; at: [number, number]; edge: 'left' | 'right' | 'top' | 'bottom' }[];
+  proof: SeparationProof;
 }
 
 /** What createSolver resolves to (samba.js's Solver). */

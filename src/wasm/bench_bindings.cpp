@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // bench_bindings.cpp: the sample cases of `samba-choreo bench` (src/samples/samples.h) for the
 // WebAssembly benchmarks and tests, in a module of their own (samba-bench.js) that the page does not
 // load: built by the same code as the native tool's, so the WebAssembly timings and digest are of

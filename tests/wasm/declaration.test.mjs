@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The typed declaration of the WebAssembly API (web/samba.d.ts) against the module and samba.js as
 // they run: the functions the module binds, each with the numbers of arguments of its overloads;
 // what samba.js exports and what its solver holds; and the fields of every answer, on success and on
@@ -92,6 +93,8 @@ test('every answer has the fields samba.d.ts declares, on success and on refusal
   const checks = JSON.parse(checked.json);
   assertShape(checks, 'Checks');
   assertShape(checks.fastest, 'SpeedWarning');
+  assertShape(checks.largestAcceleration, 'AccelerationWarning');
+  assertShape(checks.proof, 'SeparationProof');
 
   const rules = module._rules();
   assertShape(rules, 'Rules');

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The limits of the file format are stated three times for people (the README's "Limits:"
 // paragraph, the "Limits:" paragraph of `samba-choreo --help`) and once for the page (the
 // WebAssembly module's `_rules`, which the page reads every bound from): each statement must name

@@ -3,6 +3,10 @@
 // driven by playwright-core, and a page of the app that records every page error, console error and
 // non-finite number handed to the canvas (so a test can assert that none happened).
 import assert from 'node:assert/strict';
+import { execFileSync } from 'node:child_process';
+import { mkdtemp, writeFile } from 'node:fs/promises';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
 
 import { chromium } from 'playwright-core';
 
@@ -192,3 +196,17 @@ export const placeAt = (page, i, t) => page.evaluate(([dancer, time]) => window.
 // Stage coordinates equal to drawing precision.
 export const close = (a, b, tolerance = 0.75) => Math.abs(a - b) <= tolerance;
 export const near = (p, q, tolerance = 0.75) => close(p[0], q[0], tolerance) && close(p[1], q[1], tolerance);
+
+const CLI = new URL('../../build/native/samba-choreo', import.meta.url).pathname;
+
+// `samba-choreo check` of a choreography, as a user would run it on the piece saved: its exit status
+// and its JSON (the checks and the separation proof).
+export async function cliCheck(choreography) {
+  const file = join(await mkdtemp(join(tmpdir(), 'samba-check-')), 'piece.json');
+  await writeFile(file, JSON.stringify(choreography));
+  try {
+    return { status: 0, out: JSON.parse(execFileSync(CLI, ['check', file], { encoding: 'utf8' })) };
+  } catch (error) {
+    return { status: error.status, out: JSON.parse(error.stdout) };
+  }
+}

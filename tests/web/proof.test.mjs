@@ -5,21 +5,15 @@
 // updated after a drag, the same as `samba-choreo check` says; the drone area's limits and the
 // acceleration limit typed in.
 import assert from 'node:assert/strict';
-import { execFileSync } from 'node:child_process';
-import { mkdtemp, writeFile } from 'node:fs/promises';
-import { tmpdir } from 'node:os';
-import { join } from 'node:path';
 import { after, before, test } from 'node:test';
 
-import { launch, mouseDrag, openFile, runApp, selection, settle, state, statusText } from './harness.mjs';
+import { cliCheck, launch, mouseDrag, openFile, runApp, selection, settle, state, statusText } from './harness.mjs';
 
 let session;
 before(async () => {
   session = await launch();
 });
 after(() => session.close());
-
-const CLI = new URL('../../build/native/samba-choreo', import.meta.url).pathname;
 
 // On a 12 x 18 m stage (50 units to the metre), 8 counts at 120 bpm (4 s), in straight lines: Ana
 // and Bo cross 20 units (0.4 m) apart halfway (2 s, count 1-5), 0.35 m under the 0.75 m limit; Cy
@@ -32,16 +26,6 @@ const CROSSING = {
   stage: { width: 12, depth: 18 },
   timing: { tempo: 120, counts: 8 },
 };
-
-async function cliProof(choreography) {
-  const file = join(await mkdtemp(join(tmpdir(), 'samba-proof-')), 'piece.json');
-  await writeFile(file, JSON.stringify(choreography));
-  try {
-    return { status: 0, out: JSON.parse(execFileSync(CLI, ['check', file], { encoding: 'utf8' })) };
-  } catch (error) {
-    return { status: error.status, out: JSON.parse(error.stdout) };
-  }
-}
 
 const proofLine = (page) => page.textContent('#proof');
 const pageProof = (page) => page.evaluate(() => window.sambaApp.checks()?.proof ?? null);
@@ -62,7 +46,7 @@ test('the proof line names the closest pair, a click shows them, and Steadied sh
     // One click to the steadied paths: their closest approach, with the straight lines' beside it.
     await page.getByRole('radio', { name: 'Steadied' }).click();
     await page.waitForFunction(() => /Straight lines: 0\.40 m\.$/.test(document.querySelector('#proof').textContent));
-    const steadied = await cliProof(await state(page));
+    const steadied = await cliCheck(await state(page));
     assert.deepEqual(await pageProof(page), steadied.out.proof, 'the page’s proof is the tool’s');
     const { closest } = steadied.out.proof;
     assert.match(await proofLine(page), new RegExp(`^(Not apart|Apart): .*${closest.distance.toFixed(2)} m`));
@@ -94,7 +78,7 @@ test('places held closer than the limit are named as what forbids it, and a clic
     const shown = await selection(page);
     assert.deepEqual(shown.dancers, [0, 1]);
     assert.equal(shown.time, 1);
-    const cli = await cliProof(held);
+    const cli = await cliCheck(held);
     assert.equal(cli.status, 1);
     assert.deepEqual(await pageProof(page), cli.out.proof);
   }));
@@ -106,13 +90,13 @@ test('a drag that brings two dancers together updates the proof line to the tool
     const apart = { ...CROSSING, end: [[200, 0], [200, 100], [500, 400]] };
     await openFile(page, apart, 'apart.json');
     await page.waitForFunction(() => document.querySelector('#proof').textContent.startsWith('Apart: every pair at least 0.75 m apart all dance long, by 1.1'));
-    assert.deepEqual(await pageProof(page), (await cliProof(apart)).out.proof);
+    assert.deepEqual(await pageProof(page), (await cliCheck(apart)).out.proof);
     // Bo's end dragged onto Ana's path: they end 0.2 m apart.
     await page.getByRole('button', { name: 'End', exact: true }).click();
     await mouseDrag(page, [200, 100], [210, 0]);
     await settle(page);
     await page.waitForFunction(() => document.querySelector('#proof').textContent.startsWith('Not apart: '));
-    const cli = await cliProof(await state(page));
+    const cli = await cliCheck(await state(page));
     assert.deepEqual(await pageProof(page), cli.out.proof);
     assert.equal(cli.status, 1);
     assert.match(await proofLine(page), new RegExp(`Closest: Ana and Bo: ${cli.out.proof.closest.distance.toFixed(2)} m apart`));

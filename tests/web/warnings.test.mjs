@@ -4,21 +4,15 @@
 // each is marked on the stage and the timeline, the limits are set by typing, and the app's checks
 // are the ones `samba-choreo check` prints for the same file; at phone width all of it is in reach.
 import assert from 'node:assert/strict';
-import { execFileSync } from 'node:child_process';
-import { mkdtemp, writeFile } from 'node:fs/promises';
-import { tmpdir } from 'node:os';
-import { join } from 'node:path';
 import { after, before, test } from 'node:test';
 
-import { launch, mouseDrag, openFile, pixelAt, runApp, selection, settle, state, statusText, toScreen } from './harness.mjs';
+import { cliCheck, launch, mouseDrag, openFile, pixelAt, runApp, selection, settle, state, statusText, toScreen } from './harness.mjs';
 
 let session;
 before(async () => {
   session = await launch();
 });
 after(() => session.close());
-
-const CLI = new URL('../../build/native/samba-choreo', import.meta.url).pathname;
 
 // On a 12 x 18 m stage (50 units to the metre), 8 counts at 120 bpm (4 s), in straight lines: Ana
 // and Bo cross 20 units (0.4 m) apart halfway (2 s, count 1-5); Cy runs 800 units (16 m) in 4 s.
@@ -32,18 +26,6 @@ const CROSSING = {
   timing: { tempo: 120, counts: 8 },
   limits: { spacing: 3 },
 };
-
-function cliCheck(choreography, directory) {
-  const file = join(directory, 'crossing.json');
-  return writeFile(file, JSON.stringify(choreography)).then(() => {
-    try {
-      execFileSync(CLI, ['check', file], { encoding: 'utf8' });
-      return { status: 0 };
-    } catch (error) {
-      return { status: error.status, out: JSON.parse(error.stdout) };
-    }
-  });
-}
 
 test('a pair too close and a dancer too fast are listed, marked and shown when clicked; the tool agrees', () =>
   runApp(session, {}, async ({ page }) => {
@@ -61,7 +43,7 @@ test('a pair too close and a dancer too fast are listed, marked and shown when c
     assert.ok(Math.abs(tick.x + tick.width / 2 - (track.x + track.width / 2)) < 3, 'the pair’s tick is halfway along');
 
     // The same file through the tool: the same checks, bit for bit.
-    const cli = await cliCheck(CROSSING, await mkdtemp(join(tmpdir(), 'samba-warnings-')));
+    const cli = await cliCheck(CROSSING);
     assert.equal(cli.status, 1, 'a broken limit exits 1');
     assert.deepEqual(await page.evaluate(() => window.sambaApp.checks()), cli.out);
 
@@ -119,7 +101,7 @@ test('a dancer accelerating more than the limit is listed and shown when clicked
     const shown = await selection(page);
     assert.deepEqual(shown.dancers, [0]);
     assert.equal(shown.time, 0.5);
-    const cli = await cliCheck(turn, await mkdtemp(join(tmpdir(), 'samba-warnings-')));
+    const cli = await cliCheck(turn);
     assert.equal(cli.status, 1);
     assert.deepEqual(await page.evaluate(() => window.sambaApp.checks()), cli.out);
   }));

@@ -2,6 +2,7 @@
 #include "affine.h"
 
 #include "elementary.h"
+#include "tuning.h"
 
 #include <algorithm>
 #include <cmath>
@@ -34,12 +35,6 @@ Affine affineFromTriangle(const Vector2d& p0, const Vector2d& p1, const Vector2d
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-
-// Above this separation of the eigenvalues (relative to their size), divided differences over the two
-// eigenvalues lose at most ~1e-13; below it, both eigenvalues are treated as one cluster.
-constexpr double kSeparated = 1e-3;
-// Beyond this distance of the clustered eigenvalues from 1, dividing by L - I loses at most ~1e-13.
-constexpr double kAwayFromOne = 2e-3;
 
 double square(double x) { return x * x; }
 

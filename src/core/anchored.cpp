@@ -6,6 +6,7 @@
 #include "neighbours.h"
 #include "parallel.h"
 #include "timeline.h"
+#include "tuning.h"
 
 #include <algorithm>
 #include <cmath>
@@ -16,28 +17,6 @@ namespace samba {
 using Eigen::Matrix2d;
 
 namespace {
-
-// Anderson acceleration keeps this many past corrections (5 took the fewest passes over the bench
-// cases; 0, plain passes, cycled on a third of the random ones) and moves half of the way the mixed
-// correction points (with the whole way the passes overshot on lines beside circles).
-constexpr int kMixedPasses = 5;
-constexpr double kMixing = 0.5;
-// An attempt whose last kStallPasses passes have not halved the largest correction of the passes
-// before them, or that has run kAttemptPasses, has stalled: it starts again with kappa doubled.
-// Converging passes halve it every one or two passes; stalled ones wandered (a random 30-dancer
-// case for 80 passes before this test, 12 passes without halving, caught it at 36). Waiting 25
-// passes without a new least correction took 2.5 times as long on those; 8 let a random 38-dancer
-// drag switch kappa back and forth. Slow passes are not spared once the correction is small: such
-// an attempt of randomDance(10750) (kappa 673, a 100 times finer tolerance) wandered between 1e-7
-// and 3e-5 of the size for 400 passes, and sparing attempts within 1e-5 sent the random crowds'
-// last attempts on to kAttemptPasses (crowd-random 2000: 413 passes against 237).
-constexpr int kStallPasses = 12;
-constexpr int kAttemptPasses = 200;
-// After a stall, the kappa returned is found to within 2^(1 / 2^kRefinements) by bisection. Over
-// 492 drag families at random sizes and offsets (`samba-choreo bench drags 12`), 5 jumped more than
-// once with no bisection, 2 with one, 1 with two, three or four; each costs an attempt more where
-// an attempt stalls (random dances: 12.8 passes on average with none, 13.9 with two, 15.1 with four).
-constexpr int kRefinements = 2;
 
 // The dot product of x and y (of the same size) in four interleaved sums added pairwise: the order
 // is fixed (Eigen's reductions sum in another order when vectorised natively than in WebAssembly),

@@ -32,25 +32,11 @@
 #pragma once
 
 #include "frames.h"
+#include "tuning.h"
 
 #include <vector>
 
 namespace samba {
-
-// kappa of (A): measured in docs/solver.md (100 keeps every drag family continuous and converged;
-// 30 let the lines beside circles jump, 300 left the steadiness error twice as high).
-constexpr double kAnchor = 100;
-// How many radii a dancer's first pass may travel before its pull is stiffened (docs/solver.md):
-// at 3 the turned crowds of 2000 to 10,000 dancers converge at kappa 100 (at 4.5 and 6 the turned
-// 10,000 stalled and restarted), and the random dances with a dancer that travels farther are as
-// steady as before.
-constexpr double kTravelRadii = 3;
-
-// How fast, in radii per unit of the dance's time (time runs over [0, 1]), a dancer's neighbours may
-// pass it in the first pass before its pull is stiffened (docs/solver.md): at 1.5 the random crowds
-// of 1000 dancers converge at kappa 100 (at 3 some stalled as before), and the drag families jump
-// less; the lines to circles are less steady by up to a third.
-constexpr double kPassingRadii = 1.5;
 
 struct AnchoredSolve {
   int passes = 1;

@@ -1,16 +1,12 @@
 // SPDX-License-Identifier: MIT
 #include "containment.h"
 
+#include "tuning.h"
+
 #include <algorithm>
 
 namespace samba {
 namespace {
-
-// Of D. The limit is the product's promise. The onset leaves the paper's motion alone nearly
-// everywhere (at 0.2 the map touches 2 of 1000 randomDance dances, 2 of the 40 pairs and 4 of the
-// 112 affinities of the closed-form tests) and still bends the few it touches over a band of 0.05.
-constexpr double kOnset = 0.2;
-constexpr double kLimit = 0.25;
 
 Point nearestInBox(const HeldBox& box, const Point& p) { return p.cwiseMax(box.low).cwiseMin(box.high); }
 
@@ -32,7 +28,7 @@ HeldBox heldBox(const Choreography& c) {
 
 long contain(const HeldBox& box, std::vector<Formation>& frames) {
   const double size = box.diagonal();
-  const double onset = kOnset * size, width = (kLimit - kOnset) * size;
+  const double onset = kContainmentOnset * size, width = (kContainmentLimit - kContainmentOnset) * size;
   long moved = 0;
   for (Formation& formation : frames)
     for (Point& p : formation) {

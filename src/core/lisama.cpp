@@ -3,6 +3,7 @@
 
 #include "affine.h"
 #include "elementary.h"
+#include "tuning.h"
 
 #include <algorithm>
 #include <cmath>
@@ -17,87 +18,6 @@ using Eigen::Array2d;
 using Eigen::Matrix2d;
 
 namespace {
-
-// Below this shape measure 4 det N / tr(N)^2 (0 for collinear neighbours, 1 for isotropic ones) the
-// fit is pulled towards the similarity fit, fully at 0 (the brief's gate), unless eq. 7 explains the
-// neighbours' motion relative to the dancer to within kExactFit of it (an exact affinity, such as
-// any three dancers', which the pull would bend: a thin triangle missed SAM by up to 27 units) and
-// they are not collinear to rounding (kCollinear: a neighbour on a line, or so faint beside the
-// other that N's condition passes 1e8; a SAM triangle with a faint far vertex reached 1e-4).
-constexpr double kShapeGate = 0.25;
-constexpr double kPull = 0.05;
-constexpr double kExactFit = 1e-10;
-constexpr double kCollinear = 1e-8;
-// The same pull where the neighbours are well spread only through far, faint ones: below this
-// shape of the directions alone, sum_k w_k va_k va_k^T / |va_k|^2. A far neighbour at the rim of the
-// radius weighs little but has a long lever (|va|^2 in N), so such fits swing as it moves: a random
-// 11-dancer dance cycled for ever between two fits of one sample, 12 units apart (docs/solver.md).
-// Exact affinities keep eq. 7 unless one neighbour's direction carries under 1.3% of the weight.
-constexpr double kDirectionGate = 0.05;
-// A fit that collapses its neighbours towards a line or a point moves the dancer at an even pace
-// instead of by its steady power (steadyShare): fully below a quarter of these, not at all above
-// them. kEvenPaceBelow bounds the smaller eigenvalue (or complex modulus): an exponential pace
-// from 1 to lambda over 31 steps puts 3.0 times the mean step into the first at lambda = 0.05, so
-// above it the power keeps every dancer's fastest step within 3 times its mean. kThinBelow bounds
-// the thinness, the smaller singular value over the larger (1 / 33 of the larger): blocks going to
-// lines row by row, whose fits shear as they collapse, jumped by 10 units on half-unit drags with
-// the eigenvalue alone (docs/solver.md).
-constexpr double kEvenPaceBelow = 0.05;
-constexpr double kThinBelow = 0.03;
-// Between nearby frames the band kEvenPaceBelow^span is narrow (0.75 to 0.82 for neighbouring frames
-// of 31), and fits near a collinear start or a fold crossed it within one pass: its low end is kept
-// at least a factor e below its high end (0.30 there). With the band as it was, lines beside
-// circles stalled and restarted on drags (up to 146 passes) and mirrored groups moved by up to 6% of
-// their size under a 100 times finer tolerance; with e^-2, 16 of 960 mirrored groups did.
-constexpr double kLeastPaceBand = 0.36787944117144233;  // 1 / e
-// The similarity's power, where the prediction falls back on it, counts from kThinBelow of
-// thinness and fully from this (fallbackShare).
-constexpr double kThickFrom = 0.3;
-// Where complex eigenvalues of a fit turning by more than a quarter meet on the negative axis, its
-// power blows up: within this normality margin (see powerMargin) the prediction blends from the
-// fit's power to the similarity's. The paper switches abruptly. Every exact affinity of the tested
-// range (stretches to 5:1 either way, shears to 2, turns to 170 degrees, scales 0.05 to 8, mixed)
-// but 1 in 20,000 lies above it (least 0.029).
-constexpr double kNormalityMargin = 0.03;
-// A loose fit's normality margin widens as it explains less of its neighbours' motion, linearly from
-// kNormalityMargin for an exact fit to kLooseNormalityMargin at kExplainsNothing (where the affine
-// fit stops counting), so exact affinities keep their power. A loose fit near a half turn (in the
-// random 2000-dancer crowd of the bench, one explaining 74%) has complex eigenvalues that become real
-// as D crosses 0 by 1e-4 of |N|^2 / 2 from pass to pass; with the exact fits' margin its G moved by
-// 0.14 over that, and the crowd stalled at every kappa up to 25,600 (docs/history.md).
-constexpr double kLooseNormalityMargin = 1;
-constexpr double kScalarTurn = 1e-6;
-// The affine fit counts as far as it explains its neighbours' motion: not at all below 30%, fully
-// from 80% (smoothly between). A loose fit near the loss of its power swung a random dance's dancer
-// by 29 units on a drag of half a unit.
-constexpr double kExplainsNothing = 0.3;
-constexpr double kExplainsAll = 0.8;
-// The affine fit counts as far as it rests on more than two neighbours in effect: not at all at 1.3
-// (one neighbour, or two of which one is faint), half at 2 (two alike), fully from 2.7. A fit of two
-// neighbours explains any motion of theirs, so each of them moves it as much as the motion does: an
-// edge dancer of a 1000-dancer crowd whose two neighbours lay nearly side by side was predicted
-// squeezed across by 0.1 to 0.8 from pass to pass and held the crowd at 51 passes (now 15), and 4 of
-// 200 random pairs of 20 to 40 dancers took more than 30 passes (now none; the paper's error rose
-// from 0.293 to 0.318 of the first pass's over them, as the paper follows such fits).
-constexpr double kFewestNeighbours = 1.3;
-constexpr double kEnoughNeighbours = 2.7;
-// The prediction strays from linear motion by at most about kStray * e / (1 - e) chords, e being
-// the share of the neighbours' motion its fit explains: exact fits are untouched, a loose one near
-// a half turn threw a dancer half the stage's size off it.
-constexpr double kStray = 0.05;
-// Near a half turn both ways round are nearly as short, and the steady power of a fit there is
-// ill-conditioned: its logarithm moves by about 1 / sin(theta) times a change of the fit. From
-// kHalfTurnBand short of a half turn to half the band short of it the prediction goes over from the
-// affine fit's power to its similarity's (halfTurnShare), whose turn is well-conditioned and which equals
-// the affine fit's on a rigid motion; and every fit or similarity turns the way the whole group
-// turns (groupSense) up to half the band past the half turn, its own way from the band past it on
-// (groupWayShare). A rigid group then keeps its exact power for any turn either way, neighbours whose
-// fits straddle pi go round together, and a line reversed in place turns as a circle about its
-// middle, which the stage's box bends back (containment.h). Blending both ways round across the half
-// turn instead (as the prediction did, 0.55 the group's way at it) shrank a rigid group turned by 179
-// degrees to a quarter of its radius halfway; following the affine fit's power up to the half turn
-// made a grid turned by 178 degrees jump on 19 of 19 half-unit drags of one end place.
-constexpr double kHalfTurnBand = 0.17453292519943295;  // 10 degrees
 
 double smoothStep(double x) { return x <= 0 ? 0 : x >= 1 ? 1 : x * x * (3 - 2 * x); }
 

@@ -44,6 +44,7 @@
 
 #include "choreography.h"
 #include "neighbours.h"
+#include "tuning.h"
 
 #include <Eigen/Core>
 
@@ -51,11 +52,6 @@
 #include <vector>
 
 namespace samba {
-
-// Below this total kernel weight (one neighbour at 95% of the radius) the prediction blends towards
-// linear motion, reached with no neighbour: a lone neighbour entering the radius would otherwise
-// decide the whole fit at once.
-constexpr double kLeastWeight = 1e-3;
 
 // Which LISAMA predicts: SAMBA Studio's, continuous in the fit (predictionFactor), or the paper's
 // own (paperPredictionFactor).

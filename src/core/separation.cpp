@@ -4,6 +4,7 @@
 
 #include "approaches.h"
 #include "stage.h"
+#include "tuning.h"
 
 #include <algorithm>
 #include <cmath>
@@ -11,27 +12,6 @@
 
 namespace samba {
 namespace {
-
-// A pair closer than (1 - kSeparationSlack) of its target is pushed towards the straight lines: each
-// round raises both dancers' beta by up to kSeparationGain times the pair's shortfall
-// (1 - distance / target), growing smoothly from nothing at that edge to all of it from
-// (1 - kSeparationShort) of the target down, so that beta grows continuously as a drag brings the
-// pair closer. The rounds go on while they raise some beta at all (a round that raises by e moves a
-// sample by at most e of its way to its straight line, so where the rounds stop moves the paths
-// continuously), at most kSeparationRounds unless a pair is still closer than
-// (1 - kSeparationShort) of its target. Slacks of 0.02 and 0.05 raised beta on three times as many
-// samples of the drag families, and with them three families jumped on more than one of 19
-// half-unit drags; gains of 1 and 3, four and six.
-constexpr double kSeparationSlack = 0.06;
-constexpr double kSeparationShort = 0.09;
-constexpr double kSeparationGain = 0.5;
-// How far in the dance's time either side of the pair's closest approach beta is raised, falling off
-// smoothly: the blend's own speed is beta' |L - S|, which a short window makes a rush (at 0.25, the
-// drag families jumped more).
-constexpr double kSeparationWindow = 0.4;
-// After this many rounds a dancer still closer than (1 - kSeparationShort) of a target goes straight
-// for the whole dance; on its straight line it keeps every target with any dancer also on its own.
-constexpr int kSeparationRounds = 30;
 
 double smoothStep(double x) { return x <= 0 ? 0 : x >= 1 ? 1 : x * x * (3 - 2 * x); }
 

@@ -14,7 +14,7 @@
 // (S untouched wherever every pair keeps within a few percent of its target) and, in rounds, is raised
 // for both dancers of each pair that comes too close on a frame interval, in proportion to how much
 // too close, over a window of the dance's time about that moment, falling off smoothly (constants and
-// their measurements in separation.cpp). A dancer still too close after 30 rounds goes straight for
+// their measurements in tuning.h). A dancer still too close after 30 rounds goes straight for
 // the whole dance; on straight lines every pair keeps its target. Held samples are their own straight
 // lines (S = L there) and never move. The result keeps every pair at least 0.91 of its target.
 // Where every pair keeps at least 0.94 of its target, nothing moves.

@@ -7,6 +7,7 @@ import assert from 'node:assert/strict';
 import { after, before, test } from 'node:test';
 
 import { launch, mouseDrag, openAdvanced, openFile, runApp, settle, state, statusText } from './harness.mjs';
+import { PROGRESS_AFTER_MS } from '../../web/solving.js';
 
 let session;
 before(async () => {
@@ -96,7 +97,10 @@ test('a long computation shows its passes and error, and Cancel stops it and kee
     assert.ok(await drawnIsCurrent(page));
   }));
 
-test('a computation shorter than the progress delay shows no progress', () =>
+// Whether the progress shows depends on how long the computation ran, which the machine's load
+// decides: each drag whose steadied paths were drawn within the delay of the edit must have shown
+// none; a machine too busy for any of three drags to finish so soon cannot tell, and says so.
+test('a computation shorter than the progress delay shows no progress', (t) =>
   runApp(session, {}, async ({ page }) => {
     let shown = false;
     await page.exposeFunction('progressShown', () => (shown = true));
@@ -106,6 +110,15 @@ test('a computation shorter than the progress delay shows no progress', () =>
         if (!line.hidden) window.progressShown();
       }).observe(line, { attributes: true });
     });
-    await dragEnd(page, [20, 20]);
-    assert.equal(shown, false);
+    let quick = 0;
+    for (let drag = 0; drag < 3 && quick === 0; ++drag) {
+      shown = false;
+      await dragEnd(page, [20, 20]);
+      const drawnAfter = (await page.evaluate(() => window.sambaApp.stats().handledToFullDrawSamples)).at(-1);
+      if (drawnAfter < PROGRESS_AFTER_MS) {
+        assert.equal(shown, false, `paths drawn ${drawnAfter} ms after the edit, yet progress shown`);
+        ++quick;
+      }
+    }
+    if (quick === 0) t.skip(`the steadied paths took ${PROGRESS_AFTER_MS} ms or more on each of three drags on this machine`);
   }));

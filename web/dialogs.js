@@ -57,7 +57,7 @@ export function attachNewDialog(elements, editor, floor, reader, titleProblem, c
       : `On ${presetLabel(stage)}: neighbours ${Number((made.spacing / stage.scale).toPrecision(3))} ${stage.unit} apart.`;
     return made;
   }
-  title.maxLength = rules().limits.maxTitleCharacters;
+  // No maxLength: a title pasted too long stays whole in the field, refused with the core's words.
   for (const field of [title, count, start, end]) field.addEventListener('input', describeFit);
 
   open.addEventListener('click', () => {

@@ -97,6 +97,23 @@ test('Escape takes back what was typed; an input method\'s Enter is its own; a n
     assert.equal((await nameField(page, 1).inputValue()).length, 100);
   }));
 
+test('New with a title pasted too long says so and keeps it whole; shortened, it makes the piece', () =>
+  withApp({}, async ({ page }) => {
+    const old = await state(page);
+    await page.click('#new');
+    await page.locator('#new-title').focus();
+    await page.keyboard.insertText('A'.repeat(250));
+    assert.equal((await page.inputValue('#new-title')).length, 250);
+    assert.match(await page.textContent('#new-fit'), /^That title cannot be used: it .*200/);
+    await page.keyboard.press('Enter');
+    assert.equal(await page.locator('#new-dialog').isVisible(), true, 'the dialog stays open');
+    assert.deepEqual(await state(page), old);
+    await page.fill('#new-title', 'Spring show');
+    await page.keyboard.press('Enter');
+    await settle(page);
+    assert.equal(await page.inputValue('#title'), 'Spring show');
+  }));
+
 test('New makes a blank piece of the chosen size and arrangements; Undo brings the old piece back', () =>
   withApp({}, async ({ page }) => {
     const old = await state(page);

@@ -2,6 +2,7 @@
 #include "anchored.h"
 
 #include "banded.h"
+#include "kappa_search.h"
 #include "lisama.h"
 #include "neighbours.h"
 #include "parallel.h"
@@ -237,12 +238,9 @@ AnchoredSolve solveAnchored(Frames& frames, double radius, double tolerance, int
   std::vector<ReusedNeighbours> lists(last + 1);
   std::vector<double> frameErrors(last + 1, 0.0), largestOf(workers, 0.0);
   const double threshold = tolerance * size;
-  std::vector<double> corrections;  // the largest correction of each pass of this attempt
-  // The largest kappa whose attempt stalled (0: none yet), the least whose attempt converged (0:
-  // none yet) with its solution, and how many bisections between them have run.
-  double stalledAnchor = 0, keptAnchor = 0;
-  std::vector<Formation> kept;
-  int refinements = 0;
+  StallTest stall;
+  KappaSearch search;
+  std::vector<Formation> kept;  // the solution of search.keptAnchor
 
   while (true) {
     std::vector<Formation>& p = frames.positions;
@@ -275,9 +273,9 @@ AnchoredSolve solveAnchored(Frames& frames, double radius, double tolerance, int
     solve.history.push_back(last > 1 ? error / (static_cast<double>(last - 1) * n) : 0);
     if (onPass) onPass(solve.passes, solve.history.back());
     if (solve.passes >= maxPasses) {
-      if (keptAnchor > 0) {
+      if (search.keptAnchor > 0) {
         p = kept;
-        solve.anchor = keptAnchor;
+        solve.anchor = search.keptAnchor;
       }
       break;
     }
@@ -302,46 +300,23 @@ AnchoredSolve solveAnchored(Frames& frames, double radius, double tolerance, int
     const double largest = *std::max_element(largestOf.begin(), largestOf.end());
     ++solve.passes;
     const bool converged = largest <= threshold;
-    bool stalled = false;
-    if (converged) {
+    if (converged)
       for (int b = 1; b < last; ++b)
         for (int i = 0; i < n; ++i) {
           const size_t j = 2 * (static_cast<size_t>(b) * n + i);
           p[b][i] += Point(f[j], f[j + 1]);
         }
-      // The first kappa converges: the common case, with no attempt to compare.
-      if (stalledAnchor == 0) break;
-    } else {
-      corrections.push_back(largest);
-      const int attempt = static_cast<int>(corrections.size());
-      stalled = attempt >= kAttemptPasses;
-      if (attempt > kStallPasses) {
-        const auto lately = corrections.end() - kStallPasses;
-        stalled = stalled || *std::min_element(lately, corrections.end()) >
-                                 0.5 * *std::min_element(corrections.begin(), lately);
+    if (converged || stall.stalled(largest)) {
+      // The attempt has ended (kappa_search.h): try the next kappa from the first pass, or return
+      // the solution of the least kappa that converged.
+      const double nextAnchor = search.next(solve.anchor, converged);
+      if (nextAnchor == 0) {
+        if (!converged) p = kept;
+        solve.anchor = search.keptAnchor;
+        break;
       }
-    }
-    if (converged || stalled) {
-      // The attempt has ended: double kappa until one converges, then bisect (geometrically, by
-      // square roots, which round alike everywhere) between the last that stalled and the least that
-      // converged, kRefinements times, and return the least kappa's solution.
-      if (converged) {
-        kept = p;
-        keptAnchor = solve.anchor;
-      } else {
-        stalledAnchor = solve.anchor;
-      }
-      double nextAnchor = 2 * solve.anchor;
-      if (keptAnchor > 0) {
-        if (refinements == kRefinements) {
-          if (!converged) p = kept;
-          solve.anchor = keptAnchor;
-          break;
-        }
-        ++refinements;
-        nextAnchor = std::sqrt(stalledAnchor * keptAnchor);
-      }
-      corrections.clear();
+      if (converged) kept = p;
+      stall.clear();
       setAnchor(nextAnchor);
       p = first;
       mixing.clear();

@@ -25,8 +25,9 @@
 // passes in all (counting the first pass). Where the iteration does not settle (12 passes that do
 // not halve the largest correction, or 200 passes) it starts again from the first pass with kappa
 // doubled until an attempt converges, then bisects
-// kappa between the last that stalled and the least that converged, twice: the result is then the
-// solution with the weakest pull, to within 2^(1/4), that the passes reach from the first pass.
+// kappa between the last that stalled and the least that converged, twice (kappa_search.h): the
+// result is then the solution with the weakest pull, to within 2^(1/4), that the passes reach from
+// the first pass.
 // frames.positions holds the result; history[p] the paper's steadiness error (steadiness.h) after
 // pass p + 1 of all attempts, the first pass's first.
 #pragma once

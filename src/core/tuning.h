@@ -44,6 +44,7 @@ inline constexpr double kMixing = 0.5;
 // last attempts on to kAttemptPasses (crowd-random 2000: 413 passes against 237).
 inline constexpr int kStallPasses = 12;
 inline constexpr int kAttemptPasses = 200;  // a bound of last resort: no bench or test attempt reaches it
+inline constexpr double kStallShare = 0.5;  // "halved"
 // After a stall, the kappa returned is found to within 2^(1 / 2^kRefinements) by bisection. Over
 // 492 drag families at random sizes and offsets (`samba-choreo bench drags 12`), 5 jumped more than
 // once with no bisection, 2 with one, 1 with two, three or four; each costs an attempt more where

@@ -120,10 +120,10 @@ TEST_CASE("the proof's closest pair and the straight lines' match every pair's e
   std::vector<NamedChoreography> dances;
   for (std::uint64_t seed = 1; seed <= 12; ++seed) dances.push_back({"random " + std::to_string(seed), randomDance(seed)});
   for (const BenchCase& keyed : formationDances()) dances.push_back({keyed.name, keyed.choreography});
-  for (const auto& [name, dance] : dances) {
-    Choreography c = dance;
+  for (const NamedChoreography& dance : dances) {
+    Choreography c = dance.choreography;
     if (c.start.size() > 80) continue;
-    CAPTURE(name);
+    CAPTURE(dance.name);
     const Result result = steady(c);
     const double metres = metresPerFileUnit(c.stage);
     const ClosestPair oracle = everyPair(result.frames, result.times);

@@ -296,8 +296,8 @@ test('old links and files without formations (or pins) open unchanged', async ()
     settings: { motion: 'samba', frames: 30, radius: 150, spread: 8, schedule: 'halving', step: 0.5, maxPasses: 1000, tolerance: 1e-6 },
   };
   const minimal = { start: old.start, end: old.end };
-  // Fields the file format gained later (the solver, the title) take their defaults.
-  const opensAs = { ...old, title: '', settings: { ...old.settings, solver: 'steady' } };
+  // Fields the file format gained later (the solver, keeping apart, the title) take their defaults.
+  const opensAs = { ...old, title: '', settings: { ...old.settings, solver: 'steady', apart: false } };
   for (const text of [JSON.stringify(old), JSON.stringify(minimal)]) {
     await withApp({ fragment: fragmentOf(text) }, async ({ page }) => {
       const opened = await state(page);

@@ -5,6 +5,7 @@
 
 #include "core/samba.h"
 #include "core/stage.h"
+#include "run_size.h"
 #include "samples/samples.h"
 
 #include <doctest/doctest.h>
@@ -14,6 +15,7 @@
 #include <functional>
 
 using namespace samba;
+using samba::testing::runs;
 
 namespace {
 
@@ -112,7 +114,11 @@ TEST_CASE("a dancer off the stage: once, at its farthest, past the edge it cross
 }
 
 TEST_CASE("every pair under the limit is found, at its closest, as dense sampling finds it") {
-  for (std::uint64_t seed : {3u, 11u, 29u}) {
+  // Three crowds, the first alone in a reduced run (the oracle weighs every pair 65 times a step).
+  const std::uint64_t seeds[] = {3u, 11u, 29u};
+  for (size_t index = 0; index < 3; ++index) {
+    if (!runs(index, 3)) continue;
+    const std::uint64_t seed = seeds[index];
     Choreography c = crowd(150, seed % 2 == 1, seed);
     c.stage.scale = 40;  // about 1.5 m between neighbours
     c.limits.spacing = 1.5;

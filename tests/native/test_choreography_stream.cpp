@@ -7,6 +7,7 @@
 // message test of test_choreography_json.cpp asks both readers too.)
 #include "core/choreography_json.h"
 
+#include "run_size.h"
 #include "samples/samples.h"
 #include "same_choreography.h"
 
@@ -232,15 +233,16 @@ std::string readFile(const std::filesystem::path& path) {
 TEST_CASE("the streamed reader gives the tree reader's choreography or message on random files") {
   RandomFile random(20261224);
   int valid = 0, refused = 0;
-  for (int k = 0; k < 6000; ++k) {
+  const int files = sized(6000, 1200);
+  for (int k = 0; k < files; ++k) {
     const std::string text = random.file();
     (readBoth(text).empty() ? valid : refused) += 1;
     readBoth(random.damaged(text, 1));
     readBoth(random.damaged(text, 3));
   }
   // Both kinds are met often enough for the comparison to mean something.
-  CHECK(valid > 1500);
-  CHECK(refused > 2500);
+  CHECK(valid > files / 4);
+  CHECK(refused > files * 5 / 12);
 }
 
 TEST_CASE("the streamed reader gives the tree reader's choreography or message on the fuzz seeds") {

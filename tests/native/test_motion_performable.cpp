@@ -67,7 +67,7 @@ Invariance invariance(const Choreography& c, double angle, double scale, const P
   return result;
 }
 
-// The families of bench lines at their fixed sizes, and those of a few random seeds (every fourth in
+// The families of bench lines at their fixed sizes, and those of a few random seeds (every eighth in
 // a reduced run).
 std::vector<NamedChoreography> lines() {
   std::vector<NamedChoreography> all = lineFamilies();
@@ -75,7 +75,7 @@ std::vector<NamedChoreography> lines() {
     for (NamedChoreography& family : lineVariants(seed)) all.push_back(std::move(family));
   std::vector<NamedChoreography> kept;
   for (size_t index = 0; index < all.size(); ++index)
-    if (runs(index, 4)) kept.push_back(std::move(all[index]));
+    if (runs(index, 8)) kept.push_back(std::move(all[index]));
   return kept;
 }
 

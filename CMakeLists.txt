@@ -20,8 +20,9 @@ add_compile_options(-ffp-contract=off)
 # SAMBA_SANITIZE: everything built with AddressSanitizer and UndefinedBehaviorSanitizer, stopping at
 # the first report (build-scripts/test.sh builds it in build/asan). With clang the core is also
 # instrumented for libFuzzer and the fuzz targets of tests/fuzz are built.
-# The test programs' own code is built without optimisation there: it halves their build time, and
-# the work they test runs in the core, optimised.
+# The test programs' own code is built at -O1 there, as the core is: their oracles (dense sampling,
+# brute-force assignment, the tree reader's copies) ran 5 to 25 times slower at -O0, which cost
+# the sanitizer run far more than the build time -O0 saves.
 option(SAMBA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 set(SAMBA_FUZZ OFF)
 set(SAMBA_TEST_OPTIONS -Wall -Wextra)
@@ -29,7 +30,6 @@ if(SAMBA_SANITIZE)
   add_compile_options(-O1 -fno-omit-frame-pointer -fsanitize=address,undefined
                       -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
-  list(APPEND SAMBA_TEST_OPTIONS -O0)
   if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     set(SAMBA_FUZZ ON)
     # File and line in reports at a fraction of the build time of full debug information.
@@ -81,11 +81,26 @@ else()
   target_link_libraries(samba_tests PRIVATE samba_core samba_samples samba_doctest_main)
   target_compile_options(samba_tests PRIVATE ${SAMBA_TEST_OPTIONS})
   target_compile_definitions(samba_tests PRIVATE SAMBA_FUZZ_SEEDS="${CMAKE_CURRENT_SOURCE_DIR}/tests/fuzz/seeds")
-  # The solver's property tests (random dances by the hundred) as a test of their own, so that CTest
-  # runs them beside the rest, on the other core.
-  set(SAMBA_PROPERTY_TESTS "property*,converged: 400*")
-  add_test(NAME samba_tests COMMAND samba_tests "--test-case-exclude=${SAMBA_PROPERTY_TESTS}")
-  add_test(NAME samba_property_tests COMMAND samba_tests "--test-case=${SAMBA_PROPERTY_TESTS}")
+  # One CTest test per test file (doctest's --source-file filter), so that `ctest -j` spreads them
+  # over the cores. CTest starts them in the order added until it has timed them once: the slowest
+  # first (test_separation takes 36 s natively; under the sanitizers each of these takes 5 to 25 s),
+  # then the rest by name.
+  set(SAMBA_SLOW_TEST_FILES test_separation test_samba test_choreography_stream test_choreography_json
+                            test_motion_performable test_property test_assignment test_proof)
+  set(SAMBA_TEST_FILES ${SAMBA_SLOW_TEST_FILES})
+  foreach(name ${SAMBA_SLOW_TEST_FILES})
+    if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tests/native/${name}.cpp)
+      message(FATAL_ERROR "SAMBA_SLOW_TEST_FILES names ${name}, which tests/native does not have")
+    endif()
+  endforeach()
+  foreach(source ${SAMBA_TEST_SOURCES})
+    get_filename_component(name ${source} NAME_WE)
+    list(APPEND SAMBA_TEST_FILES ${name})
+  endforeach()
+  list(REMOVE_DUPLICATES SAMBA_TEST_FILES)
+  foreach(name ${SAMBA_TEST_FILES})
+    add_test(NAME ${name} COMMAND samba_tests "--source-file=*/${name}.cpp")
+  endforeach()
 
   # Counts every allocation of its own process (tests/memory), so it is a program of its own.
   add_executable(samba_memory_tests tests/memory/test_memory.cpp)

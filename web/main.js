@@ -21,6 +21,7 @@ import { installRules, nameProblem, titleProblem } from './rules.js';
 import { createSolver, toResultFormat } from './samba.js';
 import { attachSelectionPanel } from './selection-panel.js';
 import { Solving } from './solving.js';
+import { startSolverWorker } from './solver-client.js';
 import { Stage } from './stage.js';
 import { ValidatorClient } from './validator-client.js';
 import { attachStageInput } from './stage-input.js';
@@ -38,11 +39,13 @@ const elements = Object.fromEntries(
 );
 
 async function start() {
+  // Links and files are read away from the page's thread, and pieces solved there: the workers
+  // load their modules while the page loads its own, which gives the rules.
+  const reader = new ValidatorClient();
+  const solverWorkers = { first: startSolverWorker(false), full: startSolverWorker(true) };
   const core = await createSolver();
   installRules(core.rules);
   const confirmLarge = attachCostDialog(elements);
-  // Links and files are read away from the page's thread; the page's own module gives the rules.
-  const reader = new ValidatorClient();
   const library = new Library();
   const first = await firstPiece(reader, confirmLarge, library);
   const editor = new Editor(first.choreography);
@@ -66,7 +69,7 @@ async function start() {
       elements.progress.hidden = true;
     },
   };
-  const solving = new Solving(editor, stage, timings, (answer) => advanced.showResult(answer), progressView);
+  const solving = new Solving(editor, stage, timings, (answer) => advanced.showResult(answer), progressView, solverWorkers);
   elements.cancelSolve.addEventListener('click', () => {
     solving.cancel();
     elements.stage.focus();

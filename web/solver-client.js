@@ -14,7 +14,7 @@
 import { THREADED_WORKER_NAME } from './samba.js';
 
 // threads: the worker that shares a large computation's passes among the cores (samba.js).
-const startWorker = (threads) =>
+export const startSolverWorker = (threads) =>
   new Worker(new URL('./worker.js', import.meta.url), { type: 'module', ...(threads ? { name: THREADED_WORKER_NAME } : {}) });
 
 // How long a computation may go without reporting a pass before it is taken to hang.
@@ -24,8 +24,13 @@ export class SolverClient {
   // onAnswer(answer): an answer (see worker.js) with {current, context}. Options: onProgress({id,
   // pass, error, current, context}) while a SAMBA computation runs; createWorker makes the worker
   // (something with postMessage, terminate, onmessage and onerror), the solver's worker.js unless
-  // another is given, with threads (see startWorker) when `threads`; budgetMs as above.
-  constructor(onAnswer, { onProgress = () => {}, threads = false, createWorker = () => startWorker(threads), budgetMs = SILENCE_BUDGET_MS } = {}) {
+  // another is given, with threads (see startSolverWorker) when `threads`; worker: one already
+  // started to use first (its module loads while the page starts), a new one on each restart;
+  // budgetMs as above.
+  constructor(
+    onAnswer,
+    { onProgress = () => {}, threads = false, createWorker = () => startSolverWorker(threads), worker = createWorker(), budgetMs = SILENCE_BUDGET_MS } = {},
+  ) {
     this.onAnswer = onAnswer;
     this.onProgress = onProgress;
     this.createWorker = createWorker;
@@ -37,11 +42,10 @@ export class SolverClient {
     this.watchdog = null;
     this.fault = null; // a fault (worker.js) for every request to carry while set: the tests' hook
     this.restarts = 0;
-    this.start();
+    this.start(worker);
   }
 
-  start() {
-    const worker = this.createWorker();
+  start(worker = this.createWorker()) {
     // A terminated worker's last messages may still be queued: only the current worker is heard.
     worker.onmessage = ({ data }) => {
       if (worker === this.worker) this.heard(data);

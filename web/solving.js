@@ -31,7 +31,8 @@ const NO_PROGRESS_VIEW = { show() {}, hide() {} };
 export class Solving {
   // onResult(answer): a full answer was drawn (for the convergence plot and the figures).
   // progressView: {show(text), hide()}: the progress line and its Cancel button (main.js).
-  constructor(editor, stage, timings, onResult, progressView = NO_PROGRESS_VIEW) {
+  // workers: {first, full}, solver workers already started (startSolverWorker), or new ones.
+  constructor(editor, stage, timings, onResult, progressView = NO_PROGRESS_VIEW, workers = {}) {
     this.editor = editor;
     this.stage = stage;
     this.timings = timings;
@@ -50,8 +51,8 @@ export class Solving {
     this.progressShown = false;
     this.lastPass = null; // {pass, error} of the newest progress heard
     const onProgress = (progress) => this.progressed(progress);
-    this.first = new SolverClient((answer) => this.answered(answer, false), { onProgress });
-    this.full = new SolverClient((answer) => this.answered(answer, true), { onProgress, threads: true });
+    this.first = new SolverClient((answer) => this.answered(answer, false), { onProgress, worker: workers.first });
+    this.full = new SolverClient((answer) => this.answered(answer, true), { onProgress, threads: true, worker: workers.full });
     editor.listen(({ choreography, gesture, committed, opened }) => {
       if (choreography && editor.choreography !== this.requested) this.request({ gesture, opened });
       // A gesture's end commits the piece it last showed: compute it to the end now.

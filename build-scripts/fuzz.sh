@@ -1,16 +1,16 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: MIT
 # Builds the libFuzzer targets of tests/fuzz in the sanitizer build (build/asan: clang,
-# AddressSanitizer, UndefinedBehaviorSanitizer) and runs each for SECONDS seconds (default 60), one
-# after the other:
+# AddressSanitizer, UndefinedBehaviorSanitizer) and runs each for SECONDS seconds (default 60), side
+# by side:
 #   fuzz_choreography  the choreography reader and validation (samba-choreo steady's input)
 #   fuzz_frames        the result reader (samba-choreo steadiness's input) and the steadiness error
 #   fuzz_link          the WebAssembly module's reader of a file or link's text (readChoreographyText)
 # Seeds: the web examples and their results (build-scripts/fuzz-seeds.mjs) and the tests' bad inputs
 # (tests/fuzz/seeds/bad). Inputs found to reach new code are kept in build/fuzz/corpus/TARGET, so a
-# later run goes on from there; a crash, a sanitizer report or a failed check stops the run with the
-# input saved as build/fuzz/artifacts/TARGET-crash-*, and the script fails. Each run's figures
-# (executions, coverage) are in build/fuzz/TARGET.log and summed up on standard output.
+# later run goes on from there; a crash, a sanitizer report or a failed check stops that target's run
+# with the input saved as build/fuzz/artifacts/TARGET-crash-*, and the script fails. Each run's
+# figures (executions, coverage) are in build/fuzz/TARGET.log and summed up on standard output.
 #
 #   build-scripts/fuzz.sh [SECONDS [TARGET...]]      (every target when none is named)
 set -euo pipefail
@@ -35,15 +35,17 @@ seeds=build/fuzz/seeds
 node build-scripts/fuzz-seeds.mjs build/asan/samba-choreo "$seeds"
 mkdir -p build/fuzz/artifacts
 
-for target in "${targets[@]}"; do
+# Runs one target; its figures, or the end of its log, on standard output or error.
+fuzz() {
+  local target=$1 inputs
   case $target in
     fuzz_choreography) inputs=("$seeds/examples" "$seeds/results" tests/fuzz/seeds/bad) ;;
     fuzz_frames) inputs=("$seeds/results" tests/fuzz/seeds/bad) ;;
     fuzz_link) inputs=("$seeds/examples" tests/fuzz/seeds/bad) ;;
   esac
-  corpus=build/fuzz/corpus/$target
+  local corpus=build/fuzz/corpus/$target
   mkdir -p "$corpus"
-  log=build/fuzz/$target.log
+  local log=build/fuzz/$target.log
   # -max_len 16384: room for every seed and for a few hundred dancers; -timeout: an input that takes
   # longer than 10 s counts as a hang.
   if ! "build/asan/tests/fuzz/$target" -max_total_time="$seconds" -max_len=16384 -timeout=10 -rss_limit_mb=2048 \
@@ -51,9 +53,20 @@ for target in "${targets[@]}"; do
       "$corpus" "${inputs[@]}" >"$log" 2>&1; then
     tail -n 40 "$log" >&2
     echo "fuzz.sh: $target failed; the input is in build/fuzz/artifacts/ (log: $log)" >&2
-    exit 1
+    return 1
   fi
+  local executions coverage
   executions=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log")
   coverage=$(grep -o 'cov: [0-9]* ft: [0-9]*' "$log" | tail -n 1)
   echo "fuzz.sh: $target: $executions executions in ${seconds} s, $coverage, corpus $(ls "$corpus" | wc -l) inputs, no crash"
+}
+
+# The targets side by side (each is one process on one core); any failing fails the script.
+pids=()
+for target in "${targets[@]}"; do
+  fuzz "$target" &
+  pids+=($!)
 done
+failed=0
+for pid in "${pids[@]}"; do wait "$pid" || failed=1; done
+exit "$failed"

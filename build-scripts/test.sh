@@ -53,5 +53,6 @@ bash build-scripts/build-wasm.sh
 # dist/, the page packaged as static files, which tests/web/offline.test.mjs serves.
 bash build-scripts/package.sh
 # The wasm tests compare against build/native/samba-choreo, built above; the unit tests of the
-# page's pure modules (tests/unit) run under Node with the WebAssembly core as their oracle.
-node --test --test-concurrency=2 tests/wasm/ tests/unit/ tests/web/
+# page's pure modules (tests/unit) run under Node with the WebAssembly core as their oracle. The
+# leak test makes 3,000 edits, or 10,000 with --full (tests/web/leaks.test.mjs).
+SAMBA_TEST_SIZE=$size node --test --test-concurrency=2 tests/wasm/ tests/unit/ tests/web/

@@ -2,6 +2,9 @@
 // No leaks: 10,000 edits (arrow keys held on a selected dancer, each press a new piece computed)
 // leave the solver module's WebAssembly memory and the JS values it holds as they were after a
 // thousand, and the page's JS heap (after a garbage collection) grown by less than HEAP_BOUND_BYTES.
+// With SAMBA_TEST_SIZE=reduced (build-scripts/test.sh without --full) 3,000 edits: any growth of the
+// module's memory or handles still fails, and the heap's bound lets through a leak of up to 520
+// bytes an edit (116 at full size).
 // The bindings hand out no Embind class instance, only plain JS values, so nothing is left to delete;
 // the handles they hold while a call runs are counted after each solve.
 import assert from 'node:assert/strict';
@@ -15,7 +18,7 @@ before(async () => {
 });
 after(() => session.close());
 
-const EDITS = 10000;
+const EDITS = process.env.SAMBA_TEST_SIZE === 'reduced' ? 3000 : 10000;
 const WARM_UP = 1000;
 // The undo history gains one entry per held key (200 here), a few hundred bytes each.
 const HEAP_BOUND_BYTES = 1024 * 1024;

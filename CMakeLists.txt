@@ -43,12 +43,16 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)
 
 file(GLOB SAMBA_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/core/*.cpp)
+# The library headers nearly every file includes, precompiled once per target: parsing them took
+# about a second of each file's compiling.
+set(SAMBA_PRECOMPILED_HEADERS <Eigen/Core> <algorithm> <array> <cmath> <functional> <string> <vector>)
 # The core as a static library (the WebAssembly build makes a second one, with threads).
 function(add_samba_core name)
   add_library(${name} STATIC ${SAMBA_CORE_SOURCES})
   target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/src/core)
   target_link_libraries(${name} PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
   target_compile_options(${name} PRIVATE -Wall -Wextra)
+  target_precompile_headers(${name} PRIVATE ${SAMBA_PRECOMPILED_HEADERS})
 endfunction()
 add_samba_core(samba_core)
 if(NOT EMSCRIPTEN)
@@ -78,9 +82,15 @@ else()
   file(GLOB SAMBA_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/native/test_*.cpp)
   # The oracle of steady powers (Eigen's unsupported MatrixFunctions), compiled once for the suites.
   add_executable(samba_tests ${SAMBA_TEST_SOURCES} tests/native/matrix_oracle.cpp)
+  if(SAMBA_SANITIZE)
+    # Unoptimised there: clang took 52 s to optimise its templates (26 s at -O0; GCC takes as long
+    # either way natively), and the tests call it a few thousand times.
+    set_source_files_properties(tests/native/matrix_oracle.cpp PROPERTIES COMPILE_OPTIONS -O0 SKIP_PRECOMPILE_HEADERS ON)
+  endif()
   target_link_libraries(samba_tests PRIVATE samba_core samba_samples samba_doctest_main)
   target_compile_options(samba_tests PRIVATE ${SAMBA_TEST_OPTIONS})
   target_compile_definitions(samba_tests PRIVATE SAMBA_FUZZ_SEEDS="${CMAKE_CURRENT_SOURCE_DIR}/tests/fuzz/seeds")
+  target_precompile_headers(samba_tests PRIVATE ${SAMBA_PRECOMPILED_HEADERS} <doctest/doctest.h> <random>)
   # One CTest test per test file (doctest's --source-file filter), so that `ctest -j` spreads them
   # over the cores. CTest starts them in the order added until it has timed them once: the slowest
   # first (test_separation takes 36 s natively; under the sanitizers each of these takes 5 to 25 s),

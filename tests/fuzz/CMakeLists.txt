@@ -6,6 +6,7 @@ add_library(samba_core_fuzz STATIC ${SAMBA_CORE_SOURCES})
 target_include_directories(samba_core_fuzz PUBLIC ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/src/core)
 target_link_libraries(samba_core_fuzz PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_options(samba_core_fuzz PRIVATE -fsanitize=fuzzer-no-link)
+target_precompile_headers(samba_core_fuzz PRIVATE ${SAMBA_PRECOMPILED_HEADERS})
 
 foreach(target fuzz_choreography fuzz_frames fuzz_link)
   add_executable(${target} ${target}.cpp)

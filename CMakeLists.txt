@@ -92,23 +92,9 @@ else()
   target_compile_definitions(samba_tests PRIVATE SAMBA_FUZZ_SEEDS="${CMAKE_CURRENT_SOURCE_DIR}/tests/fuzz/seeds")
   target_precompile_headers(samba_tests PRIVATE ${SAMBA_PRECOMPILED_HEADERS} <doctest/doctest.h> <random>)
   # One CTest test per test file (doctest's --source-file filter), so that `ctest -j` spreads them
-  # over the cores. CTest starts them in the order added until it has timed them once: the slowest
-  # first (test_separation takes 36 s natively; under the sanitizers each of these takes 5 to 25 s),
-  # then the rest by name.
-  set(SAMBA_SLOW_TEST_FILES test_separation test_samba test_choreography_stream test_choreography_json
-                            test_motion_performable test_property test_assignment test_proof)
-  set(SAMBA_TEST_FILES ${SAMBA_SLOW_TEST_FILES})
-  foreach(name ${SAMBA_SLOW_TEST_FILES})
-    if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tests/native/${name}.cpp)
-      message(FATAL_ERROR "SAMBA_SLOW_TEST_FILES names ${name}, which tests/native does not have")
-    endif()
-  endforeach()
+  # over the cores.
   foreach(source ${SAMBA_TEST_SOURCES})
     get_filename_component(name ${source} NAME_WE)
-    list(APPEND SAMBA_TEST_FILES ${name})
-  endforeach()
-  list(REMOVE_DUPLICATES SAMBA_TEST_FILES)
-  foreach(name ${SAMBA_TEST_FILES})
     add_test(NAME ${name} COMMAND samba_tests "--source-file=*/${name}.cpp")
   endforeach()
 
@@ -127,6 +113,17 @@ else()
                              SAMBA_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/tests/data")
   add_dependencies(samba_cli_tests samba-choreo)
   add_test(NAME samba_cli_tests COMMAND samba_cli_tests)
+
+  # CTest starts the tests in descending order of COST until it has timed them once: here the seconds
+  # the slow ones take under the sanitizers (test_separation takes 42 s natively), so that the longest
+  # start first and both cores stay busy to the end.
+  set(SAMBA_TEST_COSTS test_samba 38 test_separation 24 test_choreography_stream 21 samba_cli_tests 20
+                       test_motion_performable 12 test_choreography_json 11 test_property 10
+                       samba_memory_tests 10 test_assignment 6 test_proof 5)
+  while(SAMBA_TEST_COSTS)
+    list(POP_FRONT SAMBA_TEST_COSTS name cost)
+    set_tests_properties(${name} PROPERTIES COST ${cost})
+  endwhile()
 
   if(SAMBA_FUZZ)
     add_subdirectory(tests/fuzz)

@@ -22,11 +22,48 @@ export async function launch({ isolated = true, args = [] } = {}) {
   return {
     url,
     browser,
+    // The browser context that openApp lends to one app at a time (appContext).
+    shared: null,
+    sharedLent: false,
     close: async () => {
       await browser.close();
       await new Promise((resolve) => server.close(resolve));
     },
   };
+}
+
+// The context options of every app opened here. The service worker is kept out: it would take over
+// every later page of a context and store each response again, and tests/web/offline.test.mjs, which
+// tests it, opens its contexts itself.
+const APP_CONTEXT = { viewport: { width: 1200, height: 800 }, serviceWorkers: 'block' };
+
+// A browser context for one app, as {context, handle}: handle.close() ends the app's use of it and
+// handle.newPage() opens another page there. An app opened with the default options borrows the
+// session's one context while no other app has it, its storage for the page's origin cleared first
+// (local storage, the pieces kept in the browser, caches): a new context costs about a third of an
+// app's opening in CPU time, and the tests open a few hundred. Other apps get a context of their
+// own.
+async function appContext(session, contextOptions) {
+  if (Object.keys(contextOptions).length > 0 || session.sharedLent) {
+    const context = await session.browser.newContext({ ...APP_CONTEXT, ...contextOptions });
+    return { context, handle: context };
+  }
+  session.sharedLent = true;
+  session.shared ??= await session.browser.newContext(APP_CONTEXT);
+  const context = session.shared;
+  const page = await context.newPage();
+  const cdp = await context.newCDPSession(page);
+  await cdp.send('Storage.clearDataForOrigin', { origin: new URL(session.url).origin, storageTypes: 'all' });
+  await cdp.detach();
+  const handle = {
+    newPage: () => context.newPage(),
+    // Closes every page of the context (the app's and any it opened) and gives the context back.
+    close: async () => {
+      await Promise.all(context.pages().map((open) => open.close()));
+      session.sharedLent = false;
+    },
+  };
+  return { context, handle, page };
 }
 
 // Reports (as a console error) any drawing call given a non-finite number: no NaN may reach a drawing.
@@ -41,12 +78,15 @@ function guardCanvas() {
   }
 }
 
-// Opens the app (optionally with a fragment) in a fresh browser context and waits until its first
-// choreography is computed and drawn. Returns {page, context, problems}: problems lists page errors
-// and console errors. initScript: a function run in the page before its own scripts.
+// Opens the app (optionally with a fragment) on a fresh page, with fresh storage (appContext), and
+// waits until its first choreography is computed and drawn. Returns {page, context, problems}:
+// context.close() closes the app (and the pages it opened), context.newPage() opens another page
+// beside it; problems lists page errors and console errors. initScript: a function run in the page
+// before its own scripts.
 export async function openApp(session, { fragment = '', contextOptions = {}, waitReady = true, initScript } = {}) {
-  const context = await session.browser.newContext({ viewport: { width: 1200, height: 800 }, ...contextOptions });
-  const page = await context.newPage();
+  const lent = await appContext(session, contextOptions);
+  const context = lent.handle;
+  const page = lent.page ?? (await lent.context.newPage());
   const problems = [];
   page.on('pageerror', (error) => problems.push(`page error: ${error.message}`));
   page.on('console', (message) => {

@@ -28,6 +28,9 @@ set(PACKAGE_VERSION 3.11.2)
 set(PACKAGE_VERSION_COMPATIBLE TRUE)
 CONFIG
 
+# Ninja for a new build tree: it links the three modules side by side, where make links one after
+# another.
+export CMAKE_GENERATOR=${CMAKE_GENERATOR:-Ninja}
 emcmake cmake -S . -B build/wasm -DCMAKE_BUILD_TYPE=Release \
   -DEigen3_DIR=/usr/share/eigen3/cmake \
   -Dnlohmann_json_DIR="$PWD/$deps/nlohmann_json" \

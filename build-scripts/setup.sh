@@ -8,7 +8,7 @@ cd "$(dirname "$0")/.."
 # Each entry: a Debian package, and optionally after ":" a command that stands for it when the same
 # tool came from elsewhere (for example Node.js and npm from NodeSource instead of Debian).
 required=(
-  cmake:cmake g++:g++ make:make git:git
+  cmake:cmake ninja-build:ninja g++:g++ make:make git:git
   clang:clang++ libclang-rt-14-dev
   libeigen3-dev doctest-dev nlohmann-json3-dev
   emscripten:emcc nodejs:node npm:npm chromium:chromium firefox-esr:firefox-esr

@@ -1,14 +1,16 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: MIT
 # Runs every test of SAMBA Studio on a fresh Debian 12 machine (as root): installs what is missing,
+# then, side by side (the builds and suites fill the cores that the others leave idle),
+#   1. builds the native core, tool and test suites in build/native and runs them with CTest;
+#   2. builds them again with AddressSanitizer and UndefinedBehaviorSanitizer (clang, build/asan),
+#      with the fuzz targets, and runs the suites, the slow test cases on about a fifth of their
+#      cases (tests/native/run_size.h), each with every assertion (any report stops its program and
+#      fails the run, leaks included);
+#   3. builds the WebAssembly modules;
 # then
-#   1. builds the native core, tool and test suites in build/native and runs them with CTest, while
-#   2. it builds them again with AddressSanitizer and UndefinedBehaviorSanitizer (clang, build/asan);
-#      then runs those, the slow test cases on about a fifth of their cases (tests/native/run_size.h),
-#      each with every assertion (any report stops its program and fails the run, leaks included),
-#      while it builds the WebAssembly modules and the fuzz targets;
-#   3. runs each fuzz target briefly (build-scripts/fuzz.sh);
-#   4. packages the page, then runs the WebAssembly tests, the unit tests of the page's modules and
+#   4. runs each fuzz target briefly (build-scripts/fuzz.sh);
+#   5. packages the page, then runs the WebAssembly tests, the unit tests of the page's modules and
 #      the browser tests, two test files at a time.
 #
 #   build-scripts/test.sh          all of it (README.md, "Running the tests", gives its time)
@@ -27,50 +29,69 @@ esac
 
 bash build-scripts/setup.sh
 
-# A step started in the background ends here: its output is shown, and the run stops if it failed
-# (arguments: its pid, its log, what it is). Steps still running when the run stops are stopped.
-trap 'kill $(jobs -p) 2>/dev/null || true' EXIT
-finish() {
-  local status=0
-  wait "$1" || status=$?
-  cat "$2"
-  if [ "$status" != 0 ]; then
-    echo "test.sh: $3 failed" >&2
-    exit "$status"
-  fi
-}
-
-cmake -S . -B build/native -DCMAKE_BUILD_TYPE=Release
-cmake --build build/native -j2
-# The native suites run while the sanitizer build compiles: each fills the core the other leaves idle.
-ctest --test-dir build/native --output-on-failure -j2 >build/native-tests.log 2>&1 &
-native_tests=$!
-
-cmake -S . -B build/asan -DCMAKE_BUILD_TYPE=Sanitize -DCMAKE_CXX_COMPILER=clang++ -DSAMBA_SANITIZE=ON
-cmake --build build/asan -j2 --target samba_tests samba_memory_tests samba_cli_tests samba-choreo
-finish "$native_tests" build/native-tests.log "the native suites"
-if [ "$full" = 1 ]; then
-  # Two halves side by side, one a core; either failing fails the run.
-  SAMBA_PROPERTY_FIRST=1 SAMBA_PROPERTY_DANCES=50000 build/native/samba_tests --test-case='property*' &
-  first=$!
-  SAMBA_PROPERTY_FIRST=50001 SAMBA_PROPERTY_DANCES=50000 build/native/samba_tests --test-case='property*' &
-  second=$!
-  wait "$first"
-  wait "$second"
-fi
-
 size=reduced
 [ "$full" = 1 ] && size=full
-# The sanitizer suites run while the WebAssembly modules and the fuzz targets compile.
-SAMBA_TEST_SIZE=$size ASAN_OPTIONS=detect_leaks=1:check_initialization_order=1 UBSAN_OPTIONS=print_stacktrace=1 \
-  ctest --test-dir build/asan --output-on-failure -j2 >build/asan-tests.log 2>&1 &
-asan_tests=$!
-bash build-scripts/build-wasm.sh
-cmake --build build/asan -j2 --target fuzz_choreography fuzz_frames fuzz_link
-finish "$asan_tests" build/asan-tests.log "the sanitizer suites"
+# Ninja for the build trees made here: it builds every target asked for in one graph, where make
+# builds one target after another. A tree made before with another generator keeps it.
+export CMAKE_GENERATOR=Ninja
+mkdir -p build
 
-# Each fuzz target for 10 seconds (60 with --full; the long run is in docs/reliability.md), its
-# builds done above.
+native_suites() {
+  cmake -S . -B build/native -DCMAKE_BUILD_TYPE=Release
+  cmake --build build/native -j2
+  ctest --test-dir build/native --output-on-failure -j2
+}
+sanitizer_suites() {
+  cmake -S . -B build/asan -DCMAKE_BUILD_TYPE=Sanitize -DCMAKE_CXX_COMPILER=clang++ -DSAMBA_SANITIZE=ON
+  cmake --build build/asan -j2 --target samba_tests samba_memory_tests samba_cli_tests samba-choreo \
+    fuzz_choreography fuzz_frames fuzz_link
+  SAMBA_TEST_SIZE=$size ASAN_OPTIONS=detect_leaks=1:check_initialization_order=1 UBSAN_OPTIONS=print_stacktrace=1 \
+    ctest --test-dir build/asan --output-on-failure -j2
+}
+# The property test's 100,000 dances (--full) in two halves.
+property_half() {
+  SAMBA_PROPERTY_FIRST=$1 SAMBA_PROPERTY_DANCES=50000 build/native/samba_tests --test-case='property*'
+}
+
+# The steps below run side by side: each one's output goes to its log and is shown when it ends;
+# when one fails the run stops, and so do the steps still running (each has a process group of its
+# own, so that all its processes stop).
+set -m
+declare -A logs names
+trap 'for pid in "${!logs[@]}"; do kill -- "-$pid" 2>/dev/null || true; done' EXIT
+begin() { # NAME LOG COMMAND...
+  local name=$1 log=$2
+  shift 2
+  "$@" >"$log" 2>&1 &
+  logs[$!]=$log
+  names[$!]=$name
+}
+# Waits for the next step to end; sets ended to its name.
+next() {
+  local pid status=0
+  wait -n -p pid "${!logs[@]}" || status=$?
+  cat "${logs[$pid]}"
+  if [ "$status" != 0 ]; then
+    echo "test.sh: ${names[$pid]} failed" >&2
+    exit "$status"
+  fi
+  ended=${names[$pid]}
+  unset "logs[$pid]" "names[$pid]"
+}
+
+begin "the native build and suites" build/native.log native_suites
+begin "the sanitizer build and suites" build/asan.log sanitizer_suites
+begin "the WebAssembly build" build/wasm.log bash build-scripts/build-wasm.sh
+while [ ${#logs[@]} -gt 0 ]; do
+  next
+  if [ "$full" = 1 ] && [ "$ended" = "the native build and suites" ]; then
+    begin "the property test's first half" build/property-1.log property_half 1
+    begin "the property test's second half" build/property-2.log property_half 50001
+  fi
+done
+
+# Each fuzz target for 10 seconds (60 with --full; the long run is in docs/reliability.md), built
+# above.
 if [ "$full" = 1 ]; then bash build-scripts/fuzz.sh 60; else bash build-scripts/fuzz.sh 10; fi
 
 # dist/, the page packaged as static files, which tests/web/offline.test.mjs serves.

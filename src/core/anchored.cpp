@@ -4,7 +4,7 @@
 #include "banded.h"
 #include "kappa_search.h"
 #include "lisama.h"
-#include "neighbours.h"
+#include "reused_neighbours.h"
 #include "parallel.h"
 #include "timeline.h"
 #include "tuning.h"

@@ -2,7 +2,7 @@
 // approaches.cpp: see approaches.h.
 #include "approaches.h"
 
-#include "neighbours.h"
+#include "neighbour_grid.h"
 
 #include <algorithm>
 #include <cmath>

@@ -8,11 +8,11 @@
 // the interval. The closest approach is exact for straight-line motion: the pair's relative
 // position r + s (r' - r) is nearest the origin at s = -r.(r' - r) / |r' - r|^2, clamped. A step
 // longer than the limit is cut into equal parts no longer than it (at most 1000), and pairs are
-// found with a uniform grid (neighbours.h) of each part's midpoints with cells of the limit plus the
-// part's longest step, so the cost grows with the dancers times their paths' length over the limit,
-// not with the pairs; a pair whose closest approach falls in two parts is visited for the nearer.
-// The visits come in an order that depends on the frames alone: the same on every platform.
-// frames: m >= 2 formations of n finite points.
+// found with a uniform grid (neighbour_grid.h) of each part's midpoints with cells of the limit
+// plus the part's longest step, so the cost grows with the dancers times their paths' length over
+// the limit, not with the pairs; a pair whose closest approach falls in two parts is visited for
+// the nearer. The visits come in an order that depends on the frames alone: the same on every
+// platform. frames: m >= 2 formations of n finite points.
 #pragma once
 
 #include "choreography.h"

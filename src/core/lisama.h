@@ -43,7 +43,7 @@
 #pragma once
 
 #include "choreography.h"
-#include "neighbours.h"
+#include "formation_neighbours.h"
 #include "tuning.h"
 
 #include <Eigen/Core>

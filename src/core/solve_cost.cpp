@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "solve_cost.h"
 
-#include "neighbours.h"
+#include "reused_neighbours.h"
 #include "timeline.h"
 
 #include <algorithm>
@@ -25,7 +25,7 @@ constexpr double kFixed = 4096;
 constexpr double kSteadyCopies = 20;
 constexpr double kSteadyWorkerPerFrame = 64;
 constexpr double kSteadyWorkerPerDancer = 80;
-// A neighbour listed by FormationNeighbours while it lists them (neighbours.h).
+// A neighbour listed by FormationNeighbours while it lists them (formation_neighbours.h).
 constexpr double kListedBytes = 24;
 
 // Ordered pairs (i, j), i itself included, within r of each other in a formation: the kernel's work
@@ -67,7 +67,7 @@ SolveCost estimateSolveCost(const Choreography& c) {
                  n * kSteadyWorkerPerDancer + kFixed;
   }
   // Every motion's fits (its steadiness error at least) may keep a small formation's lists of every
-  // dancer (neighbours.h).
+  // dancer (formation_neighbours.h).
   if (n <= kPairTableDancers) cost.bytes += n * n * (sizeof(int) + sizeof(double)) + n * sizeof(int);
   // The kernel weighs only dancers within r (neighbours.h): the pairs of a frame are taken as the
   // most of the held formations' and of the halfway formation's, where a crowd that shrinks is

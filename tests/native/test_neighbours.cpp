@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // The grid's neighbours, plain and averaged over two formations (SAMBA's first pass), against the
 // brute-force search: the same dancers, weights and order.
-#include "neighbours.h"
+#include "reused_neighbours.h"
 
 #include <doctest/doctest.h>
 

@@ -10,6 +10,7 @@
 
 #include "core/assignment.h"
 #include "core/checks.h"
+#include "core/checks_json.h"
 #include "core/proof.h"
 #include "core/choreography_json.h"
 #include "core/samba.h"

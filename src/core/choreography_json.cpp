@@ -2,6 +2,7 @@
 #include "choreography_json.h"
 
 #include "json_reading.h"
+#include "json_writing.h"
 #include "motions.h"
 #include "printable.h"
 #include "stage.h"
@@ -22,6 +23,7 @@ using nlohmann::json;
 using nlohmann::ordered_json;
 
 using namespace json_reading;
+using namespace json_writing;
 
 json parseText(const std::string& text, const InputShape& shape) {
   PathTracker tracker(shape);
@@ -129,17 +131,6 @@ const char* audienceName(Audience audience) {
   return "bottom";
 }
 
-ordered_json pointJson(const Point& p) { return ordered_json::array({p.x(), p.y()}); }
-
-ordered_json limitsJson(const Limits& limits) {
-  return {{"spacing", limits.spacing}, {"speed", limits.speed}, {"acceleration", limits.acceleration}};
-}
-
-// Compact text; invalid UTF-8 would be replaced rather than thrown on.
-std::string dump(const ordered_json& j) {
-  return j.dump(-1, ' ', false, ordered_json::error_handler_t::replace);
-}
-
 // JSON text written straight into a string, as dump writes it (compact, invalid UTF-8 in names
 // replaced), with one serializer for the whole text: building a JSON value of every point and
 // dumping it took most of writing 10,000 dancers (nlohmann's serializer, its own class, is what
@@ -245,56 +236,6 @@ void writeFields(JsonText& out, const Choreography& c) {
   out.value(limitsJson(c.limits));
 }
 
-ordered_json speedJson(const Timing& timing, const SpeedWarning& w) {
-  const double seconds = secondsPerTime(timing);
-  return {{"dancer", w.dancer},
-          {"speed", w.speed},
-          {"perCount", w.metresPerCount},
-          {"t", {w.t0, w.t1}},
-          {"seconds", {w.t0 * seconds, w.t1 * seconds}},
-          {"count", {1 + w.t0 * timing.counts, 1 + w.t1 * timing.counts}}};
-}
-
-ordered_json accelerationJson(const Timing& timing, const AccelerationWarning& w) {
-  const double seconds = secondsPerTime(timing);
-  return {{"dancer", w.dancer},
-          {"acceleration", w.acceleration},
-          {"t", {w.t0, w.t, w.t1}},
-          {"seconds", {w.t0 * seconds, w.t * seconds, w.t1 * seconds}},
-          {"count", {1 + w.t0 * timing.counts, 1 + w.t * timing.counts, 1 + w.t1 * timing.counts}}};
-}
-
-// A closest pair with its time in seconds and counts, or null where there is no pair.
-ordered_json pairJson(const Timing& timing, const ClosestPair& pair) {
-  if (!pair.found) return nullptr;
-  return {{"dancers", {pair.a, pair.b}},
-          {"distance", pair.distance},
-          {"t", pair.t},
-          {"seconds", pair.t * secondsPerTime(timing)},
-          {"count", 1 + pair.t * timing.counts}};
-}
-
-ordered_json proofJson(const Choreography& c, const SeparationProof& proof) {
-  static const char* const kHeld[] = {"start", "formation", "pins", "end"};
-  ordered_json forbidding = ordered_json::array();
-  for (const HeldTooClose& pair : proof.forbidding) {
-    ordered_json entry = {{"dancers", {pair.a, pair.b}},
-                          {"distance", pair.distance},
-                          {"t", pair.t},
-                          {"seconds", pair.t * secondsPerTime(c.timing)},
-                          {"count", 1 + pair.t * c.timing.counts},
-                          {"held", kHeld[static_cast<int>(pair.held)]}};
-    if (pair.held == Held::Formation) entry["formation"] = pair.formation;
-    forbidding.push_back(entry);
-  }
-  return {{"limit", c.limits.spacing},
-          {"kept", proof.kept},
-          {"margin", proof.closest.found ? ordered_json(proof.margin) : ordered_json(nullptr)},
-          {"closest", pairJson(c.timing, proof.closest)},
-          {"straight", pairJson(c.timing, proof.straight)},
-          {"forbidding", forbidding}};
-}
-
 }  // namespace
 
 std::string inputOverLimit() { return "input is over " + writtenLimit(kMaxInputBytes >> 20) + " MiB"; }
@@ -370,42 +311,6 @@ std::string writeResult(const Choreography& choreography, const Result& result) 
   out.value(result.history);
   out.raw("}");
   return text;
-}
-
-std::string writeChecks(const Choreography& c, const DanceChecks& checks, const SeparationProof& proof) {
-  const double seconds = secondsPerTime(c.timing);
-  ordered_json j;
-  j["limits"] = limitsJson(c.limits);
-  j["units"] = {{"metresPerFileUnit", metresPerFileUnit(c.stage)}, {"secondsPerTime", seconds}};
-  ordered_json spacing = ordered_json::array();
-  for (const SpacingWarning& w : checks.spacing)
-    spacing.push_back({{"dancers", {w.a, w.b}},
-                       {"distance", w.distance},
-                       {"t", w.t},
-                       {"seconds", w.t * seconds},
-                       {"count", 1 + w.t * c.timing.counts}});
-  j["spacing"] = spacing;
-  ordered_json speed = ordered_json::array();
-  for (const SpeedWarning& w : checks.speed) speed.push_back(speedJson(c.timing, w));
-  j["speed"] = speed;
-  j["fastest"] = speedJson(c.timing, checks.fastest);
-  ordered_json acceleration = ordered_json::array();
-  for (const AccelerationWarning& w : checks.acceleration) acceleration.push_back(accelerationJson(c.timing, w));
-  j["acceleration"] = acceleration;
-  j["largestAcceleration"] = accelerationJson(c.timing, checks.largestAcceleration);
-  ordered_json offStage = ordered_json::array();
-  static const char* const kEdges[] = {"left", "right", "top", "bottom"};
-  for (const OffStageWarning& w : checks.offStage)
-    offStage.push_back({{"dancer", w.dancer},
-                        {"distance", w.distance},
-                        {"t", w.t},
-                        {"seconds", w.t * seconds},
-                        {"count", 1 + w.t * c.timing.counts},
-                        {"at", pointJson(w.at)},
-                        {"edge", kEdges[static_cast<int>(w.edge)]}});
-  j["offStage"] = offStage;
-  j["proof"] = proofJson(c, proof);
-  return dump(j);
 }
 
 }  // namespace samba

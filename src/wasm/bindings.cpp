@@ -16,6 +16,7 @@
 
 #include "assignment.h"
 #include "checks.h"
+#include "checks_json.h"
 #include "choreography.h"
 #include "choreography_json.h"
 #include "choreography_text.h"

@@ -1,16 +1,16 @@
 // SPDX-License-Identifier: MIT
-// bench-hit-test.mjs: how long the stage takes to find what a press is on (web/hit-test.js) in a crowd
-// of 10,000 dancers, under Node: random start and end places on the 800 x 500 stage, straight paths
-// of 32 frames, the view fitted to an 1200 x 800 canvas. Times the sampling of the paths (done for
-// their drawing anyway), the first press after a new result (it makes the grids of the places and
-// of the dancers at the time shown), the first search of the paths (it makes the grid of their
-// segments), then 2000 presses at random points, with the time shown (dancers between formations)
-// and with the end formation edited.
+// bench-hit-test.mjs: how long the stage takes to find what a press is on (web/stage/hit-test.js)
+// in a crowd of 10,000 dancers, under Node: random start and end places on the 800 x 500 stage,
+// straight paths of 32 frames, the view fitted to an 1200 x 800 canvas. Times the sampling of the
+// paths (done for their drawing anyway), the first press after a new result (it makes the grids of
+// the places and of the dancers at the time shown), the first search of the paths (it makes the
+// grid of their segments), then 2000 presses at random points, with the time shown (dancers between
+// formations) and with the end formation edited.
 //
 //   node build-scripts/bench-hit-test.mjs [DANCERS]     (default 10000)
-import { sampleTrajectories } from '../web/curves.js';
-import { hitTest, nearestOnTrajectory } from '../web/hit-test.js';
-import { ViewTransform } from '../web/view.js';
+import { sampleTrajectories } from '../web/stage/curves.js';
+import { hitTest, nearestOnTrajectory } from '../web/stage/hit-test.js';
+import { ViewTransform } from '../web/stage/view.js';
 
 const n = Number(process.argv[2] ?? 10000);
 let seed = 7;

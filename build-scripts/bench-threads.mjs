@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // bench-threads.mjs: the crowd cases of `samba-choreo bench crowds` (src/samples/samples.h) solved by
-// the app's own worker for whole computations (web/worker.js, named as samba.js's
+// the app's own worker for whole computations (web/solver/worker.js, named as samba.js's
 // THREADED_WORKER_NAME) in Debian's Chromium, headless: on a cross-origin isolated page, where the
 // passes share the cores (the module with threads, up to 4), and on a plain one (the module
 // without), side by side, each case on both pages in turn. Checks that both give the same bits.
@@ -14,7 +14,7 @@
 import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 
-import { THREADED_WORKER_NAME, createSolver } from '../web/samba.js';
+import { THREADED_WORKER_NAME, createSolver } from '../web/solver/samba.js';
 import { launch } from '../tests/web/harness.mjs';
 import { loadBenchCases } from './bench-cases.mjs';
 

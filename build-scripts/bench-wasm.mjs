@@ -25,7 +25,7 @@ import { execFileSync } from 'node:child_process';
 import { existsSync, readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 
-import { createSolver } from '../web/samba.js';
+import { createSolver } from '../web/solver/samba.js';
 import { loadBenchCases } from './bench-cases.mjs';
 
 const MIN_RUNS = 5;

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // fuzz-seeds.mjs: writes the seed inputs of the fuzz targets that are made from the web examples
-// (web/examples.js), so they follow the examples as they change:
+// (web/piece/examples.js), so they follow the examples as they change:
 //   OUT/examples/ID.json  each example as the page holds it and a link carries it (JSON text)
 //   OUT/results/ID.json   its steadied result, a few frames, written by samba-choreo steady
 //
@@ -12,9 +12,9 @@ import { execFileSync } from 'node:child_process';
 import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 
-import { EXAMPLES } from '../web/examples.js';
-import { installRules } from '../web/rules.js';
-import { createSolver } from '../web/samba.js';
+import { EXAMPLES } from '../web/piece/examples.js';
+import { installRules } from '../web/solver/rules.js';
+import { createSolver } from '../web/solver/samba.js';
 
 const wasmBinary = readFileSync(new URL('../web/wasm/samba-core.wasm', import.meta.url));
 installRules((await createSolver({ wasmBinary })).rules);

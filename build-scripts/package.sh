@@ -10,6 +10,11 @@ bash build-scripts/build-wasm.sh
 rm -rf dist
 mkdir -p dist/wasm
 cp web/*.html web/*.js web/*.css web/*.svg web/*.webmanifest dist/
+# The modules by concern (README.md, Layout); the typed declaration stays behind.
+for folder in io panels piece solver stage; do
+  mkdir -p "dist/$folder"
+  cp "web/$folder"/*.js "dist/$folder/"
+done
 cp web/wasm/samba-core.js web/wasm/samba-core.wasm web/wasm/samba-core-threads.js web/wasm/samba-core-threads.wasm \
   web/wasm/samba-core-threads.worker.js dist/wasm/
 node -e '

@@ -7,8 +7,9 @@
 // browser tests. Serves only files below root, with the MIME types the browser insists on for ES
 // modules and streaming WebAssembly compilation, and the page's Content-Security-Policy. And, unless
 // isolated is false, the headers that make the page cross-origin isolated, the condition for memory
-// shared among threads: the solver's worker then shares its passes among the cores (web/samba.js).
-// The page takes nothing from another origin, so requiring that of every response costs nothing.
+// shared among threads: the solver's worker then shares its passes among the cores
+// (web/solver/samba.js). The page takes nothing from another origin, so requiring that of every
+// response costs nothing.
 import { createServer } from 'node:http';
 import { readFile, stat } from 'node:fs/promises';
 import { extname, join, normalize, resolve, sep } from 'node:path';

@@ -2,36 +2,36 @@
 // main.js: wires the page together: the core's rules and validator, the piece first shown, the
 // editor, the solver workers, and each part of the page. Exposes window.sambaApp for tests and
 // measurements.
-import { attachAddress } from './address.js';
-import { attachAdvanced } from './advanced.js';
-import { attachAssign } from './assign.js';
-import { attachAudio } from './audio.js';
-import { positionAt } from './curves.js';
-import { attachCostDialog, attachDeleteConfirmation, attachKeysDialog, attachNewDialog } from './dialogs.js';
-import { Editor } from './editor.js';
-import { attachExports } from './exports.js';
-import { attachHolds } from './holds.js';
-import { SHORTCUTS, attachKeyboard } from './keyboard.js';
-import { Library } from './library.js';
-import { attachLibraryDialog } from './library-dialog.js';
-import { Pieces, describe, firstPiece } from './pieces.js';
-import { attachPlayback } from './playback.js';
-import { attachRoster } from './roster.js';
-import { installRules, nameProblem, titleProblem } from './rules.js';
-import { createSolver, toResultFormat } from './samba.js';
-import { attachSelectionPanel } from './selection-panel.js';
-import { Solving } from './solving.js';
-import { startSolverWorker } from './solver-client.js';
-import { Stage } from './stage.js';
-import { ValidatorClient } from './validator-client.js';
-import { attachStageInput } from './stage-input.js';
-import { attachStageUnits, centreLine } from './stage-units.js';
-import { EditTimings } from './stats.js';
-import { attachTimeline } from './timeline.js';
-import { attachTiming } from './timing.js';
-import { attachToolbar } from './toolbar.js';
-import { attachVideo } from './video.js';
-import { attachWarnings } from './warnings.js';
+import { attachAddress } from './io/address.js';
+import { attachAdvanced } from './panels/advanced.js';
+import { attachAssign } from './panels/assign.js';
+import { attachAudio } from './panels/audio.js';
+import { positionAt } from './stage/curves.js';
+import { attachCostDialog, attachDeleteConfirmation, attachKeysDialog, attachNewDialog } from './panels/dialogs.js';
+import { Editor } from './piece/editor.js';
+import { attachExports } from './io/exports.js';
+import { attachHolds } from './piece/holds.js';
+import { SHORTCUTS, attachKeyboard } from './panels/keyboard.js';
+import { Library } from './piece/library.js';
+import { attachLibraryDialog } from './panels/library-dialog.js';
+import { Pieces, describe, firstPiece } from './piece/pieces.js';
+import { attachPlayback } from './stage/playback.js';
+import { attachRoster } from './panels/roster.js';
+import { installRules, nameProblem, titleProblem } from './solver/rules.js';
+import { createSolver, toResultFormat } from './solver/samba.js';
+import { attachSelectionPanel } from './panels/selection-panel.js';
+import { Solving } from './solver/solving.js';
+import { startSolverWorker } from './solver/solver-client.js';
+import { Stage } from './stage/stage.js';
+import { ValidatorClient } from './solver/validator-client.js';
+import { attachStageInput } from './stage/stage-input.js';
+import { attachStageUnits, centreLine } from './piece/stage-units.js';
+import { EditTimings } from './solver/stats.js';
+import { attachTimeline } from './panels/timeline.js';
+import { attachTiming } from './piece/timing.js';
+import { attachToolbar } from './panels/toolbar.js';
+import { attachVideo } from './io/video.js';
+import { attachWarnings } from './panels/warnings.js';
 
 // Every element with an id, by its id in camelCase (open-file: openFile).
 const elements = Object.fromEntries(

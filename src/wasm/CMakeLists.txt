@@ -8,7 +8,7 @@
 # the bindings could not catch a failure and report its message. -ffp-contract=off: no fused
 # multiply-add, so the arithmetic matches the native build bit for bit. No "node" environment: this
 # Emscripten's Node loader assumes CommonJS (__dirname, require) and fails inside an ES module; Node
-# runs the web build as it is when given the .wasm bytes as wasmBinary (see web/samba.js).
+# runs the web build as it is when given the .wasm bytes as wasmBinary (see web/solver/samba.js).
 # -sDYNAMIC_EXECUTION=0: Embind's JS glue builds its function wrappers without eval or new Function,
 # so the page's Content-Security-Policy allows no 'unsafe-eval' (only 'wasm-unsafe-eval').
 set(SAMBA_WASM_COMPILE_OPTIONS -O2 -fexceptions -ffp-contract=off)
@@ -37,7 +37,7 @@ add_samba_module(samba_bench_wasm samba-bench "bench_bindings.cpp;${CMAKE_CURREN
 
 # The same module with threads (Emscripten pthreads): samba-core-threads.js and its .wasm and
 # .worker.js. Its memory is a SharedArrayBuffer, which a page may use only when cross-origin isolated
-# (build-scripts/serve.mjs sends the headers); web/worker.js loads it there and samba-core.js
+# (build-scripts/serve.mjs sends the headers); web/solver/worker.js loads it there and samba-core.js
 # elsewhere, with the same bits (parallel.h). The core is built again for it: code that shares its
 # memory is compiled with atomics. PTHREAD_POOL_SIZE: the threads a solve may use besides its own,
 # started with the module (parallel.h kMostWebThreads, SAMBA_MOST_WEB_THREADS here); STRICT=2: a

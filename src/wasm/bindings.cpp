@@ -4,8 +4,8 @@
 // A choreography crosses as its JSON text, read by the core's one reader (the same checks and
 // messages as samba-choreo); results cross as typed arrays. Every entry point returns an object
 // whose `message` is "" on success and otherwise the core's explanation; the JS wrapper
-// (web/samba.js) turns a message into a thrown SambaError. Nothing is thrown across the boundary:
-// with this Emscripten a C++ exception reaching JS would arrive as a bare number.
+// (web/solver/samba.js) turns a message into a thrown SambaError. Nothing is thrown across the
+// boundary: with this Emscripten a C++ exception reaching JS would arrive as a bare number.
 #include <emscripten/bind.h>
 #include <emscripten/val.h>
 
@@ -36,8 +36,8 @@ val failure(const std::string& message) {
 }
 
 // When the WebAssembly memory cannot grow, the heap stays at its largest: the caller should start
-// a fresh module (web/worker.js says so to the page, which restarts the worker). Built of JS values
-// only: a std::string of the message would need memory there is none of.
+// a fresh module (web/solver/worker.js says so to the page, which restarts the worker). Built of JS
+// values only: a std::string of the message would need memory there is none of.
 val outOfMemory() {
   val out = val::object();
   out.set("message", val("the solver ran out of memory"));

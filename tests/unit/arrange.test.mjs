@@ -4,7 +4,7 @@
 import assert from 'node:assert/strict';
 import { test } from 'node:test';
 
-import { arrangeSelection, arrangement, arrangementOnStage, freeSpot, newPiece } from '../../web/arrange.js';
+import { arrangeSelection, arrangement, arrangementOnStage, freeSpot, newPiece } from '../../web/piece/arrange.js';
 import { coreProblem } from './core.mjs';
 
 const distance = ([ax, ay], [bx, by]) => Math.hypot(ax - bx, ay - by);

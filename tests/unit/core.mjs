@@ -4,8 +4,8 @@
 // Needs build-scripts/build-wasm.sh (web/wasm/).
 import { readFileSync } from 'node:fs';
 
-import { installRules } from '../../web/rules.js';
-import { createSolver } from '../../web/samba.js';
+import { installRules } from '../../web/solver/rules.js';
+import { createSolver } from '../../web/solver/samba.js';
 
 const wasmBinary = readFileSync(new URL('../../web/wasm/samba-core.wasm', import.meta.url));
 

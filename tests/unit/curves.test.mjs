@@ -4,7 +4,7 @@
 import assert from 'node:assert/strict';
 import { test } from 'node:test';
 
-import { catmullRom, frameTimes, positionAt, positionsAt, sampleTimes, sampleTrajectories } from '../../web/curves.js';
+import { catmullRom, frameTimes, positionAt, positionsAt, sampleTimes, sampleTrajectories } from '../../web/stage/curves.js';
 import { random } from './core.mjs';
 
 // n dancers' frames flattened as the solver gives them: frame k holds n (x, y) pairs.

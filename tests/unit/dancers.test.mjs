@@ -4,10 +4,10 @@
 import assert from 'node:assert/strict';
 import { test } from 'node:test';
 
-import { PALETTE, dancerLabel, sectionColor } from '../../web/dancers.js';
-import { textColorOn } from '../../web/render.js';
-import { nameProblem } from '../../web/rules.js';
-import { withDefaults } from '../../web/state.js';
+import { PALETTE, dancerLabel, sectionColor } from '../../web/piece/dancers.js';
+import { textColorOn } from '../../web/stage/render.js';
+import { nameProblem } from '../../web/solver/rules.js';
+import { withDefaults } from '../../web/piece/state.js';
 import { contrast, deltaE2000, hexToRgb, labOfLinear, simulate } from './colour.mjs';
 import { solver } from './core.mjs';
 

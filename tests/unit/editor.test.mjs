@@ -5,9 +5,9 @@
 import assert from 'node:assert/strict';
 import { test } from 'node:test';
 
-import { Editor, readPlaces } from '../../web/editor.js';
-import { nameProblem } from '../../web/rules.js';
-import { withDefaults } from '../../web/state.js';
+import { Editor, readPlaces } from '../../web/piece/editor.js';
+import { nameProblem } from '../../web/solver/rules.js';
+import { withDefaults } from '../../web/piece/state.js';
 import { coreProblem, solver } from './core.mjs';
 
 const piece = () =>

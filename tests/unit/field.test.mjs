@@ -5,8 +5,8 @@
 import assert from 'node:assert/strict';
 import { test } from 'node:test';
 
-import { gridSteps, snapToGrid } from '../../web/stage-units.js';
-import { describeWarning, fastestWords, stepsToFive } from '../../web/warnings.js';
+import { gridSteps, snapToGrid } from '../../web/piece/stage-units.js';
+import { describeWarning, fastestWords, stepsToFive } from '../../web/panels/warnings.js';
 import { solver } from './core.mjs';
 
 test('N to 5 by hand: 22.5-inch steps are 8 to 5, 45-inch steps 4 to 5, standing still has none', () => {

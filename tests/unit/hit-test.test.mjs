@@ -5,10 +5,10 @@
 import assert from 'node:assert/strict';
 import { test } from 'node:test';
 
-import { sampleTrajectories } from '../../web/curves.js';
-import { hitTest, markRadius, nearestOnTrajectory } from '../../web/hit-test.js';
-import { withDefaults } from '../../web/state.js';
-import { ViewTransform } from '../../web/view.js';
+import { sampleTrajectories } from '../../web/stage/curves.js';
+import { hitTest, markRadius, nearestOnTrajectory } from '../../web/stage/hit-test.js';
+import { withDefaults } from '../../web/piece/state.js';
+import { ViewTransform } from '../../web/stage/view.js';
 import './core.mjs';
 
 // Dancer 0 walks straight from (100, 250) to (700, 250), dancer 1 from (600, 80) to (600, 420).

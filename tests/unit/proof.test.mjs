@@ -5,9 +5,9 @@
 import assert from 'node:assert/strict';
 import { test } from 'node:test';
 
-import { proofParts } from '../../web/proof.js';
-import { DRONE_LIMITS, limitsOnPreset, PRESETS } from '../../web/stage-units.js';
-import { withDefaults } from '../../web/state.js';
+import { proofParts } from '../../web/panels/proof.js';
+import { DRONE_LIMITS, limitsOnPreset, PRESETS } from '../../web/piece/stage-units.js';
+import { withDefaults } from '../../web/piece/state.js';
 import { solver } from './core.mjs';
 
 // The line as the page shows it, as text.

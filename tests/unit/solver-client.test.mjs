@@ -5,7 +5,7 @@
 import assert from 'node:assert/strict';
 import { test } from 'node:test';
 
-import { SolverClient } from '../../web/solver-client.js';
+import { SolverClient } from '../../web/solver/solver-client.js';
 
 class FakeWorker {
   constructor() {

@@ -24,7 +24,7 @@ import {
   setPlaces,
   toggleLink,
   withDefaults,
-} from '../../web/state.js';
+} from '../../web/piece/state.js';
 
 // Freezes a piece all the way down, so that an edit that writes into its input throws.
 function frozen(value) {

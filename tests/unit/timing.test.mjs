@@ -5,8 +5,8 @@
 import assert from 'node:assert/strict';
 import { test } from 'node:test';
 
-import { placesCsv, stagePlace } from '../../web/exports.js';
-import { countAt, countLabel, durationSeconds, parseCount, secondsAt, timeOfCount, timingOf } from '../../web/timing.js';
+import { placesCsv, stagePlace } from '../../web/io/exports.js';
+import { countAt, countLabel, durationSeconds, parseCount, secondsAt, timeOfCount, timingOf } from '../../web/piece/timing.js';
 import { solver } from './core.mjs';
 
 test('counts in eights: count 21 is eight 3, count 5; count 8 ends eight 1', () => {

@@ -4,8 +4,8 @@
 import assert from 'node:assert/strict';
 import { test } from 'node:test';
 
-import { MAX_SCALE, MIN_SCALE, ViewTransform, contentBox } from '../../web/view.js';
-import { withDefaults } from '../../web/state.js';
+import { MAX_SCALE, MIN_SCALE, ViewTransform, contentBox } from '../../web/stage/view.js';
+import { withDefaults } from '../../web/piece/state.js';
 import './core.mjs';
 
 const near = (p, q, tolerance = 1e-9) => Math.abs(p[0] - q[0]) <= tolerance && Math.abs(p[1] - q[1]) <= tolerance;

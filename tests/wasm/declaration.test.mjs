@@ -1,18 +1,18 @@
 // SPDX-License-Identifier: MIT
-// The typed declaration of the WebAssembly API (web/samba.d.ts) against the module and samba.js as
-// they run: the functions the module binds, each with the numbers of arguments of its overloads;
-// what samba.js exports and what its solver holds; and the fields of every answer, on success and on
-// refusal. A binding added, renamed or given another argument, or an answer given another field,
-// fails here until the declaration says so.
+// The typed declaration of the WebAssembly API (web/solver/samba.d.ts) against the module and
+// samba.js as they run: the functions the module binds, each with the numbers of arguments of its
+// overloads; what samba.js exports and what its solver holds; and the fields of every answer, on
+// success and on refusal. A binding added, renamed or given another argument, or an answer given
+// another field, fails here until the declaration says so.
 //
 // Needs build-scripts/build-wasm.sh (web/wasm/).
 import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
 import { test } from 'node:test';
 
-import * as samba from '../../web/samba.js';
+import * as samba from '../../web/solver/samba.js';
 
-const declaration = readFileSync(new URL('../../web/samba.d.ts', import.meta.url), 'utf8');
+const declaration = readFileSync(new URL('../../web/solver/samba.d.ts', import.meta.url), 'utf8');
 const solver = await samba.createSolver({ wasmBinary: readFileSync(new URL('../../web/wasm/samba-core.wasm', import.meta.url)) });
 const module = solver.module;
 

@@ -12,7 +12,7 @@ import { join } from 'node:path';
 import { test } from 'node:test';
 import { fileURLToPath } from 'node:url';
 
-import { createSolver } from '../../web/samba.js';
+import { createSolver } from '../../web/solver/samba.js';
 
 const root = fileURLToPath(new URL('../../', import.meta.url));
 const solver = await createSolver({ wasmBinary: readFileSync(join(root, 'web/wasm/samba-core.wasm')) });

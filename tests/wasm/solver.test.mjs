@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
-// The WebAssembly solver through the same wrapper the page uses (web/samba.js): it must compute the
-// very bits of the native samba-choreo, report bad input as a SambaError with the core's message,
-// and never hand out a non-finite coordinate.
+// The WebAssembly solver through the same wrapper the page uses (web/solver/samba.js): it must
+// compute the very bits of the native samba-choreo, report bad input as a SambaError with the
+// core's message, and never hand out a non-finite coordinate.
 //
 // Needs build-scripts/build-wasm.sh (web/wasm/) and the native build (build/native/samba-choreo).
 import assert from 'node:assert/strict';
@@ -13,7 +13,7 @@ import { after, before, describe, test } from 'node:test';
 import { fileURLToPath } from 'node:url';
 
 import { loadBenchCases } from '../../build-scripts/bench-cases.mjs';
-import { MAX_TEXT_BYTES, SambaError, createSolver } from '../../web/samba.js';
+import { MAX_TEXT_BYTES, SambaError, createSolver } from '../../web/solver/samba.js';
 
 const root = fileURLToPath(new URL('../../', import.meta.url));
 const nativeTool = join(root, 'build/native/samba-choreo');
@@ -79,8 +79,9 @@ const agreementCases = {
     end: randomPoints(30, 17),
     formations: [{ t: 0.4, at: randomPoints(30, 19) }],
   },
-  // A stage ten radii across: the fits query the neighbour grid, not every dancer (neighbours.h);
-  // the dancers near its corners travel more than 3 radii, so their pull is stiffened (anchored.h).
+  // A stage ten radii across: the fits query the neighbour grid, not every dancer
+  // (formation_neighbours.h); the dancers near its corners travel more than 3 radii, so their pull
+  // is stiffened (anchored.h).
   'a crowd of 250 on the neighbour grid, shrunk and turned, samba': shrunkAndTurned(randomPoints(250, 23).map(([x, y]) => [2 * x, 3.3 * y])),
   // Two groups of 40 dancers 40 radii apart: more cells over the box than 4 n, so the grid hashes them.
   'two groups far apart on hashed cells, samba': shrunkAndTurned([

@@ -108,7 +108,7 @@ test('play, pause and scrub: the dancer is drawn at its interpolated position', 
     await settle(page);
     assert.equal(await page.textContent('#time-label'), 't = 0.50');
     const where = await page.evaluate(async () => {
-      const { positionAt } = await import('./curves.js');
+      const { positionAt } = await import('./stage/curves.js');
       const { frames } = window.sambaApp.result();
       const flat = frames.flat(2);
       return window.sambaApp.toScreen(positionAt(flat, 1, 0, 0.5));

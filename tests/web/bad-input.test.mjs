@@ -6,7 +6,7 @@ import assert from 'node:assert/strict';
 import { deflateRawSync } from 'node:zlib';
 import { after, before, test } from 'node:test';
 
-import { MAX_TEXT_BYTES } from '../../web/samba.js';
+import { MAX_TEXT_BYTES } from '../../web/solver/samba.js';
 import { fragmentOf, textOfFragment } from './fragments.mjs';
 import { launch, mouseDrag, openApp, settle, state, statusText } from './harness.mjs';
 

@@ -48,7 +48,7 @@ test('names are placed clear of every mark and of each other', () =>
     const start = [[200, 250], [230, 250], [260, 250], [290, 250], [500, 240], [520, 255], [505, 270], [490, 255]];
     await openFile(page, { start, end: start.map(([x, y]) => [x, y + 150]), dancers: names.map((name) => ({ name })) }, 'close.json');
     const drawn = await page.evaluate(() => window.sambaApp.drawnNames());
-    const r = await page.evaluate(async () => (await import('./hit-test.js')).markRadius(window.sambaApp.view().scale));
+    const r = await page.evaluate(async () => (await import('./stage/hit-test.js')).markRadius(window.sambaApp.view().scale));
     const marks = await Promise.all(start.map(async (point) => {
       const canvas = await page.evaluate((p) => {
         const box = document.getElementById('stage').getBoundingClientRect();

@@ -9,7 +9,7 @@ import { after, before, test } from 'node:test';
 
 import puppeteer from 'puppeteer-core';
 
-import { encodeFragment } from '../../web/share.js';
+import { encodeFragment } from '../../web/io/share.js';
 import { launch } from './harness.mjs';
 
 let session;

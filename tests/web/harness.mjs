@@ -209,7 +209,7 @@ const FILL_OFFSETS = {
 export async function markPixel(page, point, kind) {
   const [x, y] = await toScreen(page, point);
   const radius = await page.evaluate(async () => {
-    const { markRadius } = await import('./hit-test.js');
+    const { markRadius } = await import('./stage/hit-test.js');
     return markRadius(window.sambaApp.view().scale);
   });
   const [dx, dy] = FILL_OFFSETS[kind](radius);
@@ -219,7 +219,7 @@ export async function markPixel(page, point, kind) {
 // The colour the page gives dancer i, as [r, g, b].
 export async function dancerRgb(page, i) {
   const color = await page.evaluate(async (dancer) => {
-    const { dancerColor } = await import('./dancers.js');
+    const { dancerColor } = await import('./piece/dancers.js');
     return dancerColor(window.sambaApp.state(), dancer);
   }, i);
   return color.match(/[0-9a-f]{2}/gi).slice(0, 3).map((hex) => parseInt(hex, 16));

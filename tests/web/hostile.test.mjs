@@ -74,7 +74,7 @@ test('the policy holds: inline script, inline handlers and other origins are ref
     const directives = (await violations(page)).map((entry) => entry.split(' ')[0]).sort();
     assert.deepEqual(directives, ['script-src-attr', 'script-src-attr', 'script-src-elem', 'script-src-elem', 'script-src-elem', 'script-src-elem']);
     // The module's glue makes no function from text: eval stays refused and the solver works.
-    assert.equal(await page.evaluate(async () => (await import('./samba.js')).createSolver().then((solver) => solver.solve({ start: [[0, 0]], end: [[1, 1]] }).frames.length)), 32);
+    assert.equal(await page.evaluate(async () => (await import('./solver/samba.js')).createSolver().then((solver) => solver.solve({ start: [[0, 0]], end: [[1, 1]] }).frames.length)), 32);
     // The browser tells the console of each refusal, and of nothing else.
     assert.equal(problems.length, 6);
     for (const problem of problems) assert.match(problem, /violates the following Content Security Policy directive/);
@@ -163,7 +163,7 @@ test('without Uint8Array base64 methods a link is written and read back the same
     assert.match(fragment, /^#c=[A-Za-z0-9_-]+$/);
     // The same text as the browser's own methods and Node's base64url give.
     assert.deepEqual(JSON.parse(textOfFragment(fragment)), edited);
-    assert.equal(await page.evaluate(async () => (await import('./share.js')).encodeFragment(window.sambaApp.state())), fragment);
+    assert.equal(await page.evaluate(async () => (await import('./io/share.js')).encodeFragment(window.sambaApp.state())), fragment);
     assert.deepEqual(bare.problems, []);
   } finally {
     await bare.context.close();

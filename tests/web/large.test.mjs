@@ -23,7 +23,7 @@ const end = Array.from({ length: DANCERS }, (_, i) => {
 // The core's own answer for the piece as it stands, computed in the page by a solver of its own.
 const coreFrames = (page) =>
   page.evaluate(async () => {
-    const { createSolver } = await import('./samba.js');
+    const { createSolver } = await import('./solver/samba.js');
     const solver = await createSolver();
     return solver.solve(window.sambaApp.state()).frames;
   });

@@ -110,7 +110,7 @@ test('the SVG and PNG pictures of 48 marchers hold every mark and name, the fiel
     const png = await downloadOf(page, '#export-png');
     assert.equal(png.name, 'band-drill-the-opener.png');
     const colours = await page.evaluate(async () => {
-      const { dancerColor } = await import('./dancers.js');
+      const { dancerColor } = await import('./piece/dancers.js');
       const piece = window.sambaApp.state();
       return piece.start.map((_, i) => dancerColor(piece, i).match(/[0-9a-f]{2}/giu).map((hex) => parseInt(hex, 16)));
     });

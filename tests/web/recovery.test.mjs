@@ -7,7 +7,7 @@ import assert from 'node:assert/strict';
 import { after, before, test } from 'node:test';
 
 import { launch, mouseDrag, openAdvanced, openFile, runApp, settle, state, statusText } from './harness.mjs';
-import { PROGRESS_AFTER_MS } from '../../web/solving.js';
+import { PROGRESS_AFTER_MS } from '../../web/solver/solving.js';
 
 let session;
 before(async () => {

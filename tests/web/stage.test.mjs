@@ -47,7 +47,7 @@ test('start, end and key formation marks differ in shape as well as fill, and ca
     // c = r - 2.5 across and down (r the mark's radius, 10 to 12 px here) lies inside the square
     // (r - 1 across, its outline the last pixel) but 1.41 c from the centre, outside the circle
     // (r - 0.5 with its stroke).
-    const r = await page.evaluate(async () => (await import('./hit-test.js')).markRadius(window.sambaApp.view().scale));
+    const r = await page.evaluate(async () => (await import('./stage/hit-test.js')).markRadius(window.sambaApp.view().scale));
     const corner = Math.floor(r - 2.5);
     await page.click('#go-end');
     await settle(page);

@@ -106,7 +106,7 @@ const reddish = ([r, g, b]) => r > 150 && g < 120 && b < 120;
 test('Video (WebM): the piece played once, its length in seconds, the dancers where playback has them', () =>
   runApp(session, {}, async ({ page, context }) => {
     await openFile(page, PIECE, 'walk.json');
-    const markRadius = await page.evaluate(async () => (await import('./hit-test.js')).markRadius(window.sambaApp.view().scale));
+    const markRadius = await page.evaluate(async () => (await import('./stage/hit-test.js')).markRadius(window.sambaApp.view().scale));
     // Below the label at the figure's centre, inside its disc (harness.mjs's FILL_OFFSETS).
     const below = [0, markRadius / 2 + 1.5];
     const canvasSize = await page.evaluate(() => [document.getElementById('stage').width, document.getElementById('stage').height]);

@@ -8,7 +8,7 @@ import { readFileSync } from 'node:fs';
 import { readFile } from 'node:fs/promises';
 import { after, before, test } from 'node:test';
 
-import { createSolver } from '../../web/samba.js';
+import { createSolver } from '../../web/solver/samba.js';
 import { launch, openFile, runApp, selection, settle, state, statusText } from './harness.mjs';
 
 const { limits } = (await createSolver({ wasmBinary: readFileSync(new URL('../../web/wasm/samba-core.wasm', import.meta.url)) })).rules;

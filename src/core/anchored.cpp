@@ -2,10 +2,10 @@
 #include "anchored.h"
 
 #include "banded.h"
+#include "continuous_prediction.h"
 #include "kappa_search.h"
-#include "lisama.h"
-#include "reused_neighbours.h"
 #include "parallel.h"
+#include "reused_neighbours.h"
 #include "timeline.h"
 #include "tuning.h"
 

@@ -15,7 +15,7 @@
 #pragma once
 
 #include "choreography.h"
-#include "lisama.h"
+#include "continuous_prediction.h"
 
 #include <vector>
 

@@ -2,8 +2,8 @@
 #include "motions.h"
 
 #include "affine.h"
+#include "continuous_prediction.h"
 #include "elementary.h"
-#include "lisama.h"
 
 #include <cmath>
 

@@ -17,7 +17,7 @@
 #pragma once
 
 #include "choreography.h"
-#include "lisama.h"
+#include "continuous_prediction.h"
 
 #include <vector>
 

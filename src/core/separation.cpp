@@ -3,6 +3,7 @@
 #include "separation.h"
 
 #include "approaches.h"
+#include "smooth_step.h"
 #include "stage.h"
 #include "tuning.h"
 
@@ -11,11 +12,6 @@
 #include <unordered_map>
 
 namespace samba {
-namespace {
-
-double smoothStep(double x) { return x <= 0 ? 0 : x >= 1 ? 1 : x * x * (3 - 2 * x); }
-
-}  // namespace
 
 double spacingLimit(const Choreography& c) { return c.limits.spacing / metresPerFileUnit(c.stage); }
 

@@ -51,7 +51,7 @@ inline constexpr double kStallShare = 0.5;  // "halved"
 // an attempt stalls (random dances: 12.8 passes on average with none, 13.9 with two, 15.1 with four).
 inline constexpr int kRefinements = 2;
 
-// The prediction (lisama.h; docs/solver.md, "The prediction")
+// The prediction (continuous_prediction.h; docs/solver.md, "The prediction")
 
 // Below this total kernel weight (one neighbour at 95% of the radius) the prediction blends towards
 // linear motion, reached with no neighbour: a lone neighbour entering the radius would otherwise

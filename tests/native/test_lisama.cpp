@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // LISAMA (paper, section 4): the local fit of eq. 7, its regularisation and its prediction.
 #include "lisama.h"
+#include "continuous_prediction.h"
 
 #include "affine.h"
 #include "formations.h"

@@ -6,7 +6,7 @@
 #include "matrix_oracle.h"
 #include "affine.h"
 #include "anchored.h"
-#include "lisama.h"
+#include "continuous_prediction.h"
 #include "motions.h"
 #include "samba.h"
 #include "steadiness.h"

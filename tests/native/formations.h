@@ -29,7 +29,8 @@ inline Choreography choreography(Formation start, Formation end) {
 // (or their complex modulus) and singular values as Eigen computes them: every eigenvalue's
 // magnitude within [0.05, 20] (an exponential pace from 1 to 0.05 over 31 steps puts 3 times the
 // mean step into the first), both of one sign, and the smaller singular value at least 0.03 of the
-// larger. Elsewhere SAMBA Studio moves the collapsing direction at an even pace (lisama.h).
+// larger. Elsewhere SAMBA Studio moves the collapsing direction at an even pace
+// (continuous_prediction.h).
 inline bool danceable(const Eigen::Matrix2d& L) {
   const Eigen::EigenSolver<Eigen::Matrix2d> eigen(L);
   const auto values = eigen.eigenvalues();

@@ -37,12 +37,12 @@ export async function launch({ isolated = true, args = [] } = {}) {
 // tests it, opens its contexts itself.
 const APP_CONTEXT = { viewport: { width: 1200, height: 800 }, serviceWorkers: 'block' };
 
-// A browser context for one app, as {context, handle}: handle.close() ends the app's use of it and
-// handle.newPage() opens another page there. An app opened with the default options borrows the
-// session's one context while no other app has it, its storage for the page's origin cleared first
-// (local storage, the pieces kept in the browser, caches): a new context costs about a third of an
-// app's opening in CPU time, and the tests open a few hundred. Other apps get a context of their
-// own.
+// A browser context for one app, as {context, handle, page}: handle.close() ends the app's use of
+// it and handle.newPage() opens another page there; page, where given, is the app's page, already
+// open. An app opened with the default options borrows the session's one context while no other app
+// has it, its storage for the page's origin cleared first (local storage, the pieces kept in the
+// browser, caches): a new context costs about a third of an app's opening in CPU time, and the
+// tests open a few hundred. Other apps get a context of their own.
 async function appContext(session, contextOptions) {
   if (Object.keys(contextOptions).length > 0 || session.sharedLent) {
     const context = await session.browser.newContext({ ...APP_CONTEXT, ...contextOptions });

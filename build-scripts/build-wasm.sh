@@ -31,7 +31,8 @@ CONFIG
 # Ninja for a new build tree: it links the three modules side by side, where make links one after
 # another.
 export CMAKE_GENERATOR=${CMAKE_GENERATOR:-Ninja}
-emcmake cmake -S . -B build/wasm -DCMAKE_BUILD_TYPE=Release \
+# A unity build, as build-scripts/test.sh makes natively: a third less CPU time.
+emcmake cmake -S . -B build/wasm -DCMAKE_BUILD_TYPE=Release -DCMAKE_UNITY_BUILD=ON \
   -DEigen3_DIR=/usr/share/eigen3/cmake \
   -Dnlohmann_json_DIR="$PWD/$deps/nlohmann_json" \
   -Ddoctest_DIR=/usr/lib/cmake/doctest

@@ -34,15 +34,20 @@ size=reduced
 # Ninja for the build trees made here: it builds every target asked for in one graph, where make
 # builds one target after another. A tree made before with another generator keeps it.
 export CMAKE_GENERATOR=Ninja
+# Unity builds (CMake joins a target's sources, eight to a file): Eigen's templates are then
+# instantiated and optimised once for eight files instead of once for each, which takes about a
+# quarter less CPU time for each tree (README.md, "Running the tests"). A file that forgets an
+# include another file of its batch makes is not caught here, only in a tree of one file a unit.
+unity=-DCMAKE_UNITY_BUILD=ON
 mkdir -p build
 
 native_suites() {
-  cmake -S . -B build/native -DCMAKE_BUILD_TYPE=Release
+  cmake -S . -B build/native -DCMAKE_BUILD_TYPE=Release "$unity"
   cmake --build build/native -j2
   ctest --test-dir build/native --output-on-failure -j2
 }
 sanitizer_suites() {
-  cmake -S . -B build/asan -DCMAKE_BUILD_TYPE=Sanitize -DCMAKE_CXX_COMPILER=clang++ -DSAMBA_SANITIZE=ON
+  cmake -S . -B build/asan -DCMAKE_BUILD_TYPE=Sanitize -DCMAKE_CXX_COMPILER=clang++ -DSAMBA_SANITIZE=ON "$unity"
   cmake --build build/asan -j2 --target samba_tests samba_memory_tests samba_cli_tests samba-choreo \
     fuzz_choreography fuzz_frames fuzz_link
   SAMBA_TEST_SIZE=$size ASAN_OPTIONS=detect_leaks=1:check_initialization_order=1 UBSAN_OPTIONS=print_stacktrace=1 \

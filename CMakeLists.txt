@@ -42,7 +42,7 @@ endif()
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)
 
-file(GLOB SAMBA_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/core/*.cpp)
+file(GLOB SAMBA_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/core/*/*.cpp)
 # The library headers nearly every file includes, precompiled once per target: parsing them took
 # about a second of each file's compiling.
 set(SAMBA_PRECOMPILED_HEADERS <Eigen/Core> <algorithm> <array> <cmath> <functional> <string> <vector>)
@@ -79,7 +79,9 @@ else()
   target_link_libraries(samba_doctest_main PUBLIC doctest::doctest)
   target_compile_options(samba_doctest_main PRIVATE ${SAMBA_TEST_OPTIONS})
 
-  file(GLOB SAMBA_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/native/test_*.cpp)
+  # The suites mirror src/core's folders (tests/native/<folder>/test_<file>.cpp); their shared
+  # helpers stay in tests/native.
+  file(GLOB SAMBA_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/native/*/test_*.cpp)
   # The oracle of steady powers (Eigen's unsupported MatrixFunctions), compiled once for the suites.
   add_executable(samba_tests ${SAMBA_TEST_SOURCES} tests/native/matrix_oracle.cpp)
   if(SAMBA_SANITIZE)
@@ -88,6 +90,7 @@ else()
     set_source_files_properties(tests/native/matrix_oracle.cpp PROPERTIES COMPILE_OPTIONS -O0 SKIP_PRECOMPILE_HEADERS ON)
   endif()
   target_link_libraries(samba_tests PRIVATE samba_core samba_samples samba_doctest_main)
+  target_include_directories(samba_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/native)
   target_compile_options(samba_tests PRIVATE ${SAMBA_TEST_OPTIONS})
   target_compile_definitions(samba_tests PRIVATE SAMBA_FUZZ_SEEDS="${CMAKE_CURRENT_SOURCE_DIR}/tests/fuzz/seeds")
   target_precompile_headers(samba_tests PRIVATE ${SAMBA_PRECOMPILED_HEADERS} <doctest/doctest.h> <random>)

@@ -16,7 +16,7 @@
 #   build-scripts/test.sh          all of it (README.md, "Running the tests", gives its time)
 #   build-scripts/test.sh --full   every suite at full size: the sanitizer run on every case, each
 #                                  fuzz target for 60 s, and the solver's property test on 100,000
-#                                  random dances (tests/native/test_property.cpp) as well
+#                                  random dances (tests/native/solver/test_property.cpp) as well
 set -euo pipefail
 cd "$(dirname "$0")/.."
 

@@ -6,15 +6,15 @@
 #include "samples/measures.h"
 #include "samples/samples.h"
 
-#include "core/assignment.h"
-#include "core/checks.h"
-#include "core/choreography_json.h"
-#include "core/containment.h"
-#include "core/parallel.h"
-#include "core/proof.h"
-#include "core/samba.h"
-#include "core/stage.h"
-#include "core/validation.h"
+#include "core/model/choreography_json.h"
+#include "core/model/stage.h"
+#include "core/model/validation.h"
+#include "core/numerics/parallel.h"
+#include "core/solver/containment.h"
+#include "core/solver/samba.h"
+#include "core/tools/assignment.h"
+#include "core/tools/checks.h"
+#include "core/tools/proof.h"
 
 #include <nlohmann/json.hpp>
 

@@ -2,7 +2,7 @@
 // output.cpp: see output.h.
 #include "output.h"
 
-#include "core/printable.h"
+#include "core/model/printable.h"
 
 #include <cmath>
 #include <cstdio>

@@ -8,7 +8,7 @@
 // writeOutput(text) writes text and a newline to standard output: 0, or kFailure when it cannot.
 #pragma once
 
-#include "core/samba.h"
+#include "core/solver/samba.h"
 
 #include <string>
 

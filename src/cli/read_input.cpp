@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "read_input.h"
 
-#include "core/choreography_json.h"
+#include "core/model/choreography_json.h"
 
 #include <algorithm>
 #include <cerrno>

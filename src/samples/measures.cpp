@@ -2,7 +2,7 @@
 // measures.cpp: see measures.h.
 #include "measures.h"
 
-#include "core/approaches.h"
+#include "core/tools/approaches.h"
 
 #include <algorithm>
 #include <cmath>

@@ -8,7 +8,7 @@
 // times). A step is a dancer's move from one frame to the next.
 #pragma once
 
-#include "core/choreography.h"
+#include "core/model/choreography.h"
 
 #include <vector>
 

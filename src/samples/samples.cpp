@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: MIT
 #include "samples.h"
 
-#include "core/containment.h"
-#include "core/elementary.h"
-#include "core/validation.h"
+#include "core/model/validation.h"
+#include "core/numerics/elementary.h"
+#include "core/solver/containment.h"
 
 #include <algorithm>
 #include <cmath>

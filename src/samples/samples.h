@@ -15,7 +15,7 @@
 // I/O here: the caller runs and times the cases.
 #pragma once
 
-#include "core/choreography.h"
+#include "core/model/choreography.h"
 
 #include <cstdint>
 #include <string>
@@ -58,16 +58,16 @@ Choreography gridToTurnedGrid(double angle);
 // moved; barely moving (by 0.01); a line to a circle; from a small corner to the whole stage; a
 // third of them with one to three pins.
 Choreography randomDance(std::uint64_t seed);
-// The property test's dances (tests/native/test_property.cpp): randomDance's kinds with 1 to 200
-// dancers, and of a quarter of them one to three key formations (at random places, or between start
-// and end moved at random); then, for one in eight each, the dance scaled up so that its coordinates
-// reach the limit of validation.h (1e7), scaled down by 1e-6, or moved to the limit with its size
-// kept, the radius scaled alike or kept. Valid by validation.h for every seed.
+// The property test's dances (tests/native/solver/test_property.cpp): randomDance's kinds with 1 to
+// 200 dancers, and of a quarter of them one to three key formations (at random places, or between
+// start and end moved at random); then, for one in eight each, the dance scaled up so that its
+// coordinates reach the limit of validation.h (1e7), scaled down by 1e-6, or moved to the limit
+// with its size kept, the radius scaled alike or kept. Valid by validation.h for every seed.
 Choreography propertyDance(std::uint64_t seed);
 
 // The formations a choreographer drags, for the continuity measurement (`samba-choreo bench
-// drags`, tests/native/test_samba.cpp): lines beside circles of several sizes and offsets (the
-// first is the line of 11 below the circle about (200, 270) of radius 105), a line through its
+// drags`, tests/native/solver/test_samba.cpp): lines beside circles of several sizes and offsets
+// (the first is the line of 11 below the circle about (200, 270) of radius 105), a line through its
 // circle, random pairs of 10 to 40 dancers, two clusters passing each other, a grid to a turned grid,
 // reversed lines.
 struct NamedChoreography {

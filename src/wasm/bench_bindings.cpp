@@ -11,8 +11,8 @@
 
 #include <vector>
 
+#include "core/model/choreography_json.h"
 #include "samples/samples.h"
-#include "choreography_json.h"
 
 using emscripten::val;
 

@@ -14,16 +14,16 @@
 #include <string>
 #include <vector>
 
-#include "assignment.h"
-#include "checks.h"
-#include "checks_json.h"
-#include "choreography.h"
-#include "choreography_json.h"
-#include "choreography_text.h"
-#include "proof.h"
-#include "parallel.h"
-#include "samba.h"
-#include "validation.h"
+#include "core/model/choreography.h"
+#include "core/model/choreography_json.h"
+#include "core/model/choreography_text.h"
+#include "core/model/validation.h"
+#include "core/numerics/parallel.h"
+#include "core/solver/samba.h"
+#include "core/tools/assignment.h"
+#include "core/tools/checks.h"
+#include "core/tools/checks_json.h"
+#include "core/tools/proof.h"
 
 using emscripten::val;
 
@@ -69,10 +69,10 @@ std::string textArgument(const val& text, std::string& bytes) {
 // Reads a choreography's JSON text (a file, a link, or the page's own state) with the core's one
 // reader and solves it. Returns {message, frames, times, passes, error, history, threads} with
 // frames flat: one formation of n (x, y) pairs per time (f + 2 of them, more when pins or key
-// formations add frames, see src/core/timeline.h). onPass, when a function, is called (pass, error)
-// after each SAMBA pass (samba.h), on this thread, while the solve runs; {message, outOfMemory:
-// true} when the memory ran out. threads: how many share the passes (0: as parallel.h threadsFor
-// chooses; the module without threads always uses one); the same bits for any number.
+// formations add frames, see src/core/model/timeline.h). onPass, when a function, is called (pass,
+// error) after each SAMBA pass (samba.h), on this thread, while the solve runs; {message,
+// outOfMemory: true} when the memory ran out. threads: how many share the passes (0: as parallel.h
+// threadsFor chooses; the module without threads always uses one); the same bits for any number.
 val solveOnThreads(const val& text, const val& onPass, int threads) {
   try {
     std::string bytes;

@@ -2,8 +2,8 @@
 // test_cli.cpp: runs the built samba-choreo (path SAMBA_CHOREO_PATH, set by CMake) as a user would:
 // exit codes, the one-line messages on standard error, files, standard input, and degenerate but
 // valid choreographies solved to finite frames that start and end exactly where they must.
-#include "core/choreography_json.h"
-#include "core/samba.h"
+#include "core/model/choreography_json.h"
+#include "core/solver/samba.h"
 #include "samples/samples.h"
 
 #include "../native/utf8_oracle.h"

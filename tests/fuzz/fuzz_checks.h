@@ -3,7 +3,7 @@
 // libFuzzer reports as a crash with the input that caused it.
 #pragma once
 
-#include "core/printable.h"
+#include "core/model/printable.h"
 
 #include <cmath>
 #include <cstdio>

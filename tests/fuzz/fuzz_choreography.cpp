@@ -5,8 +5,8 @@
 // choreography (write, read, write gives the same text: every number keeps its bits). Both readers
 // (the tree reader of small files and the streamed one of large files) give the same message, or
 // the same choreography.
-#include "core/choreography_json.h"
-#include "core/validation.h"
+#include "core/model/choreography_json.h"
+#include "core/model/validation.h"
 #include "fuzz_checks.h"
 
 #include <cstddef>

@@ -3,9 +3,9 @@
 // ({"frames": [...], "times": [...], "settings": {"radius": r}}, a result file as it is). Any
 // bytes: refused with a printable one-line message, or frames that pass checkFrames and whose
 // steadiness error is a finite number >= 0, as the tool prints it.
-#include "core/choreography_json.h"
-#include "core/steadiness.h"
-#include "core/validation.h"
+#include "core/model/choreography_json.h"
+#include "core/model/validation.h"
+#include "core/paper/steadiness.h"
 #include "fuzz_checks.h"
 
 #include <cmath>

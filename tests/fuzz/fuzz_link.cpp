@@ -4,7 +4,7 @@
 // readChoreographyText (src/wasm/bindings.cpp, _validate). Any bytes: refused with a printable
 // one-line message, or a normalized text that is valid UTF-8 (the page parses it as JSON), reads
 // back to the very same text and cost, and a cost in whole, finite numbers.
-#include "core/choreography_text.h"
+#include "core/model/choreography_text.h"
 #include "fuzz_checks.h"
 #include "native/utf8_oracle.h"
 

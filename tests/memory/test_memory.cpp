@@ -3,9 +3,9 @@
 // allocation of this program (operator new, which the standard containers, Eigen's fixed-size
 // vectors and nlohmann's values all go through): estimateSolveCost's figure against steady()'s
 // peak, and inputs over the limits refused while holding little.
-#include "core/choreography_json.h"
-#include "core/samba.h"
-#include "core/solve_cost.h"
+#include "core/model/choreography_json.h"
+#include "core/solver/samba.h"
+#include "core/solver/solve_cost.h"
 #include "samples/samples.h"
 
 #include <doctest/doctest.h>

@@ -3,9 +3,9 @@
 // choreography from two formations, and measurements of the resulting paths.
 #pragma once
 
-#include "choreography.h"
-#include "containment.h"
-#include "samba.h"
+#include "core/model/choreography.h"
+#include "core/solver/containment.h"
+#include "core/solver/samba.h"
 #include "samples/samples.h"
 
 #include <Eigen/Core>

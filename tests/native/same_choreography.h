@@ -3,7 +3,7 @@
 // bit for bit.
 #pragma once
 
-#include "core/choreography.h"
+#include "core/model/choreography.h"
 
 #include <doctest/doctest.h>
 

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // utf8_oracle.h: whether bytes are well-formed UTF-8, as glibc's iconv decides it (an implementation
-// independent of src/core/printable.cpp, to test that one against).
+// independent of src/core/model/printable.cpp, to test that one against).
 #pragma once
 
 #include <iconv.h>

@@ -1,0 +1,138 @@
+// SPDX-License-Identifier: MIT
+#include "solver/frames.h"
+
+#include "model/timeline.h"
+#include "paper/motions.h"
+#include "solver/pins.h"
+
+#include <algorithm>
+
+namespace samba {
+
+namespace {
+
+// The motion of one transition between held formations, on its own times rescaled to [0, 1].
+std::vector<Formation> transition(Motion motion, const Formation& from, const Formation& to,
+                                  const Times& times, double radius, Prediction firstPass) {
+  switch (motion) {
+    case Motion::Linear: return linearMotion(from, to, times);
+    case Motion::Dynamic: return dynamicMotion(from, to, times);
+    case Motion::Spiral: return spiralMotion(from, to, times, radius);
+    case Motion::Sam: return samMotion(from, to, times, radius);
+    case Motion::Lisama:
+    case Motion::Samba: break;
+  }
+  return firstPassMotion(from, to, times, radius, firstPass);
+}
+
+// Each transition's first pass meets the key formation at its own velocity, so a path kinks there.
+// Each dancer's path is made C1 through every key formation: the velocities of the last step into it
+// and the first step out of it are replaced by their turning tangent (pins.h), by adding to the
+// transition before it T (m - v) h11 and to the one after it T (m - v) h10 (Hermite's cubics of an
+// end tangent, which move neither end nor the other end's tangent; T the transition's length, v
+// the step's velocity, m the tangent), so that the path neither kinks nor runs past the place and
+// back.
+void smoothThroughFormations(Frames& frames, const std::vector<int>& heldFrames) {
+  const std::vector<double>& t = frames.times;
+  std::vector<Formation> first = frames.positions;
+  for (size_t s = 1; s + 1 < heldFrames.size(); ++s) {
+    const int from = heldFrames[s - 1], k = heldFrames[s], to = heldFrames[s + 1];
+    const double before = t[k] - t[from], after = t[to] - t[k];
+    for (int i = 0; i < frames.dancers; ++i) {
+      const Point in = (first[k][i] - first[k - 1][i]) / (t[k] - t[k - 1]);
+      const Point out = (first[k + 1][i] - first[k][i]) / (t[k + 1] - t[k]);
+      const Point tangent = turningTangent(in, out, before, after);
+      for (int b = from + 1; b < k; ++b) {
+        const double u = (t[b] - t[from]) / before;
+        frames.positions[b][i] += before * (u * u * (u - 1)) * (tangent - in);
+      }
+      for (int b = k + 1; b < to; ++b) {
+        const double u = (t[b] - t[k]) / after;
+        frames.positions[b][i] += after * (u * (1 - u) * (1 - u)) * (tangent - out);
+      }
+    }
+  }
+}
+
+// A straight dancer's path: straight lines at constant speed between its knots (held formations and
+// pins, by frame), each line as the linear motion makes it ((1 - u) a + u b), and every one of its
+// samples held, so that no pass moves it and its neighbours steady around it.
+void holdStraight(Frames& frames, const std::vector<int>& heldFrames, int dancer,
+                  std::vector<PinnedSample> knots) {
+  for (int frame : heldFrames) knots.push_back({frame, frames.positions[frame][dancer]});
+  std::stable_sort(knots.begin(), knots.end(),
+                   [](const PinnedSample& a, const PinnedSample& b) { return a.frame < b.frame; });
+  knots.erase(std::unique(knots.begin(), knots.end(),
+                          [](const PinnedSample& a, const PinnedSample& b) { return a.frame == b.frame; }),
+              knots.end());
+  for (size_t s = 0; s + 1 < knots.size(); ++s) {
+    const PinnedSample& a = knots[s];
+    const PinnedSample& b = knots[s + 1];
+    const double t0 = frames.times[a.frame], span = frames.times[b.frame] - t0;
+    frames.positions[a.frame][dancer] = a.at;
+    for (int k = a.frame + 1; k < b.frame; ++k) {
+      const double u = (frames.times[k] - t0) / span;
+      frames.positions[k][dancer] = (1 - u) * a.at + u * b.at;
+    }
+    frames.positions[b.frame][dancer] = b.at;
+  }
+  for (int k = 0; k <= frames.last(); ++k) frames.held[k * frames.dancers + dancer] = 1;
+}
+
+}  // namespace
+
+Frames initialFrames(const Choreography& c, Motion motion, Prediction firstPass) {
+  const Timeline timeline = buildTimeline(c);
+  Frames frames;
+  frames.times = timeline.times;
+  frames.dancers = static_cast<int>(c.start.size());
+  const int last = static_cast<int>(frames.times.size()) - 1;
+  frames.positions.assign(last + 1, Formation());
+  frames.held.assign((last + 1) * frames.dancers, 0);
+
+  std::vector<int> heldFrames{0};
+  std::vector<const Formation*> heldFormations{&c.start};
+  for (size_t k = 0; k < c.formations.size(); ++k) {
+    heldFrames.push_back(timeline.formationFrames[k]);
+    heldFormations.push_back(&c.formations[k].at);
+  }
+  heldFrames.push_back(last);
+  heldFormations.push_back(&c.end);
+
+  frames.sense.assign(last + 1, 1);
+  frames.formationBefore.assign(last + 1, 0);
+  frames.formationAfter.assign(last + 1, last);
+  for (size_t s = 0; s + 1 < heldFrames.size(); ++s) {
+    const int from = heldFrames[s], to = heldFrames[s + 1];
+    const double t0 = frames.times[from], span = frames.times[to] - t0;
+    Times local;
+    for (int k = from; k <= to; ++k) local.push_back(k == to ? 1.0 : (frames.times[k] - t0) / span);
+    const auto segment = transition(motion, *heldFormations[s], *heldFormations[s + 1], local,
+                                    c.settings.radius, firstPass);
+    for (int k = from; k <= to; ++k) frames.positions[k] = segment[k - from];
+    const int sense = groupSense(*heldFormations[s], *heldFormations[s + 1]);
+    for (int k = from + 1; k <= to; ++k) {
+      frames.sense[k] = sense;
+      frames.formationBefore[k] = from;
+    }
+    for (int k = from; k < to; ++k) frames.formationAfter[k] = to;
+  }
+  for (int frame : heldFrames)
+    std::fill_n(frames.held.begin() + frame * frames.dancers, frames.dancers, 1);
+  if (motion == Motion::Lisama || motion == Motion::Samba) smoothThroughFormations(frames, heldFrames);
+
+  std::vector<std::vector<PinnedSample>> pinsOf(frames.dancers);
+  for (size_t k = 0; k < c.pins.size(); ++k) {
+    pinsOf[c.pins[k].dancer].push_back({timeline.pinFrames[k], c.pins[k].at});
+    frames.held[timeline.pinFrames[k] * frames.dancers + c.pins[k].dancer] = 1;
+  }
+  for (int i = 0; i < frames.dancers; ++i) {
+    if (i < static_cast<int>(c.dancers.size()) && c.dancers[i].straight)
+      holdStraight(frames, heldFrames, i, pinsOf[i]);
+    else
+      bendThroughPins(frames.positions, frames.times, heldFrames, i, pinsOf[i]);
+  }
+  return frames;
+}
+
+}  // namespace samba

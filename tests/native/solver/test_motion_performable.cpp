@@ -1,0 +1,212 @@
+// SPDX-License-Identifier: MIT
+// What a performer can dance (docs/solver.md, "A pace a performer can dance"): formations going to
+// straight lines and back at an even pace, continuous and invariant as a place leaves the line, rigid
+// turns exact up to a half turn either way, pins and key formations that turn with the dance, and
+// mirrored groups that converge. The families are src/samples' (samba-choreo bench lines), at fixed
+// sizes and at random ones; the measures are src/samples/measures.h's.
+#include "core/solver/samba.h"
+#include "formations.h"
+#include "run_size.h"
+#include "samples/measures.h"
+#include "samples/samples.h"
+
+#include <doctest/doctest.h>
+#include <Eigen/Geometry>
+#include <Eigen/LU>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+using namespace samba;
+using namespace samba::testing;
+
+namespace {
+
+Choreography straight(Choreography c) {
+  c.settings.motion = Motion::Linear;
+  return c;
+}
+
+// The choreography moved by x -> scale R(angle) x + shift, its radius scaled alike.
+Choreography moved(Choreography c, double angle, double scale, const Point& shift) {
+  auto move = [&](Point& p) { p = scale * rotated(p, angle) + shift; };
+  for (Point& p : c.start) move(p);
+  for (Point& p : c.end) move(p);
+  for (Pin& pin : c.pins) move(pin.at);
+  for (KeyFormation& formation : c.formations)
+    for (Point& p : formation.at) move(p);
+  c.settings.radius *= scale;
+  c.stage.scale *= scale;
+  return c;
+}
+
+// The largest distance between the moved result of c and the result of the moved c, over the
+// samples the stage's box can have bent in neither (its box is square to the floor), in units of
+// the moved size; and how many samples that left out.
+struct Invariance {
+  double shift = 0;
+  size_t leftOut = 0, samples = 0;
+};
+
+Invariance invariance(const Choreography& c, double angle, double scale, const Point& shift) {
+  const Choreography m = moved(c, angle, scale, shift);
+  const Result a = steady(c), b = steady(m);
+  Invariance result;
+  for (size_t k = 0; k < a.frames.size(); ++k)
+    for (size_t i = 0; i < a.frames[k].size(); ++i) {
+      ++result.samples;
+      if (mayBeBent(c, a.frames[k][i]) || mayBeBent(m, b.frames[k][i])) {
+        ++result.leftOut;
+        continue;
+      }
+      result.shift = std::max(result.shift, (scale * rotated(a.frames[k][i], angle) + shift - b.frames[k][i]).norm());
+    }
+  result.shift /= size(m);
+  return result;
+}
+
+// The families of bench lines at their fixed sizes, and those of a few random seeds (every eighth in
+// a reduced run).
+std::vector<NamedChoreography> lines() {
+  std::vector<NamedChoreography> all = lineFamilies();
+  for (std::uint64_t seed : {11u, 12u})
+    for (NamedChoreography& family : lineVariants(seed)) all.push_back(std::move(family));
+  std::vector<NamedChoreography> kept;
+  for (size_t index = 0; index < all.size(); ++index)
+    if (runs(index, 8)) kept.push_back(std::move(all[index]));
+  return kept;
+}
+
+}  // namespace
+
+TEST_CASE("blocks, circles and squares going to straight lines and back: every dancer at an even pace") {
+  for (const NamedChoreography& family : lines()) {
+    const Choreography& c = family.choreography;
+    const Result r = steady(c), linear = steady(straight(c));
+    CAPTURE(family.name);
+    CHECK(unevenPace(r.frames, r.times, 1e-9 * size(c)) <= 3);
+    CHECK(fastestSpeed(r.frames, r.times) <= 3 * fastestSpeed(linear.frames, linear.times));
+  }
+}
+
+TEST_CASE("a place lifted off a straight line, or the input turned, moves the paths by about as much") {
+  for (const NamedChoreography& family : lines()) {
+    const Choreography& c = family.choreography;
+    CAPTURE(family.name);
+    const Result r = steady(c);
+    // The line is the formation whose places all have one y.
+    Choreography lifted = c;
+    Formation& line = std::all_of(c.end.begin(), c.end.end(), [&](const Point& p) { return p.y() == c.end[0].y(); })
+                          ? lifted.end
+                          : lifted.start;
+    line[line.size() / 2].y() += 1e-9 * size(c);
+    CHECK(largestDistance(r.frames, steady(lifted).frames) <= 1e-5 * size(c));
+    const Invariance tiny = invariance(c, 1e-12, 1, Point::Zero());
+    CHECK(tiny.shift <= 1e-6);
+    const Invariance turned = invariance(c, 37 * M_PI / 180, 2.7, Point(-130, 75));
+    CHECK(turned.shift <= 1e-6);
+    CHECK(turned.leftOut <= turned.samples / 4);
+  }
+}
+
+TEST_CASE("a rigid group turned by any angle short of a half turn follows the rotation; at a half turn one of the two") {
+  for (const RigidShape shape : {RigidShape::Circle, RigidShape::Triangle, RigidShape::Random}) {
+    for (const int dancers : {5, 6, 16}) {
+      if (shape == RigidShape::Triangle && dancers != 5) continue;
+      for (const double degrees : {30.0, 150.0, 170.0, 171.0, 175.0, 179.0, 179.9, -171.0, -179.0, -179.9, 180.0}) {
+        const Choreography c = rigidTurn(shape, dancers, degrees, 3);
+        const Result r = steady(c);
+        CAPTURE(dancers);
+        CAPTURE(degrees);
+        // The rigid motion about its fixed point: x -> p + R(theta t) (x - p), held on the stage.
+        const Point p0 = c.start[0], p1 = c.start[1], q0 = c.end[0];
+        const double angle = degrees * M_PI / 180;
+        const Eigen::Matrix2d R = Eigen::Rotation2Dd(angle).toRotationMatrix();
+        const Point translation = q0 - R * p0;
+        const Point fixed = (Eigen::Matrix2d::Identity() - R).inverse() * translation;
+        REQUIRE((R * p1 + translation - c.end[1]).norm() < 1e-9);
+        double nearest = INFINITY;
+        for (const double way : {angle, angle > 0 ? angle - 2 * M_PI : angle + 2 * M_PI}) {
+          std::vector<Formation> rotation = r.frames;
+          for (size_t k = 0; k < r.frames.size(); ++k)
+            for (size_t i = 0; i < c.start.size(); ++i)
+              rotation[k][i] = fixed + Eigen::Rotation2Dd(way * r.times[k]).toRotationMatrix() * (c.start[i] - fixed);
+          const double off = largestDistance(r.frames, onStage(c, rotation)) / size(c);
+          if (std::abs(degrees) < 180) CHECK((way == angle) == (off <= 1e-9));
+          nearest = std::min(nearest, off);
+        }
+        CHECK(nearest <= 1e-9);
+      }
+    }
+  }
+}
+
+TEST_CASE("pins and key formations turn, scale and move with the dance") {
+  std::vector<NamedChoreography> dances;
+  Choreography one = lineToCircle(1);
+  one.end[0] = Point(330, 120);
+  one.pins.push_back({0, 0.02, Point(150, 260)});
+  dances.push_back({"one dancer, a pin at t = 0.02", one});
+  Choreography eight = randomPair(8, 21);
+  eight.pins = {{2, 0.3, Point(120, 90)}, {5, 0.7, Point(310, 330)}};
+  dances.push_back({"eight dancers, two pins", eight});
+  Choreography formation = lineToCircle(10);
+  formation.formations.push_back({0.45, randomPair(10, 4).end});
+  dances.push_back({"a line to a circle through a random key formation", formation});
+  Choreography both = formation;
+  both.pins.push_back({3, 0.7, Point(60, 320)});
+  dances.push_back({"a key formation and a pin", both});
+  for (const NamedChoreography& dance : dances) {
+    CAPTURE(dance.name);
+    for (const double degrees : {10.0, 37.0, -120.0}) {
+      CAPTURE(degrees);
+      const Invariance turned = invariance(dance.choreography, degrees * M_PI / 180, 2.7, Point(-130, 75));
+      CHECK(turned.shift <= 1e-6);
+      CHECK(turned.leftOut <= turned.samples / 4);
+    }
+  }
+}
+
+TEST_CASE("mirrored groups converge: a 100 times finer tolerance moves nothing by 1% of the size") {
+  for (const int dancers : {3, 4, 6, 12})
+    for (std::uint64_t seed = 1; seed <= 12; ++seed) {
+      Choreography c = mirroredGroup(dancers, 30.0 * static_cast<double>(seed), 40.0 * (seed % 3), seed);
+      c.settings.frames = seed % 2 ? 30 : 60;
+      Choreography finer = c;
+      finer.settings.tolerance /= 100;
+      CAPTURE(dancers);
+      CAPTURE(seed);
+      CHECK(largestDistance(steady(c).frames, steady(finer).frames) <= 0.01 * size(c));
+    }
+}
+
+TEST_CASE("dragging an end place of lines, blocks, circles, mirrored groups and near half turns: at most one jump") {
+  std::vector<NamedChoreography> families{
+      {"block 3x3 to a line by rows", blockToLine(3, 3, 40, 40, LineOrder::Rows, false)},
+      {"block 6x6 to a line by snake, half spaced", blockToLine(6, 6, 40, 20, LineOrder::Snake, false)},
+      {"block 4x4 from a line by columns", blockToLine(4, 4, 40, 40, LineOrder::Columns, true)},
+      {"circle of 24 to a line", circleToLine(24, 20 * 24 / M_PI, 40, false)},
+      {"line of 4 reversed in place", reversedLine(4, 0)},
+      {"two lines of 4 passing", linesPassing(4, 60)},
+      {"mirrored group of 12", mirroredGroup(12, 20, 60, 5)},
+      {"circle of 16 turned by 178 degrees", rigidTurn(RigidShape::Circle, 16, 178, 1)}};
+  const Point drag(0.5, 0.25);
+  for (const NamedChoreography& family : families) {
+    CAPTURE(family.name);
+    Choreography c = family.choreography;
+    Result previous = steady(c);
+    Choreography finer = c;
+    finer.settings.tolerance /= 100;
+    CHECK(largestDistance(previous.frames, steady(finer).frames) <= 0.01 * size(c));
+    int jumps = 0;
+    for (int k = 0; k < 19; ++k) {
+      c.end[0] += drag;
+      const Result next = steady(c);
+      if (largestDistance(previous.frames, next.frames, 0) > 10 * drag.norm()) ++jumps;
+      previous = next;
+    }
+    CHECK(jumps <= 1);
+  }
+}

@@ -3,35 +3,35 @@
 // editor, the solver workers, and each part of the page. Exposes window.sambaApp for tests and
 // measurements.
 import { attachAddress } from './io/address.js';
+import { attachExports } from './io/exports.js';
+import { attachVideo } from './io/video.js';
 import { attachAdvanced } from './panels/advanced.js';
 import { attachAssign } from './panels/assign.js';
 import { attachAudio } from './panels/audio.js';
-import { positionAt } from './stage/curves.js';
 import { attachCostDialog, attachDeleteConfirmation, attachKeysDialog, attachNewDialog } from './panels/dialogs.js';
-import { Editor } from './piece/editor.js';
-import { attachExports } from './io/exports.js';
-import { attachHolds } from './piece/holds.js';
 import { SHORTCUTS, attachKeyboard } from './panels/keyboard.js';
-import { Library } from './piece/library.js';
 import { attachLibraryDialog } from './panels/library-dialog.js';
-import { Pieces, describe, firstPiece } from './piece/pieces.js';
-import { attachPlayback } from './stage/playback.js';
 import { attachRoster } from './panels/roster.js';
+import { attachSelectionPanel } from './panels/selection-panel.js';
+import { attachTimeline } from './panels/timeline.js';
+import { attachToolbar } from './panels/toolbar.js';
+import { attachWarnings } from './panels/warnings.js';
+import { Editor } from './piece/editor.js';
+import { attachHolds } from './piece/holds.js';
+import { Library } from './piece/library.js';
+import { Pieces, describe, firstPiece } from './piece/pieces.js';
+import { attachStageUnits, centreLine } from './piece/stage-units.js';
+import { attachTiming } from './piece/timing.js';
 import { installRules, nameProblem, titleProblem } from './solver/rules.js';
 import { createSolver, toResultFormat } from './solver/samba.js';
-import { attachSelectionPanel } from './panels/selection-panel.js';
-import { Solving } from './solver/solving.js';
 import { startSolverWorker } from './solver/solver-client.js';
-import { Stage } from './stage/stage.js';
-import { ValidatorClient } from './solver/validator-client.js';
-import { attachStageInput } from './stage/stage-input.js';
-import { attachStageUnits, centreLine } from './piece/stage-units.js';
+import { Solving } from './solver/solving.js';
 import { EditTimings } from './solver/stats.js';
-import { attachTimeline } from './panels/timeline.js';
-import { attachTiming } from './piece/timing.js';
-import { attachToolbar } from './panels/toolbar.js';
-import { attachVideo } from './io/video.js';
-import { attachWarnings } from './panels/warnings.js';
+import { ValidatorClient } from './solver/validator-client.js';
+import { positionAt } from './stage/curves.js';
+import { attachPlayback } from './stage/playback.js';
+import { attachStageInput } from './stage/stage-input.js';
+import { Stage } from './stage/stage.js';
 
 // Every element with an id, by its id in camelCase (open-file: openFile).
 const elements = Object.fromEntries(

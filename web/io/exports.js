@@ -5,15 +5,15 @@
 // at each formation and count, across from the centre line and from the front, with its path drawn
 // small on the stage, the audience's side marked; print CSS puts one dancer a page).
 // Names reach the page as text only.
-import { positionAt } from '../stage/curves.js';
 import { dancerName } from '../piece/dancers.js';
-import { baseNameFor, downloadBlob } from './files.js';
-import { formationTime, formationsInOrder } from '../piece/state.js';
-import { CanvasPen, SvgPen } from '../stage/pen.js';
-import { drawPicture, pictureLayout } from './picture.js';
 import { stageBox } from '../piece/stage-units.js';
 import { areaWords, sideWords } from '../piece/stage-words.js';
+import { formationTime, formationsInOrder } from '../piece/state.js';
 import { countAt, countLabel, secondsAt, timingOf } from '../piece/timing.js';
+import { positionAt } from '../stage/curves.js';
+import { CanvasPen, SvgPen } from '../stage/pen.js';
+import { baseNameFor, downloadBlob } from './files.js';
+import { drawPicture, pictureLayout } from './picture.js';
 
 const SVG_NS = 'http://www.w3.org/2000/svg';
 const PNG_WIDTH = 3000; // pixels: about 10 inches at 300 dpi

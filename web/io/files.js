@@ -2,8 +2,8 @@
 // files.js: saving the choreography as a JSON file download, opening one with the file picker, and
 // reading untrusted text (a file, a link) into a choreography.
 import { judgeCost } from '../panels/budget.js';
-import { MAX_TEXT_BYTES, SambaError } from '../solver/samba.js';
 import { withDefaults } from '../piece/state.js';
+import { MAX_TEXT_BYTES, SambaError } from '../solver/samba.js';
 
 export const FILE_SUFFIX = '.samba.json';
 

@@ -7,12 +7,12 @@
 // and no other name (labels.js); nothing cut off (the picture holds the stage, every place and every
 // path); and below, a legend of the marks and of every dancer (colour, initials or number, name).
 // A dancer whose initials another also has is numbered in the picture instead.
-import { sampleTrajectories } from '../stage/curves.js';
 import { dancerColor, dancerLabel, dancerName } from '../piece/dancers.js';
+import { describeStage, paintFloor, stageBox } from '../piece/stage-units.js';
+import { sampleTrajectories } from '../stage/curves.js';
 import { LabelPlacer } from '../stage/labels.js';
 import { FONT_FAMILY } from '../stage/pen.js';
 import { textColorOn } from '../stage/render.js';
-import { describeStage, paintFloor, stageBox } from '../piece/stage-units.js';
 import { placesBox } from '../stage/view.js';
 
 const INK = '#1d1d1f';

@@ -4,8 +4,8 @@
 // recorded with MediaRecorder while the piece plays once from the start, in real time at its tempo;
 // the video is saved as <piece>.webm. While it records the button reads "Stop recording": pressing
 // it, or pausing, stops and saves nothing.
-import { baseNameFor, downloadBlob } from './files.js';
 import { durationSeconds, secondsLabel, timingOf } from '../piece/timing.js';
+import { baseNameFor, downloadBlob } from './files.js';
 
 const FRAMES_PER_SECOND = 30;
 const VIDEO_BITS_PER_SECOND = 2500000;

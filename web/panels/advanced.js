@@ -3,8 +3,8 @@
 // kernel radius, the frames, the solver, and for the paper's Algorithm 1 the spread and its
 // schedule) and the convergence plot of the paper's figure 6. The motions, solvers, schedules and
 // limits are the core's (rules.js).
-import { controlMessage } from './messages.js';
 import { motionProblem, rules } from '../solver/rules.js';
+import { controlMessage } from './messages.js';
 
 // The motions in words; the core's name where a motion has none here.
 const MOTION_LABELS = {

@@ -5,11 +5,11 @@
 // waveform is drawn under the timeline over the time the piece lasts (from the offset), and while
 // the piece plays the music plays with it: the time shown follows the audio clock, so the count
 // drawn is the count heard. A video being recorded (video.js) is given the music as a track.
-import { controlMessage, inWords } from './messages.js';
-import { setProperty, setText } from './page-writes.js';
+import { durationSeconds, timingOf } from '../piece/timing.js';
 import { rules } from '../solver/rules.js';
 import { SambaError } from '../solver/samba.js';
-import { durationSeconds, timingOf } from '../piece/timing.js';
+import { controlMessage, inWords } from './messages.js';
+import { setProperty, setText } from './page-writes.js';
 
 export const MAX_AUDIO_BYTES = 64 * 1024 * 1024;
 const WAVE_COLOR = '#8a8170';

@@ -5,9 +5,9 @@
 import { ARRANGEMENTS, newPiece } from '../piece/arrange.js';
 import { dancersPhrase } from '../piece/dancers.js';
 import { formationName } from '../piece/editor.js';
-import { composing } from './keyboard.js';
-import { rules } from '../solver/rules.js';
 import { presetOf } from '../piece/stage-units.js';
+import { rules } from '../solver/rules.js';
+import { composing } from './keyboard.js';
 
 // Calls act() when the dialog's form is submitted by the button of value `value`: on the
 // submission itself, within the click's handling, not on the dialog's close event, which the

@@ -5,13 +5,13 @@
 // takes the typing back and returns to the stage; typing a name selects nobody, so that the
 // selection is only ever what was clicked or chosen), its colour and a button that removes it. Sections: the dancers that share a colour,
 // selected or recoloured together. And the table of every dancer's places, for screen readers.
-import { formationName } from '../piece/editor.js';
 import { dancerColor, dancerLabel, dancerName } from '../piece/dancers.js';
+import { formationName } from '../piece/editor.js';
+import { formationsInOrder, placesOf } from '../piece/state.js';
+import { rules } from '../solver/rules.js';
+import { textColorOn } from '../stage/render.js';
 import { composing } from './keyboard.js';
 import { setAttribute, setProperty, setText, whenIdle } from './page-writes.js';
-import { textColorOn } from '../stage/render.js';
-import { rules } from '../solver/rules.js';
-import { formationsInOrder, placesOf } from '../piece/state.js';
 
 const SIX_DIGIT = /^#[0-9a-f]{6}$/i;
 

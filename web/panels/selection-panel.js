@@ -5,8 +5,8 @@
 // (or take it back), delete them.
 import { dancerName, dancersPhrase, sectionColor } from '../piece/dancers.js';
 import { formationName } from '../piece/editor.js';
-import { setAttribute, setProperty, setText } from './page-writes.js';
 import { hasLink } from '../piece/state.js';
+import { setAttribute, setProperty, setText } from './page-writes.js';
 
 export function attachSelectionPanel(elements, editor, deleteSelected) {
   const { selectionSummary: summary, selectionTools: tools, arrangeLine, arrangeCircle, arrangeBlock, link, makeSection, straightPath, delete: remove } = elements;

@@ -4,8 +4,8 @@
 // key formation at the time shown and delete the one being edited. A keyframe is dragged to retime
 // it (one undo step per drag); focused, arrows retime it and Delete removes it.
 import { formationName } from '../piece/editor.js';
-import { setAttribute, setProperty, setText } from './page-writes.js';
 import { formationTime, formationsInOrder } from '../piece/state.js';
+import { setAttribute, setProperty, setText } from './page-writes.js';
 
 const KEYFRAME_DRAG_THRESHOLD = 3; // CSS pixels a keyframe moves before a press becomes a retime
 const KEYFRAME_ARROW_STEP = 0.01; // the time an arrow key moves a focused keyframe

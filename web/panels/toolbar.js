@@ -4,9 +4,9 @@
 // (library-dialog.js), the examples, opening, saving and sharing the piece, undo and redo, the
 // keyboard shortcuts.
 import { EXAMPLES } from '../piece/examples.js';
+import { titleProblem } from '../solver/rules.js';
 import { composing } from './keyboard.js';
 import { setProperty } from './page-writes.js';
-import { titleProblem } from '../solver/rules.js';
 
 // actions: {openExample(id), openFile(file), save(), share(), undo(), redo()}; core: the page's
 // own module (samba.js), which judges a title typed in.

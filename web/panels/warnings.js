@@ -11,15 +11,15 @@
 // warning's does. The limits are the piece's (`limits`, metres, metres per second and metres per
 // second squared), set here; the core checks a limit typed in. On a stage in feet (a football
 // field) a speed is also given as drill software gives it: "N to 5", steps a count to five yards.
-import { positionAt } from '../stage/curves.js';
 import { dancerName } from '../piece/dancers.js';
-import { controlMessage } from './messages.js';
-import { proofParts } from './proof.js';
-import { rules } from '../solver/rules.js';
-import { SambaError } from '../solver/samba.js';
 import { stageBox } from '../piece/stage-units.js';
 import { areaWords, edgeWords } from '../piece/stage-words.js';
 import { secondsPerCount, timeLabel, timingOf } from '../piece/timing.js';
+import { rules } from '../solver/rules.js';
+import { SambaError } from '../solver/samba.js';
+import { positionAt } from '../stage/curves.js';
+import { controlMessage } from './messages.js';
+import { proofParts } from './proof.js';
 
 const MARK_COLOR = '#d0021b';
 // A crowd packed tighter than the limit has a warning for most of its pairs: the list and the

@@ -14,10 +14,10 @@
 // listen(fn) calls fn(changes) after every operation, changes holding true for what changed:
 //   choreography  the piece changed (recompute and redraw)      committed  a finished edit (one undo step)
 //   opened        a whole new piece (fit the view to it)          selection, time, playing, status
+import { limitsOf } from '../panels/warnings.js';
+import { rules } from '../solver/rules.js';
 import { arrangeSelection, freeSpot, spacingsFor } from './arrange.js';
 import { dancerName, dancersPhrase } from './dancers.js';
-import { rules } from '../solver/rules.js';
-import { limitsOf } from '../panels/warnings.js';
 import {
   FORMATION_TIME_STEP,
   History,

@@ -6,13 +6,13 @@
 // link, a file) is read by files.js and judged against the page's budget (budget.js): refused when
 // too large to solve, opened only when the user confirms it when over the budget.
 import { IN_THIS_TAB, keptLink } from '../io/address.js';
-import { EXAMPLES, example } from './examples.js';
 import { fileNameFor, readChosenFile, readPiece, saveFile, titleFromFileName } from '../io/files.js';
-import { Library } from './library.js';
+import { decodeFragment, hasChoreography } from '../io/share.js';
 import { inWords } from '../panels/messages.js';
 import { rules } from '../solver/rules.js';
 import { SambaError } from '../solver/samba.js';
-import { decodeFragment, hasChoreography } from '../io/share.js';
+import { EXAMPLES, example } from './examples.js';
+import { Library } from './library.js';
 
 const DEFAULT_EXAMPLE = 'figure-4';
 

@@ -6,9 +6,9 @@
 // of least x and y at `corner`, `scale` file units to the unit. A piece without a stage is shown on
 // the one the core fits to it (src/core/stage.h), asked for once when the piece is opened.
 import { setText } from '../panels/page-writes.js';
-import { CanvasPen } from '../stage/pen.js';
 import { rules } from '../solver/rules.js';
 import { SambaError } from '../solver/samba.js';
+import { CanvasPen } from '../stage/pen.js';
 import { placesBox } from '../stage/view.js';
 
 // The limits drone-show tools check a show against: 3 m apart, 10 m/s, 4 m/s². The other presets

@@ -17,8 +17,8 @@
 // segments, made once for each (they are never changed once made), gives the few near the press.
 // They are then weighed in the order a search of all of them would take, with the same arithmetic,
 // so the answer is the one of that search (tests/unit/hit-test.test.mjs compares them).
-import { positionAt, sampleTrajectories } from './curves.js';
 import { formationsInOrder, placesOf } from '../piece/state.js';
+import { positionAt, sampleTrajectories } from './curves.js';
 
 export const PIN_RADIUS = 7; // CSS pixels
 

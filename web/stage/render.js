@@ -7,13 +7,13 @@
 // The formation being edited is drawn strong, with its links and the dancers' names beside the
 // marks (names that would cover a mark or a name already drawn are left out); the other formations
 // faint.
+import { dancerColor, dancerLabel } from '../piece/dancers.js';
+import { STAGE, formationsInOrder, placesOf } from '../piece/state.js';
 import { channels, colorPixel, crowdColors, crowdLinks, writeCrowdFigure } from './crowd-figure.js';
 import { CROWD_DANCERS, positionsAt, sampleTrajectories } from './curves.js';
-import { dancerColor, dancerLabel } from '../piece/dancers.js';
 import { PIN_RADIUS, markRadius } from './hit-test.js';
 import { LabelPlacer } from './labels.js';
 import { PixelLayer, rgba } from './pixels.js';
-import { STAGE, formationsInOrder, placesOf } from '../piece/state.js';
 
 const DOTS_PER_TRAJECTORY = 5; // evenly spaced times, as the paper's figure 4 shows
 const DOT_SPACING = 9; // CSS pixels: time dots closer than this on average would merge, fewer are drawn

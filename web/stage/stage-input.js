@@ -10,9 +10,9 @@
 //   double-click (double-tap) the empty stage or a path: add a dancer there
 //   wheel: pan (shift: sideways); Ctrl+wheel, a trackpad's pinch: zoom about the pointer
 //   two fingers: pinch to zoom, move to pan; the middle button: drag to pan
+import { placesOf, setPlaces } from '../piece/state.js';
 import { positionAt } from './curves.js';
 import { hitTest } from './hit-test.js';
-import { placesOf, setPlaces } from '../piece/state.js';
 
 const DOUBLE_TAP_MS = 400;
 const DOUBLE_TAP_DISTANCE = 24; // CSS pixels

@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: MIT
 // stage.js: the stage canvas: its view (zoom and pan, fit to the piece), the drawn result, and
 // drawing at most once per animation frame. Input on it is in stage-input.js.
+import { STAGE } from '../piece/state.js';
 import { positionAt } from './curves.js';
 import { StageView } from './render.js';
-import { STAGE } from '../piece/state.js';
 import { ViewTransform, ZOOM_STEP, contentBox } from './view.js';
 
 export class Stage {

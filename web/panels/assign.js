@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: MIT
-// assign.js: the "Assign end places" action: who goes where. The core (src/core/assignment.h, through
-// samba.js) gives the places of the end formation and of every key formation to the dancers so that
-// the total squared travel is the least; the selected dancers (e.g. the soloists, selected before)
-// and every pinned dancer keep their own places. One undo step; a failure is said and the piece kept.
+// assign.js: the "Assign end places" action: who goes where. The core (src/core/tools/assignment.h,
+// through samba.js) gives the places of the end formation and of every key formation to the dancers
+// so that the total squared travel is the least; the selected dancers (e.g. the soloists, selected
+// before) and every pinned dancer keep their own places. One undo step; a failure is said and the
+// piece kept.
 import { dancersPhrase } from '../piece/dancers.js';
 import { describe } from '../piece/pieces.js';
 

@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: MIT
 // budget.js: whether a piece from a link or a file can be solved in this page, judged from what the
-// core says solving it takes (the cost of src/core/solve_cost.h, from the validator) before any of
-// it is allocated. A piece that needs more memory than the solver's module can have is refused; one
-// over the page's budget of memory or time is opened only when the user confirms it (and its
-// computation then shows its progress and can be cancelled); any other opens at once.
+// core says solving it takes (the cost of src/core/solver/solve_cost.h, from the validator) before
+// any of it is allocated. A piece that needs more memory than the solver's module can have is
+// refused; one over the page's budget of memory or time is opened only when the user confirms it
+// (and its computation then shows its progress and can be cancelled); any other opens at once.
 import { MAX_MODULE_BYTES } from '../solver/samba.js';
 
 // Over either, the user is asked first.

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // proof.js: the proof line of the dance drawn, in words (the core's separation proof,
-// src/core/proof.h, as `samba-choreo check` prints it): whether every pair stays at least the
+// src/core/tools/proof.h, as `samba-choreo check` prints it): whether every pair stays at least the
 // spacing limit apart all dance long and by how much, the closest pair, the straight lines' closest
 // approach beside it, and the places held closer than the limit that forbid it. The line is a list
 // of parts: {text} and {text, pick}, pick {dancers, distance, t} a pair to show (the page makes it a

@@ -1,16 +1,17 @@
 // SPDX-License-Identifier: MIT
 // warnings.js: the spacing, speed, acceleration and stage warnings of the dance drawn (the core's
-// checks, src/core/checks.h, the same as `samba-choreo check` gives): every dancer that leaves the
-// stage at its farthest from it (marked on the stage too: a red cross and a line to the edge), every
-// pair closer than the spacing limit at its closest, every dancer faster than the speed limit at
-// its fastest and every dancer accelerating more than the acceleration limit at its largest, listed
-// with the dancers, the time and where on the stage in a performer's words; clicking one shows that
-// time and selects those dancers, and marks the place on the stage (a red ring of the limit's size,
-// dashed for a speed or an acceleration). Each is marked on the timeline (a red tick). Above them
-// the proof line (proof.js): whether every pair stays apart, its pairs buttons that show them as a
-// warning's does. The limits are the piece's (`limits`, metres, metres per second and metres per
-// second squared), set here; the core checks a limit typed in. On a stage in feet (a football
-// field) a speed is also given as drill software gives it: "N to 5", steps a count to five yards.
+// checks, src/core/tools/checks.h, the same as `samba-choreo check` gives): every dancer that
+// leaves the stage at its farthest from it (marked on the stage too: a red cross and a line to the
+// edge), every pair closer than the spacing limit at its closest, every dancer faster than the
+// speed limit at its fastest and every dancer accelerating more than the acceleration limit at its
+// largest, listed with the dancers, the time and where on the stage in a performer's words;
+// clicking one shows that time and selects those dancers, and marks the place on the stage (a red
+// ring of the limit's size, dashed for a speed or an acceleration). Each is marked on the timeline
+// (a red tick). Above them the proof line (proof.js): whether every pair stays apart, its pairs
+// buttons that show them as a warning's does. The limits are the piece's (`limits`, metres, metres
+// per second and metres per second squared), set here; the core checks a limit typed in. On a stage
+// in feet (a football field) a speed is also given as drill software gives it: "N to 5", steps a
+// count to five yards.
 import { dancerName } from '../piece/dancers.js';
 import { stageBox } from '../piece/stage-units.js';
 import { areaWords, edgeWords } from '../piece/stage-words.js';

@@ -11,7 +11,7 @@ import { engineNeutral, withDefaults } from './state.js';
 export const ARRANGEMENTS = ['line', 'circle', 'block'];
 
 const METRES_PER_FOOT = 0.3048;
-// The stage the core's default radius is set for: 50 file units a metre (src/core/stage.h).
+// The stage the core's default radius is set for: 50 file units a metre (src/core/model/stage.h).
 const DEFAULT_UNITS_PER_METRE = 50;
 // The usual distance between neighbours of a new arrangement: 1.2 m (an arm's length between two
 // dancers), on a football field two marching steps of 22.5 inches; never under 1.5 spacing limits.

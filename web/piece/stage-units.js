@@ -1,10 +1,12 @@
 // SPDX-License-Identifier: MIT
-// stage-units.js: the real stage under the piece (the file's `stage`, src/core/choreography.h): its
-// floor drawn under everything (a grid of metres or of 5 feet, the centre line, the audience's side;
-// on a football field the yard lines, their numbers, the hashes and the marchers' steps), the presets a
-// piece is put on, and snapping of dragged places to that grid. File coordinates stay as they are: a stage of `width` x `depth` units (m or ft) has its corner
-// of least x and y at `corner`, `scale` file units to the unit. A piece without a stage is shown on
-// the one the core fits to it (src/core/stage.h), asked for once when the piece is opened.
+// stage-units.js: the real stage under the piece (the file's `stage`,
+// src/core/model/choreography.h): its floor drawn under everything (a grid of metres or of 5 feet,
+// the centre line, the audience's side; on a football field the yard lines, their numbers, the
+// hashes and the marchers' steps), the presets a piece is put on, and snapping of dragged places to
+// that grid. File coordinates stay as they are: a stage of `width` x `depth` units (m or ft) has
+// its corner of least x and y at `corner`, `scale` file units to the unit. A piece without a stage
+// is shown on the one the core fits to it (src/core/model/stage.h), asked for once when the piece
+// is opened.
 import { setText } from '../panels/page-writes.js';
 import { rules } from '../solver/rules.js';
 import { SambaError } from '../solver/samba.js';

@@ -15,7 +15,7 @@ export const engineNeutral = (value) => Math.round(value * 1e6) / 1e6;
 // links default to a chain in dancer order, as in the file format). The stage, timing and limits are
 // kept when given (timing and limits completed with the core's defaults); a piece without them is
 // left without, as files before them were: the core then fits a stage to the places
-// (src/core/stage.h) and takes its default timing and limits.
+// (src/core/model/stage.h) and takes its default timing and limits.
 export function withDefaults({ title, start, end, dancers, links, pins, formations, settings, stage, timing, limits }) {
   const n = start.length;
   return {

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
-// timing.js: the dance in counts and seconds (the file's `timing`, src/core/choreography.h): time t in
-// [0, 1] is count 1 + t * counts, a count lasts 60 / tempo seconds. Counts are written in eights as
-// dancers call them: "3-5" is count 5 of eight 3 (count 21). Pure functions of a choreography.
+// timing.js: the dance in counts and seconds (the file's `timing`, src/core/model/choreography.h):
+// time t in [0, 1] is count 1 + t * counts, a count lasts 60 / tempo seconds. Counts are written in
+// eights as dancers call them: "3-5" is count 5 of eight 3 (count 21). Pure functions of a
+// choreography.
 import { composing } from '../panels/keyboard.js';
 import { controlMessage } from '../panels/messages.js';
 import { setText } from '../panels/page-writes.js';

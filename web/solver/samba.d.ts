@@ -58,7 +58,7 @@ export interface Limits {
   acceleration: number;
 }
 
-/** What solving a choreography takes (src/core/solve_cost.h). */
+/** What solving a choreography takes (src/core/solver/solve_cost.h). */
 export interface SolveCost {
   frames: number;
   bytes: number;
@@ -67,7 +67,7 @@ export interface SolveCost {
   passCap: number;
 }
 
-/** The bounds of the file format (src/core/validation.h, choreography_json.h). */
+/** The bounds of the file format (src/core/model/validation.h, choreography_json.h). */
 export interface RuleLimits {
   maxDancers: number;
   maxCoordinate: number;
@@ -216,7 +216,7 @@ export interface ClosestPair {
   count: number;
 }
 
-/** The separation proof (src/core/proof.h). */
+/** The separation proof (src/core/tools/proof.h). */
 export interface SeparationProof {
   limit: number;
   kept: boolean;
@@ -226,7 +226,8 @@ export interface SeparationProof {
   forbidding: (ClosestPair & { held: 'start' | 'formation' | 'pins' | 'end'; formation?: number })[];
 }
 
-/** The checks (src/core/checks.h) and the separation proof, as `samba-choreo check` prints them. */
+/** The checks (src/core/tools/checks.h) and the separation proof, as `samba-choreo check` prints
+ * them. */
 export interface Checks {
   limits: Limits;
   units: { metresPerFileUnit: number; secondsPerTime: number };

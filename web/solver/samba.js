@@ -91,7 +91,7 @@ class Solver {
 
   // Parses and checks a choreography file's text with the core's validator. Returns
   // {choreography, cost}: the normalized choreography (every default filled in) as a plain object,
-  // and what solving it takes (src/core/solve_cost.h: frames, bytes, pairsBeforePasses,
+  // and what solving it takes (src/core/solver/solve_cost.h: frames, bytes, pairsBeforePasses,
   // pairsPerPass, passCap).
   validate(text) {
     const { json, cost } = this.validateText(text);
@@ -117,9 +117,10 @@ class Solver {
 
   // The choreography with the places of its end and of every key formation given to the dancers so
   // that the total squared travel from held formation to held formation is the least; the dancers
-  // of `kept` (indices) and every pinned dancer keep their own places (src/core/assignment.h).
-  // Returns {choreography (as a file: every default filled in), travelBefore, travelAfter}. Throws
-  // SambaError naming the field: keep[1]: no dancer 9 (dancers are 0..4).
+  // of `kept` (indices) and every pinned dancer keep their own places
+  // (src/core/tools/assignment.h). Returns {choreography (as a file: every default filled in),
+  // travelBefore, travelAfter}. Throws SambaError naming the field: keep[1]: no dancer 9 (dancers
+  // are 0..4).
   assign(choreography, kept = []) {
     if (!Array.isArray(kept)) throw new SambaError('keep: must be a list of dancer indices');
     const bad = kept.findIndex((k) => !Number.isInteger(k) || Math.abs(k) >= 2 ** 31);
@@ -165,12 +166,12 @@ class Solver {
     return out;
   }
 
-  // The spacing, speed and acceleration checks (src/core/checks.h) and the separation proof
-  // (src/core/proof.h) of a result of solveFlat for this choreography: {limits, units, spacing:
-  // [{dancers, distance, t, seconds, count}], speed: [{dancer, speed, perCount, t, seconds, count}],
-  // fastest, acceleration: [{dancer, acceleration, t, seconds, count}], largestAcceleration,
-  // offStage, proof: {limit, kept, margin, closest, straight, forbidding}}, as `samba-choreo check`
-  // prints them.
+  // The spacing, speed and acceleration checks (src/core/tools/checks.h) and the separation proof
+  // (src/core/tools/proof.h) of a result of solveFlat for this choreography: {limits, units,
+  // spacing: [{dancers, distance, t, seconds, count}], speed: [{dancer, speed, perCount, t, seconds,
+  // count}], fastest, acceleration: [{dancer, acceleration, t, seconds, count}],
+  // largestAcceleration, offStage, proof: {limit, kept, margin, closest, straight, forbidding}}, as
+  // `samba-choreo check` prints them.
   check(choreography, { frames, times }) {
     const count = frames.length / (2 * choreography.start.length);
     const frameTimes = times ?? Float64Array.from({ length: count }, (_, k) => k / (count - 1));

@@ -11,8 +11,7 @@
 //   node build-scripts/bench-web.mjs hundred    100 dancers: the same drag, then "Add dancer"
 //                                                clicked 20 times (100 to 120 dancers)
 // Needs build-scripts/build-wasm.sh first.
-import { chromium } from 'playwright-core';
-
+import { launchChromium } from './chromium.mjs';
 import { startServer } from './serve.mjs';
 
 const HUNDRED = process.argv[2] === 'hundred';
@@ -35,10 +34,7 @@ function summary(values) {
 }
 
 const { server, url } = await startServer({ port: 0 });
-const browser = await chromium.launch({
-  executablePath: process.env.CHROMIUM ?? '/usr/bin/chromium',
-  args: ['--no-sandbox', '--disable-gpu', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run'],
-});
+const browser = await launchChromium();
 try {
   const page = await browser.newPage({ viewport: { width: 1200, height: 800 } });
   await page.goto(url);

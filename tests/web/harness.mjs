@@ -8,17 +8,14 @@ import { mkdtemp, writeFile } from 'node:fs/promises';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 
-import { chromium } from 'playwright-core';
-
+import { launchChromium } from '../../build-scripts/chromium.mjs';
 import { startServer } from '../../build-scripts/serve.mjs';
-
-const CHROMIUM_ARGS = ['--no-sandbox', '--disable-gpu', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run'];
 
 // isolated: whether the server makes the page cross-origin isolated (serve.mjs), as it does unless
 // told; args: more of Chromium's command-line flags.
 export async function launch({ isolated = true, args = [] } = {}) {
   const { server, url } = await startServer({ port: 0, isolated });
-  const browser = await chromium.launch({ executablePath: process.env.CHROMIUM ?? '/usr/bin/chromium', args: [...CHROMIUM_ARGS, ...args] });
+  const browser = await launchChromium(args);
   return {
     url,
     browser,

@@ -98,7 +98,9 @@ TEST_CASE("apart: random dances, blocks and circles to lines, turns, mirrors, pi
   for (BenchCase& dance : formationDances()) structured.push_back({dance.name, std::move(dance.choreography)});
   for (size_t index = 0; index < structured.size(); ++index)
     if (runs(index, 5)) dances.push_back(std::move(structured[index]));
-  int moved = 0;
+  // Solving a dance without apart as well, to see it change, doubles the cost: the first dance it
+  // changes is enough to show that it acts.
+  std::string firstMoved;
   for (size_t index = 0; index < dances.size(); ++index) {
     const Choreography c = apart(dances[index].choreography);
     const Result r = steady(c);
@@ -107,12 +109,14 @@ TEST_CASE("apart: random dances, blocks and circles to lines, turns, mirrors, pi
     CAPTURE(k.pair);
     CHECK(k.worst >= 0.9);
     CHECK(heldExactly(c, r));
-    Choreography free = c;
-    free.settings.apart = false;
-    moved += steady(free).frames != r.frames;
+    if (firstMoved.empty()) {
+      Choreography free = c;
+      free.settings.apart = false;
+      if (steady(free).frames != r.frames) firstMoved = dances[index].name;
+    }
   }
-  MESSAGE(moved << " of " << dances.size() << " dances moved apart");
-  CHECK(moved > 0);
+  MESSAGE("the first dance kept apart by moving: " << firstMoved);
+  CHECK(!firstMoved.empty());
 }
 
 TEST_CASE("apart at limits of 1, 2 and 3 metres") {

@@ -283,7 +283,8 @@ export class History {
   commit(next) {
     const base = this.previewBase ?? this.present;
     this.previewBase = null;
-    if (JSON.stringify(base) === JSON.stringify(next)) {
+    // Pieces of different sizes differ: a crowd opened is not written out twice to be compared.
+    if (base.start.length === next.start.length && JSON.stringify(base) === JSON.stringify(next)) {
       this.present = base;
       return false;
     }

@@ -7,13 +7,17 @@
 // answer of a finished edit is drawn (so that the two do not share the processor while the edit's
 // first drawing is made) and for a gesture once it pauses, and its answer replaces the first's. A
 // piece just opened gets the whole computation alone: none of its paths are drawn yet, and a first
-// pass beside it would take a core from it. An answer is drawn only when it is of the newest change
-// drawn so far, or the full answer of the change drawn.
+// pass beside it would take a core from it; a crowd just opened (more than CROWD_DANCERS) has its
+// places drawn first, and its computation starts after that drawing: beside the solver's threads on
+// every core that drawing took the page's thread 45 to 70 ms at 1000 dancers, alone 35 to 47. An
+// answer is drawn only when it is of the newest change drawn so far, or the full answer
+// of the change drawn.
 //
 // A computation running longer than PROGRESS_AFTER_MS shows its progress (SAMBA's passes and
 // error) with a Cancel button, until both workers are idle. A failed, stopped or cancelled
 // computation leaves the last drawn paths in place, with a message; its worker is replaced
 // (solver-client.js) and the next edit is computed as usual.
+import { CROWD_DANCERS } from '../stage/curves.js';
 import { SolverClient } from './solver-client.js';
 
 // How long a gesture (a drag) pauses before the full computation of where it is starts; while it
@@ -71,6 +75,11 @@ export class Solving {
     const choreography = this.editor.choreography;
     this.requested = choreography;
     this.context = { change: ++this.change, timing: this.timings.now() };
+    if (opened && choreography.start.length > CROWD_DANCERS) {
+      this.fullAfterDraw = true;
+      this.stage.requestDraw();
+      return;
+    }
     if (opened || this.fullMilliseconds <= FAST_MS) {
       this.requestFull();
       return;

@@ -6,7 +6,7 @@
 // read as a texture, and each pixel a line crosses is simply set to its colour.
 //
 // PixelLayer(canvas): the canvas the pixels are put on (sized by its owner, in device pixels).
-// clear() empties the image; line(x0, y0, x1, y1, color) and square(x, y, half, color) take device
+// clear() empties the image (reserve() makes it ahead of time); line(x0, y0, x1, y1, color) and square(x, y, half, color) take device
 // pixels and a colour from rgba(); put() puts the pixels on the canvas and returns the rectangle
 // written since the clear ({x, y, width, height}, or null), the only part to be drawn with drawImage:
 // a formation or a crowd in motion often covers a small part of the stage, and a copy of the whole
@@ -27,16 +27,29 @@ export class PixelLayer {
   }
 
   clear() {
-    const { width, height } = this.canvas;
-    if (!this.image || this.image.width !== width || this.image.height !== height) {
-      this.image = this.context.createImageData(width, height);
-      this.pixels = new Uint32Array(this.image.data.buffer);
-    } else if (this.dirty) {
+    if (!this.reserve() && this.dirty) {
+      const { width } = this.image;
       const { x, y, width: w, height: h } = this.dirty;
       for (let row = y; row < y + h; ++row) this.pixels.fill(0, row * width + x, row * width + x + w);
     }
     this.bounds = [Infinity, Infinity, -Infinity, -Infinity];
     this.dirty = null;
+  }
+
+  // Makes an empty image of the canvas's size, unless there is one, and returns whether it did. Its
+  // memory is written once and the canvas given its own pixels: on this machine a new image's first
+  // writes cost 6 ms at 900 x 700 (each page of its memory is mapped at its first write) and the
+  // first putImageData on a canvas 15 ms, which a crowd's first drawing does not pay when this runs
+  // in a task before it.
+  reserve() {
+    const { width, height } = this.canvas;
+    if (this.image?.width === width && this.image.height === height) return false;
+    this.image = this.context.createImageData(width, height);
+    this.pixels = new Uint32Array(this.image.data.buffer);
+    this.pixels.fill(0);
+    this.context.putImageData(this.image, 0, 0, 0, 0, 1, 1);
+    this.dirty = null;
+    return true;
   }
 
   touch(x0, y0, x1, y1) {

@@ -118,6 +118,12 @@ export class StageView {
     this.view.resize(width, height);
   }
 
+  // Makes ready, in a task before a drawing, what a crowd of n dancers is drawn with: the first
+  // drawing of a crowd of 1000 took 14 to 29 ms so, 35 to 47 ms when it made them itself.
+  prepare(n) {
+    if (n > CROWD_DANCERS) this.pixels.reserve();
+  }
+
   // scene: {choreography, result (flat, or null), time, formation, selection (dancer indices),
   //         pin (the selected pin or null), hovered (a hit of hit-test.js or null),
   //         box ({x, y, width, height} in CSS pixels: a selection box being dragged, or null)}

@@ -31,11 +31,13 @@ export class Stage {
     this.fitted = true;
     new ResizeObserver(() => {
       this.renderer.resize();
+      this.renderer.prepare(editor.dancerCount);
       if (this.fitted) this.fit();
       this.requestDraw();
     }).observe(canvas);
     this.renderer.resize();
     editor.listen((changes) => {
+      if (changes.choreography) this.renderer.prepare(editor.dancerCount);
       if (changes.opened) this.fit();
       if (changes.choreography || changes.selection || changes.time) this.requestDraw();
     });

@@ -7,7 +7,7 @@
 import assert from 'node:assert/strict';
 import { after, before, test } from 'node:test';
 
-import { cliCheck, launch, mouseDrag, openFile, runApp, selection, settle, state, statusText } from './harness.mjs';
+import { animationFrames, cliCheck, launch, mouseDrag, openFile, runApp, selection, settle, state, statusText } from './harness.mjs';
 
 let session;
 before(async () => {
@@ -62,6 +62,22 @@ test('the proof line names the closest pair, a click shows them, and Steadied sh
     await page.fill('#spacing-limit', '0.5');
     await page.keyboard.press('Enter');
     await page.waitForFunction(() => document.querySelector('#proof').textContent.endsWith('These are the straight lines: choose Steadied to compare.'));
+  }));
+
+// The paths drawn stay the straight lines' until the steadied ones come: the line must not give
+// the straight lines' closest approach as the steadied paths'.
+test('while the steadied paths are computed the proof line still speaks of the straight lines drawn', () =>
+  runApp(session, {}, async ({ page }) => {
+    await openFile(page, CROSSING, 'crossing.json');
+    await page.waitForFunction(() => document.querySelector('#proof').textContent !== '');
+    const straight = await proofLine(page);
+    const checked = await pageProof(page);
+    await page.evaluate(() => window.sambaApp.forceSolverFault('hang'));
+    await page.getByRole('radio', { name: 'Steadied' }).click();
+    await animationFrames(page, 10);
+    assert.notEqual((await state(page)).settings.motion, 'linear');
+    assert.equal(await proofLine(page), straight);
+    assert.deepEqual(await pageProof(page), checked);
   }));
 
 test('places held closer than the limit are named as what forbids it, and a click shows them', () =>

@@ -204,13 +204,15 @@ export function attachWarnings(elements, editor, stage, core, reader, floor) {
   // Not during a gesture (a drag): its checks would be stale before they came, and would take a
   // processor core from the drawing and the solver all along; the piece it ends on is checked. Only
   // steadied paths are checked, not SAMBA's first pass drawn before them: a crowd's checks would
-  // take a core from the steadied paths being computed.
+  // take a core from the steadied paths being computed. Nor paths drawn for an earlier piece
+  // (Steadied chosen, the straight lines still drawn): the line would give their figures as the
+  // new piece's.
   let checking = false;
   let answered = Promise.resolve(); // settles once the newest result drawn is checked and listed
   function check() {
     const result = stage.usableResult;
     const { choreography } = editor;
-    if (editor.history.previewing || (result && !result.full)) return;
+    if (editor.history.previewing || (result && (!result.full || result.context.choreography !== choreography))) return;
     if (result === checked.result && choreography === checked.choreography) return;
     checked = { result, choreography };
     chosen = null;

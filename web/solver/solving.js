@@ -43,7 +43,7 @@ export class Solving {
     this.onResult = onResult;
     this.change = 0; // the number of the newest change requested
     this.requested = null;
-    this.context = null; // the newest change's {change, timing}
+    this.context = null; // the newest change's {change, timing, choreography}: a drawn result's `context`
     this.pauseTimer = null;
     this.awaitingFirst = null; // the change whose first answer the full computation waits for
     this.fullAfterDraw = false; // start the full computation after the next drawing
@@ -74,7 +74,7 @@ export class Solving {
   request({ gesture = false, opened = false } = {}) {
     const choreography = this.editor.choreography;
     this.requested = choreography;
-    this.context = { change: ++this.change, timing: this.timings.now() };
+    this.context = { change: ++this.change, timing: this.timings.now(), choreography };
     if (opened && choreography.start.length > CROWD_DANCERS) {
       this.fullAfterDraw = true;
       this.stage.requestDraw();

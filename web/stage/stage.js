@@ -12,7 +12,7 @@ export class Stage {
     this.editor = editor;
     this.view = new ViewTransform();
     this.renderer = new StageView(canvas, this.view);
-    this.result = null; // the drawn answer of the solver: {id, n, frames, times?, passes, ...}
+    this.result = null; // the drawn answer of the solver: {id, n, frames, times?, passes, context, ...} (solving.js)
     this.hovered = null;
     this.box = null;
     this.drawRequested = false;

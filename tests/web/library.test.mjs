@@ -134,6 +134,9 @@ test('Your pieces… lists the pieces kept, opens, renames and deletes one, and 
     await items.nth(1).locator('.kept-title').fill('First run');
     await items.nth(1).locator('.kept-title').press('Enter');
     await items.nth(1).getByRole('button', { name: 'Open “First run”' }).click();
+    // The kept piece is read in the reader's worker before it opens: settled() only waits for
+    // computations asked for, so the status says when it is open.
+    await page.waitForFunction(() => document.getElementById('status').textContent.startsWith('Opened “First run”'));
     await settle(page);
     assert.equal(await page.isVisible('#library-dialog'), false);
     assert.deepEqual((await state(page)).start, SIX.start);

@@ -27,6 +27,8 @@ const GESTURE_PAUSE_MS = 120;
 const FAST_MS = 16;
 // How long the stage waits for the first pass of a finished edit before it draws the edit without.
 const FIRST_WAIT_MS = 50;
+// How long a crowd just opened waits for its places to be drawn before its computation starts.
+const CROWD_DRAW_WAIT_MS = 100;
 // How long a computation runs before its progress is shown.
 export const PROGRESS_AFTER_MS = 200;
 
@@ -76,7 +78,10 @@ export class Solving {
     this.requested = choreography;
     this.context = { change: ++this.change, timing: this.timings.now(), choreography };
     if (opened && choreography.start.length > CROWD_DANCERS) {
+      clearTimeout(this.pauseTimer);
       this.fullAfterDraw = true;
+      // A hidden page draws nothing: the computation starts anyway, a little later.
+      this.pauseTimer = setTimeout(() => this.requestFull(), CROWD_DRAW_WAIT_MS);
       this.stage.requestDraw();
       return;
     }

@@ -9,9 +9,10 @@
 // piece just opened gets the whole computation alone: none of its paths are drawn yet, and a first
 // pass beside it would take a core from it; a crowd just opened (more than CROWD_DANCERS) has its
 // places drawn first, and its computation starts after that drawing: beside the solver's threads on
-// every core that drawing took the page's thread 45 to 70 ms at 1000 dancers, alone 35 to 47. An
-// answer is drawn only when it is of the newest change drawn so far, or the full answer
-// of the change drawn.
+// every core that drawing took the page's thread 45 to 70 ms at 1000 dancers, alone 35 to 47 (a
+// page that draws nothing, hidden, has it start CROWD_DRAW_WAIT_MS after it was asked for). An
+// answer is drawn only when it is of the newest change drawn so far, or the full answer of the
+// change drawn.
 //
 // A computation running longer than PROGRESS_AFTER_MS shows its progress (SAMBA's passes and
 // error) with a Cancel button, until both workers are idle. A failed, stopped or cancelled

@@ -6,11 +6,11 @@
 // read as a texture, and each pixel a line crosses is simply set to its colour.
 //
 // PixelLayer(canvas): the canvas the pixels are put on (sized by its owner, in device pixels).
-// clear() empties the image (reserve() makes it ahead of time); line(x0, y0, x1, y1, color) and square(x, y, half, color) take device
-// pixels and a colour from rgba(); put() puts the pixels on the canvas and returns the rectangle
-// written since the clear ({x, y, width, height}, or null), the only part to be drawn with drawImage:
-// a formation or a crowd in motion often covers a small part of the stage, and a copy of the whole
-// canvas costs a software renderer milliseconds.
+// clear() empties the image (reserve() makes it ahead of time); line(x0, y0, x1, y1, color) and
+// square(x, y, half, color) take device pixels and a colour from rgba(); put() puts the pixels on
+// the canvas and returns the rectangle written since the clear ({x, y, width, height}, or null),
+// the only part to be drawn with drawImage: a formation or a crowd in motion often covers a small
+// part of the stage, and a copy of the whole canvas costs a software renderer milliseconds.
 
 // A colour as one 32-bit pixel of an ImageData (bytes r, g, b, a in memory order).
 export function rgba(r, g, b, a = 255) {

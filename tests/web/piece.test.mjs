@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 // What is open and what it is called: the examples menu names no example once something else is
-// open, Save names the file after the piece and says so, messages go once they stop being true,
-// the main screen speaks a choreographer's words, and the page on a phone.
+// open, Save names the file after the piece and says so, a file keeps the sections it was written
+// with, messages go once they stop being true, the main screen speaks a choreographer's words, and
+// the page on a phone.
 import assert from 'node:assert/strict';
 import { readFile } from 'node:fs/promises';
 import { after, before, test } from 'node:test';
@@ -47,6 +48,17 @@ test('the examples menu names no example once a file or a link is open; the piec
     assert.equal((await save(page)).name, 'piece.samba.json');
   });
 });
+
+test('a file opens and saves with the sections it was written with: none that it left out is added', () =>
+  withApp({}, async ({ page }) => {
+    await openFile(page, { ...SIX, limits: { spacing: 1 } }, 'limits only.json');
+    const saved = JSON.parse((await save(page)).text);
+    assert.equal(saved.limits.spacing, 1);
+    assert.ok(!('stage' in saved) && !('timing' in saved), `saved with ${Object.keys(saved).join(', ')}`);
+    await openFile(page, { ...SIX, timing: { tempo: 96 }, stage: { width: 20, depth: 10 } }, 'stage and timing.json');
+    const again = JSON.parse((await save(page)).text);
+    assert.deepEqual([again.stage.width, again.timing.tempo, 'limits' in again], [20, 96, false]);
+  }));
 
 test('messages go once they stop being true', () =>
   withApp({}, async ({ page }) => {

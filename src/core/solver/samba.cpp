@@ -51,7 +51,7 @@ Result steady(const Choreography& choreography, int threads, const PassObserver&
       }
     }
   }
-  result.error = steadinessError(frames.positions, frames.times, s.radius);
+  result.error = steadinessError(frames.positions, frames.times, s.radius, threads);
   if (result.passes > 0 && static_cast<int>(result.history.size()) < result.passes)
     result.history.push_back(result.error);
   result.frames = std::move(frames.positions);

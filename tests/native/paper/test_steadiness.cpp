@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // The steadiness error (paper, section 2): zero on steady motions, the mean squared deviation from
-// the LISAMA prediction otherwise.
+// the LISAMA prediction otherwise, the same bits on any number of threads.
 #include "core/paper/lisama.h"
 #include "core/paper/motions.h"
 #include "core/paper/steadiness.h"
@@ -45,4 +45,18 @@ TEST_CASE("the error with its predictions kept is the same error, and each predi
     }
   }
   CHECK(error == doctest::Approx(sum / (9 * 12)).epsilon(1e-15));
+}
+
+TEST_CASE("the error and its predictions are the same bits on any number of threads") {
+  const Choreography crowd = randomPair(400, 7);
+  const auto frames = firstPassMotion(crowd.start, crowd.end, uniformTimes(16), 150);
+  std::vector<Formation> alone;
+  const double error = steadinessError(frames, uniformTimes(16), 150, alone, 1);
+  CHECK(error > 0);
+  for (int threads : {0, 2, 3, 7}) {
+    INFO(threads << " threads");
+    std::vector<Formation> shared;
+    CHECK(steadinessError(frames, uniformTimes(16), 150, shared, threads) == error);
+    CHECK(shared == alone);
+  }
 }

@@ -67,8 +67,8 @@ std::string textArgument(const val& text, std::string& bytes) {
 }
 
 // Reads a choreography's JSON text (a file, a link, or the page's own state) with the core's one
-// reader and solves it. Returns {message, frames, times, passes, error, history, threads} with
-// frames flat: one formation of n (x, y) pairs per time (f + 2 of them, more when pins or key
+// reader and solves it. Returns {message, dancers, frames, times, passes, error, history, threads}
+// with dancers n and frames flat: one formation of n (x, y) pairs per time (f + 2 of them, more when pins or key
 // formations add frames, see src/core/model/timeline.h). onPass, when a function, is called (pass,
 // error) after each SAMBA pass (samba.h), on this thread, while the solve runs; {message,
 // outOfMemory: true} when the memory ran out. threads: how many share the passes (0: as parallel.h
@@ -91,6 +91,7 @@ val solveOnThreads(const val& text, const val& onPass, int threads) {
 
     val out = val::object();
     out.set("message", std::string());
+    out.set("dancers", static_cast<double>(parsed.value.start.size()));
     out.set("frames", float64Array(frames));
     out.set("times", float64Array(result.times));
     out.set("passes", result.passes);

@@ -38,7 +38,7 @@ test('while the worker is busy only the newest request waits; superseded answers
   const third = client.request(piece(3), { edit: 3 });
   assert.equal(worker.posted.length, 1, 'one request in the worker at a time');
   assert.equal(worker.posted[0].id, first);
-  assert.deepEqual(Object.keys(worker.posted[0].choreography).sort(), ['end', 'formations', 'pins', 'settings', 'start'], 'names stay on the page');
+  assert.deepEqual(Object.keys(JSON.parse(worker.posted[0].text)).sort(), ['end', 'pins', 'settings', 'start'], 'names stay on the page');
   worker.answer(0);
   assert.equal(worker.posted.length, 2);
   assert.equal(worker.posted[1].id, third, 'the second request was superseded by the third');

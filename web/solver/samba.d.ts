@@ -115,6 +115,8 @@ export interface Answer {
 }
 
 export interface SolveAnswer extends Answer {
+  /** n, the dancers of the choreography solved. */
+  dancers?: number;
   /** Each frame's n (x, y) pairs, one frame after another. */
   frames?: Float64Array;
   times?: Float64Array;
@@ -251,6 +253,8 @@ export interface Solver {
   validateText(text: string): { json: string; cost: SolveCost };
   assign(choreography: Choreography, kept?: number[]): { choreography: Choreography; travelBefore: number; travelAfter: number };
   solveFlat(choreography: Choreography, onPass?: PassObserver | null, options?: { threads?: number }): FlatResult;
+  /** solveFlat of the choreography's JSON text. */
+  solveFlatText(text: string, onPass?: PassObserver | null, options?: { threads?: number }): FlatResult;
   check(choreography: Choreography, result: { frames: Float64Array; times?: Float64Array }): Checks;
   solve(choreography: Choreography): Result;
 }

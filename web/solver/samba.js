@@ -137,10 +137,15 @@ class Solver {
   // SambaError when the core rejects the input or (never expected) a coordinate comes out
   // non-finite, so no NaN reaches a drawing; OutOfMemoryError when the module's memory ran out.
   // threads: how many share the passes (at most solver.threads; 0 or none: as the core chooses).
-  solveFlat(choreography, onPass, { threads = 0 } = {}) {
-    if (!Number.isInteger(threads) || threads < 0) throw new SambaError('threads: must be a whole number, 0 or more');
+  solveFlat(choreography, onPass, options) {
     // As JSON text, so that the core's one reader checks it, with the messages samba-choreo gives.
-    const text = JSON.stringify(choreography);
+    return this.solveFlatText(JSON.stringify(choreography), onPass, options);
+  }
+
+  // solveFlat of a choreography's JSON text (a worker is sent the text: a crowd's text crosses to it
+  // faster than the object it writes).
+  solveFlatText(text, onPass, { threads = 0 } = {}) {
+    if (!Number.isInteger(threads) || threads < 0) throw new SambaError('threads: must be a whole number, 0 or more');
     let answer;
     try {
       answer = this.module._solve(text, onPass ?? null, threads);
@@ -150,7 +155,7 @@ class Solver {
     }
     if (answer.outOfMemory) throw new OutOfMemoryError(answer.message);
     if (answer.message) throw new SambaError(answer.message);
-    const n = choreography.start.length;
+    const n = answer.dancers;
     if (!answer.frames.every(Number.isFinite)) throw new SambaError('the solver produced a non-finite coordinate');
     const out = { n, frames: answer.frames, passes: answer.passes, error: answer.error, history: answer.history, threads: answer.threads };
     // The solver gives each frame's time when pins or key formations fall between evenly spaced

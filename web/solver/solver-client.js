@@ -61,7 +61,7 @@ export class SolverClient {
   request(choreography, context = {}) {
     const id = this.nextId++;
     this.latestId = id;
-    const job = { id, choreography: solverInput(choreography), context };
+    const job = { id, text: JSON.stringify(solverInput(choreography)), context };
     if (this.inFlight === null) this.post(job);
     else this.waiting = job;
     return id;
@@ -70,7 +70,7 @@ export class SolverClient {
   post(job) {
     job.postedAt = performance.now();
     this.inFlight = job;
-    const message = { id: job.id, choreography: job.choreography };
+    const message = { id: job.id, text: job.text };
     if (this.fault) message.fault = this.fault;
     this.worker.postMessage(message);
     this.watch();

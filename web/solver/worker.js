@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // worker.js: the solver in a Web Worker, so a long computation never blocks drawing or input.
-// Receives {id, choreography}. While solving, posts {id, progress: {pass, error}} at most every
+// Receives {id, text} (the choreography's JSON text). While solving, posts {id, progress: {pass, error}} at most every
 // PROGRESS_MS (SAMBA's passes, error after each); answers {id, ok: true, n, frames, times?, passes,
 // error, history, milliseconds, threads, memoryBytes} (frames, times and history as transferred
 // Float64Arrays) or {id, ok: false, message, restart?}. restart: the module is not fit for another
@@ -56,12 +56,12 @@ async function takeAllMemory() {
   for (let size = 64 * 1024 * 1024; size >= 8; size /= 2) while (module._malloc(size) !== 0);
 }
 
-async function solve(id, choreography) {
+async function solve(id, text) {
   try {
     const solver = await solverForSolving();
     const began = performance.now();
     let told = began;
-    const result = solver.solveFlat(choreography, (pass, error) => {
+    const result = solver.solveFlatText(text, (pass, error) => {
       const now = performance.now();
       if (now - told < PROGRESS_MS) return;
       told = now;
@@ -123,13 +123,13 @@ async function assign(id, { choreography, kept }) {
   }
 }
 
-self.onmessage = ({ data: { id, choreography, fault, validate: text, check: checked, assign: assigned } }) => {
+self.onmessage = ({ data: { id, text, fault, validate: read, check: checked, assign: assigned } }) => {
   if (assigned !== undefined) {
     assign(id, assigned);
     return;
   }
-  if (text !== undefined) {
-    validate(id, text);
+  if (read !== undefined) {
+    validate(id, read);
     return;
   }
   if (checked !== undefined) {
@@ -138,6 +138,6 @@ self.onmessage = ({ data: { id, choreography, fault, validate: text, check: chec
   }
   // Thrown here, outside any promise, an error reaches the page's worker.onerror as a real one does.
   FAULTS[fault]?.();
-  if (fault === 'memory') takeAllMemory().then(() => solve(id, choreography));
-  else solve(id, choreography);
+  if (fault === 'memory') takeAllMemory().then(() => solve(id, text));
+  else solve(id, text);
 };

@@ -16,7 +16,9 @@
 //   heapMB       the page's JavaScript memory after opening, its workers included
 //                (performance.measureUserAgentSpecificMemory); solverMB the solver's module memory
 // Each size RUNS times (default 3) in fresh browser contexts, printed run by run as JSON lines, then
-// a Markdown table of the medians. Long tasks: PerformanceObserver 'longtask' (over 50 ms).
+// a Markdown table of the medians and how many runs had a task over 50 ms while opening, playing
+// and dragging (a task that long comes in a few runs of many, which one run or the medians miss:
+// compare 16 runs or more). Long tasks: PerformanceObserver 'longtask' (over 50 ms).
 //
 //   node build-scripts/bench-crowd.mjs [SIZES...]     (default 1000 5000 10000; RUNS=5 for five runs)
 // Needs the native build (build/native/samba-choreo) and build-scripts/build-wasm.sh first.
@@ -182,6 +184,8 @@ try {
     }
     const row = { dancers: n };
     for (const key of Object.keys(runs[0]).filter((key) => !['dancers', 'run'].includes(key))) row[key] = median(runs.map((line) => line[key]));
+    // A task over 50 ms in one run of eight leaves every median at 0: how many runs had one.
+    for (const key of ['openLongestMs', 'playLongestMs', 'dragLongestMs']) row[`${key}Runs`] = runs.filter((line) => line[key] > 0).length;
     rows.push(row);
   }
 } finally {
@@ -192,3 +196,5 @@ console.log('| dancers | places ms | steadied ms | solve in the page ms | native
 console.log('| ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |');
 for (const r of rows)
   console.log(`| ${r.dancers} | ${r.placesMs} | ${r.steadiedMs} | ${r.solveMs} | ${r.nativeMs} | ${r.openLongestMs} | ${r.playDrawingsPerSecond} | ${r.playLongestMs} | ${r.dragLongestMs} | ${r.heapMB} | ${r.solverMB} |`);
+console.log(`\nRuns of ${RUNS} with a task over 50 ms (opening / playing / dragging):`);
+for (const r of rows) console.log(`- ${r.dancers} dancers: ${r.openLongestMsRuns} / ${r.playLongestMsRuns} / ${r.dragLongestMsRuns}`);

@@ -68,11 +68,12 @@ std::string textArgument(const val& text, std::string& bytes) {
 
 // Reads a choreography's JSON text (a file, a link, or the page's own state) with the core's one
 // reader and solves it. Returns {message, dancers, frames, times, passes, error, history, threads}
-// with dancers n and frames flat: one formation of n (x, y) pairs per time (f + 2 of them, more when pins or key
-// formations add frames, see src/core/model/timeline.h). onPass, when a function, is called (pass,
-// error) after each SAMBA pass (samba.h), on this thread, while the solve runs; {message,
-// outOfMemory: true} when the memory ran out. threads: how many share the passes (0: as parallel.h
-// threadsFor chooses; the module without threads always uses one); the same bits for any number.
+// with dancers n and frames flat: one formation of n (x, y) pairs per time (f + 2 of them, more
+// when pins or key formations add frames, see src/core/model/timeline.h). onPass, when a function,
+// is called (pass, error) after each SAMBA pass (samba.h), on this thread, while the solve runs;
+// {message, outOfMemory: true} when the memory ran out. threads: how many share the passes (0: as
+// parallel.h threadsFor chooses; the module without threads always uses one); the same bits for any
+// number.
 val solveOnThreads(const val& text, const val& onPass, int threads) {
   try {
     std::string bytes;

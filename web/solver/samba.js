@@ -9,6 +9,7 @@
 //   solver.validateText(text)                          // the same, the choreography as JSON text
 //   const result = solver.solve(choreography);         // {frames: [[[x, y], ...], ...], times?, passes, error, history}
 //   solver.solveFlat(choreography, onPass)             // typed arrays; onPass(pass, error) after each pass
+//   solver.solveFlatText(text, onPass)                 // the same, of the choreography's JSON text
 //   solver.threads                                     // threads a large solve shares (createSolver's threads)
 //   solver.memoryBytes                                 // the size of the module's memory now
 //   const { choreography: assigned } = solver.assign(choreography, [0, 4]);  // who goes where

@@ -1,14 +1,15 @@
 // SPDX-License-Identifier: MIT
 // worker.js: the solver in a Web Worker, so a long computation never blocks drawing or input.
-// Receives {id, text} (the choreography's JSON text). While solving, posts {id, progress: {pass, error}} at most every
-// PROGRESS_MS (SAMBA's passes, error after each); answers {id, ok: true, n, frames, times?, passes,
-// error, history, milliseconds, threads, memoryBytes} (frames, times and history as transferred
-// Float64Arrays) or {id, ok: false, message, restart?}. restart: the module is not fit for another
-// solve (its memory ran out and stays grown, or it trapped): the page terminates this worker and
-// starts a fresh one (solver-client.js). threads: how many shared the passes (more than one only
-// for a large dance where the page is cross-origin isolated, see solverReady below). memoryBytes:
-// the module's memory after the solve; liveHandles: the JS values the module holds (Embind's
-// handles), which must not grow from solve to solve (tests/web/leaks.test.mjs).
+// Receives {id, text} (the choreography's JSON text). While solving, posts {id, progress: {pass,
+// error}} at most every PROGRESS_MS (SAMBA's passes, error after each); answers {id, ok: true, n,
+// frames, times?, passes, error, history, milliseconds, threads, memoryBytes} (frames, times and
+// history as transferred Float64Arrays) or {id, ok: false, message, restart?}. restart: the module
+// is not fit for another solve (its memory ran out and stays grown, or it trapped): the page
+// terminates this worker and starts a fresh one (solver-client.js). threads: how many shared the
+// passes (more than one only for a large dance where the page is cross-origin isolated, see
+// solverReady below). memoryBytes: the module's memory after the solve; liveHandles: the JS values
+// the module holds (Embind's handles), which must not grow from solve to solve
+// (tests/web/leaks.test.mjs).
 //
 // Also receives {id, validate: text} (the text of a link or a file): answers {id, ok: true, json,
 // missing, cost} (samba.js's validateText: the choreography as the core's normalized text, the

@@ -48,15 +48,20 @@ TEST_CASE("the error with its predictions kept is the same error, and each predi
 }
 
 TEST_CASE("the error and its predictions are the same bits on any number of threads") {
-  const Choreography crowd = randomPair(400, 7);
-  const auto frames = firstPassMotion(crowd.start, crowd.end, uniformTimes(16), 150);
-  std::vector<Formation> alone;
-  const double error = steadinessError(frames, uniformTimes(16), 150, alone, 1);
-  CHECK(error > 0);
-  for (int threads : {0, 2, 3, 7}) {
-    INFO(threads << " threads");
-    std::vector<Formation> shared;
-    CHECK(steadinessError(frames, uniformTimes(16), 150, shared, threads) == error);
-    CHECK(shared == alone);
+  // Crowds of several sizes and seeds, and fewer intermediate frames than threads.
+  const struct { int dancers, frames, seed; } cases[] = {{400, 16, 7}, {60, 2, 11}, {1000, 5, 3}, {3, 30, 5}};
+  for (const auto& c : cases) {
+    INFO(c.dancers << " dancers, " << c.frames << " frames, seed " << c.seed);
+    const Choreography crowd = randomPair(c.dancers, c.seed);
+    const auto frames = firstPassMotion(crowd.start, crowd.end, uniformTimes(c.frames), 150);
+    std::vector<Formation> alone;
+    const double error = steadinessError(frames, uniformTimes(c.frames), 150, alone, 1);
+    CHECK(error > 0);
+    for (int threads : {0, 2, 3, 7}) {
+      INFO(threads << " threads");
+      std::vector<Formation> shared;
+      CHECK(steadinessError(frames, uniformTimes(c.frames), 150, shared, threads) == error);
+      CHECK(shared == alone);
+    }
   }
 }

@@ -251,26 +251,35 @@ int runDigest() {
   return writeOutput(nlohmann::json{{"digest", hex}}.dump());
 }
 
-// Mean and largest turn (degrees) of the dancers' paths at the key formations, between the frame
-// before and the frame after each.
-std::pair<double, double> turnsAtFormations(const samba::Choreography& dance,
-                                            const samba::Result& result) {
-  double sum = 0, largest = 0;
+// The dancers' paths at the key formations (measures.h's throughPlace): the mean and largest turn
+// at each key formation's frame (between the frame before and the frame after it), the largest
+// within two frames of it among the dancers whose straight lines into and out of the place (in
+// `straight`) turn by less than 120 degrees, and the largest step back within three frames, in
+// units of the stage's size.
+struct TurnsAtFormations {
+  double mean = 0, largest = 0, largestNear = 0, backtrack = 0;
+};
+
+TurnsAtFormations turnsAtFormations(const samba::Choreography& dance, const samba::Result& result,
+                                    const samba::Result& straight) {
+  TurnsAtFormations turns;
+  double sum = 0;
   int count = 0;
   for (const samba::KeyFormation& formation : dance.formations) {
-    const size_t k = std::find(result.times.begin(), result.times.end(), formation.t) - result.times.begin();
-    for (size_t i = 0; i < dance.start.size(); ++i) {
-      const samba::Point a = result.frames[k][i] - result.frames[k - 1][i];
-      const samba::Point b = result.frames[k + 1][i] - result.frames[k][i];
-      if (a.norm() == 0 || b.norm() == 0) continue;
-      const double cosine = std::clamp(a.dot(b) / (a.norm() * b.norm()), -1.0, 1.0);
-      const double degrees = std::acos(cosine) * 180 / 3.14159265358979323846;
-      sum += degrees;
-      largest = std::max(largest, degrees);
+    const int k = static_cast<int>(std::find(result.times.begin(), result.times.end(), formation.t) - result.times.begin());
+    for (int i = 0; i < static_cast<int>(dance.start.size()); ++i) {
+      const double at = samba::throughPlace(result.frames, k, i, 0).turn;
+      sum += at;
       ++count;
+      turns.largest = std::max(turns.largest, at);
+      if (samba::throughPlace(straight.frames, k, i, 0).turn < 120)
+        turns.largestNear = std::max(turns.largestNear, samba::throughPlace(result.frames, k, i, 2).turn);
+      turns.backtrack = std::max(turns.backtrack, samba::throughPlace(result.frames, k, i, 3).backtrack);
     }
   }
-  return {count ? sum / count : 0, largest};
+  turns.mean = count ? sum / count : 0;
+  turns.backtrack /= samba::stageSize(dance.start, dance.end);
+  return turns;
 }
 
 double outsideHeldBox(const samba::Choreography& c, const std::vector<samba::Formation>& frames) {
@@ -532,25 +541,50 @@ int runAssignBench() {
 }
 
 int runFormationBench() {
+  auto straightOf = [](samba::Choreography c) {
+    c.settings.motion = samba::Motion::Linear;
+    return samba::steady(c);
+  };
   for (const samba::BenchCase& dance : samba::formationDances()) {
-    samba::Choreography linear = dance.choreography;
-    linear.settings.motion = samba::Motion::Linear;
     const samba::Result steadied = samba::steady(dance.choreography);
-    const auto [sambaMean, sambaMax] = turnsAtFormations(dance.choreography, steadied);
-    const auto [linearMean, linearMax] = turnsAtFormations(linear, samba::steady(linear));
+    const samba::Result straight = straightOf(dance.choreography);
+    const TurnsAtFormations steadiedTurns = turnsAtFormations(dance.choreography, steadied, straight);
+    const TurnsAtFormations straightTurns = turnsAtFormations(dance.choreography, straight, straight);
     nlohmann::ordered_json line = {
         {"case", dance.name},
         {"dancers", dance.choreography.start.size()},
         {"formations", dance.choreography.formations.size()},
         {"passes", steadied.passes},
-        {"sambaMeanTurn", rounded(sambaMean, 10)},
-        {"sambaMaxTurn", rounded(sambaMax, 10)},
-        {"linearMeanTurn", rounded(linearMean, 10)},
-        {"linearMaxTurn", rounded(linearMax, 10)}};
+        {"sambaMeanTurn", rounded(steadiedTurns.mean, 10)},
+        {"sambaMaxTurn", rounded(steadiedTurns.largest, 10)},
+        {"sambaMaxTurnNear", rounded(steadiedTurns.largestNear, 10)},
+        {"sambaBacktrack", steadiedTurns.backtrack},
+        {"linearMeanTurn", rounded(straightTurns.mean, 10)},
+        {"linearMaxTurn", rounded(straightTurns.largest, 10)}};
     int written = writeOutput(line.dump());
     if (written != 0) return written;
   }
-  return 0;
+  // keyFormationDance's: how many turn by more than 60 degrees near the key formation (among the
+  // dancers whose straight lines turn there by less than 120), how many step back near it by more
+  // than 1e-9 of the size, and the largest of each.
+  constexpr int kDances = 300;
+  int turning = 0, backtracking = 0;
+  double largestTurn = 0, largestBacktrack = 0;
+  for (int seed = 0; seed < kDances; ++seed) {
+    const samba::Choreography dance = samba::keyFormationDance(seed);
+    const TurnsAtFormations turns = turnsAtFormations(dance, samba::steady(dance), straightOf(dance));
+    turning += turns.largestNear > 60;
+    backtracking += turns.backtrack > 1e-9;
+    largestTurn = std::max(largestTurn, turns.largestNear);
+    largestBacktrack = std::max(largestBacktrack, turns.backtrack);
+  }
+  return writeOutput(nlohmann::ordered_json{{"case", "key-formation-dances"},
+                                            {"dances", kDances},
+                                            {"turnOver60", turning},
+                                            {"largestTurnNear", rounded(largestTurn, 10)},
+                                            {"backtracked", backtracking},
+                                            {"largestBacktrack", largestBacktrack}}
+                         .dump());
 }
 
 // The choreography moved by x -> scale R(angle) x + shift, its radius scaled alike.

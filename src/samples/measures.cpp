@@ -62,4 +62,23 @@ double keptApart(const std::vector<Formation>& frames, const std::vector<Formati
   return worst;
 }
 
+ThroughPlace throughPlace(const std::vector<Formation>& frames, int k, int dancer, int reach) {
+  const int last = static_cast<int>(frames.size()) - 1;
+  const Point place = frames[k][dancer];
+  auto step = [&](int j) { return frames[j + 1][dancer] - frames[j][dancer]; };
+  auto distance = [&](int j) { return (frames[j][dancer] - place).norm(); };
+  ThroughPlace through;
+  for (int j = std::max(1, k - reach); j <= std::min(last - 1, k + reach); ++j) {
+    const Point a = step(j - 1), b = step(j);
+    if (a.norm() == 0 || b.norm() == 0) continue;
+    const double cosine = std::clamp(a.dot(b) / (a.norm() * b.norm()), -1.0, 1.0);
+    through.turn = std::max(through.turn, std::acos(cosine) * 180 / 3.14159265358979323846);
+  }
+  for (int j = std::max(0, k - reach - 1); j < k; ++j)
+    through.backtrack = std::max(through.backtrack, distance(j + 1) - distance(j));
+  for (int j = k; j < std::min(last, k + reach + 1); ++j)
+    through.backtrack = std::max(through.backtrack, distance(j) - distance(j + 1));
+  return through;
+}
+
 }  // namespace samba

@@ -31,4 +31,14 @@ double largestShift(const std::vector<Formation>& a, const std::vector<Formation
 // within the limit (settings.apart, separation.h, promises at least 0.9).
 double keptApart(const std::vector<Formation>& frames, const std::vector<Formation>& straight, double limit);
 
+// Dancer i's path about its held place at frame k (a key formation's or a pin's), from frame
+// k - reach - 1 to k + reach + 1: the largest turn, in degrees, between two steps in a row that meet
+// within reach frames of k (steps of no length left out), and the largest step away from the place
+// on the way in or back towards it on the way out (0 when the distance to the place falls at every
+// step in and rises at every step out).
+struct ThroughPlace {
+  double turn = 0, backtrack = 0;
+};
+ThroughPlace throughPlace(const std::vector<Formation>& frames, int k, int dancer, int reach);
+
 }  // namespace samba

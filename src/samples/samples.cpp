@@ -563,4 +563,55 @@ std::vector<BenchCase> formationDances() {
   return dances;
 }
 
+namespace {
+
+// n places in the given shape (0 a line, 1 a circle, 2 a block, 3 a V, 4 random), placed, sized and
+// turned by the next draws.
+Formation shapeOf(int shape, int n, std::mt19937_64& bits) {
+  auto unit = [&bits] { return unitInterval(bits()); };
+  const Point centre(100 + 200 * unit(), 100 + 200 * unit());
+  const double angle = 2 * kPi * unit(), spacing = 20 + 20 * unit();
+  const double c = elementary::cos(angle), s = elementary::sin(angle);
+  const int width = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(n))));
+  Formation formation;
+  for (int i = 0; i < n; ++i) {
+    const double along = spacing * (i - (n - 1) / 2.0);
+    Point p;
+    switch (shape) {
+      case 0: p = Point(along, 0); break;
+      case 1: {
+        const double around = 2 * kPi * i / n, radius = std::max(40.0, spacing * n / (2 * kPi));
+        p = radius * Point(elementary::cos(around), elementary::sin(around));
+        break;
+      }
+      case 2: p = spacing * Point(i % width - (width - 1) / 2.0, i / width - (width - 1) / 2.0); break;
+      case 3: p = Point(along, 0.6 * std::abs(along)); break;
+      default: {
+        const double x = 300 * (unit() - 0.5);
+        p = Point(x, 300 * (unit() - 0.5));
+      }
+    }
+    formation.push_back(centre + Point(c * p.x() - s * p.y(), s * p.x() + c * p.y()));
+  }
+  return formation;
+}
+
+}  // namespace
+
+Choreography keyFormationDance(std::uint64_t seed) {
+  std::mt19937_64 bits(seed);
+  const int n = 3 + static_cast<int>(bits() % 28);
+  const int from = static_cast<int>(bits() % 5);
+  const int through = (from + 1 + static_cast<int>(bits() % 4)) % 5;
+  const int to = static_cast<int>(bits() % 5);
+  Formation start = shapeOf(from, n, bits);
+  Formation key = shapeOf(through, n, bits);
+  Formation end = shapeOf(to, n, bits);
+  if (seed % 2 == 1)
+    for (int i = n - 1; i > 0; --i) std::swap(key[i], key[bits() % (i + 1)]);
+  Choreography dance = benchChoreography(std::move(start), std::move(end));
+  dance.formations.push_back({0.2 + 0.6 * unitInterval(bits()), std::move(key)});
+  return dance;
+}
+
 }  // namespace samba

@@ -40,6 +40,11 @@ double unitInterval(std::uint64_t bits);
 //                    (y from -200 to -120), 30 frames.
 //   "random-3":      n dancers through three random key formations (t = 0.25, 0.5, 0.75).
 std::vector<BenchCase> formationDances();
+// A dance through one key formation of another shape (seed decides all): 3 to 30 dancers going from
+// a line, a circle, a block, a V or a random group, through one of the other four at t in [0.2, 0.8],
+// to any of the five, each placed, sized and turned at random on the stage; in every other seed the
+// key formation's places are dealt to the dancers in a random order. 30 frames, radius 150.
+Choreography keyFormationDance(std::uint64_t seed);
 
 Choreography lineToCircle(int dancers);
 Choreography randomPair(int dancers, std::uint64_t seed);

@@ -113,33 +113,36 @@ class AndersonMixing {
   bool havePrevious_ = false;
 };
 
-// One dancer's path: the equations (A) of its free samples with the factors fixed, linear in the
-// correction, solved for it (zero at held samples). The unknowns are the 2 (m + 1) coordinates of
+// One dancer's path: the equations (A) of its free samples, with (K) of its key places added to
+// those beside them, the factors fixed, linear in the correction, solved for it (zero at held
+// samples). The unknowns are the 2 (m + 1) coordinates of
 // frames 0..m; free frame b's two equations take rows 2 b and 2 b + 1 and couple it with its two
 // neighbours (columns 2 b - 2 to 2 b + 3), a held frame's rows are the identity. As many equations as
 // unknowns: solved directly (LU with partial pivoting, banded.h), not by normal equations, which
 // square the condition (and with their assembly took 5% more of a pass).
 class PathSolver {
  public:
-  explicit PathSolver(int frames)
-      : dimension_(2 * frames), band_(dimension_ * bandRowWidth(kBelow, kAbove)), rhs_(dimension_) {}
+  // wide: some frames are key formations, whose equations (K) couple the frames on either side of
+  // them (columns 2 b - 4 to 2 b + 5 of frame b's rows).
+  PathSolver(int frames, bool wide)
+      : below_(wide ? 5 : 3), above_(below_), width_(bandRowWidth(below_, above_)), dimension_(2 * frames),
+        band_(dimension_ * width_), rhs_(dimension_) {}
 
   void correct(const Frames& frames, const std::vector<Formation>& first,
                const std::vector<Matrix2d>& factors, const std::vector<double>& anchor,
-               double stiffness, const std::vector<double>& passing, int dancer,
-               std::vector<Point>& correction) {
-    constexpr int kWidth = bandRowWidth(kBelow, kAbove);
+               double stiffness, const std::vector<double>& passing, const std::vector<char>& keyFrame,
+               int dancer, std::vector<Point>& correction) {
     const std::vector<Formation>& p = frames.positions;
     const int last = frames.last(), n = frames.dancers;
     std::fill(band_.begin(), band_.end(), 0.0);
     held_.resize(last + 1);
     for (int f = 0; f <= last; ++f) held_[f] = frames.isHeld(f, dancer);
     for (int b = 0; b <= last; ++b) {
-      double* const row0 = &band_[(2 * b) * kWidth];
-      double* const row1 = &band_[(2 * b + 1) * kWidth];
+      double* const row0 = &band_[(2 * b) * width_];
+      double* const row1 = &band_[(2 * b + 1) * width_];
       if (held_[b]) {
         // Held samples do not move: the identity with a zero right-hand side.
-        row0[kBelow] = row1[kBelow] = 1;
+        row0[below_] = row1[below_] = 1;
         rhs_[2 * b] = rhs_[2 * b + 1] = 0;
         continue;
       }
@@ -159,21 +162,44 @@ class PathSolver {
       for (int x = 0; x < 3; ++x) {
         const int fx = b - 1 + x;
         if (held_[fx]) continue;
-        // Column 2 fx + cx of row 2 b + c sits at 2 (fx - b) + cx - c + kBelow.
-        const int offset = 2 * (x - 1) + kBelow;
+        // Column 2 fx + cx of row 2 b + c sits at 2 (fx - b) + cx - c + below_.
+        const int offset = 2 * (x - 1) + below_;
         row0[offset] = jacobian[x][0][0];
         row0[offset + 1] = jacobian[x][0][1];
         row1[offset - 1] = jacobian[x][1][0];
         row1[offset] = jacobian[x][1][1];
       }
     }
-    solveBanded(band_, dimension_, kBelow, kAbove, rhs_);
+    for (int k = 1; k < last; ++k) {
+      const double mu = keyFrame[k] ? frames.through[k * n + dancer] : 0;
+      if (mu == 0 || held_[k - 1] || held_[k + 1]) continue;
+      // The key place's equation (K): its residual r = P_k-1 + G (P_k+1 - P_k-1) - P_k, the place's
+      // own prediction from the samples beside it, enters their equations as the gradient of
+      // mu |r|^2 / 2 would, (I - G)^T mu r in frame k - 1's and G^T mu r in frame k + 1's.
+      const Matrix2d& G = factors[k * n + dancer];
+      const Matrix2d blocks[2] = {Matrix2d::Identity() - G, G};
+      const Point r = p[k - 1][dancer] + G * (p[k + 1][dancer] - p[k - 1][dancer]) - p[k][dancer];
+      for (int side = 0; side < 2; ++side) {
+        const int row = k - 1 + 2 * side;
+        const Matrix2d weighted = mu * blocks[side].transpose();
+        const Point push = weighted * r;
+        rhs_[2 * row] -= push.x();
+        rhs_[2 * row + 1] -= push.y();
+        for (int other = 0; other < 2; ++other) {
+          const Matrix2d block = weighted * blocks[other];
+          const int column = k - 1 + 2 * other;
+          for (int c = 0; c < 2; ++c)
+            for (int cx = 0; cx < 2; ++cx)
+              band_[(2 * row + c) * width_ + 2 * (column - row) + cx - c + below_] += block(c, cx);
+        }
+      }
+    }
+    solveBanded(band_, dimension_, below_, above_, rhs_);
     for (int b = 0; b <= last; ++b) correction[b] = Point(rhs_[2 * b], rhs_[2 * b + 1]);
   }
 
  private:
-  static constexpr int kBelow = 3, kAbove = 3;
-  int dimension_;
+  int below_, above_, width_, dimension_;
   std::vector<double> band_, rhs_;
   std::vector<char> held_;  // whether each frame's sample of the dancer is held
 };
@@ -231,7 +257,11 @@ AnchoredSolve solveAnchored(Frames& frames, double radius, double tolerance, int
   solve.threads = pool.threads();
   std::vector<std::vector<Point>> paths(workers, std::vector<Point>(last + 1));
   AndersonMixing mixing(unknowns);
-  std::vector<PathSolver> solvers(workers, PathSolver(last + 1));
+  // Frames of key formations (a held formation between the first and last frames).
+  std::vector<char> keyFrame(last + 1, 0);
+  for (int k = 1; k < last; ++k) keyFrame[k] = frames.formationAfter[k - 1] == k;
+  const bool keys = std::find(keyFrame.begin(), keyFrame.end(), 1) != keyFrame.end();
+  std::vector<PathSolver> solvers(workers, PathSolver(last + 1, keys));
   std::vector<FitScratch> scratch(workers);
   // Each frame's neighbour lists, kept from pass to pass while its places move little (each frame is
   // fitted by one worker in a pass).
@@ -285,7 +315,7 @@ AnchoredSolve solveAnchored(Frames& frames, double radius, double tolerance, int
       std::vector<Point>& path = paths[worker];
       double largest = 0;
       for (int i = begin; i < end; ++i) {
-        solvers[worker].correct(frames, first, factors, anchor, stiffness[i], passing, i, path);
+        solvers[worker].correct(frames, first, factors, anchor, stiffness[i], passing, keyFrame, i, path);
         for (int b = 0; b <= last; ++b) {
           const size_t j = 2 * (static_cast<size_t>(b) * n + i);
           x[j] = p[b][i].x();

@@ -2,10 +2,13 @@
 #include "solver/frames.h"
 
 #include "model/timeline.h"
+#include "numerics/smooth_step.h"
 #include "paper/motions.h"
 #include "solver/pins.h"
+#include "solver/tuning.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace samba {
 
@@ -50,6 +53,33 @@ void smoothThroughFormations(Frames& frames, const std::vector<int>& heldFrames)
         const double u = (t[b] - t[k]) / after;
         frames.positions[b][i] += after * (u * (1 - u) * (1 - u)) * (tangent - out);
       }
+    }
+  }
+}
+
+// through (frames.h) of every sample at a key formation's frame, from the dancer's straight lines
+// into the place and out of it (velocities a and b, each transition's chord over its time): the
+// product of the smooth steps from kThroughNoneCosine to kThroughFullCosine of
+// a . b / sqrt((|a|^2 + s^2) (|b|^2 + s^2)) (the cosine of their turn where the dancer moves; 0, a
+// right angle, where it stands) and from kThroughNoneRatio to kThroughFullRatio of
+// (min(|a|, |b|) + s) / (max(|a|, |b|) + s), s = kThroughStill radii per unit time: continuous in the
+// places, a standing dancer included.
+void weighThroughFormations(Frames& frames, const std::vector<int>& heldFrames, double radius) {
+  const std::vector<double>& t = frames.times;
+  const std::vector<Formation>& p = frames.positions;
+  const double still = kThroughStill * radius;
+  frames.through.assign(p.size() * frames.dancers, 0.0);
+  for (size_t s = 1; s + 1 < heldFrames.size(); ++s) {
+    const int from = heldFrames[s - 1], k = heldFrames[s], to = heldFrames[s + 1];
+    for (int i = 0; i < frames.dancers; ++i) {
+      const Point in = (p[k][i] - p[from][i]) / (t[k] - t[from]);
+      const Point out = (p[to][i] - p[k][i]) / (t[to] - t[k]);
+      const double cosine =
+          in.dot(out) / std::sqrt((in.squaredNorm() + still * still) * (out.squaredNorm() + still * still));
+      const double ratio = (std::min(in.norm(), out.norm()) + still) / (std::max(in.norm(), out.norm()) + still);
+      frames.through[k * frames.dancers + i] =
+          smoothStep((cosine - kThroughNoneCosine) / (kThroughFullCosine - kThroughNoneCosine)) *
+          smoothStep((ratio - kThroughNoneRatio) / (kThroughFullRatio - kThroughNoneRatio));
     }
   }
 }
@@ -119,6 +149,7 @@ Frames initialFrames(const Choreography& c, Motion motion, Prediction firstPass)
   }
   for (int frame : heldFrames)
     std::fill_n(frames.held.begin() + frame * frames.dancers, frames.dancers, 1);
+  weighThroughFormations(frames, heldFrames, c.settings.radius);
   if (motion == Motion::Lisama || motion == Motion::Samba) smoothThroughFormations(frames, heldFrames);
 
   std::vector<std::vector<PinnedSample>> pinsOf(frames.dancers);

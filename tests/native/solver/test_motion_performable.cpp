@@ -4,6 +4,7 @@
 // turns exact up to a half turn either way, pins and key formations that turn with the dance, and
 // mirrored groups that converge. The families are src/samples' (samba-choreo bench lines), at fixed
 // sizes and at random ones; the measures are src/samples/measures.h's.
+#include "core/solver/frames.h"
 #include "core/solver/samba.h"
 #include "formations.h"
 #include "run_size.h"
@@ -166,6 +167,117 @@ TEST_CASE("pins and key formations turn, scale and move with the dance") {
       CHECK(turned.shift <= 1e-6);
       CHECK(turned.leftOut <= turned.samples / 4);
     }
+  }
+}
+
+namespace {
+
+// A rigid group about `fixed`, turned by `first` degrees from t = 0 to `at` and by `second` more from
+// there to t = 1, each transition at its own steady rate, through the key formation at `at`; and
+// where each sample of it is at the result's times.
+struct TwoTurns {
+  Choreography dance;
+  Point fixed;
+  double at, first, second;
+
+  TwoTurns(double at_, double first_, double second_) : fixed(215, 190), at(at_), first(first_), second(second_) {
+    dance = rigidTurn(RigidShape::Random, 6, 0, 3);
+    dance.end = place(1);
+    dance.formations.push_back({at, place(at)});
+  }
+  double degrees(double t) const { return t <= at ? first * t / at : first + second * (t - at) / (1 - at); }
+  Formation place(double t) const {
+    Formation f;
+    const Formation& start = dance.start;
+    for (const Point& p : start) f.push_back(fixed + rotated(p - fixed, degrees(t) * M_PI / 180));
+    return f;
+  }
+  double off(const Result& r) const {
+    std::vector<Formation> expected;
+    for (double t : r.times) expected.push_back(place(t));
+    return largestDistance(r.frames, expected) / size(dance);
+  }
+};
+
+}  // namespace
+
+TEST_CASE("paths pass a key formation as one steady motion ((K), docs/solver.md \"Pins and key formations\")") {
+  SUBCASE("the line through a circle to a V: at most 60 degrees near the circle, no step back") {
+    for (const BenchCase& dance : formationDances()) {
+      if (dance.name != "line-circle-v") continue;
+      const Choreography& c = dance.choreography;
+      CAPTURE(c.start.size());
+      const Result r = steady(c);
+      const int k = static_cast<int>(std::find(r.times.begin(), r.times.end(), c.formations[0].t) - r.times.begin());
+      for (int i = 0; i < static_cast<int>(c.start.size()); ++i) {
+        CAPTURE(i);
+        CHECK(throughPlace(r.frames, k, i, 2).turn <= 60);
+        CHECK(throughPlace(r.frames, k, i, 3).backtrack <= 1e-9 * size(c));
+      }
+    }
+  }
+  // Both sides of the bands of kThroughFullCosine..kThroughNoneCosine and
+  // kThroughFullRatio..kThroughNoneRatio (tuning.h). Where (K) holds fully, a rigid turn through a key
+  // formation on it stays on the rotation to within what the C1 first pass bends it (about the step's
+  // turn, here 2e-3 to 4e-3 of the size in the first pass, so not to the bit); where it holds not at
+  // all (back the way it came, or nearly stopping on one side), the dancers stop at their places
+  // and go on with no step back.
+  SUBCASE("a rigid turn through a key formation on it: (K) fully, the rotation kept") {
+    for (const std::pair<double, double>& atAndTotal : {std::pair{0.4, 100.0}, {0.5, -150.0}, {0.27, 60.0}}) {
+      // Named copies: a structured binding cannot be captured by CAPTURE's lambda in C++17.
+      const double at = atAndTotal.first, total = atAndTotal.second;
+      const TwoTurns turn(at, total * at, total * (1 - at));
+      CAPTURE(at);
+      CAPTURE(total);
+      const Frames frames = initialFrames(turn.dance, Motion::Samba);
+      const int k = frames.formationAfter[0];
+      for (int i = 0; i < 6; ++i) CHECK(frames.through[k * 6 + i] == 1);
+      CHECK(turn.off(steady(turn.dance)) <= 3e-3);
+    }
+  }
+  SUBCASE("turned and back, or nearly stopping on one side: (K) not at all, no step back") {
+    for (const std::pair<double, double>& turns : {std::pair{80.0, -80.0}, {60.0, -70.0}, {90.0, 3.0}, {-4.0, -70.0}}) {
+      const double first = turns.first, second = turns.second;
+      const TwoTurns turn(0.5, first, second);
+      CAPTURE(first);
+      CAPTURE(second);
+      const Frames frames = initialFrames(turn.dance, Motion::Samba);
+      const int k = frames.formationAfter[0];
+      const Result r = steady(turn.dance);
+      for (int i = 0; i < 6; ++i) {
+        CHECK(frames.through[k * 6 + i] == 0);
+        CHECK(throughPlace(r.frames, k, i, 3).backtrack <= 1e-9 * size(turn.dance));
+      }
+    }
+  }
+  SUBCASE("how fully (K) holds moves from 1 to 0 across both bands, and turns with the dance") {
+    auto through = [](const Choreography& c, int dancer) {
+      const Frames frames = initialFrames(c, Motion::Samba);
+      return frames.through[frames.formationAfter[0] * static_cast<int>(c.start.size()) + dancer];
+    };
+    // One dancer from (0, 0) to (100, 0) by t = 0.5 and on by `speed` times as fast at `degrees` to
+    // its way in (another dancer far off, standing).
+    auto dance = [](double degrees, double speed) {
+      Choreography c = choreography({Point(0, 0), Point(5000, 5000)}, {Point(0, 0), Point(5000, 5000)});
+      c.settings.radius = 150;
+      c.formations.push_back({0.5, {Point(100, 0), Point(5000, 5000)}});
+      c.end[0] = Point(100, 0) + 100 * speed * Point(std::cos(degrees * M_PI / 180), std::sin(degrees * M_PI / 180));
+      return c;
+    };
+    CHECK(through(dance(119, 1), 0) == 1);
+    CHECK(through(dance(135, 1), 0) > 0);
+    CHECK(through(dance(135, 1), 0) < 1);
+    CHECK(through(dance(151, 1), 0) == 0);
+    CHECK(through(dance(30, 0.21), 0) == 1);
+    CHECK(through(dance(30, 1 / 0.21), 0) == 1);
+    CHECK(through(dance(30, 0.15), 0) > 0);
+    CHECK(through(dance(30, 0.15), 0) < 1);
+    CHECK(through(dance(30, 0.09), 0) == 0);
+    CHECK(through(dance(30, 1 / 0.09), 0) == 0);
+    // A standing dancer (its straight lines of no length meet at a right angle, in effect): fully.
+    CHECK(through(dance(30, 1), 1) == 1);
+    const Choreography band = dance(135, 1);
+    CHECK(through(moved(band, 0.7, 2.7, Point(-130, 75)), 0) == doctest::Approx(through(band, 0)).epsilon(1e-12));
   }
 }
 

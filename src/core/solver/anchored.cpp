@@ -113,7 +113,7 @@ class AndersonMixing {
   bool havePrevious_ = false;
 };
 
-// One dancer's path: the equations (A) of its free samples, with (K) of its key places added to
+// One dancer's path: the equations (A) of its free samples, with (K) of its held places added to
 // those beside them, the factors fixed, linear in the correction, solved for it (zero at held
 // samples). The unknowns are the 2 (m + 1) coordinates of
 // frames 0..m; free frame b's two equations take rows 2 b and 2 b + 1 and couple it with its two
@@ -122,16 +122,16 @@ class AndersonMixing {
 // square the condition (and with their assembly took 5% more of a pass).
 class PathSolver {
  public:
-  // wide: some frames are key formations, whose equations (K) couple the frames on either side of
-  // them (columns 2 b - 4 to 2 b + 5 of frame b's rows).
+  // wide: some held places have an equation (K), which couples the frames on either side of them
+  // (columns 2 b - 4 to 2 b + 5 of frame b's rows).
   PathSolver(int frames, bool wide)
       : below_(wide ? 5 : 3), above_(below_), width_(bandRowWidth(below_, above_)), dimension_(2 * frames),
         band_(dimension_ * width_), rhs_(dimension_) {}
 
   void correct(const Frames& frames, const std::vector<Formation>& first,
                const std::vector<Matrix2d>& factors, const std::vector<double>& anchor,
-               double stiffness, const std::vector<double>& passing, const std::vector<char>& keyFrame,
-               int dancer, std::vector<Point>& correction) {
+               double stiffness, const std::vector<double>& passing, int dancer,
+               std::vector<Point>& correction) {
     const std::vector<Formation>& p = frames.positions;
     const int last = frames.last(), n = frames.dancers;
     std::fill(band_.begin(), band_.end(), 0.0);
@@ -170,10 +170,10 @@ class PathSolver {
         row1[offset] = jacobian[x][1][1];
       }
     }
-    for (int k = 1; k < last; ++k) {
-      const double mu = keyFrame[k] ? frames.through[k * n + dancer] : 0;
-      if (mu == 0 || held_[k - 1] || held_[k + 1]) continue;
-      // The key place's equation (K): its residual r = P_k-1 + G (P_k+1 - P_k-1) - P_k, the place's
+    for (int k = 1; k < last && !frames.through.empty(); ++k) {
+      const double mu = frames.through[k * n + dancer];
+      if (mu == 0 || !held_[k] || held_[k - 1] || held_[k + 1]) continue;
+      // The held place's equation (K): its residual r = P_k-1 + G (P_k+1 - P_k-1) - P_k, the place's
       // own prediction from the samples beside it, enters their equations as the gradient of
       // mu |r|^2 / 2 would, (I - G)^T mu r in frame k - 1's and G^T mu r in frame k + 1's.
       const Matrix2d& G = factors[k * n + dancer];
@@ -257,11 +257,8 @@ AnchoredSolve solveAnchored(Frames& frames, double radius, double tolerance, int
   solve.threads = pool.threads();
   std::vector<std::vector<Point>> paths(workers, std::vector<Point>(last + 1));
   AndersonMixing mixing(unknowns);
-  // Frames of key formations (a held formation between the first and last frames).
-  std::vector<char> keyFrame(last + 1, 0);
-  for (int k = 1; k < last; ++k) keyFrame[k] = frames.formationAfter[k - 1] == k;
-  const bool keys = std::find(keyFrame.begin(), keyFrame.end(), 1) != keyFrame.end();
-  std::vector<PathSolver> solvers(workers, PathSolver(last + 1, keys));
+  const bool knots = std::any_of(frames.through.begin(), frames.through.end(), [](double mu) { return mu > 0; });
+  std::vector<PathSolver> solvers(workers, PathSolver(last + 1, knots));
   std::vector<FitScratch> scratch(workers);
   // Each frame's neighbour lists, kept from pass to pass while its places move little (each frame is
   // fitted by one worker in a pass).
@@ -315,7 +312,7 @@ AnchoredSolve solveAnchored(Frames& frames, double radius, double tolerance, int
       std::vector<Point>& path = paths[worker];
       double largest = 0;
       for (int i = begin; i < end; ++i) {
-        solvers[worker].correct(frames, first, factors, anchor, stiffness[i], passing, keyFrame, i, path);
+        solvers[worker].correct(frames, first, factors, anchor, stiffness[i], passing, i, path);
         for (int b = 0; b <= last; ++b) {
           const size_t j = 2 * (static_cast<size_t>(b) * n + i);
           x[j] = p[b][i].x();

@@ -17,8 +17,8 @@
 // speed v_b,i of more than 1.5 radii per unit of the dance's time (passingStiffness). A steady
 // choreography (Q = P, as the paper's closed forms are) that is also the first pass solves (A)
 // exactly, whatever the pull.
-// At a key formation's frame k, where dancer i's samples at k - 1 and k + 1 are free, its held place
-// has an equation too: its own prediction r = P_k-1,i + G_k,i (P_k+1,i - P_k-1,i) - P_k,i is added, as
+// At a key formation's or a pin's frame k, where dancer i's samples at k - 1 and k + 1 are free, its
+// held place has an equation too: its own prediction r = P_k-1,i + G_k,i (P_k+1,i - P_k-1,i) - P_k,i is added, as
 // the gradient of mu |r|^2 / 2 by those two samples, to their equations (A)                      (K)
 // (mu = frames.through, by how much the straight lines into the place and out of it agree), so that
 // the path passes its place as one steady motion, not at the two velocities of the transitions on

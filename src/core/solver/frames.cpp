@@ -57,21 +57,29 @@ void smoothThroughFormations(Frames& frames, const std::vector<int>& heldFrames)
   }
 }
 
-// through (frames.h) of every sample at a key formation's frame, from the dancer's straight lines
-// into the place and out of it (velocities a and b, each transition's chord over its time): the
-// product of the smooth steps from kThroughNoneCosine to kThroughFullCosine of
+// through (frames.h), left empty for a piece with no key formation and no pin, of every dancer's held
+// places between its first and last (key formations and pins), from its straight lines into the place and out of it (velocities a and b: the chords from
+// the knot before and to the knot after, held places and pins alike, over their times): the product
+// of the smooth steps from kThroughNoneCosine to kThroughFullCosine of
 // a . b / sqrt((|a|^2 + s^2) (|b|^2 + s^2)) (the cosine of their turn where the dancer moves; 0, a
 // right angle, where it stands) and from kThroughNoneRatio to kThroughFullRatio of
 // (min(|a|, |b|) + s) / (max(|a|, |b|) + s), s = kThroughStill radii per unit time: continuous in the
 // places, a standing dancer included.
-void weighThroughFormations(Frames& frames, const std::vector<int>& heldFrames, double radius) {
+void weighThroughKnots(Frames& frames, const std::vector<int>& heldFrames,
+                       const std::vector<std::vector<PinnedSample>>& pinsOf, double radius) {
   const std::vector<double>& t = frames.times;
   const std::vector<Formation>& p = frames.positions;
   const double still = kThroughStill * radius;
+  const bool anyPin = std::any_of(pinsOf.begin(), pinsOf.end(), [](const auto& pins) { return !pins.empty(); });
+  if (heldFrames.size() <= 2 && !anyPin) return;
   frames.through.assign(p.size() * frames.dancers, 0.0);
-  for (size_t s = 1; s + 1 < heldFrames.size(); ++s) {
-    const int from = heldFrames[s - 1], k = heldFrames[s], to = heldFrames[s + 1];
-    for (int i = 0; i < frames.dancers; ++i) {
+  for (int i = 0; i < frames.dancers; ++i) {
+    std::vector<int> knots = heldFrames;
+    for (const PinnedSample& pin : pinsOf[i]) knots.push_back(pin.frame);
+    std::sort(knots.begin(), knots.end());
+    knots.erase(std::unique(knots.begin(), knots.end()), knots.end());
+    for (size_t s = 1; s + 1 < knots.size(); ++s) {
+      const int from = knots[s - 1], k = knots[s], to = knots[s + 1];
       const Point in = (p[k][i] - p[from][i]) / (t[k] - t[from]);
       const Point out = (p[to][i] - p[k][i]) / (t[to] - t[k]);
       const double cosine =
@@ -149,7 +157,6 @@ Frames initialFrames(const Choreography& c, Motion motion, Prediction firstPass)
   }
   for (int frame : heldFrames)
     std::fill_n(frames.held.begin() + frame * frames.dancers, frames.dancers, 1);
-  weighThroughFormations(frames, heldFrames, c.settings.radius);
   if (motion == Motion::Lisama || motion == Motion::Samba) smoothThroughFormations(frames, heldFrames);
 
   std::vector<std::vector<PinnedSample>> pinsOf(frames.dancers);
@@ -163,6 +170,7 @@ Frames initialFrames(const Choreography& c, Motion motion, Prediction firstPass)
     else
       bendThroughPins(frames.positions, frames.times, heldFrames, i, pinsOf[i]);
   }
+  weighThroughKnots(frames, heldFrames, pinsOf, c.settings.radius);
   return frames;
 }
 

@@ -28,10 +28,11 @@ struct Frames {
   int dancers = 0;
   std::vector<int> sense;
   std::vector<int> formationBefore, formationAfter;
-  // frame-major, one per sample: at a key formation's frame, how fully the dancer's path is held to
-  // pass its place as one steady motion ((K) of anchored.h), from 0 to 1: 1 where its straight lines
-  // into the place and out of it turn by up to 120 degrees at speeds within 5 times of each other, 0
-  // from 150 degrees on or 10 times (tuning.h), 1 for a dancer that stands; 0 at every other frame.
+  // frame-major, one per sample (empty when no dancer has a held place between its first and last):
+  // at a key formation's or a pin's sample, how fully the dancer's path is held to pass the place as
+  // one steady motion ((K) of anchored.h), from 0 to 1: 1 where its straight lines into the place and
+  // out of it turn by up to 120 degrees at speeds within 5 times of each other, 0 from 150 degrees on
+  // or 10 times (tuning.h), 1 for a dancer that stands; 0 at every other sample.
   std::vector<double> through;
 
   int last() const { return static_cast<int>(positions.size()) - 1; }

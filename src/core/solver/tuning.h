@@ -51,16 +51,17 @@ inline constexpr double kStallShare = 0.5;  // "halved"
 // an attempt stalls (random dances: 12.8 passes on average with none, 13.9 with two, 15.1 with four).
 inline constexpr int kRefinements = 2;
 
-// How fully a key formation's place is held to be passed as one steady motion ((K) of anchored.h,
-// docs/solver.md "Pins and key formations"): fully where the dancer's straight lines into the place
-// and out of it turn by up to 120 degrees (cosine -0.5) and the slower of the two is at least a fifth
-// as fast as the other; not at all where they turn by 150 degrees (-0.866) or more, or where one is
-// under a tenth as fast as the other. Going back about the way it came, or nearly stopping on one
-// side, a dancer held to pass through ran past the place and back: over the 300 dances of `samba-choreo
-// bench formations`, 24 stepped back near the place with (K) wherever the lines turn by less than
-// 150 degrees and the speeds were not compared, 0 with both limits (0 with no (K)); the dances with a
-// dancer turning by more than 60 degrees there were 104 with both, 118 with the turn's limit only,
-// 227 with no (K). Speeds under kThroughStill radii per unit time count as standing.
+// How fully a key formation's place or a pin is held to be passed as one steady motion ((K) of
+// anchored.h, docs/solver.md "Pins and key formations"): fully where the dancer's straight lines
+// into the place and out of it turn by up to 120 degrees (cosine -0.5) and the slower of the two is at
+// least a fifth as fast as the other; not at all where they turn by 150 degrees (-0.866) or more, or
+// where one is under a tenth as fast as the other. Going back about the way it came, or nearly
+// stopping on one side, a dancer held to pass through ran past the place and back: over the 300
+// dances of `samba-choreo bench formations`, 24 stepped back near the place with (K) wherever the
+// lines turn by less than 150 degrees and the speeds were not compared, 0 with both limits (0 with no
+// (K)); the dances with a dancer turning by more than 60 degrees there were 104 with both, 118 with
+// the turn's limit only, 227 with no (K). Speeds under kThroughStill radii per unit time count as
+// standing.
 inline constexpr double kThroughFullCosine = -0.5;
 inline constexpr double kThroughNoneCosine = -0.866;
 inline constexpr double kThroughFullRatio = 0.2;

@@ -201,7 +201,7 @@ struct TwoTurns {
 
 }  // namespace
 
-TEST_CASE("paths pass a key formation as one steady motion ((K), docs/solver.md \"Pins and key formations\")") {
+TEST_CASE("paths pass key formations and pins as one steady motion ((K), docs/solver.md \"Pins and key formations\")") {
   SUBCASE("the line through a circle to a V: at most 60 degrees near the circle, no step back") {
     for (const BenchCase& dance : formationDances()) {
       if (dance.name != "line-circle-v") continue;
@@ -215,6 +215,24 @@ TEST_CASE("paths pass a key formation as one steady motion ((K), docs/solver.md 
         CHECK(throughPlace(r.frames, k, i, 3).backtrack <= 1e-9 * size(c));
       }
     }
+  }
+  SUBCASE("a pin off a dancer's way from a line to a circle: at most 60 degrees near it, no step back") {
+    // Without (K) at the pin these turned by up to 68 degrees (at 10 dancers, t = 0.3).
+    for (const int n : {10, 16})
+      for (const double t : {0.3, 0.45, 0.6})
+        for (const Point& off : {Point(-40, -40), Point(-40, 40), Point(40, -40), Point(40, 40)}) {
+          Choreography c = lineToCircle(n);
+          const int dancer = n / 3;
+          c.pins.push_back({dancer, t, c.start[dancer] + t * (c.end[dancer] - c.start[dancer]) + off});
+          CAPTURE(n);
+          CAPTURE(t);
+          CAPTURE(off.x());
+          CAPTURE(off.y());
+          const Result r = steady(c);
+          const int k = static_cast<int>(std::find(r.times.begin(), r.times.end(), t) - r.times.begin());
+          CHECK(throughPlace(r.frames, k, dancer, 2).turn <= 60);
+          CHECK(throughPlace(r.frames, k, dancer, 3).backtrack <= 1e-9 * size(c));
+        }
   }
   // Both sides of the bands of kThroughFullCosine..kThroughNoneCosine and
   // kThroughFullRatio..kThroughNoneRatio (tuning.h). Where (K) holds fully, a rigid turn through a key

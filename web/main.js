@@ -70,6 +70,7 @@ async function start() {
     },
   };
   const solving = new Solving(editor, stage, timings, (answer) => advanced.showResult(answer), progressView, solverWorkers);
+  pieces.reading = (text) => solving.expect(text.length);
   elements.cancelSolve.addEventListener('click', () => {
     solving.cancel();
     elements.stage.focus();

@@ -125,3 +125,13 @@ test('cancel stops the computation in flight and drops the waiting one', () => {
   client.cancel();
   assert.equal(answers.length, 1, 'nothing to cancel, nothing answered');
 });
+
+test('reserve asks the worker to map memory, with no request and no answer awaited', () => {
+  let worker;
+  const client = new SolverClient(() => {}, { createWorker: () => (worker = new FakeWorker()) });
+  client.reserve(1 << 20);
+  assert.deepEqual(worker.posted, [{ reserve: 1 << 20 }]);
+  assert.equal(client.busy, false);
+  const id = client.request(piece(1));
+  assert.equal(worker.posted[1].id, id, 'a request goes at once after it');
+});

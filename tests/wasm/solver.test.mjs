@@ -347,3 +347,23 @@ test('the module without threads solves on one whatever is asked, and refuses a 
   for (const threads of [-1, 1.5, '2'])
     assert.throws(() => solver.solveFlat(crowd, null, { threads }), (error) => error instanceof SambaError && /^threads: /.test(error.message));
 });
+
+// reserve (while the page reads a large piece, web/solver/solving.js): the memory is grown and
+// freed, and the solve after it takes its memory from there, with the same bits.
+test('memory reserved for a solve grows the module once, and the solve in it gives the same bits', async () => {
+  const crowd = shrunkAndTurned(randomPoints(250, 23).map(([x, y]) => [2 * x, 3.3 * y]));
+  const expected = solver.solveFlat(crowd);
+  const fresh = await createSolver({ wasmBinary });
+  const before = fresh.memoryBytes;
+  const bytes = 64 * 1024 * 1024;
+  fresh.reserve(bytes);
+  const reserved = fresh.memoryBytes;
+  // Grown to hold the block (the module's first 16 MiB held part of it).
+  assert.ok(reserved > before && reserved >= bytes, `${before} to ${reserved}`);
+  const result = fresh.solveFlat(crowd);
+  assert.equal(fresh.memoryBytes, reserved, 'the solve grew nothing more');
+  assert.deepEqual(bits(result.frames), bits(expected.frames));
+  // More than the module may grow by: nothing happens.
+  fresh.reserve(4 * 1024 * 1024 * 1024 - 1);
+  assert.equal(fresh.memoryBytes, reserved);
+});

@@ -91,7 +91,7 @@ test('assigning the 1000 drones leaves the page drawing', { timeout: 300000 }, (
 // A 10,000-drone show written with every digit of its doubles, a key formation between: 1.15 MB of
 // text, more than the megabyte the page once read at most. The drones are 2 m apart (100 units at
 // the default 50 units to the metre), about 7 within the radius of each. It opens from the Open
-// button, and a click on the last drone's place selects it.
+// button (the solver preparing its memory meanwhile), and a click on the last drone's place selects it.
 test('a file of 10,000 drones over a megabyte opens, and a click picks the last drone', { timeout: 300000 }, () =>
   runApp(session, {}, async ({ page }) => {
     const grid = (turn, scale) =>
@@ -106,6 +106,10 @@ test('a file of 10,000 drones over a megabyte opens, and a click picks the last 
     await openFile(page, text, 'drones-10000.json');
     const opened = await state(page);
     assert.equal(opened.start.length, 10000);
+    // While the file was read, the whole computation's worker mapped the memory a crowd's steadied
+    // paths take (solving.js): far more than these straight lines need (about 6 MB).
+    const { bytes } = await page.evaluate(() => window.sambaApp.solverMemory());
+    assert.ok(bytes >= 150 * text.length, `the solver's memory: ${bytes} bytes`);
     assert.deepEqual(opened.start[9999], piece.start[9999]);
     const [x, y] = await toScreen(page, opened.start[9999]);
     await page.mouse.click(x, y);

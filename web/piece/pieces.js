@@ -77,6 +77,8 @@ export class Pieces {
     this.editor = editor;
     this.library = library;
     this.id = first.id;
+    // Told the text of every link and file as its reading starts (main.js: the solver prepares for it).
+    this.reading = () => {};
     // An example is kept once it is edited; a piece from a link, a file or New at once.
     this.keeping = first.kept;
     this.keepProblem = '';
@@ -106,7 +108,9 @@ export class Pieces {
   async openFragment(fragment) {
     if (!hasChoreography(fragment)) return;
     try {
-      const next = await admit(this.validator, await decodeFragment(fragment), this.confirmLarge);
+      const text = await decodeFragment(fragment);
+      this.reading(text);
+      const next = await admit(this.validator, text, this.confirmLarge);
       if (!next) {
         this.editor.say('The piece in the link was not opened: your piece is kept.');
         return;
@@ -120,7 +124,9 @@ export class Pieces {
 
   async openFile(file) {
     try {
-      const next = await admit(this.validator, await readChosenFile(file), this.confirmLarge);
+      const text = await readChosenFile(file);
+      this.reading(text);
+      const next = await admit(this.validator, text, this.confirmLarge);
       if (!next) {
         this.editor.say(`${file.name} was not opened: your piece is unchanged.`);
         return;

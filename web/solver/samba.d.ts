@@ -257,4 +257,6 @@ export interface Solver {
   solveFlatText(text: string, onPass?: PassObserver | null, options?: { threads?: number }): FlatResult;
   check(choreography: Choreography, result: { frames: Float64Array; times?: Float64Array }): Checks;
   solve(choreography: Choreography): Result;
+  /** Grows the module's memory by `bytes` and writes every page of it, for a large solve to come. */
+  reserve(bytes: number): void;
 }

@@ -12,6 +12,7 @@
 //   solver.solveFlatText(text, onPass)                 // the same, of the choreography's JSON text
 //   solver.threads                                     // threads a large solve shares (createSolver's threads)
 //   solver.memoryBytes                                 // the size of the module's memory now
+//   solver.reserve(bytes)                              // memory mapped for a large solve to come
 //   const { choreography: assigned } = solver.assign(choreography, [0, 4]);  // who goes where
 //   solver.rules                                       // the core's defaults, motions and limits (rules.js)
 
@@ -114,6 +115,19 @@ class Solver {
   // shared buffer stays as it was until Emscripten's glue next refreshes the views.
   get memoryBytes() {
     return (this.module.wasmMemory ?? this.module.HEAPU8).buffer.byteLength;
+  }
+
+  // Grows the module's memory by `bytes` (where it can) and writes a byte of every 4 KiB of it, then
+  // frees it for the solve's own allocations to take: a large solve to come then writes into memory
+  // the system has already mapped (10,000 dancers' solve writes 168 MB, whose first writes took
+  // about 0.4 s of it). Nothing else changes.
+  reserve(bytes) {
+    const at = this.module._malloc(bytes);
+    if (at === 0) return;
+    // The view of the memory as it is now (the module's own may be of the memory before it grew).
+    const memory = new Uint8Array((this.module.wasmMemory ?? this.module.HEAPU8).buffer);
+    for (let i = 0; i < bytes; i += 4096) memory[at + i] = 0;
+    this.module._free(at);
   }
 
   // The choreography with the places of its end and of every key formation given to the dancers so

@@ -122,6 +122,11 @@ export class SolverClient {
     this.post(next);
   }
 
+  // Asks the worker to map `bytes` of memory for a computation to come (worker.js); no answer.
+  reserve(bytes) {
+    this.worker.postMessage({ reserve: bytes });
+  }
+
   get busy() {
     return this.inFlight !== null || this.waiting !== null;
   }

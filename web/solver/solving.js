@@ -10,7 +10,9 @@
 // pass beside it would take a core from it; a crowd just opened (more than CROWD_DANCERS) has its
 // places drawn first, and its computation starts after that drawing: beside the solver's threads on
 // every core that drawing took the page's thread 45 to 70 ms at 1000 dancers, alone 35 to 47 (a
-// page that draws nothing, hidden, has it start CROWD_DRAW_WAIT_MS after it was asked for). An
+// page that draws nothing, hidden, has it start CROWD_DRAW_WAIT_MS after it was asked for); one of
+// more than CROWD_AT_ONCE, whose computation takes seconds, starts it at once. While a large piece's
+// text is read, the computation's worker maps the memory it will take (expect). An
 // answer is drawn only when it is of the newest change drawn so far, or the full answer of the
 // change drawn.
 //
@@ -30,6 +32,16 @@ const FAST_MS = 16;
 const FIRST_WAIT_MS = 50;
 // How long a crowd just opened waits for its places to be drawn before its computation starts.
 const CROWD_DRAW_WAIT_MS = 100;
+// A crowd larger than this computes for seconds: its computation starts as it is opened, beside the
+// drawing of its places.
+const CROWD_AT_ONCE = 3000;
+// While a piece's text of RESERVE_FROM_BYTES or more is read, the whole computation's worker maps the
+// memory the computation will write: about MEMORY_PER_TEXT_BYTE bytes for each byte of text (a
+// crowd's file takes about 110 bytes a dancer, its computation at the default 30 frames about 17 KB:
+// 168 MB at 10,000 dancers), at most RESERVE_MOST_BYTES. 256 KiB is a crowd of about 2300.
+const RESERVE_FROM_BYTES = 256 * 1024;
+const MEMORY_PER_TEXT_BYTE = 150;
+const RESERVE_MOST_BYTES = 256 * 1024 * 1024;
 // How long a computation runs before its progress is shown.
 export const PROGRESS_AFTER_MS = 200;
 
@@ -78,7 +90,7 @@ export class Solving {
     const choreography = this.editor.choreography;
     this.requested = choreography;
     this.context = { change: ++this.change, timing: this.timings.now(), choreography };
-    if (opened && choreography.start.length > CROWD_DANCERS) {
+    if (opened && choreography.start.length > CROWD_DANCERS && choreography.start.length <= CROWD_AT_ONCE) {
       clearTimeout(this.pauseTimer);
       this.fullAfterDraw = true;
       // A hidden page draws nothing: the computation starts anyway, a little later.
@@ -138,6 +150,13 @@ export class Solving {
     }
     this.followProgress();
     this.resolveIfIdle();
+  }
+
+  // A piece's text of `length` characters (bytes, for a crowd's file, which is ASCII) is being read
+  // (a file or a link): a crowd's computation will need memory, which its worker maps meanwhile (the
+  // reading takes another worker and core).
+  expect(length) {
+    if (length >= RESERVE_FROM_BYTES) this.full.reserve(Math.min(RESERVE_MOST_BYTES, MEMORY_PER_TEXT_BYTE * length));
   }
 
   // Stops every computation under way (their workers are replaced); the paths drawn stay.

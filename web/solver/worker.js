@@ -21,6 +21,9 @@
 // long. And {id, assign: {choreography, kept}}: answers {id, ok: true, choreography, travelBefore,
 // travelAfter} (samba.js's assign) or {id, ok: false, message}.
 //
+// And {reserve: bytes}, no answer: the module that solves maps that much memory for a computation
+// to come (samba.js's reserve), while the page reads a large piece.
+//
 // For the browser tests a request may carry `fault`, which makes this worker fail as a real one
 // can: 'throw' (an error escapes the worker), 'hang' (it never answers), 'memory' (the module's
 // memory is taken until it can grow no more, then the solve runs in what is left).
@@ -124,7 +127,15 @@ async function assign(id, { choreography, kept }) {
   }
 }
 
-self.onmessage = ({ data: { id, text, fault, validate: read, check: checked, assign: assigned } }) => {
+async function reserve(bytes) {
+  (await solverForSolving()).reserve(bytes);
+}
+
+self.onmessage = ({ data: { id, text, fault, validate: read, check: checked, assign: assigned, reserve: reserved } }) => {
+  if (reserved !== undefined) {
+    reserve(reserved);
+    return;
+  }
   if (assigned !== undefined) {
     assign(id, assigned);
     return;

@@ -4,6 +4,7 @@
 #include "model/timeline.h"
 #include "numerics/banded.h"
 #include "numerics/parallel.h"
+#include "numerics/smooth_step.h"
 #include "solver/continuous_prediction.h"
 #include "solver/kappa_search.h"
 #include "solver/reused_neighbours.h"
@@ -231,6 +232,19 @@ double passingStiffness(const Formation& before, const Formation& after, double 
   return std::max(1.0, squares / std::max(weight, kLeastWeight) / (reach * reach));
 }
 
+double nearKnotStiffness(const Frames& frames, int frame, int dancer) {
+  double stiffness = 1;
+  if (frames.through.empty()) return stiffness;
+  const int n = frames.dancers;
+  for (int k = 1; k < frames.last(); ++k) {
+    const double mu = frames.through[k * n + dancer];
+    if (mu == 0) continue;
+    const double near = smoothStep(1 - std::abs(frames.times[frame] - frames.times[k]) / kNearKnotTime);
+    stiffness = std::max(stiffness, 1 + kNearKnotPull * mu * near);
+  }
+  return stiffness;
+}
+
 AnchoredSolve solveAnchored(Frames& frames, double radius, double tolerance, int maxPasses,
                             double size, int threads, const PassObserver& onPass) {
   const std::vector<Formation> first = frames.positions;
@@ -288,7 +302,8 @@ AnchoredSolve solveAnchored(Frames& frames, double radius, double tolerance, int
           factors[b * n + i] = both.continuous;
           if (solve.passes == 1)
             passing[b * n + i] = passingStiffness(p[b - 1], p[b + 1], frames.times[b + 1] - frames.times[b - 1], i,
-                                                  fits.neighbours, radius);
+                                                  fits.neighbours, radius) *
+                                 nearKnotStiffness(frames, b, i);
           const Point q = p[b - 1][i] + both.paper * (p[b + 1][i] - p[b - 1][i]);
           frameError += (q - p[b][i]).squaredNorm();
         }

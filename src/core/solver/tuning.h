@@ -68,6 +68,19 @@ inline constexpr double kThroughFullRatio = 0.2;
 inline constexpr double kThroughNoneRatio = 0.1;
 inline constexpr double kThroughStill = 1e-3;
 
+// Near a held place (K) holds, the pull towards the first pass is up to 1 + kNearKnotPull times as
+// strong, falling smoothly to 1 at kNearKnotTime of the dance's time from it (nearKnotStiffness,
+// anchored.h): the first pass turns the path over the whole transitions on either side, the passes
+// alone turned it at the frame beside the place where the dancers change speed there. Measured with
+// `samba-choreo bench formations` (300 dances through a key formation; the lines, circles, blocks
+// and V's of docs/solver.md): 5 and 0.2: 66 of 300 and 88 of 432 turning by more than 60 degrees near
+// the place, against 104 and 145 with no stiffening; 5 and 0.1: 77 and 114, the line of 30 through
+// a V 62.7 degrees; 10 and 0.15: 64 and 80, the line of 30 64.1; by frames (three on either side)
+// rather than time, 5: 65 and 83, but the frames beside a place change as its time crosses another
+// frame's.
+inline constexpr double kNearKnotPull = 5;
+inline constexpr double kNearKnotTime = 0.2;
+
 // The prediction (continuous_prediction.h; docs/solver.md, "The prediction")
 
 // Below this total kernel weight (one neighbour at 95% of the radius) the prediction blends towards

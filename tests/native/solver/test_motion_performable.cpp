@@ -4,8 +4,10 @@
 // turns exact up to a half turn either way, pins and key formations that turn with the dance, and
 // mirrored groups that converge. The families are src/samples' (samba-choreo bench lines), at fixed
 // sizes and at random ones; the measures are src/samples/measures.h's.
+#include "core/solver/anchored.h"
 #include "core/solver/frames.h"
 #include "core/solver/samba.h"
+#include "core/solver/tuning.h"
 #include "formations.h"
 #include "run_size.h"
 #include "samples/measures.h"
@@ -237,9 +239,9 @@ TEST_CASE("paths pass key formations and pins as one steady motion ((K), docs/so
   // Both sides of the bands of kThroughFullCosine..kThroughNoneCosine and
   // kThroughFullRatio..kThroughNoneRatio (tuning.h). Where (K) holds fully, a rigid turn through a key
   // formation on it stays on the rotation to within what the C1 first pass bends it (about the step's
-  // turn, here 2e-3 to 4e-3 of the size in the first pass, so not to the bit); where it holds not at
-  // all (back the way it came, or nearly stopping on one side), the dancers stop at their places
-  // and go on with no step back.
+  // turn, here 1e-3 to 4e-3 of the size, so not to the bit); where it holds not at all (back the way
+  // it came, or nearly stopping on one side), the dancers stop at their places and go on with no
+  // step back.
   SUBCASE("a rigid turn through a key formation on it: (K) fully, the rotation kept") {
     for (const std::pair<double, double>& atAndTotal : {std::pair{0.4, 100.0}, {0.5, -150.0}, {0.27, 60.0}}) {
       // Named copies: a structured binding cannot be captured by CAPTURE's lambda in C++17.
@@ -250,7 +252,11 @@ TEST_CASE("paths pass key formations and pins as one steady motion ((K), docs/so
       const Frames frames = initialFrames(turn.dance, Motion::Samba);
       const int k = frames.formationAfter[0];
       for (int i = 0; i < 6; ++i) CHECK(frames.through[k * 6 + i] == 1);
-      CHECK(turn.off(steady(turn.dance)) <= 3e-3);
+      Choreography firstPass = turn.dance;
+      firstPass.settings.motion = Motion::Lisama;
+      const double bent = turn.off(steady(firstPass));
+      CHECK(bent <= 5e-3);
+      CHECK(turn.off(steady(turn.dance)) <= bent);
     }
   }
   SUBCASE("turned and back, or nearly stopping on one side: (K) not at all, no step back") {
@@ -266,6 +272,25 @@ TEST_CASE("paths pass key formations and pins as one steady motion ((K), docs/so
         CHECK(frames.through[k * 6 + i] == 0);
         CHECK(throughPlace(r.frames, k, i, 3).backtrack <= 1e-9 * size(turn.dance));
       }
+    }
+  }
+  SUBCASE("the pull is stiffened within kNearKnotTime of a place (K) holds, and nowhere else") {
+    const TwoTurns through(0.4, 40, 60), back(0.5, 80, -80);
+    for (const TwoTurns* turn : {&through, &back}) {
+      const Frames frames = initialFrames(turn->dance, Motion::Samba);
+      const int k = frames.formationAfter[0];
+      for (int b = 1; b < frames.last(); ++b) {
+        const double near = std::abs(frames.times[b] - frames.times[k]);
+        CAPTURE(b);
+        for (int i = 0; i < 6; ++i) {
+          const double stiffness = nearKnotStiffness(frames, b, i);
+          if (turn == &back || near >= kNearKnotTime) CHECK(stiffness == 1);
+          else CHECK(stiffness > 1);
+          CHECK(stiffness <= 1 + kNearKnotPull);
+        }
+      }
+      // Beside the place, nearly the whole stiffening (the frame is 1/31 of the dance from it).
+      if (turn == &through) CHECK(nearKnotStiffness(frames, k + 1, 0) > 1 + 0.9 * kNearKnotPull);
     }
   }
   SUBCASE("how fully (K) holds moves from 1 to 0 across both bands, and turns with the dance") {

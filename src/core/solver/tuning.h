@@ -60,8 +60,8 @@ inline constexpr int kRefinements = 2;
 // dances of `samba-choreo bench formations`, 24 stepped back near the place with (K) wherever the
 // lines turn by less than 150 degrees and the speeds were not compared, 0 with both limits (0 with no
 // (K)); the dances with a dancer turning by more than 60 degrees there were 104 with both, 118 with
-// the turn's limit only, 227 with no (K). Speeds under kThroughStill radii per unit time count as
-// standing.
+// the turn's limit only, 227 with no (K) (all before the pull near the place was stiffened, below).
+// Speeds under kThroughStill radii per unit time count as standing.
 inline constexpr double kThroughFullCosine = -0.5;
 inline constexpr double kThroughNoneCosine = -0.866;
 inline constexpr double kThroughFullRatio = 0.2;

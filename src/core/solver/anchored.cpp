@@ -232,17 +232,29 @@ double passingStiffness(const Formation& before, const Formation& after, double 
   return std::max(1.0, squares / std::max(weight, kLeastWeight) / (reach * reach));
 }
 
-double nearKnotStiffness(const Frames& frames, int frame, int dancer) {
-  double stiffness = 1;
-  if (frames.through.empty()) return stiffness;
-  const int n = frames.dancers;
-  for (int k = 1; k < frames.last(); ++k) {
-    const double mu = frames.through[k * n + dancer];
-    if (mu == 0) continue;
-    const double near = smoothStep(1 - std::abs(frames.times[frame] - frames.times[k]) / kNearKnotTime);
-    stiffness = std::max(stiffness, 1 + kNearKnotPull * mu * near);
+void stiffenNearKnots(const Frames& frames, std::vector<double>& stiffness) {
+  if (frames.through.empty()) return;
+  const int last = frames.last(), n = frames.dancers;
+  const std::vector<double>& t = frames.times;
+  std::vector<double> largest(last + 1);
+  for (int i = 0; i < n; ++i) {
+    std::fill(largest.begin(), largest.end(), 1.0);
+    bool any = false;
+    for (int k = 1; k < last; ++k) {
+      const double mu = frames.through[k * n + i];
+      if (mu == 0) continue;
+      any = true;
+      // Only the frames within kNearKnotTime of the place: the times increase from frame to frame.
+      auto stiffen = [&](int b) {
+        const double near = smoothStep(1 - std::abs(t[b] - t[k]) / kNearKnotTime);
+        largest[b] = std::max(largest[b], 1 + kNearKnotPull * mu * near);
+      };
+      for (int b = k; b >= 0 && t[k] - t[b] < kNearKnotTime; --b) stiffen(b);
+      for (int b = k + 1; b <= last && t[b] - t[k] < kNearKnotTime; ++b) stiffen(b);
+    }
+    if (any)
+      for (int b = 0; b <= last; ++b) stiffness[b * n + i] *= largest[b];
   }
-  return stiffness;
 }
 
 AnchoredSolve solveAnchored(Frames& frames, double radius, double tolerance, int maxPasses,
@@ -302,14 +314,14 @@ AnchoredSolve solveAnchored(Frames& frames, double radius, double tolerance, int
           factors[b * n + i] = both.continuous;
           if (solve.passes == 1)
             passing[b * n + i] = passingStiffness(p[b - 1], p[b + 1], frames.times[b + 1] - frames.times[b - 1], i,
-                                                  fits.neighbours, radius) *
-                                 nearKnotStiffness(frames, b, i);
+                                                  fits.neighbours, radius);
           const Point q = p[b - 1][i] + both.paper * (p[b + 1][i] - p[b - 1][i]);
           frameError += (q - p[b][i]).squaredNorm();
         }
         frameErrors[b] = frameError;
       }
     });
+    if (solve.passes == 1) stiffenNearKnots(frames, passing);
     double error = 0;
     for (int b = 1; b < last; ++b) error += frameErrors[b];
     solve.history.push_back(last > 1 ? error / (static_cast<double>(last - 1) * n) : 0);

@@ -64,12 +64,13 @@ std::vector<double> travelStiffness(const std::vector<Formation>& first, double 
 double passingStiffness(const Formation& before, const Formation& after, double dt, int dancer,
                         const Neighbours& neighbours, double radius);
 
-// How much more the pull of (A) holds dancer i's sample at frame b near its held places that (K)
-// holds (docs/solver.md, "Pins and key formations"): 1 + kNearKnotPull mu_k smoothStep(1 - |t_b -
-// t_k| / kNearKnotTime), the largest over its held places k, mu_k = frames.through; 1 without any.
-// The first pass turns a path through such a place over the whole transitions on either side of it
-// (its C1 step), and the steadied paths keep nearer that there. It multiplies c_b,i.
-double nearKnotStiffness(const Frames& frames, int frame, int dancer);
+// Multiplies stiffness (frame-major, one per sample: c_b,i of (A)) by how much more the pull of (A)
+// holds dancer i's sample at frame b near its held places that (K) holds (docs/solver.md, "Pins and
+// key formations"): 1 + kNearKnotPull mu_k smoothStep(1 - |t_b - t_k| / kNearKnotTime), the largest
+// over its held places k, mu_k = frames.through; 1 (nothing changed) without any. The first pass
+// turns a path through such a place over the whole transitions on either side of it (its C1 step),
+// and the steadied paths keep nearer that there.
+void stiffenNearKnots(const Frames& frames, std::vector<double>& stiffness);
 
 // threads: how many share each pass (0: as parallel.h threadsFor chooses); the same bits for any number.
 // onPass is told each entry of history as it is made.

@@ -58,9 +58,9 @@ void smoothThroughFormations(Frames& frames, const std::vector<int>& heldFrames)
 }
 
 // through (frames.h), left empty for a piece with no key formation and no pin, of every dancer's held
-// places between its first and last (key formations and pins), from its straight lines into the place and out of it (velocities a and b: the chords from
-// the knot before and to the knot after, held places and pins alike, over their times): the product
-// of the smooth steps from kThroughNoneCosine to kThroughFullCosine of
+// places between its first and last (key formations and pins), from its straight lines into the
+// place and out of it (velocities a and b: the chords from the knot before and to the knot after,
+// held places and pins alike, over their times): the product of the smooth steps from kThroughNoneCosine to kThroughFullCosine of
 // a . b / sqrt((|a|^2 + s^2) (|b|^2 + s^2)) (the cosine of their turn where the dancer moves; 0, a
 // right angle, where it stands) and from kThroughNoneRatio to kThroughFullRatio of
 // (min(|a|, |b|) + s) / (max(|a|, |b|) + s), s = kThroughStill radii per unit time: continuous in the

@@ -69,7 +69,7 @@ inline constexpr double kThroughNoneRatio = 0.1;
 inline constexpr double kThroughStill = 1e-3;
 
 // Near a held place (K) holds, the pull towards the first pass is up to 1 + kNearKnotPull times as
-// strong, falling smoothly to 1 at kNearKnotTime of the dance's time from it (nearKnotStiffness,
+// strong, falling smoothly to 1 at kNearKnotTime of the dance's time from it (stiffenNearKnots,
 // anchored.h): the first pass turns the path over the whole transitions on either side, the passes
 // alone turned it at the frame beside the place where the dancers change speed there. Measured with
 // `samba-choreo bench formations` (300 dances through a key formation; the lines, circles, blocks

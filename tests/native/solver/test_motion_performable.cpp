@@ -279,18 +279,20 @@ TEST_CASE("paths pass key formations and pins as one steady motion ((K), docs/so
     for (const TwoTurns* turn : {&through, &back}) {
       const Frames frames = initialFrames(turn->dance, Motion::Samba);
       const int k = frames.formationAfter[0];
-      for (int b = 1; b < frames.last(); ++b) {
+      std::vector<double> stiffened(frames.positions.size() * 6, 1.0);
+      stiffenNearKnots(frames, stiffened);
+      for (int b = 0; b <= frames.last(); ++b) {
         const double near = std::abs(frames.times[b] - frames.times[k]);
         CAPTURE(b);
         for (int i = 0; i < 6; ++i) {
-          const double stiffness = nearKnotStiffness(frames, b, i);
+          const double stiffness = stiffened[b * 6 + i];
           if (turn == &back || near >= kNearKnotTime) CHECK(stiffness == 1);
           else CHECK(stiffness > 1);
           CHECK(stiffness <= 1 + kNearKnotPull);
         }
       }
       // Beside the place, nearly the whole stiffening (the frame is 1/31 of the dance from it).
-      if (turn == &through) CHECK(nearKnotStiffness(frames, k + 1, 0) > 1 + 0.9 * kNearKnotPull);
+      if (turn == &through) CHECK(stiffened[(k + 1) * 6] > 1 + 0.9 * kNearKnotPull);
     }
   }
   SUBCASE("how fully (K) holds moves from 1 to 0 across both bands, and turns with the dance") {

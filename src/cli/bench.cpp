@@ -540,6 +540,51 @@ int runAssignBench() {
   return 0;
 }
 
+// The pins of randomDance's first 600: how many the pinned dancer turns by more than 60 degrees near
+// (within two frames, where its straight lines from the knot before and to the knot after turn by
+// less than 120 degrees at speeds within 5 times of each other), how many it steps back near
+// (within three frames, by more than 1e-9 of the held places' box's diagonal), the largest of each.
+int runPinTurns() {
+  constexpr int kDances = 600;
+  int pins = 0, turning = 0, backtracking = 0;
+  double largestTurn = 0, largestBacktrack = 0;
+  for (int seed = 0; seed < kDances; ++seed) {
+    const samba::Choreography dance = samba::randomDance(seed);
+    if (dance.pins.empty()) continue;
+    const samba::Result result = samba::steady(dance);
+    const double diagonal = samba::heldBox(dance).diagonal();
+    for (const samba::Pin& pin : dance.pins) {
+      std::vector<std::pair<double, samba::Point>> knots{{0.0, dance.start[pin.dancer]}, {1.0, dance.end[pin.dancer]}};
+      for (const samba::Pin& other : dance.pins)
+        if (other.dancer == pin.dancer) knots.push_back({other.t, other.at});
+      std::sort(knots.begin(), knots.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+      const size_t j = std::find_if(knots.begin(), knots.end(), [&](const auto& knot) { return knot.first == pin.t; }) - knots.begin();
+      const int k = static_cast<int>(std::find(result.times.begin(), result.times.end(), pin.t) - result.times.begin());
+      if (j == 0 || j + 1 >= knots.size() || k <= 0 || k + 1 >= static_cast<int>(result.times.size())) continue;
+      const samba::Point in = (knots[j].second - knots[j - 1].second) / (knots[j].first - knots[j - 1].first);
+      const samba::Point out = (knots[j + 1].second - knots[j].second) / (knots[j + 1].first - knots[j].first);
+      ++pins;
+      const double faster = std::max(in.norm(), out.norm()), slower = std::min(in.norm(), out.norm());
+      const bool through = slower > 0 && slower >= faster / 5 && in.dot(out) > -0.5 * in.norm() * out.norm();
+      const double turn = samba::throughPlace(result.frames, k, pin.dancer, 2).turn;
+      const double back = samba::throughPlace(result.frames, k, pin.dancer, 3).backtrack / diagonal;
+      if (through) {
+        turning += turn > 60;
+        largestTurn = std::max(largestTurn, turn);
+      }
+      backtracking += back > 1e-9;
+      largestBacktrack = std::max(largestBacktrack, back);
+    }
+  }
+  return writeOutput(nlohmann::ordered_json{{"case", "random-dance-pins"},
+                                            {"pins", pins},
+                                            {"turnOver60", turning},
+                                            {"largestTurnNear", rounded(largestTurn, 10)},
+                                            {"backtracked", backtracking},
+                                            {"largestBacktrack", largestBacktrack}}
+                         .dump());
+}
+
 int runFormationBench() {
   auto straightOf = [](samba::Choreography c) {
     c.settings.motion = samba::Motion::Linear;
@@ -578,13 +623,15 @@ int runFormationBench() {
     largestTurn = std::max(largestTurn, turns.largestNear);
     largestBacktrack = std::max(largestBacktrack, turns.backtrack);
   }
-  return writeOutput(nlohmann::ordered_json{{"case", "key-formation-dances"},
-                                            {"dances", kDances},
-                                            {"turnOver60", turning},
-                                            {"largestTurnNear", rounded(largestTurn, 10)},
-                                            {"backtracked", backtracking},
-                                            {"largestBacktrack", largestBacktrack}}
-                         .dump());
+  int written = writeOutput(nlohmann::ordered_json{{"case", "key-formation-dances"},
+                                                   {"dances", kDances},
+                                                   {"turnOver60", turning},
+                                                   {"largestTurnNear", rounded(largestTurn, 10)},
+                                                   {"backtracked", backtracking},
+                                                   {"largestBacktrack", largestBacktrack}}
+                                .dump());
+  if (written != 0) return written;
+  return runPinTurns();
 }
 
 // The choreography moved by x -> scale R(angle) x + shift, its radius scaled alike.

@@ -117,7 +117,9 @@ Usage:
                                    SAMBA (passes, error, closest approach of two dancers, travel)
                                    on lines to circles and random pairs, before and after
   samba-choreo bench formations    the turn of the paths at key formations (degrees between the
-                                   frame before and after), SAMBA against per-transition LINEAR
+                                   frame before and after, and within two frames), SAMBA against
+                                   per-transition LINEAR, steps back near them; 300 random dances
+                                   through a key formation; the pins of 600 random dances
   samba-choreo --help | -h         this text
 
 Choreography file (JSON; only start and end are required):

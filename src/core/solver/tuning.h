@@ -210,5 +210,14 @@ inline constexpr double kSeparationWindow = 0.4;
 // After this many rounds a dancer still closer than (1 - kSeparationShort) of a target goes straight
 // for the whole dance; on its straight line it keeps every target with any dancer also on its own.
 inline constexpr int kSeparationRounds = 30;
+// The rounds measure a list of the pairs within (1 + kSeparationListMargin) of the limit, listed again
+// for a dancer on an interval where it has moved by kSeparationRelist of the margin since (at most a
+// quarter, so that a pair not listed has not closed the margin: the same pairs as a scan of every
+// pair). keepApart on the random crowd of 10,000 took 2.5 s at 0.1, 2.9 at 0.25, 3.4 at 0.5 and 4.5
+// at 1 (a larger margin lists more pairs, a smaller one lists them again more often); 600 random
+// dances' solves with it 3.3 s in all at 0.1 to 0.5, 3.6 at 1 (one run each; 3.5 s with a scan of
+// every pair in each round).
+inline constexpr double kSeparationListMargin = 0.1;
+inline constexpr double kSeparationRelist = 0.24;
 
 }  // namespace samba

@@ -14,12 +14,55 @@ namespace {
 // At most this many parts of one step between frames (a step of 1000 limits is not a dance).
 constexpr int kMaxParts = 1000;
 
-struct Nearest {
-  double squared;
-  double along;
-};
+// The place of a dancer at the start (u = part / parts) or end of a part of the interval.
+Point partStart(const Point& from, const Point& to, int part, int parts) {
+  return from + (static_cast<double>(part) / parts) * (to - from);
+}
+Point partEnd(const Point& from, const Point& to, int part, int parts) {
+  return part + 1 == parts ? to : from + (static_cast<double>(part + 1) / parts) * (to - from);
+}
+
+// The closest approach of a pair on one part of the interval, from their places at its start and end.
+CloseApproach approachOnPart(const Point& fromA, const Point& toA, const Point& fromB, const Point& toB, int part,
+                             int parts) {
+  const Point r = fromB - fromA;
+  const Point d = (toB - toA) - r;
+  const double dd = d.squaredNorm();
+  const double s = dd > 0 ? std::min(std::max(-r.dot(d) / dd, 0.0), 1.0) : 0.0;
+  const double u0 = static_cast<double>(part) / parts;
+  const double u1 = static_cast<double>(part + 1) / parts;
+  return {(r + s * d).squaredNorm(), u0 + s * (u1 - u0)};
+}
+
+double largestStep(const Formation& from, const Formation& to) {
+  double largest = 0;
+  for (size_t i = 0; i < from.size(); ++i) largest = std::max(largest, (to[i] - from[i]).norm());
+  return largest;
+}
+
+// Steps longer than the limit are cut into equal parts no longer than it, so the grid's cells stay
+// within twice the limit however fast the dancers go.
+int partsOf(double largestStep, double limit) {
+  return std::max(1, static_cast<int>(std::min(std::ceil(largestStep / limit), double{kMaxParts})));
+}
 
 }  // namespace
+
+int approachParts(const Formation& from, const Formation& to, double limit) {
+  return partsOf(largestStep(from, to), limit);
+}
+
+CloseApproach closestApproach(const Formation& from, const Formation& to, int a, int b, int parts) {
+  CloseApproach nearest{};
+  for (int part = 0; part < parts; ++part) {
+    const CloseApproach approach =
+        approachOnPart(partStart(from[a], to[a], part, parts), partEnd(from[a], to[a], part, parts),
+                       partStart(from[b], to[b], part, parts), partEnd(from[b], to[b], part, parts), part, parts);
+    // The earlier part where two are as near, as forEachCloseApproach keeps it.
+    if (part == 0 || approach.squared < nearest.squared) nearest = approach;
+  }
+  return nearest;
+}
 
 void forEachCloseApproach(const std::vector<Formation>& frames, double limit, const ApproachVisitor& visit,
                           const std::vector<char>* changed) {
@@ -31,8 +74,8 @@ void forEachCloseApproach(const std::vector<Formation>& frames, double limit, co
   std::vector<char> moved(n, 1);
   // The interval's nearest approach of each pair under the limit where a step is cut into parts,
   // keyed by a * n + b.
-  std::unordered_map<long long, Nearest> nearest;
-  std::vector<std::pair<long long, Nearest>> found;
+  std::unordered_map<long long, CloseApproach> nearest;
+  std::vector<std::pair<long long, CloseApproach>> found;
   for (size_t k = 0; k + 1 < frames.size(); ++k) {
     if (changed) {
       bool any = false;
@@ -44,19 +87,14 @@ void forEachCloseApproach(const std::vector<Formation>& frames, double limit, co
     }
     const Formation& from = frames[k];
     const Formation& to = frames[k + 1];
-    double largestStep = 0;
-    for (int i = 0; i < n; ++i) largestStep = std::max(largestStep, (to[i] - from[i]).norm());
-    // Steps longer than the limit are cut into equal parts no longer than it, so the grid's cells
-    // stay within twice the limit however fast the dancers go.
-    const int parts = std::max(1, static_cast<int>(std::min(std::ceil(largestStep / limit), double{kMaxParts})));
-    const double partStep = largestStep / parts;
+    const double step = largestStep(from, to);
+    const int parts = partsOf(step, limit);
+    const double partStep = step / parts;
     nearest.clear();
     for (int part = 0; part < parts; ++part) {
-      const double u0 = static_cast<double>(part) / parts;
-      const double u1 = static_cast<double>(part + 1) / parts;
       for (int i = 0; i < n; ++i) {
-        partFrom[i] = from[i] + u0 * (to[i] - from[i]);
-        partTo[i] = part + 1 == parts ? to[i] : from[i] + u1 * (to[i] - from[i]);
+        partFrom[i] = partStart(from[i], to[i], part, parts);
+        partTo[i] = partEnd(from[i], to[i], part, parts);
         middle[i] = (partFrom[i] + partTo[i]) / 2;
       }
       // A point of a path between the two lies within half its step of the midpoint, so a pair that
@@ -70,18 +108,15 @@ void forEachCloseApproach(const std::vector<Formation>& frames, double limit, co
           // Each pair once: from its first dancer, or from the one that moved.
           if (j == i || (moved[j] && j < i)) continue;
           const int a = std::min(i, j), b = std::max(i, j);
-          const Point r = partFrom[b] - partFrom[a];
-          const Point d = (partTo[b] - partTo[a]) - r;
-          const double dd = d.squaredNorm();
-          const double s = dd > 0 ? std::min(std::max(-r.dot(d) / dd, 0.0), 1.0) : 0.0;
-          const double squared = (r + s * d).squaredNorm();
+          const CloseApproach approach = approachOnPart(partFrom[a], partTo[a], partFrom[b], partTo[b], part, parts);
+          const double squared = approach.squared;
           if (!(squared < limitSquared)) continue;
-          const double along = u0 + s * (u1 - u0);
+          const double along = approach.along;
           if (parts == 1) {
             visit(static_cast<int>(k), a, b, squared, along);
             continue;
           }
-          auto [entry, added] = nearest.try_emplace(static_cast<long long>(a) * n + b, Nearest{squared, along});
+          auto [entry, added] = nearest.try_emplace(static_cast<long long>(a) * n + b, CloseApproach{squared, along});
           if (!added && squared < entry->second.squared) entry->second = {squared, along};
         }
       }

@@ -24,6 +24,19 @@ namespace samba {
 
 using ApproachVisitor = std::function<void(int interval, int a, int b, double squaredDistance, double along)>;
 
+struct CloseApproach {
+  double squared;  // the squared distance at the closest approach
+  double along;    // its place along the interval, in [0, 1]
+};
+
+// How many equal parts forEachCloseApproach cuts the interval from frame `from` to `to` into at this
+// limit (each dancer's step no longer than it, at most 1000).
+int approachParts(const Formation& from, const Formation& to, double limit);
+
+// The closest approach of dancers a < b between from and to, the interval cut into `parts`, as
+// forEachCloseApproach measures it (the same bits): for a caller that keeps its own list of pairs.
+CloseApproach closestApproach(const Formation& from, const Formation& to, int a, int b, int parts);
+
 // changed (optional, frame-major, one per sample): only the pairs with a dancer whose sample changed
 // at either end of the interval are visited, and intervals with none are skipped.
 void forEachCloseApproach(const std::vector<Formation>& frames, double limit, const ApproachVisitor& visit,

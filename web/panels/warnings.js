@@ -177,26 +177,30 @@ export function attachWarnings(elements, editor, stage, core, reader, floor) {
         : `${totals.offStage > 0 ? `${totals.offStage} off the stage, ` : ''}${totals.spacing} too close, ${totals.speed} too fast${hard}.`;
     renderProof();
     if (list.length < total) warningSummary.textContent += ` The first ${MOST_LISTED} of each are listed.`;
+    // Each warning's words once, for its item and its mark on the time track.
+    const described = list.map(words);
     warningList.replaceChildren(
-      ...list.map((warning) => {
+      ...list.map((warning, k) => {
         const item = document.createElement('li');
         const button = document.createElement('button');
         button.type = 'button';
         button.className = warning.edge ? 'warning off-stage' : warning.dancers ? 'warning spacing' : warning.acceleration !== undefined ? 'warning acceleration' : 'warning speed';
-        button.textContent = words(warning);
+        button.textContent = described[k];
         button.addEventListener('click', () => show(warning));
         item.append(button);
         return item;
       }),
     );
     track.querySelectorAll('.warning-mark').forEach((mark) => mark.remove());
-    list.forEach((warning) => {
-      const mark = document.createElement('div');
-      mark.className = 'warning-mark';
-      mark.style.left = `${warningTime(warning) * 100}%`;
-      mark.title = words(warning);
-      track.append(mark);
-    });
+    track.append(
+      ...list.map((warning, k) => {
+        const mark = document.createElement('div');
+        mark.className = 'warning-mark';
+        mark.style.left = `${warningTime(warning) * 100}%`;
+        mark.title = described[k];
+        return mark;
+      }),
+    );
   }
 
   // Checks the result drawn when it or the piece changed since the last check, in the reader's

@@ -609,28 +609,31 @@ int runFormationBench() {
     int written = writeOutput(line.dump());
     if (written != 0) return written;
   }
-  // keyFormationDance's: how many turn by more than 60 degrees near the key formation (among the
-  // dancers whose straight lines turn there by less than 120), how many step back near it by more
-  // than 1e-9 of the size, and the largest of each.
-  constexpr int kDances = 300;
-  int turning = 0, backtracking = 0;
-  double largestTurn = 0, largestBacktrack = 0;
-  for (int seed = 0; seed < kDances; ++seed) {
-    const samba::Choreography dance = samba::keyFormationDance(seed);
-    const TurnsAtFormations turns = turnsAtFormations(dance, samba::steady(dance), straightOf(dance));
-    turning += turns.largestNear > 60;
-    backtracking += turns.backtrack > 1e-9;
-    largestTurn = std::max(largestTurn, turns.largestNear);
-    largestBacktrack = std::max(largestBacktrack, turns.backtrack);
+  // keyFormationDance's and frontFormationDances': how many turn by more than 60 degrees near the key
+  // formation (among the dancers whose straight lines turn there by less than 120), how many step
+  // back near it by more than 1e-9 of the size, and the largest of each.
+  std::vector<samba::Choreography> random, front;
+  for (int seed = 0; seed < 300; ++seed) random.push_back(samba::keyFormationDance(seed));
+  for (samba::NamedChoreography& dance : samba::frontFormationDances()) front.push_back(std::move(dance.choreography));
+  for (const auto& [name, dances] : {std::pair{"key-formation-dances", &random}, {"front-formation-dances", &front}}) {
+    int turning = 0, backtracking = 0;
+    double largestTurn = 0, largestBacktrack = 0;
+    for (const samba::Choreography& dance : *dances) {
+      const TurnsAtFormations turns = turnsAtFormations(dance, samba::steady(dance), straightOf(dance));
+      turning += turns.largestNear > 60;
+      backtracking += turns.backtrack > 1e-9;
+      largestTurn = std::max(largestTurn, turns.largestNear);
+      largestBacktrack = std::max(largestBacktrack, turns.backtrack);
+    }
+    int written = writeOutput(nlohmann::ordered_json{{"case", name},
+                                                     {"dances", dances->size()},
+                                                     {"turnOver60", turning},
+                                                     {"largestTurnNear", rounded(largestTurn, 10)},
+                                                     {"backtracked", backtracking},
+                                                     {"largestBacktrack", largestBacktrack}}
+                                  .dump());
+    if (written != 0) return written;
   }
-  int written = writeOutput(nlohmann::ordered_json{{"case", "key-formation-dances"},
-                                                   {"dances", kDances},
-                                                   {"turnOver60", turning},
-                                                   {"largestTurnNear", rounded(largestTurn, 10)},
-                                                   {"backtracked", backtracking},
-                                                   {"largestBacktrack", largestBacktrack}}
-                                .dump());
-  if (written != 0) return written;
   return runPinTurns();
 }
 

@@ -565,12 +565,10 @@ std::vector<BenchCase> formationDances() {
 
 namespace {
 
-// n places in the given shape (0 a line, 1 a circle, 2 a block, 3 a V, 4 random), placed, sized and
-// turned by the next draws.
-Formation shapeOf(int shape, int n, std::mt19937_64& bits) {
+// n places in the given shape (0 a line, 1 a circle, 2 a block, 3 a V, 4 random, drawn from bits)
+// about centre, spacing apart and turned by angle.
+Formation shapeAt(int shape, int n, const Point& centre, double angle, double spacing, std::mt19937_64& bits) {
   auto unit = [&bits] { return unitInterval(bits()); };
-  const Point centre(100 + 200 * unit(), 100 + 200 * unit());
-  const double angle = 2 * kPi * unit(), spacing = 20 + 20 * unit();
   const double c = elementary::cos(angle), s = elementary::sin(angle);
   const int width = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(n))));
   Formation formation;
@@ -596,6 +594,14 @@ Formation shapeOf(int shape, int n, std::mt19937_64& bits) {
   return formation;
 }
 
+// n places in the given shape, placed, sized and turned by the next draws.
+Formation shapeOf(int shape, int n, std::mt19937_64& bits) {
+  auto unit = [&bits] { return unitInterval(bits()); };
+  const Point centre(100 + 200 * unit(), 100 + 200 * unit());
+  const double angle = 2 * kPi * unit(), spacing = 20 + 20 * unit();
+  return shapeAt(shape, n, centre, angle, spacing, bits);
+}
+
 }  // namespace
 
 Choreography keyFormationDance(std::uint64_t seed) {
@@ -612,6 +618,26 @@ Choreography keyFormationDance(std::uint64_t seed) {
   Choreography dance = benchChoreography(std::move(start), std::move(end));
   dance.formations.push_back({0.2 + 0.6 * unitInterval(bits()), std::move(key)});
   return dance;
+}
+
+std::vector<NamedChoreography> frontFormationDances() {
+  static const char* const names[] = {"line", "circle", "block", "V"};
+  std::mt19937_64 unused(0);  // no shape here is random
+  std::vector<NamedChoreography> dances;
+  for (const int n : {6, 12, 25})
+    for (int from = 0; from < 4; ++from)
+      for (int through = 0; through < 4; ++through)
+        for (int to = 0; through != from && to < 4; ++to)
+          for (const double t : {0.3, 0.5, 0.7}) {
+            const double spacing = n == 25 ? 24 : 30;
+            Choreography dance = benchChoreography(shapeAt(from, n, Point(kCentre, 330), 0, spacing, unused),
+                                                   shapeAt(to, n, Point(kCentre, 70), 0, spacing, unused));
+            dance.formations.push_back({t, shapeAt(through, n, Point(kCentre, kCentre), 0, spacing, unused)});
+            dances.push_back({std::string(names[from]) + "-" + names[through] + "-" + names[to] + " of " +
+                                  std::to_string(n) + " at " + std::to_string(t).substr(0, 3),
+                              std::move(dance)});
+          }
+  return dances;
 }
 
 }  // namespace samba

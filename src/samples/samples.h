@@ -115,6 +115,11 @@ std::vector<NamedChoreography> lineFamilies();
 // rows and columns, circles of 5 to 40 of radius 40 to 200, squares of side 3 to 8, the line's
 // spacing 0.3 to 1.5 times the formation's and its centre moved by up to 200.
 std::vector<NamedChoreography> lineVariants(std::uint64_t seed);
+// `samba-choreo bench formations`: 432 dances of lines, circles, blocks and V's facing the front
+// (not turned), from one at the bottom of the stage (y = 330) through a key formation of another
+// shape in the middle (t = 0.3, 0.5 or 0.7) to any of the four at the top (y = 70), of 6, 12 and 25
+// dancers (30 apart, 24 for 25), each dancer taking the same place in every formation's order.
+std::vector<NamedChoreography> frontFormationDances();
 
 // The cases in the order bench prints them: for 10, 30, 100 and 300 dancers, line-circle then random.
 std::vector<BenchCase> benchCases();

@@ -312,6 +312,9 @@ AnchoredSolve solveAnchored(Frames& frames, double radius, double tolerance, int
           const LocalFit fit = fitLocal(p[b - 1], p[b + 1], i, fits.neighbours);
           const PredictionFactors both = predictionFactors(fit, u, frames.sense[b], band);
           factors[b * n + i] = both.continuous;
+          // A held place's factor serves only (K), which predicts it at the dancer's pace.
+          if (!frames.through.empty() && frames.through[b * n + i] > 0 && frames.isHeld(b, i))
+            factors[b * n + i] = predictionFactors(fit, frames.pace[b * n + i], frames.sense[b], band).continuous;
           if (solve.passes == 1)
             passing[b * n + i] = passingStiffness(p[b - 1], p[b + 1], frames.times[b + 1] - frames.times[b - 1], i,
                                                   fits.neighbours, radius);

@@ -20,7 +20,8 @@
 // At a key formation's or a pin's frame k, where dancer i's samples at k - 1 and k + 1 are free, its
 // held place has an equation too: its own prediction r = P_k-1,i + G_k,i (P_k+1,i - P_k-1,i) - P_k,i is added, as
 // the gradient of mu |r|^2 / 2 by those two samples, to their equations (A)                      (K)
-// (mu = frames.through, by how much the straight lines into the place and out of it agree), so that
+// (mu = frames.through, by how much the straight lines into the place and out of it agree; G_k,i the
+// place's factor at the dancer's pace, frames.pace, not at the frames' own time of it), so that
 // the path passes its place as one steady motion, not at the two velocities of the transitions on
 // either side. A steady choreography through its key places (r = 0) still solves both.
 //

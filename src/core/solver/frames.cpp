@@ -28,16 +28,25 @@ std::vector<Formation> transition(Motion motion, const Formation& from, const Fo
   return firstPassMotion(from, to, times, radius, firstPass);
 }
 
+// The time between the samples beside a held place at which (K) predicts it (Frames::pace), from the
+// dancer's velocities into the place and out of it and the frame intervals on either side.
+double paceThrough(const Point& in, const Point& out, double before, double after, double radius) {
+  const double still = kThroughStill * radius;
+  const double into = before * (in.norm() + still), outOf = after * (out.norm() + still);
+  return into / (into + outOf);
+}
+
 // Each transition's first pass meets the key formation at its own velocity, so a path kinks there.
 // Each dancer's path is made C1 through every key formation: the velocities of the last step into it
 // and the first step out of it are replaced by their turning tangent (pins.h), by adding to the
 // transition before it T (m - v) h11 and to the one after it T (m - v) h10 (Hermite's cubics of an
 // end tangent, which move neither end nor the other end's tangent; T the transition's length, v
 // the step's velocity, m the tangent), so that the path neither kinks nor runs past the place and
-// back.
-void smoothThroughFormations(Frames& frames, const std::vector<int>& heldFrames) {
+// back. The two velocities also give the place's pace (frames.h).
+void smoothThroughFormations(Frames& frames, const std::vector<int>& heldFrames, double radius) {
   const std::vector<double>& t = frames.times;
   std::vector<Formation> first = frames.positions;
+  if (heldFrames.size() > 2) frames.pace.assign(first.size() * frames.dancers, 0.5);
   for (size_t s = 1; s + 1 < heldFrames.size(); ++s) {
     const int from = heldFrames[s - 1], k = heldFrames[s], to = heldFrames[s + 1];
     const double before = t[k] - t[from], after = t[to] - t[k];
@@ -45,6 +54,7 @@ void smoothThroughFormations(Frames& frames, const std::vector<int>& heldFrames)
       const Point in = (first[k][i] - first[k - 1][i]) / (t[k] - t[k - 1]);
       const Point out = (first[k + 1][i] - first[k][i]) / (t[k + 1] - t[k]);
       const Point tangent = turningTangent(in, out, before, after);
+      frames.pace[k * frames.dancers + i] = paceThrough(in, out, t[k] - t[k - 1], t[k + 1] - t[k], radius);
       for (int b = from + 1; b < k; ++b) {
         const double u = (t[b] - t[from]) / before;
         frames.positions[b][i] += before * (u * u * (u - 1)) * (tangent - in);
@@ -60,11 +70,11 @@ void smoothThroughFormations(Frames& frames, const std::vector<int>& heldFrames)
 // through (frames.h), left empty for a piece with no key formation and no pin, of every dancer's held
 // places between its first and last (key formations and pins), from its straight lines into the
 // place and out of it (velocities a and b: the chords from the knot before and to the knot after,
-// held places and pins alike, over their times): the product of the smooth steps from kThroughNoneCosine to kThroughFullCosine of
-// a . b / sqrt((|a|^2 + s^2) (|b|^2 + s^2)) (the cosine of their turn where the dancer moves; 0, a
-// right angle, where it stands) and from kThroughNoneRatio to kThroughFullRatio of
-// (min(|a|, |b|) + s) / (max(|a|, |b|) + s), s = kThroughStill radii per unit time: continuous in the
-// places, a standing dancer included.
+// held places and pins alike, over their times): the smooth step from kThroughNoneCosine to
+// kThroughFullCosine of a . b / sqrt((|a|^2 + s^2) (|b|^2 + s^2)) (the cosine of their turn where
+// the dancer moves; 0, a right angle, where it stands), s = kThroughStill radii per unit time:
+// continuous in the places, a standing dancer included. A pin's pace (frames.h) comes from a and b;
+// a key formation's is smoothThroughFormations'.
 void weighThroughKnots(Frames& frames, const std::vector<int>& heldFrames,
                        const std::vector<std::vector<PinnedSample>>& pinsOf, double radius) {
   const std::vector<double>& t = frames.times;
@@ -73,6 +83,7 @@ void weighThroughKnots(Frames& frames, const std::vector<int>& heldFrames,
   const bool anyPin = std::any_of(pinsOf.begin(), pinsOf.end(), [](const auto& pins) { return !pins.empty(); });
   if (heldFrames.size() <= 2 && !anyPin) return;
   frames.through.assign(p.size() * frames.dancers, 0.0);
+  if (frames.pace.empty()) frames.pace.assign(p.size() * frames.dancers, 0.5);
   for (int i = 0; i < frames.dancers; ++i) {
     std::vector<int> knots = heldFrames;
     for (const PinnedSample& pin : pinsOf[i]) knots.push_back(pin.frame);
@@ -84,10 +95,10 @@ void weighThroughKnots(Frames& frames, const std::vector<int>& heldFrames,
       const Point out = (p[to][i] - p[k][i]) / (t[to] - t[k]);
       const double cosine =
           in.dot(out) / std::sqrt((in.squaredNorm() + still * still) * (out.squaredNorm() + still * still));
-      const double ratio = (std::min(in.norm(), out.norm()) + still) / (std::max(in.norm(), out.norm()) + still);
       frames.through[k * frames.dancers + i] =
-          smoothStep((cosine - kThroughNoneCosine) / (kThroughFullCosine - kThroughNoneCosine)) *
-          smoothStep((ratio - kThroughNoneRatio) / (kThroughFullRatio - kThroughNoneRatio));
+          smoothStep((cosine - kThroughNoneCosine) / (kThroughFullCosine - kThroughNoneCosine));
+      if (!std::binary_search(heldFrames.begin(), heldFrames.end(), k))
+        frames.pace[k * frames.dancers + i] = paceThrough(in, out, t[k] - t[k - 1], t[k + 1] - t[k], radius);
     }
   }
 }
@@ -157,7 +168,7 @@ Frames initialFrames(const Choreography& c, Motion motion, Prediction firstPass)
   }
   for (int frame : heldFrames)
     std::fill_n(frames.held.begin() + frame * frames.dancers, frames.dancers, 1);
-  if (motion == Motion::Lisama || motion == Motion::Samba) smoothThroughFormations(frames, heldFrames);
+  if (motion == Motion::Lisama || motion == Motion::Samba) smoothThroughFormations(frames, heldFrames, c.settings.radius);
 
   std::vector<std::vector<PinnedSample>> pinsOf(frames.dancers);
   for (size_t k = 0; k < c.pins.size(); ++k) {

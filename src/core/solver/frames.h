@@ -31,9 +31,16 @@ struct Frames {
   // frame-major, one per sample (empty when no dancer has a held place between its first and last):
   // at a key formation's or a pin's sample, how fully the dancer's path is held to pass the place as
   // one steady motion ((K) of anchored.h), from 0 to 1: 1 where its straight lines into the place and
-  // out of it turn by up to 120 degrees at speeds within 5 times of each other, 0 from 150 degrees on
-  // or 10 times (tuning.h), 1 for a dancer that stands; 0 at every other sample.
+  // out of it turn by up to 120 degrees, 0 from 150 degrees on (tuning.h), 1 for a dancer that
+  // stands; 0 at every other sample.
   std::vector<double> through;
+  // frame-major, beside through: at such a sample, the time u between the samples beside it at which
+  // (K) predicts the place, h_in s_in / (h_in s_in + h_out s_out), h the frame intervals into the
+  // place and out of it and s the dancer's speeds there (plus kThroughStill radii per unit time):
+  // at a key formation the speeds of its steady motions on either side (the first pass's steps
+  // before they are made C1), at a pin those of its straight lines from the knot before and to the
+  // knot after. The frames' own fraction where the two speeds agree.
+  std::vector<double> pace;
 
   int last() const { return static_cast<int>(positions.size()) - 1; }
   bool isHeld(int frame, int dancer) const { return held[frame * dancers + dancer] != 0; }

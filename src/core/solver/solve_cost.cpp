@@ -66,11 +66,11 @@ SolveCost estimateSolveCost(const Choreography& c) {
                  n * (kPerDancer + sizeof(double)) + frames * kSteadyWorkerPerFrame +
                  n * kSteadyWorkerPerDancer + kFixed;
   }
-  // With key formations or pins, how fully each held place is passed as one motion (frames.h), a
-  // double per sample, and the steady solver's wider band ((K), anchored.h): six more diagonals of
-  // a path's two rows per frame.
+  // With key formations or pins, how fully each held place is passed as one motion and at what pace
+  // (frames.h), two doubles per sample, and the steady solver's wider band ((K), anchored.h): six
+  // more diagonals of a path's two rows per frame.
   if (!c.formations.empty() || !c.pins.empty()) {
-    cost.bytes += frames * n * sizeof(double);
+    cost.bytes += 2 * frames * n * sizeof(double);
     if (anchored) cost.bytes += frames * 2 * 6 * sizeof(double);
   }
   // Every motion's fits (its steadiness error at least) may keep a small formation's lists of every

@@ -53,19 +53,19 @@ inline constexpr int kRefinements = 2;
 
 // How fully a key formation's place or a pin is held to be passed as one steady motion ((K) of
 // anchored.h, docs/solver.md "Pins and key formations"): fully where the dancer's straight lines
-// into the place and out of it turn by up to 120 degrees (cosine -0.5) and the slower of the two is at
-// least a fifth as fast as the other; not at all where they turn by 150 degrees (-0.866) or more, or
-// where one is under a tenth as fast as the other. Going back about the way it came, or nearly
-// stopping on one side, a dancer held to pass through ran past the place and back: over the 300
-// dances of `samba-choreo bench formations`, 24 stepped back near the place with (K) wherever the
-// lines turn by less than 150 degrees and the speeds were not compared, 0 with both limits (0 with no
-// (K)); the dances with a dancer turning by more than 60 degrees there were 104 with both, 118 with
-// the turn's limit only, 227 with no (K) (all before the pull near the place was stiffened, below).
-// Speeds under kThroughStill radii per unit time count as standing.
+// into the place and out of it turn by up to 120 degrees (cosine -0.5); not at all where they turn
+// by 150 degrees (-0.866) or more. Going back about the way it came, a dancer held to pass through ran
+// past the place and back: over the 300 dances of `samba-choreo bench formations`, 24 stepped back
+// near the place with (K) wherever the lines turn by less than 150 degrees (0 with no (K)). (K)
+// predicts the place at the dancer's pace (frames.h), the speeds into the place and out of it
+// weighed in: with the frames' own fraction instead, a dancer much slower on one side than on the
+// other was pulled past the place and back, so (K) fell to nothing where one speed was under a tenth
+// of the other (full from a fifth), and such dancers kinked at the place: 66 of the 300 turned by more
+// than 60 degrees near it, against 36 with the pace and no such limit (on seeds 300 to 1499: 199
+// against 88; 7 stepping back against 7). Speeds under kThroughStill radii per unit time count as
+// standing.
 inline constexpr double kThroughFullCosine = -0.5;
 inline constexpr double kThroughNoneCosine = -0.866;
-inline constexpr double kThroughFullRatio = 0.2;
-inline constexpr double kThroughNoneRatio = 0.1;
 inline constexpr double kThroughStill = 1e-3;
 
 // Near a held place (K) holds, the pull towards the first pass is up to 1 + kNearKnotPull times as

@@ -236,12 +236,11 @@ TEST_CASE("paths pass key formations and pins as one steady motion ((K), docs/so
           CHECK(throughPlace(r.frames, k, dancer, 3).backtrack <= 1e-9 * size(c));
         }
   }
-  // Both sides of the bands of kThroughFullCosine..kThroughNoneCosine and
-  // kThroughFullRatio..kThroughNoneRatio (tuning.h). Where (K) holds fully, a rigid turn through a key
-  // formation on it stays on the rotation to within what the C1 first pass bends it (about the step's
-  // turn, here 1e-3 to 4e-3 of the size, so not to the bit); where it holds not at all (back the way
-  // it came, or nearly stopping on one side), the dancers stop at their places and go on with no
-  // step back.
+  // Both sides of the band of kThroughFullCosine..kThroughNoneCosine (tuning.h). Where (K) holds
+  // fully, a rigid turn through a key formation on it stays on the rotation to within what the C1
+  // first pass bends it (about the step's turn, here 1e-3 to 4e-3 of the size, so not to the bit);
+  // where it holds not at all (back the way it came), the dancers stop at their places and go on with
+  // no step back; nearly stopping on one side, (K) holds fully at the dancers' pace.
   SUBCASE("a rigid turn through a key formation on it: (K) fully, the rotation kept") {
     for (const std::pair<double, double>& atAndTotal : {std::pair{0.4, 100.0}, {0.5, -150.0}, {0.27, 60.0}}) {
       // Named copies: a structured binding cannot be captured by CAPTURE's lambda in C++17.
@@ -259,8 +258,8 @@ TEST_CASE("paths pass key formations and pins as one steady motion ((K), docs/so
       CHECK(turn.off(steady(turn.dance)) <= bent);
     }
   }
-  SUBCASE("turned and back, or nearly stopping on one side: (K) not at all, no step back") {
-    for (const std::pair<double, double>& turns : {std::pair{80.0, -80.0}, {60.0, -70.0}, {90.0, 3.0}, {-4.0, -70.0}}) {
+  SUBCASE("turned and back: (K) not at all, no step back") {
+    for (const std::pair<double, double>& turns : {std::pair{80.0, -80.0}, {60.0, -70.0}}) {
       const double first = turns.first, second = turns.second;
       const TwoTurns turn(0.5, first, second);
       CAPTURE(first);
@@ -273,6 +272,56 @@ TEST_CASE("paths pass key formations and pins as one steady motion ((K), docs/so
         CHECK(throughPlace(r.frames, k, i, 3).backtrack <= 1e-9 * size(turn.dance));
       }
     }
+  }
+  SUBCASE("nearly stopping on one side: (K) fully, at the pace, no kink and no step back") {
+    // With (K) at the frames' own pace such dancers were pulled past their places and back, and (K)
+    // was let go where one speed was under a tenth of the other: 66 of bench formations' 300 dances
+    // then turned by more than 60 degrees near the place, 36 at the dancers' pace.
+    for (const std::pair<double, double>& turns : {std::pair{90.0, 3.0}, {-4.0, -70.0}, {120.0, 1.0}, {2.0, 100.0}}) {
+      const double first = turns.first, second = turns.second;
+      const TwoTurns turn(0.5, first, second);
+      CAPTURE(first);
+      CAPTURE(second);
+      const Frames frames = initialFrames(turn.dance, Motion::Samba);
+      const int k = frames.formationAfter[0];
+      const Result r = steady(turn.dance);
+      for (int i = 0; i < 6; ++i) {
+        CHECK(frames.through[k * 6 + i] == 1);
+        CHECK(throughPlace(r.frames, k, i, 2).turn <= 30);
+        CHECK(throughPlace(r.frames, k, i, 3).backtrack <= 1e-9 * size(turn.dance));
+      }
+    }
+  }
+  SUBCASE("a line much slower on one side of its key formation, turning there: no kink, no step back") {
+    // A line of 8 coming up slowly to its key formation and leaving it 10 or 20 times as fast at 90
+    // degrees to its way in, and the same dance backwards in time. With (K) let go there (before
+    // the pace) these turned by 59 to 75 degrees near the place; at the pace, 35 to 50.
+    for (const double ratio : {0.05, 0.1})
+      for (const double at : {0.3, 0.5, 0.7})
+        for (const bool backwards : {false, true}) {
+          Choreography c;
+          Formation key;
+          for (int i = 0; i < 8; ++i) {
+            key.emplace_back(60 + 40 * i, 250);
+            c.start.push_back(key.back() + Point(0, 300 * ratio * at));
+            c.end.push_back(key.back() + Point(300 * (1 - at), 0));
+          }
+          c.settings.radius = 150;
+          c.formations.push_back({at, key});
+          if (backwards) {
+            std::swap(c.start, c.end);
+            c.formations[0].t = 1 - at;
+          }
+          CAPTURE(ratio);
+          CAPTURE(at);
+          CAPTURE(backwards);
+          const Result r = steady(c);
+          const int k = static_cast<int>(std::find(r.times.begin(), r.times.end(), c.formations[0].t) - r.times.begin());
+          for (int i = 0; i < 8; ++i) {
+            CHECK(throughPlace(r.frames, k, i, 2).turn <= 50);
+            CHECK(throughPlace(r.frames, k, i, 3).backtrack <= 1e-9 * size(c));
+          }
+        }
   }
   SUBCASE("the pull is stiffened within kNearKnotTime of a place (K) holds, and nowhere else") {
     const TwoTurns through(0.4, 40, 60), back(0.5, 80, -80);
@@ -295,7 +344,7 @@ TEST_CASE("paths pass key formations and pins as one steady motion ((K), docs/so
       if (turn == &through) CHECK(stiffened[(k + 1) * 6] > 1 + 0.9 * kNearKnotPull);
     }
   }
-  SUBCASE("how fully (K) holds moves from 1 to 0 across both bands, and turns with the dance") {
+  SUBCASE("how fully (K) holds moves from 1 to 0 across the band, and turns with the dance; its pace") {
     auto through = [](const Choreography& c, int dancer) {
       const Frames frames = initialFrames(c, Motion::Samba);
       return frames.through[frames.formationAfter[0] * static_cast<int>(c.start.size()) + dancer];
@@ -313,12 +362,20 @@ TEST_CASE("paths pass key formations and pins as one steady motion ((K), docs/so
     CHECK(through(dance(135, 1), 0) > 0);
     CHECK(through(dance(135, 1), 0) < 1);
     CHECK(through(dance(151, 1), 0) == 0);
-    CHECK(through(dance(30, 0.21), 0) == 1);
-    CHECK(through(dance(30, 1 / 0.21), 0) == 1);
-    CHECK(through(dance(30, 0.15), 0) > 0);
-    CHECK(through(dance(30, 0.15), 0) < 1);
-    CHECK(through(dance(30, 0.09), 0) == 0);
-    CHECK(through(dance(30, 1 / 0.09), 0) == 0);
+    // Whatever the speeds on either side; (K) predicts the place at the dancer's pace: the frame
+    // intervals on either side weighed by its speeds there, 200 and 200 speed per unit time (on its
+    // straight lines: the other dancer is out of reach), plus kThroughStill radii per unit time.
+    for (const double speed : {1.0, 0.09, 1 / 0.09, 0.0}) {
+      CAPTURE(speed);
+      const Choreography c = dance(30, speed);
+      CHECK(through(c, 0) == 1);
+      const Frames frames = initialFrames(c, Motion::Samba);
+      const int k = frames.formationAfter[0];
+      const double still = kThroughStill * 150;
+      const double in = (frames.times[k] - frames.times[k - 1]) * (200 + still);
+      const double out = (frames.times[k + 1] - frames.times[k]) * (200 * speed + still);
+      CHECK(frames.pace[k * 2] == doctest::Approx(in / (in + out)).epsilon(1e-9));
+    }
     // A standing dancer (its straight lines of no length meet at a right angle, in effect): fully.
     CHECK(through(dance(30, 1), 1) == 1);
     const Choreography band = dance(135, 1);

@@ -37,12 +37,15 @@ double paceThrough(const Point& in, const Point& out, double before, double afte
 }
 
 // Each transition's first pass meets the key formation at its own velocity, so a path kinks there.
-// Each dancer's path is made C1 through every key formation: the velocities of the last step into it
-// and the first step out of it are replaced by their turning tangent (pins.h), by adding to the
-// transition before it T (m - v) h11 and to the one after it T (m - v) h10 (Hermite's cubics of an
-// end tangent, which move neither end nor the other end's tangent; T the transition's length, v
-// the step's velocity, m the tangent), so that the path neither kinks nor runs past the place and
-// back. The two velocities also give the place's pace (frames.h).
+// Each dancer's path is made C1 through every key formation: the velocities a and b of the last step
+// into it and the first step out of it are replaced by m = (2 - c) g, g their turning tangent
+// (pins.h, c = |a / |a| + b / |b|| / 2 the cosine of half their turn, so that |g| = H c), by adding
+// to the transition before it T (m - a) h11 and to the one after it T (m - b) h10 (Hermite's cubics
+// of an end tangent, which move neither end nor the other end's tangent; T the transition's length),
+// so that the path neither kinks nor runs past the place and back. |m| = H c (2 - c) is H where the
+// path goes straight on and falls to 0 where it turns straight back, as |g| does, but more slowly: a
+// dancer whose steady motions turn sharply at the place rounds the turn instead of almost stopping
+// to make it (docs/solver.md). The two velocities also give the place's pace (frames.h).
 void smoothThroughFormations(Frames& frames, const std::vector<int>& heldFrames, double radius) {
   const std::vector<double>& t = frames.times;
   std::vector<Formation> first = frames.positions;
@@ -53,7 +56,9 @@ void smoothThroughFormations(Frames& frames, const std::vector<int>& heldFrames,
     for (int i = 0; i < frames.dancers; ++i) {
       const Point in = (first[k][i] - first[k - 1][i]) / (t[k] - t[k - 1]);
       const Point out = (first[k + 1][i] - first[k][i]) / (t[k + 1] - t[k]);
-      const Point tangent = turningTangent(in, out, before, after);
+      const Point turning = turningTangent(in, out, before, after);
+      const double c = in.norm() > 0 && out.norm() > 0 ? (in / in.norm() + out / out.norm()).norm() / 2 : 1;
+      const Point tangent = (2 - c) * turning;
       frames.pace[k * frames.dancers + i] = paceThrough(in, out, t[k] - t[k - 1], t[k + 1] - t[k], radius);
       for (int b = from + 1; b < k; ++b) {
         const double u = (t[b] - t[from]) / before;

@@ -323,6 +323,28 @@ TEST_CASE("paths pass key formations and pins as one steady motion ((K), docs/so
           }
         }
   }
+  SUBCASE("the first pass rounds a sharp turn at a key formation: H c (2 - c) along the bisector") {
+    // One dancer alone (on straight lines at 200 per unit time, the other out of reach) turning by
+    // `degrees` at its key place at t = 0.5: its first pass's steps into the place and out of it go
+    // at the C1 step's speed to within the steps' own curvature (H = 200). The turning tangent alone
+    // (H c) gave a third of H at 140 degrees; H c (2 - c) more than half.
+    for (const double degrees : {0.0, 60.0, 100.0, 140.0}) {
+      CAPTURE(degrees);
+      Choreography c = choreography({Point(0, 0), Point(5000, 5000)}, {Point(0, 0), Point(5000, 5000)});
+      c.settings.radius = 150;
+      c.formations.push_back({0.5, {Point(100, 0), Point(5000, 5000)}});
+      const double turn = degrees * M_PI / 180;
+      c.end[0] = Point(100, 0) + 100 * Point(std::cos(turn), std::sin(turn));
+      const Frames frames = initialFrames(c, Motion::Samba);
+      const int k = frames.formationAfter[0];
+      const std::vector<Formation>& p = frames.positions;
+      const double in = (p[k][0] - p[k - 1][0]).norm() / (frames.times[k] - frames.times[k - 1]);
+      const double out = (p[k + 1][0] - p[k][0]).norm() / (frames.times[k + 1] - frames.times[k]);
+      const double half = std::cos(turn / 2);
+      CHECK(in == doctest::Approx(200 * half * (2 - half)).epsilon(0.05));
+      CHECK(out == doctest::Approx(200 * half * (2 - half)).epsilon(0.05));
+    }
+  }
   SUBCASE("the pull is stiffened within kNearKnotTime of a place (K) holds, and nowhere else") {
     const TwoTurns through(0.4, 40, 60), back(0.5, 80, -80);
     for (const TwoTurns* turn : {&through, &back}) {

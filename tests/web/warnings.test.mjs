@@ -57,6 +57,18 @@ test('a pair too close and a dancer too fast are listed, marked and shown when c
     const [cx, cy] = await toScreen(page, [100, 10]);
     const [r, g, b] = await pixelAt(page, [cx - 75 * unit, cy]);
     assert.ok(r > 150 && g < 110 && b < 110, `red on the ring: ${[r, g, b]}`);
+
+    // Each tick says its warning on hover, and a click on it (3 px beside its line) shows that
+    // warning: Cy's, his alone selected, at the tick's time.
+    const speedTick = page.locator('#keyframes .warning-mark').nth(1);
+    assert.equal(await speedTick.getAttribute('title'), await items.nth(1).textContent());
+    const box = await speedTick.boundingBox();
+    await page.mouse.click(box.x + box.width / 2 + 3, box.y + box.height / 2);
+    await settle(page);
+    const picked = await selection(page);
+    assert.deepEqual(picked.dancers, [2], 'the tick’s dancer is selected');
+    const along = (box.x + box.width / 2 - track.x) / track.width;
+    assert.ok(Math.abs(picked.time - along) < 3 / track.width, `at the tick’s time: ${picked.time} against ${along}`);
   }));
 
 // A drag is checked once it ends: checks of the places it passes through would be stale before they

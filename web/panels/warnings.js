@@ -198,6 +198,8 @@ export function attachWarnings(elements, editor, stage, core, reader, floor) {
         mark.className = 'warning-mark';
         mark.style.left = `${warningTime(warning) * 100}%`;
         mark.title = described[k];
+        // The track scrubs to the pointer as it goes down; the click then shows the warning itself.
+        mark.addEventListener('click', () => show(warning));
         return mark;
       }),
     );

@@ -121,7 +121,12 @@ export class StageView {
   // Makes ready, in a task before a drawing, what a crowd of n dancers is drawn with: the first
   // drawing of a crowd of 1000 took 14 to 29 ms so, 35 to 47 ms when it made them itself.
   prepare(n) {
-    if (n > CROWD_DANCERS) this.pixels.reserve();
+    if (n > CROWD_DANCERS) this.reserveCrowd();
+  }
+
+  // Makes a crowd's pixel layer whatever the piece (Stage does it once the page is idle).
+  reserveCrowd() {
+    this.pixels.reserve();
   }
 
   // scene: {choreography, result (flat, or null), time, formation, selection (dancer indices),

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // stage.js: the stage canvas: its view (zoom and pan, fit to the piece), the drawn result, and
 // drawing at most once per animation frame. Input on it is in stage-input.js.
+import { whenIdle } from '../panels/page-writes.js';
 import { STAGE } from '../piece/state.js';
 import { positionAt } from './curves.js';
 import { StageView } from './render.js';
@@ -29,13 +30,19 @@ export class Stage {
     // made narrower, a phone turned) then fits the piece again, where a view zoomed or moved by
     // hand keeps its centre.
     this.fitted = true;
+    // A crowd's pixel layer, made once the page is idle whatever the piece, so that a crowd opened
+    // later finds it made: making it took 14 to 17 ms of the 24 to 37 ms task that opens a crowd of
+    // 1000 (prepare below makes it at once for a crowd already open).
+    const reserveWhenIdle = () => whenIdle(2000).then(() => this.renderer.reserveCrowd());
     new ResizeObserver(() => {
       this.renderer.resize();
       this.renderer.prepare(editor.dancerCount);
+      reserveWhenIdle();
       if (this.fitted) this.fit();
       this.requestDraw();
     }).observe(canvas);
     this.renderer.resize();
+    reserveWhenIdle();
     editor.listen((changes) => {
       if (changes.choreography) this.renderer.prepare(editor.dancerCount);
       if (changes.opened) this.fit();

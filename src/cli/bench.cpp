@@ -282,6 +282,28 @@ TurnsAtFormations turnsAtFormations(const samba::Choreography& dance, const samb
   return turns;
 }
 
+// The turn, in degrees, of each dancer's steady motions at the dance's one key formation: between
+// the last step into it of the transition before it and the first step out of it of the transition
+// after it, each transition the first pass of its own dance (no C1 step) at 200 frames.
+std::vector<double> steadyTurnsAtFormation(const samba::Choreography& dance) {
+  samba::Choreography into = dance, outOf = dance;
+  into.formations.clear();
+  outOf.formations.clear();
+  into.end = outOf.start = dance.formations[0].at;
+  for (samba::Choreography* transition : {&into, &outOf}) {
+    transition->settings.frames = 200;
+    transition->settings.maxPasses = 1;
+  }
+  const std::vector<samba::Formation> before = samba::steady(into).frames, after = samba::steady(outOf).frames;
+  std::vector<double> turns;
+  for (size_t i = 0; i < dance.start.size(); ++i) {
+    const samba::Point a = before.back()[i] - before[before.size() - 2][i], b = after[1][i] - after[0][i];
+    const double norms = a.norm() * b.norm();
+    turns.push_back(norms > 0 ? std::acos(std::clamp(a.dot(b) / norms, -1.0, 1.0)) * 180 / 3.14159265358979323846 : 0);
+  }
+  return turns;
+}
+
 double outsideHeldBox(const samba::Choreography& c, const std::vector<samba::Formation>& frames) {
   return samba::farthestOutside(samba::heldBox(c), frames);
 }
@@ -610,25 +632,38 @@ int runFormationBench() {
     if (written != 0) return written;
   }
   // keyFormationDance's and frontFormationDances': how many turn by more than 60 degrees near the key
-  // formation (among the dancers whose straight lines turn there by less than 120), how many step
-  // back near it by more than 1e-9 of the size, and the largest of each.
+  // formation (among the dancers whose straight lines turn there by less than 120), how many of those
+  // where the dancer's steady motions on either side turn there by less than 120 as well, how many
+  // step back near it by more than 1e-9 of the size, and the largest of each.
   std::vector<samba::Choreography> random, front;
   for (int seed = 0; seed < 300; ++seed) random.push_back(samba::keyFormationDance(seed));
   for (samba::NamedChoreography& dance : samba::frontFormationDances()) front.push_back(std::move(dance.choreography));
   for (const auto& [name, dances] : {std::pair{"key-formation-dances", &random}, {"front-formation-dances", &front}}) {
-    int turning = 0, backtracking = 0;
-    double largestTurn = 0, largestBacktrack = 0;
+    int turning = 0, turningSteadyUnder120 = 0, backtracking = 0;
+    double largestTurn = 0, largestSteadyUnder120 = 0, largestBacktrack = 0;
     for (const samba::Choreography& dance : *dances) {
-      const TurnsAtFormations turns = turnsAtFormations(dance, samba::steady(dance), straightOf(dance));
+      const samba::Result steadied = samba::steady(dance), straight = straightOf(dance);
+      const TurnsAtFormations turns = turnsAtFormations(dance, steadied, straight);
       turning += turns.largestNear > 60;
       backtracking += turns.backtrack > 1e-9;
       largestTurn = std::max(largestTurn, turns.largestNear);
       largestBacktrack = std::max(largestBacktrack, turns.backtrack);
+      const int k = static_cast<int>(std::find(steadied.times.begin(), steadied.times.end(), dance.formations[0].t) -
+                                     steadied.times.begin());
+      const std::vector<double> steadyTurns = steadyTurnsAtFormation(dance);
+      double largest = 0;
+      for (int i = 0; i < static_cast<int>(dance.start.size()); ++i)
+        if (samba::throughPlace(straight.frames, k, i, 0).turn < 120 && steadyTurns[i] < 120)
+          largest = std::max(largest, samba::throughPlace(steadied.frames, k, i, 2).turn);
+      turningSteadyUnder120 += largest > 60;
+      largestSteadyUnder120 = std::max(largestSteadyUnder120, largest);
     }
     int written = writeOutput(nlohmann::ordered_json{{"case", name},
                                                      {"dances", dances->size()},
                                                      {"turnOver60", turning},
                                                      {"largestTurnNear", rounded(largestTurn, 10)},
+                                                     {"turnOver60SteadyUnder120", turningSteadyUnder120},
+                                                     {"largestTurnNearSteadyUnder120", rounded(largestSteadyUnder120, 10)},
                                                      {"backtracked", backtracking},
                                                      {"largestBacktrack", largestBacktrack}}
                                   .dump());

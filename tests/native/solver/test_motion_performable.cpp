@@ -258,36 +258,24 @@ TEST_CASE("paths pass key formations and pins as one steady motion ((K), docs/so
       CHECK(turn.off(steady(turn.dance)) <= bent);
     }
   }
-  SUBCASE("turned and back: (K) not at all, no step back") {
-    for (const std::pair<double, double>& turns : {std::pair{80.0, -80.0}, {60.0, -70.0}}) {
-      const double first = turns.first, second = turns.second;
-      const TwoTurns turn(0.5, first, second);
-      CAPTURE(first);
-      CAPTURE(second);
+  SUBCASE("turned and back: (K) not at all; nearly stopping on one side: (K) fully, no kink; no step back") {
+    // With (K) at the frames' own pace a dancer nearly stopping on one side was pulled past its place
+    // and back, and (K) was let go where one speed was under a tenth of the other: 66 of bench
+    // formations' 300 dances then turned by more than 60 degrees near the place, 36 at the dancers'
+    // pace. {first turn, second turn, how fully (K) holds}.
+    struct Case {
+      double first, second, through;
+    };
+    for (const Case& c : {Case{80, -80, 0}, {60, -70, 0}, {90, 3, 1}, {-4, -70, 1}, {120, 1, 1}, {2, 100, 1}}) {
+      const TwoTurns turn(0.5, c.first, c.second);
+      CAPTURE(c.first);
+      CAPTURE(c.second);
       const Frames frames = initialFrames(turn.dance, Motion::Samba);
       const int k = frames.formationAfter[0];
       const Result r = steady(turn.dance);
       for (int i = 0; i < 6; ++i) {
-        CHECK(frames.through[k * 6 + i] == 0);
-        CHECK(throughPlace(r.frames, k, i, 3).backtrack <= 1e-9 * size(turn.dance));
-      }
-    }
-  }
-  SUBCASE("nearly stopping on one side: (K) fully, at the pace, no kink and no step back") {
-    // With (K) at the frames' own pace such dancers were pulled past their places and back, and (K)
-    // was let go where one speed was under a tenth of the other: 66 of bench formations' 300 dances
-    // then turned by more than 60 degrees near the place, 36 at the dancers' pace.
-    for (const std::pair<double, double>& turns : {std::pair{90.0, 3.0}, {-4.0, -70.0}, {120.0, 1.0}, {2.0, 100.0}}) {
-      const double first = turns.first, second = turns.second;
-      const TwoTurns turn(0.5, first, second);
-      CAPTURE(first);
-      CAPTURE(second);
-      const Frames frames = initialFrames(turn.dance, Motion::Samba);
-      const int k = frames.formationAfter[0];
-      const Result r = steady(turn.dance);
-      for (int i = 0; i < 6; ++i) {
-        CHECK(frames.through[k * 6 + i] == 1);
-        CHECK(throughPlace(r.frames, k, i, 2).turn <= 30);
+        CHECK(frames.through[k * 6 + i] == c.through);
+        if (c.through == 1) CHECK(throughPlace(r.frames, k, i, 2).turn <= 30);
         CHECK(throughPlace(r.frames, k, i, 3).backtrack <= 1e-9 * size(turn.dance));
       }
     }

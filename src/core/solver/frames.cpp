@@ -29,11 +29,16 @@ std::vector<Formation> transition(Motion motion, const Formation& from, const Fo
 }
 
 // The time between the samples beside a held place at which (K) predicts it (Frames::pace), from the
-// dancer's velocities into the place and out of it and the frame intervals on either side.
+// dancer's velocities into the place and out of it and the frame intervals on either side: the
+// intervals weighed by the speeds, going over to the frames' own fraction as both speeds fall under
+// kThroughStill radii per unit time (continuous where both stand). A side where the dancer stands
+// (a hold) weighs exactly nothing while the other moves: (K) then leaks nothing of the other side's
+// motion into the hold.
 double paceThrough(const Point& in, const Point& out, double before, double after, double radius) {
   const double still = kThroughStill * radius;
-  const double into = before * (in.norm() + still), outOf = after * (out.norm() + still);
-  return into / (into + outOf);
+  const double into = before * in.norm(), outOf = after * out.norm();
+  const double standing = smoothStep(1 - std::max(in.norm(), out.norm()) / still) * (before + after) * still;
+  return (into + standing * before / (before + after)) / (into + outOf + standing);
 }
 
 // Each transition's first pass meets the key formation at its own velocity, so a path kinks there.

@@ -280,6 +280,22 @@ TEST_CASE("paths pass key formations and pins as one steady motion ((K), docs/so
       }
     }
   }
+  SUBCASE("a hold (a key formation on the start's places, or the end's) keeps the dancers still") {
+    // Four dancers from a line to a diamond, the start held to t = 0.25 and the end from 0.625: (K)
+    // holds at each hold's end (a dancer standing on one side of its place), at a pace that weighs
+    // the standing side not at all. With a pace that counted it at kThroughStill radii per unit time
+    // the dancers crept by 0.001 units in the hold.
+    Choreography c = choreography({Point(100, 300), Point(200, 300), Point(300, 300), Point(400, 300)},
+                                  {Point(250, 100), Point(350, 200), Point(250, 300), Point(150, 200)});
+    c.settings.radius = 150;
+    c.formations = {{0.25, c.start}, {0.625, c.end}};
+    const Result r = steady(c);
+    for (size_t b = 0; b < r.times.size(); ++b)
+      for (int i = 0; i < 4; ++i) {
+        if (r.times[b] <= 0.25) CHECK((r.frames[b][i] - c.start[i]).norm() <= 1e-9 * size(c));
+        if (r.times[b] >= 0.625) CHECK((r.frames[b][i] - c.end[i]).norm() <= 1e-9 * size(c));
+      }
+  }
   SUBCASE("a line much slower on one side of its key formation, turning there: no kink, no step back") {
     // A line of 8 coming up slowly to its key formation and leaving it 10 or 20 times as fast at 90
     // degrees to its way in, and the same dance backwards in time. With (K) let go there (before
@@ -374,20 +390,24 @@ TEST_CASE("paths pass key formations and pins as one steady motion ((K), docs/so
     CHECK(through(dance(151, 1), 0) == 0);
     // Whatever the speeds on either side; (K) predicts the place at the dancer's pace: the frame
     // intervals on either side weighed by its speeds there, 200 and 200 speed per unit time (on its
-    // straight lines: the other dancer is out of reach), plus kThroughStill radii per unit time.
+    // straight lines: the other dancer is out of reach). Standing after the place (speed 0, as at the
+    // end of a hold run backwards) the place is predicted at the sample before it, exactly.
     for (const double speed : {1.0, 0.09, 1 / 0.09, 0.0}) {
       CAPTURE(speed);
       const Choreography c = dance(30, speed);
       CHECK(through(c, 0) == 1);
       const Frames frames = initialFrames(c, Motion::Samba);
       const int k = frames.formationAfter[0];
-      const double still = kThroughStill * 150;
-      const double in = (frames.times[k] - frames.times[k - 1]) * (200 + still);
-      const double out = (frames.times[k + 1] - frames.times[k]) * (200 * speed + still);
+      const double in = (frames.times[k] - frames.times[k - 1]) * 200;
+      const double out = (frames.times[k + 1] - frames.times[k]) * 200 * speed;
       CHECK(frames.pace[k * 2] == doctest::Approx(in / (in + out)).epsilon(1e-9));
+      if (speed == 0) CHECK(frames.pace[k * 2] == 1);
+      // A standing dancer (its straight lines of no length meet at a right angle, in effect): fully,
+      // at the frames' own time of the place.
+      CHECK(frames.through[k * 2 + 1] == 1);
+      const double own = (frames.times[k] - frames.times[k - 1]) / (frames.times[k + 1] - frames.times[k - 1]);
+      CHECK(frames.pace[k * 2 + 1] == doctest::Approx(own).epsilon(1e-12));
     }
-    // A standing dancer (its straight lines of no length meet at a right angle, in effect): fully.
-    CHECK(through(dance(30, 1), 1) == 1);
     const Choreography band = dance(135, 1);
     CHECK(through(moved(band, 0.7, 2.7, Point(-130, 75)), 0) == doctest::Approx(through(band, 0)).epsilon(1e-12));
   }

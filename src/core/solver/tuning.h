@@ -56,7 +56,8 @@ inline constexpr int kRefinements = 2;
 // into the place and out of it turn by up to 120 degrees (cosine -0.5); not at all where they turn
 // by 150 degrees (-0.866) or more. Going back about the way it came, a dancer held to pass through ran
 // past the place and back: over the 300 dances of `samba-choreo bench formations`, 24 stepped back
-// near the place with (K) wherever the lines turn by less than 150 degrees (0 with no (K)). (K)
+// near the place with (K) held fully wherever the lines turn by less than 150 degrees, at any speeds
+// and at the frames' own pace (0 with no (K)). (K)
 // predicts the place at the dancer's pace (frames.h), the speeds into the place and out of it
 // weighed in: with the frames' own fraction instead, a dancer much slower on one side than on the
 // other was pulled past the place and back, so (K) fell to nothing where one speed was under a tenth

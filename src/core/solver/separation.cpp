@@ -25,15 +25,12 @@ class StraightTargets {
  public:
   StraightTargets(const std::vector<Formation>& straight, double limit)
       : straight_(straight), limit_(limit), parts_(straight.size() - 1), far_(straight.size() - 1) {
-    const size_t n = straight.front().size();
     for (size_t k = 0; k + 1 < straight.size(); ++k) {
       parts_[k] = approachParts(straight[k], straight[k + 1], limit);
       // A pair farther apart than this at both ends of the interval is farther than the limit all
       // along it: their relative place lies within half its own step, so within the largest step,
       // of one end (some room for rounding).
-      double largest = 0;
-      for (size_t i = 0; i < n; ++i) largest = std::max(largest, (straight[k + 1][i] - straight[k][i]).squaredNorm());
-      const double reach = (limit + std::sqrt(largest)) * (1 + 1e-9);
+      const double reach = (limit + largestStep(straight[k], straight[k + 1])) * (1 + 1e-9);
       far_[k] = reach * reach;
     }
   }

@@ -34,12 +34,6 @@ CloseApproach approachOnPart(const Point& fromA, const Point& toA, const Point& 
   return {(r + s * d).squaredNorm(), u0 + s * (u1 - u0)};
 }
 
-double largestStep(const Formation& from, const Formation& to) {
-  double largest = 0;
-  for (size_t i = 0; i < from.size(); ++i) largest = std::max(largest, (to[i] - from[i]).norm());
-  return largest;
-}
-
 // Steps longer than the limit are cut into equal parts no longer than it, so the grid's cells stay
 // within twice the limit however fast the dancers go.
 int partsOf(double largestStep, double limit) {
@@ -47,6 +41,12 @@ int partsOf(double largestStep, double limit) {
 }
 
 }  // namespace
+
+double largestStep(const Formation& from, const Formation& to) {
+  double largest = 0;
+  for (size_t i = 0; i < from.size(); ++i) largest = std::max(largest, (to[i] - from[i]).norm());
+  return largest;
+}
 
 int approachParts(const Formation& from, const Formation& to, double limit) {
   return partsOf(largestStep(from, to), limit);

@@ -29,6 +29,9 @@ struct CloseApproach {
   double along;    // its place along the interval, in [0, 1]
 };
 
+// The longest step of any dancer from frame `from` to frame `to`.
+double largestStep(const Formation& from, const Formation& to);
+
 // How many equal parts forEachCloseApproach cuts the interval from frame `from` to `to` into at this
 // limit (each dancer's step no longer than it, at most 1000).
 int approachParts(const Formation& from, const Formation& to, double limit);

@@ -33,7 +33,16 @@ export class Stage {
     // A crowd's pixel layer, made once the page is idle whatever the piece, so that a crowd opened
     // later finds it made: making it took 14 to 17 ms of the 24 to 37 ms task that opens a crowd of
     // 1000 (prepare below makes it at once for a crowd already open).
-    const reserveWhenIdle = () => whenIdle(2000).then(() => this.renderer.reserveCrowd());
+    // One wait at a time: a window dragged to a new size resizes the canvas many times.
+    let reserving = false;
+    const reserveWhenIdle = () => {
+      if (reserving) return;
+      reserving = true;
+      whenIdle(2000).then(() => {
+        reserving = false;
+        this.renderer.reserveCrowd();
+      });
+    };
     new ResizeObserver(() => {
       this.renderer.resize();
       this.renderer.prepare(editor.dancerCount);

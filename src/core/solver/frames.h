@@ -36,11 +36,10 @@ struct Frames {
   std::vector<double> through;
   // frame-major, beside through: at such a sample, the time u between the samples beside it at which
   // (K) predicts the place, h_in s_in / (h_in s_in + h_out s_out), h the frame intervals into the
-  // place and out of it and s the dancer's speeds there (the frames' own fraction where both are
-  // under kThroughStill radii per unit time, smoothly):
-  // at a key formation the speeds of its steady motions on either side (the first pass's steps
-  // before they are made C1), at a pin those of its straight lines from the knot before and to the
-  // knot after. The frames' own fraction where the two speeds agree.
+  // place and out of it and s the dancer's speeds there: at a key formation those of its steady
+  // motions on either side (the first pass's steps before they are made C1), at a pin those of its
+  // straight lines from the knot before and to the knot after. The frames' own fraction where the
+  // two speeds agree, and, smoothly, where both are under kThroughStill radii per unit time.
   std::vector<double> pace;
 
   int last() const { return static_cast<int>(positions.size()) - 1; }

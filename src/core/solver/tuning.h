@@ -57,14 +57,13 @@ inline constexpr int kRefinements = 2;
 // by 150 degrees (-0.866) or more. Going back about the way it came, a dancer held to pass through ran
 // past the place and back: over the 300 dances of `samba-choreo bench formations`, 24 stepped back
 // near the place with (K) held fully wherever the lines turn by less than 150 degrees, at any speeds
-// and at the frames' own pace (0 with no (K)). (K)
-// predicts the place at the dancer's pace (frames.h), the speeds into the place and out of it
-// weighed in: with the frames' own fraction instead, a dancer much slower on one side than on the
-// other was pulled past the place and back, so (K) fell to nothing where one speed was under a tenth
-// of the other (full from a fifth), and such dancers kinked at the place: 66 of the 300 turned by more
-// than 60 degrees near it, against 36 with the pace and no such limit (on seeds 300 to 1499: 199
-// against 88; 7 stepping back against 7). Speeds under kThroughStill radii per unit time count as
-// standing.
+// and at the frames' own pace (0 with no (K)). (K) predicts the place at the dancer's pace
+// (frames.h), the speeds into the place and out of it weighed in: with the frames' own fraction
+// instead, a dancer much slower on one side than on the other was pulled past the place and back,
+// so (K) fell to nothing where one speed was under a tenth of the other (full from a fifth), and
+// such dancers kinked at the place: 66 of the 300 turned by more than 60 degrees near it, against
+// 36 with the pace and no such limit (on seeds 300 to 1499: 199 against 88; 7 stepping back against
+// 7). Speeds under kThroughStill radii per unit time count as standing.
 inline constexpr double kThroughFullCosine = -0.5;
 inline constexpr double kThroughNoneCosine = -0.866;
 inline constexpr double kThroughStill = 1e-3;

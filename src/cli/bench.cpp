@@ -296,11 +296,8 @@ std::vector<double> steadyTurnsAtFormation(const samba::Choreography& dance) {
   }
   const std::vector<samba::Formation> before = samba::steady(into).frames, after = samba::steady(outOf).frames;
   std::vector<double> turns;
-  for (size_t i = 0; i < dance.start.size(); ++i) {
-    const samba::Point a = before.back()[i] - before[before.size() - 2][i], b = after[1][i] - after[0][i];
-    const double norms = a.norm() * b.norm();
-    turns.push_back(norms > 0 ? std::acos(std::clamp(a.dot(b) / norms, -1.0, 1.0)) * 180 / 3.14159265358979323846 : 0);
-  }
+  for (size_t i = 0; i < dance.start.size(); ++i)
+    turns.push_back(samba::turnBetween(before.back()[i] - before[before.size() - 2][i], after[1][i] - after[0][i]));
   return turns;
 }
 

@@ -62,6 +62,12 @@ double keptApart(const std::vector<Formation>& frames, const std::vector<Formati
   return worst;
 }
 
+double turnBetween(const Point& a, const Point& b) {
+  const double norms = a.norm() * b.norm();
+  if (!(norms > 0)) return 0;
+  return std::acos(std::clamp(a.dot(b) / norms, -1.0, 1.0)) * 180 / 3.14159265358979323846;
+}
+
 ThroughPlace throughPlace(const std::vector<Formation>& frames, int k, int dancer, int reach) {
   const int last = static_cast<int>(frames.size()) - 1;
   const Point place = frames[k][dancer];
@@ -69,10 +75,7 @@ ThroughPlace throughPlace(const std::vector<Formation>& frames, int k, int dance
   auto distance = [&](int j) { return (frames[j][dancer] - place).norm(); };
   ThroughPlace through;
   for (int j = std::max(1, k - reach); j <= std::min(last - 1, k + reach); ++j) {
-    const Point a = step(j - 1), b = step(j);
-    if (a.norm() == 0 || b.norm() == 0) continue;
-    const double cosine = std::clamp(a.dot(b) / (a.norm() * b.norm()), -1.0, 1.0);
-    through.turn = std::max(through.turn, std::acos(cosine) * 180 / 3.14159265358979323846);
+    through.turn = std::max(through.turn, turnBetween(step(j - 1), step(j)));
   }
   for (int j = std::max(0, k - reach - 1); j < k; ++j)
     through.backtrack = std::max(through.backtrack, distance(j + 1) - distance(j));

@@ -31,6 +31,9 @@ double largestShift(const std::vector<Formation>& a, const std::vector<Formation
 // within the limit (settings.apart, separation.h, promises at least 0.9).
 double keptApart(const std::vector<Formation>& frames, const std::vector<Formation>& straight, double limit);
 
+// The angle, in degrees, between two steps (of no length: 0).
+double turnBetween(const Point& a, const Point& b);
+
 // Dancer i's path about its held place at frame k (a key formation's or a pin's), from frame
 // k - reach - 1 to k + reach + 1: the largest turn, in degrees, between two steps in a row that meet
 // within reach frames of k (steps of no length left out), and the largest step away from the place

@@ -41,6 +41,34 @@ double paceThrough(const Point& in, const Point& out, double before, double afte
   return (into + standing * before / (before + after)) / (into + outOf + standing);
 }
 
+// The cosine of half the turn from a to b, |a / |a| + b / |b|| / 2: 1 going straight on, 0 turning
+// straight back; 1 where either is zero.
+double halfTurnCosine(const Point& a, const Point& b) {
+  return a.norm() > 0 && b.norm() > 0 ? (a / a.norm() + b / b.norm()).norm() / 2 : 1;
+}
+
+// The part of a key place's C1 tangent that carries a dancer round where its steady motions meet the
+// place nearly head on (velocities a into it and b out of it, c the cosine of half their turn), and
+// (2 - c) g alone all but stops it: H (e . n) n, H their weighted harmonic speed (turningSpeed,
+// pins.h), n the unit normal of their axis a / |a| - b / |b| (along their bisector wherever they have
+// one), e the unit bisector of the dancer's straight lines into the place and out of it (the chords
+// from the held place before and to the one after): the dancer goes round at its speed, to the side
+// its straight lines pass the place. The sign of n cancels, so the term is continuous through an exact
+// reversal, where the steady motions' bisector has no side and the chords choose it. In full at
+// c = 0, nothing from c = kRoundingCosine on, and fading likewise as the chords themselves turn
+// straight back (their half-turn cosine from kRoundingCosine down to 0).
+Point roundingTangent(const Point& in, const Point& out, const Point& chordIn, const Point& chordOut,
+                      double before, double after) {
+  if (!(in.norm() > 0) || !(out.norm() > 0) || !(chordIn.norm() > 0) || !(chordOut.norm() > 0)) return Point::Zero();
+  const double share = (1 - smoothStep(halfTurnCosine(in, out) / kRoundingCosine)) *
+                       smoothStep(halfTurnCosine(chordIn, chordOut) / kRoundingCosine);
+  const Point axis = in / in.norm() - out / out.norm();
+  if (!(share > 0) || !(axis.norm() > 0)) return Point::Zero();
+  const Point across = Point(-axis.y(), axis.x()) / axis.norm();
+  const Point bisector = chordIn / chordIn.norm() + chordOut / chordOut.norm();
+  return share * turningSpeed(in, out, before, after) * (bisector.dot(across) / bisector.norm()) * across;
+}
+
 // Each transition's first pass meets the key formation at its own velocity, so a path kinks there.
 // Each dancer's path is made C1 through every key formation: the velocities a and b of the last step
 // into it and the first step out of it are replaced by m = (2 - c) g, g their turning tangent
@@ -50,7 +78,8 @@ double paceThrough(const Point& in, const Point& out, double before, double afte
 // so that the path neither kinks nor runs past the place and back. |m| = H c (2 - c) is H where the
 // path goes straight on and falls to 0 where it turns straight back, as |g| does, but more slowly: a
 // dancer whose steady motions turn sharply at the place rounds the turn instead of almost stopping
-// to make it (docs/solver.md). The two velocities also give the place's pace (frames.h).
+// to make it; where they meet it nearly head on, roundingTangent carries it round at its speed
+// (docs/solver.md). The two velocities also give the place's pace (frames.h).
 void smoothThroughFormations(Frames& frames, const std::vector<int>& heldFrames, double radius) {
   const std::vector<double>& t = frames.times;
   std::vector<Formation> first = frames.positions;
@@ -62,8 +91,9 @@ void smoothThroughFormations(Frames& frames, const std::vector<int>& heldFrames,
       const Point in = (first[k][i] - first[k - 1][i]) / (t[k] - t[k - 1]);
       const Point out = (first[k + 1][i] - first[k][i]) / (t[k + 1] - t[k]);
       const Point turning = turningTangent(in, out, before, after);
-      const double c = in.norm() > 0 && out.norm() > 0 ? (in / in.norm() + out / out.norm()).norm() / 2 : 1;
-      const Point tangent = (2 - c) * turning;
+      const double c = halfTurnCosine(in, out);
+      const Point tangent =
+          (2 - c) * turning + roundingTangent(in, out, first[k][i] - first[from][i], first[to][i] - first[k][i], before, after);
       frames.pace[k * frames.dancers + i] = paceThrough(in, out, t[k] - t[k - 1], t[k + 1] - t[k], radius);
       for (int b = from + 1; b < k; ++b) {
         const double u = (t[b] - t[from]) / before;

@@ -60,12 +60,17 @@ class TurningCubic {
 
 }  // namespace
 
-Point turningTangent(const Point& before, const Point& after, double h0, double h1) {
+double turningSpeed(const Point& before, const Point& after, double h0, double h1) {
   const double speedBefore = before.norm(), speedAfter = after.norm();
-  if (!(speedBefore > 0) || !(speedAfter > 0)) return Point::Zero();
+  if (!(speedBefore > 0) || !(speedAfter > 0)) return 0;
   const double w0 = 2 * h1 + h0, w1 = h1 + 2 * h0;
-  const double harmonic = (w0 + w1) / (w0 / speedBefore + w1 / speedAfter);
-  return harmonic / 2 * (before / speedBefore + after / speedAfter);
+  return (w0 + w1) / (w0 / speedBefore + w1 / speedAfter);
+}
+
+Point turningTangent(const Point& before, const Point& after, double h0, double h1) {
+  const double harmonic = turningSpeed(before, after, h0, h1);
+  if (!(harmonic > 0)) return Point::Zero();
+  return harmonic / 2 * (before / before.norm() + after / after.norm());
 }
 
 void bendThroughPins(std::vector<Formation>& frames, const std::vector<double>& times,

@@ -33,6 +33,8 @@ struct PinnedSample {
 // sharply, 0 where it turns straight back or stands still on either side; it turns and scales with
 // the input. On a line it is Fritsch and Butland's tangent, which keeps a cubic monotone.
 Point turningTangent(const Point& before, const Point& after, double h0, double h1);
+// That tangent's H: the weighted harmonic mean of the two speeds, 0 where either stands.
+double turningSpeed(const Point& before, const Point& after, double h0, double h1);
 
 void bendThroughPins(std::vector<Formation>& frames, const std::vector<double>& times,
                      const std::vector<int>& heldFrames, int dancer,

@@ -19,6 +19,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -331,8 +332,11 @@ TEST_CASE("paths pass key formations and pins as one steady motion ((K), docs/so
     // One dancer alone (on straight lines at 200 per unit time, the other out of reach) turning by
     // `degrees` at its key place at t = 0.5: its first pass's steps into the place and out of it go
     // at the C1 step's speed to within the steps' own curvature (H = 200). The turning tangent alone
-    // (H c) gave a third of H at 140 degrees; H c (2 - c) more than half.
-    for (const double degrees : {0.0, 60.0, 100.0, 140.0}) {
+    // (H c) gave a third of H at 140 degrees; H c (2 - c) more than half. Up to 120 degrees that is
+    // all; past it (a lone dancer's steady motions are its straight lines) the rounding term adds
+    // speed, never beyond H (a turn straight back, where the straight lines reverse too and it adds
+    // none, is "turned and back" above).
+    for (const double degrees : {0.0, 60.0, 100.0, 120.0, 140.0, 160.0, 175.0}) {
       CAPTURE(degrees);
       Choreography c = choreography({Point(0, 0), Point(5000, 5000)}, {Point(0, 0), Point(5000, 5000)});
       c.settings.radius = 150;
@@ -345,9 +349,45 @@ TEST_CASE("paths pass key formations and pins as one steady motion ((K), docs/so
       const double in = (p[k][0] - p[k - 1][0]).norm() / (frames.times[k] - frames.times[k - 1]);
       const double out = (p[k + 1][0] - p[k][0]).norm() / (frames.times[k + 1] - frames.times[k]);
       const double half = std::cos(turn / 2);
-      CHECK(in == doctest::Approx(200 * half * (2 - half)).epsilon(0.05));
-      CHECK(out == doctest::Approx(200 * half * (2 - half)).epsilon(0.05));
+      if (degrees <= 120) {
+        CHECK(in == doctest::Approx(200 * half * (2 - half)).epsilon(0.05));
+        CHECK(out == doctest::Approx(200 * half * (2 - half)).epsilon(0.05));
+      } else {
+        CHECK(in >= 0.95 * 200 * half * (2 - half));
+        CHECK(in <= 1.05 * 200);
+        CHECK(out >= 0.95 * 200 * half * (2 - half));
+        CHECK(out <= 1.05 * 200);
+      }
     }
+  }
+  SUBCASE("steady motions that meet a key place head on: carried round it, at most 60 degrees, no step back") {
+    // Lines, circles, blocks and V's facing the front through a key formation of another shape
+    // (samba-choreo bench formations), where some dancers' steady motions on either side meet the
+    // place turned by 150 to 180 degrees while their straight lines turn by less than 120: with the
+    // C1 step alone they all but stopped there and turned by 61 to 180 degrees between two frames.
+    const std::set<std::string> names = {"block-circle-V of 12 at 0.5", "block-circle-V of 12 at 0.7",
+                                         "line-circle-block of 25 at 0.5", "line-circle-block of 25 at 0.7",
+                                         "circle-line-circle of 25 at 0.5", "circle-line-circle of 25 at 0.7",
+                                         "block-V-circle of 25 at 0.3", "block-V-circle of 25 at 0.5",
+                                         "block-V-circle of 25 at 0.7", "block-line-circle of 25 at 0.5",
+                                         "block-line-circle of 25 at 0.7"};
+    int checked = 0;
+    for (const NamedChoreography& dance : frontFormationDances()) {
+      if (!names.count(dance.name)) continue;
+      ++checked;
+      CAPTURE(dance.name);
+      const Choreography& c = dance.choreography;
+      Choreography straight = c;
+      straight.settings.motion = Motion::Linear;
+      const Result r = steady(c), lines = steady(straight);
+      const int k = static_cast<int>(std::find(r.times.begin(), r.times.end(), c.formations[0].t) - r.times.begin());
+      for (int i = 0; i < static_cast<int>(c.start.size()); ++i) {
+        CAPTURE(i);
+        if (throughPlace(lines.frames, k, i, 0).turn < 120) CHECK(throughPlace(r.frames, k, i, 2).turn <= 60);
+        CHECK(throughPlace(r.frames, k, i, 3).backtrack <= 1e-9 * size(c));
+      }
+    }
+    CHECK(checked == static_cast<int>(names.size()));
   }
   SUBCASE("the pull is stiffened within kNearKnotTime of a place (K) holds, and nowhere else") {
     const TwoTurns through(0.4, 40, 60), back(0.5, 80, -80);

@@ -282,22 +282,39 @@ TurnsAtFormations turnsAtFormations(const samba::Choreography& dance, const samb
   return turns;
 }
 
-// The turn, in degrees, of each dancer's steady motions at the dance's one key formation: between
-// the last step into it of the transition before it and the first step out of it of the transition
-// after it, each transition the first pass of its own dance (no C1 step) at 200 frames.
-std::vector<double> steadyTurnsAtFormation(const samba::Choreography& dance) {
+// The transitions on either side of the dance's one key formation, each as a dance of its own, its
+// first pass alone (no C1 step), over `before` and `after` frame intervals.
+std::pair<std::vector<samba::Formation>, std::vector<samba::Formation>> transitionsAlone(
+    const samba::Choreography& dance, int before, int after) {
   samba::Choreography into = dance, outOf = dance;
   into.formations.clear();
   outOf.formations.clear();
   into.end = outOf.start = dance.formations[0].at;
-  for (samba::Choreography* transition : {&into, &outOf}) {
-    transition->settings.frames = 200;
-    transition->settings.maxPasses = 1;
-  }
-  const std::vector<samba::Formation> before = samba::steady(into).frames, after = samba::steady(outOf).frames;
+  into.settings.frames = before;
+  outOf.settings.frames = after;
+  into.settings.maxPasses = outOf.settings.maxPasses = 1;
+  return {samba::steady(into).frames, samba::steady(outOf).frames};
+}
+
+// The turn, in degrees, of each dancer's steady motions at the dance's one key formation: between
+// the last step into it of the transition before it and the first step out of it of the transition
+// after it (transitionsAlone at 200 frames each).
+std::vector<double> steadyTurnsAtFormation(const samba::Choreography& dance) {
+  const auto [before, after] = transitionsAlone(dance, 200, 200);
   std::vector<double> turns;
   for (size_t i = 0; i < dance.start.size(); ++i)
     turns.push_back(samba::turnBetween(before.back()[i] - before[before.size() - 2][i], after[1][i] - after[0][i]));
+  return turns;
+}
+
+// The largest turn, in degrees, of each dancer within two frames of the key formation in the
+// transitions on either side of it alone (transitionsAlone over the dance's own frames, k before
+// the place and last - k after it): the turn the steady motions themselves make next to the place.
+std::vector<double> ownTurnsNearFormation(const samba::Choreography& dance, int k, int last) {
+  const auto [before, after] = transitionsAlone(dance, k, last - k);
+  std::vector<double> turns;
+  for (int i = 0; i < static_cast<int>(dance.start.size()); ++i)
+    turns.push_back(std::max(samba::throughPlace(before, k, i, 2).turn, samba::throughPlace(after, 0, i, 2).turn));
   return turns;
 }
 
@@ -631,13 +648,15 @@ int runFormationBench() {
   // keyFormationDance's and frontFormationDances': how many turn by more than 60 degrees near the key
   // formation (among the dancers whose straight lines turn there by less than 120), how many of those
   // where the dancer's steady motions on either side turn there by less than 120 as well, how many
-  // step back near it by more than 1e-9 of the size, and the largest of each.
+  // where the transitions alone turn by at most 60 within two frames of it (so that neither steady
+  // motion implies the turn), how many step back near it by more than 1e-9 of the size, and the
+  // largest of each.
   std::vector<samba::Choreography> random, front;
   for (int seed = 0; seed < 300; ++seed) random.push_back(samba::keyFormationDance(seed));
   for (samba::NamedChoreography& dance : samba::frontFormationDances()) front.push_back(std::move(dance.choreography));
   for (const auto& [name, dances] : {std::pair{"key-formation-dances", &random}, {"front-formation-dances", &front}}) {
-    int turning = 0, turningSteadyUnder120 = 0, backtracking = 0;
-    double largestTurn = 0, largestSteadyUnder120 = 0, largestBacktrack = 0;
+    int turning = 0, turningSteadyUnder120 = 0, turningOwnUnder60 = 0, backtracking = 0;
+    double largestTurn = 0, largestSteadyUnder120 = 0, largestOwnUnder60 = 0, largestBacktrack = 0;
     for (const samba::Choreography& dance : *dances) {
       const samba::Result steadied = samba::steady(dance), straight = straightOf(dance);
       const TurnsAtFormations turns = turnsAtFormations(dance, steadied, straight);
@@ -648,12 +667,18 @@ int runFormationBench() {
       const int k = static_cast<int>(std::find(steadied.times.begin(), steadied.times.end(), dance.formations[0].t) -
                                      steadied.times.begin());
       const std::vector<double> steadyTurns = steadyTurnsAtFormation(dance);
-      double largest = 0;
-      for (int i = 0; i < static_cast<int>(dance.start.size()); ++i)
-        if (samba::throughPlace(straight.frames, k, i, 0).turn < 120 && steadyTurns[i] < 120)
-          largest = std::max(largest, samba::throughPlace(steadied.frames, k, i, 2).turn);
+      const std::vector<double> ownTurns = ownTurnsNearFormation(dance, k, static_cast<int>(steadied.frames.size()) - 1);
+      double largest = 0, largestOwn = 0;
+      for (int i = 0; i < static_cast<int>(dance.start.size()); ++i) {
+        if (!(samba::throughPlace(straight.frames, k, i, 0).turn < 120)) continue;
+        const double turn = samba::throughPlace(steadied.frames, k, i, 2).turn;
+        if (steadyTurns[i] < 120) largest = std::max(largest, turn);
+        if (ownTurns[i] <= 60) largestOwn = std::max(largestOwn, turn);
+      }
       turningSteadyUnder120 += largest > 60;
       largestSteadyUnder120 = std::max(largestSteadyUnder120, largest);
+      turningOwnUnder60 += largestOwn > 60;
+      largestOwnUnder60 = std::max(largestOwnUnder60, largestOwn);
     }
     int written = writeOutput(nlohmann::ordered_json{{"case", name},
                                                      {"dances", dances->size()},
@@ -661,6 +686,8 @@ int runFormationBench() {
                                                      {"largestTurnNear", rounded(largestTurn, 10)},
                                                      {"turnOver60SteadyUnder120", turningSteadyUnder120},
                                                      {"largestTurnNearSteadyUnder120", rounded(largestSteadyUnder120, 10)},
+                                                     {"turnOver60OwnUnder60", turningOwnUnder60},
+                                                     {"largestTurnNearOwnUnder60", rounded(largestOwnUnder60, 10)},
                                                      {"backtracked", backtracking},
                                                      {"largestBacktrack", largestBacktrack}}
                                   .dump());

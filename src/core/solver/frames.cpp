@@ -49,14 +49,14 @@ double halfTurnCosine(const Point& a, const Point& b) {
 
 // The part of a key place's C1 tangent that carries a dancer round where its steady motions meet the
 // place nearly head on (velocities a into it and b out of it, c the cosine of half their turn), and
-// (2 - c) g alone all but stops it: H (e . n) n, H their weighted harmonic speed (turningSpeed,
-// pins.h), n the unit normal of their axis a / |a| - b / |b| (along their bisector wherever they have
-// one), e the unit bisector of the dancer's straight lines into the place and out of it (the chords
-// from the held place before and to the one after): the dancer goes round at its speed, to the side
-// its straight lines pass the place. The sign of n cancels, so the term is continuous through an exact
-// reversal, where the steady motions' bisector has no side and the chords choose it. In full at
-// c = 0, nothing from c = kRoundingCosine on, and fading likewise as the chords themselves turn
-// straight back (their half-turn cosine from kRoundingCosine down to 0).
+// (2 - c) g alone all but stops it: kRoundingSpeed H (e . n) n, H their weighted harmonic speed
+// (turningSpeed, pins.h), n the unit normal of their axis a / |a| - b / |b| (along their bisector
+// wherever they have one), e the unit bisector of the dancer's straight lines into the place and out
+// of it (the chords from the held place before and to the one after): the dancer goes round at about
+// its speed, to the side its straight lines pass the place. The sign of n cancels, so the term is
+// continuous through an exact reversal, where the steady motions' bisector has no side and the
+// chords choose it. In full at c = 0, nothing from c = kRoundingCosine on, and fading likewise as the
+// chords themselves turn straight back (their half-turn cosine from kRoundingCosine down to 0).
 Point roundingTangent(const Point& in, const Point& out, const Point& chordIn, const Point& chordOut,
                       double before, double after) {
   if (!(in.norm() > 0) || !(out.norm() > 0) || !(chordIn.norm() > 0) || !(chordOut.norm() > 0)) return Point::Zero();
@@ -66,7 +66,8 @@ Point roundingTangent(const Point& in, const Point& out, const Point& chordIn, c
   if (!(share > 0) || !(axis.norm() > 0)) return Point::Zero();
   const Point across = Point(-axis.y(), axis.x()) / axis.norm();
   const Point bisector = chordIn / chordIn.norm() + chordOut / chordOut.norm();
-  return share * turningSpeed(in, out, before, after) * (bisector.dot(across) / bisector.norm()) * across;
+  return kRoundingSpeed * share * turningSpeed(in, out, before, after) * (bisector.dot(across) / bisector.norm()) *
+         across;
 }
 
 // Each transition's first pass meets the key formation at its own velocity, so a path kinks there.
@@ -78,8 +79,8 @@ Point roundingTangent(const Point& in, const Point& out, const Point& chordIn, c
 // so that the path neither kinks nor runs past the place and back. |m| = H c (2 - c) is H where the
 // path goes straight on and falls to 0 where it turns straight back, as |g| does, but more slowly: a
 // dancer whose steady motions turn sharply at the place rounds the turn instead of almost stopping
-// to make it; where they meet it nearly head on, roundingTangent carries it round at its speed
-// (docs/solver.md). The two velocities also give the place's pace (frames.h).
+// to make it; where they meet it nearly head on, roundingTangent carries it round (docs/solver.md).
+// The two velocities also give the place's pace (frames.h).
 void smoothThroughFormations(Frames& frames, const std::vector<int>& heldFrames, double radius) {
   const std::vector<double>& t = frames.times;
   std::vector<Formation> first = frames.positions;

@@ -69,13 +69,18 @@ inline constexpr double kThroughNoneCosine = -0.866;
 inline constexpr double kThroughStill = 1e-3;
 
 // Where a dancer's steady motions meet a key formation's place nearly head on, the first pass's C1
-// tangent there (frames.cpp) also carries it round at its speed, across their axis and to the side
-// its straight lines pass the place: in full where they turn straight back, falling to nothing where
-// they turn by 120 degrees (the cosine of half the turn at kRoundingCosine), and only where the
-// straight lines themselves turn by less (their half-turn cosine from 0 up to kRoundingCosine). Over
-// `samba-choreo bench formations` (docs/solver.md): 15 of 300, 14 of 432 turning by more than 60
-// degrees near the place, 19 of seeds 300 to 1499, against 30, 26 and 60 without it.
+// tangent there (frames.cpp) also carries it round at kRoundingSpeed times its speed, across their
+// axis and to the side its straight lines pass the place: in full where they turn straight back,
+// falling to nothing where they turn by 120 degrees (the cosine of half the turn at kRoundingCosine),
+// and only where the straight lines themselves turn by less (their half-turn cosine from 0 up to
+// kRoundingCosine). Over `samba-choreo bench formations` (docs/solver.md; docs/history.md has the
+// sweep): 12 of 300, 13 of 432 turning by more than 60 degrees near the place, 14 of seeds 300 to
+// 1499, against 30, 26 and 60 without it, and 15, 14 and 19 at its speed (1): the passes take the
+// dancer's speed at the place back to within 1.54 times its speed three frames away, and the drags
+// of key-formation families jumped less (2 and 3 of 42 families more than once, against 3 and 4 at
+// its speed and 3 and 3 without the term).
 inline constexpr double kRoundingCosine = 0.5;
+inline constexpr double kRoundingSpeed = 1.5;
 
 // Near a held place (K) holds, the pull towards the first pass is up to 1 + kNearKnotPull times as
 // strong, falling smoothly to 1 at kNearKnotTime of the dance's time from it (stiffenNearKnots,

@@ -333,9 +333,9 @@ TEST_CASE("paths pass key formations and pins as one steady motion ((K), docs/so
     // `degrees` at its key place at t = 0.5: its first pass's steps into the place and out of it go
     // at the C1 step's speed to within the steps' own curvature (H = 200). The turning tangent alone
     // (H c) gave a third of H at 140 degrees; H c (2 - c) more than half. Up to 120 degrees that is
-    // all; past it (a lone dancer's steady motions are its straight lines) the rounding term adds
-    // speed, never beyond H (a turn straight back, where the straight lines reverse too and it adds
-    // none, is "turned and back" above).
+    // all; past it the rounding term adds speed, and since a lone dancer's steady motions are its
+    // straight lines, which turn back as sharply, it adds little: never beyond H (a turn straight
+    // back, where it adds none, is "turned and back" above).
     for (const double degrees : {0.0, 60.0, 100.0, 120.0, 140.0, 160.0, 175.0}) {
       CAPTURE(degrees);
       Choreography c = choreography({Point(0, 0), Point(5000, 5000)}, {Point(0, 0), Point(5000, 5000)});

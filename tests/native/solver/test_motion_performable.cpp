@@ -365,6 +365,8 @@ TEST_CASE("paths pass key formations and pins as one steady motion ((K), docs/so
     // (samba-choreo bench formations), where some dancers' steady motions on either side meet the
     // place turned by 150 to 180 degrees while their straight lines turn by less than 120: with the
     // C1 step alone they all but stopped there and turned by 61 to 180 degrees between two frames.
+    // Nor do they rush round: the steps beside the place are at most twice the longest of the steps
+    // three and four frames from it (here 1.71 at most; 2.74 with the rounding term at 4 H).
     const std::set<std::string> names = {"block-circle-V of 12 at 0.5", "block-circle-V of 12 at 0.7",
                                          "line-circle-block of 25 at 0.5", "line-circle-block of 25 at 0.7",
                                          "circle-line-circle of 25 at 0.5", "circle-line-circle of 25 at 0.7",
@@ -385,6 +387,9 @@ TEST_CASE("paths pass key formations and pins as one steady motion ((K), docs/so
         CAPTURE(i);
         if (throughPlace(lines.frames, k, i, 0).turn < 120) CHECK(throughPlace(r.frames, k, i, 2).turn <= 60);
         CHECK(throughPlace(r.frames, k, i, 3).backtrack <= 1e-9 * size(c));
+        auto step = [&](int j) { return (r.frames[j + 1][i] - r.frames[j][i]).norm(); };
+        const double around = std::max({step(k - 4), step(k - 3), step(k + 2), step(k + 3)});
+        CHECK(std::max(step(k - 1), step(k)) <= 2 * around + 1e-9 * size(c));
       }
     }
     CHECK(checked == static_cast<int>(names.size()));

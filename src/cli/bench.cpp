@@ -283,7 +283,7 @@ TurnsAtFormations turnsAtFormations(const samba::Choreography& dance, const samb
 }
 
 // The transitions on either side of the dance's one key formation, each as a dance of its own, its
-// first pass alone (no C1 step), over `before` and `after` frame intervals.
+// first pass alone (no C1 step), with `before` and `after` intermediate frames (settings.frames).
 std::pair<std::vector<samba::Formation>, std::vector<samba::Formation>> transitionsAlone(
     const samba::Choreography& dance, int before, int after) {
   samba::Choreography into = dance, outOf = dance;
@@ -308,10 +308,11 @@ std::vector<double> steadyTurnsAtFormation(const samba::Choreography& dance) {
 }
 
 // The largest turn, in degrees, of each dancer within two frames of the key formation in the
-// transitions on either side of it alone (transitionsAlone over the dance's own frames, k before
-// the place and last - k after it): the turn the steady motions themselves make next to the place.
+// transitions on either side of it alone (transitionsAlone over as many frame intervals as the dance
+// has, k before the place at frame k and last - k after it): the turn the steady motions themselves
+// make next to the place.
 std::vector<double> ownTurnsNearFormation(const samba::Choreography& dance, int k, int last) {
-  const auto [before, after] = transitionsAlone(dance, k, last - k);
+  const auto [before, after] = transitionsAlone(dance, k - 1, last - k - 1);
   std::vector<double> turns;
   for (int i = 0; i < static_cast<int>(dance.start.size()); ++i)
     turns.push_back(std::max(samba::throughPlace(before, k, i, 2).turn, samba::throughPlace(after, 0, i, 2).turn));

@@ -57,11 +57,11 @@ double halfTurnCosine(const Point& a, const Point& b) {
 // continuous through an exact reversal, where the steady motions' bisector has no side and the
 // chords choose it. In full at c = 0, nothing from c = kRoundingCosine on, and fading likewise as the
 // chords themselves turn straight back (their half-turn cosine from kRoundingCosine down to 0).
-Point roundingTangent(const Point& in, const Point& out, const Point& chordIn, const Point& chordOut,
+Point roundingTangent(const Point& in, const Point& out, double c, const Point& chordIn, const Point& chordOut,
                       double before, double after) {
   if (!(in.norm() > 0) || !(out.norm() > 0) || !(chordIn.norm() > 0) || !(chordOut.norm() > 0)) return Point::Zero();
-  const double share = (1 - smoothStep(halfTurnCosine(in, out) / kRoundingCosine)) *
-                       smoothStep(halfTurnCosine(chordIn, chordOut) / kRoundingCosine);
+  const double share =
+      (1 - smoothStep(c / kRoundingCosine)) * smoothStep(halfTurnCosine(chordIn, chordOut) / kRoundingCosine);
   const Point axis = in / in.norm() - out / out.norm();
   if (!(share > 0) || !(axis.norm() > 0)) return Point::Zero();
   const Point across = Point(-axis.y(), axis.x()) / axis.norm();
@@ -93,8 +93,8 @@ void smoothThroughFormations(Frames& frames, const std::vector<int>& heldFrames,
       const Point out = (first[k + 1][i] - first[k][i]) / (t[k + 1] - t[k]);
       const Point turning = turningTangent(in, out, before, after);
       const double c = halfTurnCosine(in, out);
-      const Point tangent =
-          (2 - c) * turning + roundingTangent(in, out, first[k][i] - first[from][i], first[to][i] - first[k][i], before, after);
+      const Point chordIn = first[k][i] - first[from][i], chordOut = first[to][i] - first[k][i];
+      const Point tangent = (2 - c) * turning + roundingTangent(in, out, c, chordIn, chordOut, before, after);
       frames.pace[k * frames.dancers + i] = paceThrough(in, out, t[k] - t[k - 1], t[k + 1] - t[k], radius);
       for (int b = from + 1; b < k; ++b) {
         const double u = (t[b] - t[from]) / before;
